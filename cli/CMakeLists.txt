@@ -1,0 +1,1 @@
+# The command-line tool; lands with the CLI work.

@@ -1,0 +1,1 @@
+# grammar library; see the module's sources.

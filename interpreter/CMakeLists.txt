@@ -1,0 +1,1 @@
+# interpreter library; see the module's sources.

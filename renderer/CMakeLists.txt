@@ -1,0 +1,1 @@
+# renderer library; see the module's sources.

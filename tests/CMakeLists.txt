@@ -1,0 +1,19 @@
+# Each module's tests are one Catch2 executable named after the module,
+# registered with ctest. Catch2's main is compiled once.
+add_library(glim_catch_main OBJECT catch_main.cpp)
+target_include_directories(glim_catch_main SYSTEM PUBLIC ${CATCH2_INCLUDE_DIR})
+
+# glim_add_test(NAME SOURCES a.cpp b.cpp LIBS lib1 lib2)
+function(glim_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:glim_catch_main>)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_include_directories(${name} SYSTEM PRIVATE ${CATCH2_INCLUDE_DIR})
+  target_link_libraries(${name} PRIVATE ${T_LIBS})
+  target_compile_options(${name} PRIVATE ${GLIM_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    GLIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+
+# --- module tests below; each block is owned by the module's author ---
