@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -26,6 +27,9 @@ enum class GlError : std::uint32_t {
     stack_overflow = 0x0503,
     stack_underflow = 0x0504,
     out_of_memory = 0x0505,
+    // Not a GL error: valid GL that glim does not implement (e.g. glEnable(GL_BLEND)).
+    // Always reported as an error, so no image silently differs from GL's.
+    unsupported = 0x1A0FF,
 };
 
 /// "GL_INVALID_ENUM" etc.
@@ -43,7 +47,7 @@ inline constexpr GlStatus gl_ok{};
 /// Limits a script cannot exceed (issue: robustness); exceeding one raises
 /// GL_OUT_OF_MEMORY with a reason.
 struct GlLimits {
-    std::size_t max_vertices = 50'000'000;
+    std::size_t max_vertices = 20'000'000;
     int max_image_dimension = 16384;
 };
 
@@ -99,12 +103,23 @@ class GlContext {
 
     // glGetFloatv / glGetIntegerv: writes up to 16 values and sets `count`.
     GlStatus get_floats(GLenum pname, float* out, int& count) const;
+    GlStatus get_light(GLenum light, GLenum pname, float* out, int& count) const;
+    GlStatus get_material(GLenum face, GLenum pname, float* out, int& count) const;
+
+    // How many values glLight*v / glMaterial*v / glLightModel*v read for
+    // `pname`, or 0 if GL does not know the name (the builtin layer checks
+    // array lengths with these before calling).
+    static int light_value_count(GLenum pname);
+    static int material_value_count(GLenum pname);
+    static int light_model_value_count(GLenum pname);
 
     /// The source position recorded in batches drawn from now on.
     void set_source_position(std::uint32_t line, std::uint32_t column) { line_ = line; column_ = column; }
 
-    /// The image size (glutInitWindowSize or --size); also the default viewport.
+    /// The image size (glutInitWindowSize); also the viewport until glViewport
+    /// is called. Ignored once lock_window_size() was called (--size wins).
     GlStatus set_window_size(int width, int height);
+    void lock_window_size() { window_size_locked_ = true; }
 
     /// Call when the script has finished: flushes pending state; errors if a
     /// glBegin is still open.
@@ -117,10 +132,47 @@ class GlContext {
   private:
     static constexpr GLenum no_primitive = 0xFFFFFFFF;
 
+    std::vector<glm::mat4>& current_stack();
+    int current_stack_limit() const;
+    GlStatus outside_begin_end(const char* what) const;
+    void matrix_changed();
+    void state_changed() { state_dirty_ = true; }
+    std::uint32_t current_state_index();
+    void emit_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
+    void apply_color_material();
+    const glm::mat3& normal_from_object();
+
     render::Scene& scene_;
     GlLimits limits_;
     GlError latched_ = GlError::none;
-    ...
+
+    // Matrix stacks; the texture stack exists only so GL_TEXTURE programs run.
+    GLenum matrix_mode_;
+    std::vector<glm::mat4> modelview_, projection_, texture_;
+    bool normal_matrix_dirty_ = true;
+    glm::mat3 normal_from_object_{1.0f};
+    float rescale_factor_ = 1.0f;
+
+    glm::vec4 current_color_{1, 1, 1, 1};
+    glm::vec3 current_normal_{0, 0, 1};
+
+    // The snapshot the next batch uses; pushed to scene_.states when dirty.
+    render::RenderState state_;
+    bool state_dirty_ = true;
+    bool normalize_ = false, rescale_normal_ = false;
+    GLenum color_material_face_, color_material_mode_;
+    float clear_color_[4] = {0, 0, 0, 0};
+    float clear_depth_ = 1;
+    bool viewport_explicit_ = false;
+    bool window_size_locked_ = false;
+
+    // The primitive being assembled between glBegin and glEnd.
+    GLenum primitive_mode_ = no_primitive;
+    std::uint32_t primitive_first_ = 0;  // first vertex of this glBegin
+    std::uint32_t primitive_count_ = 0;  // vertices so far
+    std::uint32_t batch_index_ = 0;      // the batch this glBegin appends to
+
+    std::uint32_t line_ = 0, column_ = 0;
 };
 
 }  // namespace glim::interp

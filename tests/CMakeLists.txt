@@ -17,3 +17,6 @@ function(glim_add_test name)
 endfunction()
 
 # --- module tests below; each block is owned by the module's author ---
+
+# GL state machine (lead)
+glim_add_test(gl_state_test SOURCES gl_state_test.cpp LIBS glim_glcontext)
