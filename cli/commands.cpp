@@ -1,0 +1,118 @@
+#include "cli/commands.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+
+#include "cli/file_io.hpp"
+#include "grammar/diagnostics.hpp"
+#include "grammar/parse.hpp"
+#include "interpreter/gl_context.hpp"
+#include "interpreter/run.hpp"
+#include "renderer/framebuffer.hpp"
+#include "renderer/render.hpp"
+
+namespace glim::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+struct Timings {
+    double parse_ms = 0, interpret_ms = 0, render_ms = 0, write_ms = 0;
+};
+
+void print_diagnostics(const DiagnosticSink& sink, const SourceFile& file) {
+    std::string text = format_diagnostics(sink, file);
+    std::fwrite(text.data(), 1, text.size(), stderr);
+}
+
+// Reads, parses and runs the script into `scene`. Returns an exit status.
+int build_scene(const Options& o, render::Scene& scene, Timings& t) {
+    std::string error;
+    std::optional<std::string> text = read_text(o.scene_path, error);
+    if (!text) {
+        std::fprintf(stderr, "glim: error: %s\n", error.c_str());
+        return exit_io;
+    }
+    SourceFile file(o.scene_path == "-" ? "<stdin>" : o.scene_path, std::move(*text));
+    DiagnosticSink sink;
+
+    auto t0 = Clock::now();
+    std::optional<ast::Program> program = parse_program(file, sink);
+    t.parse_ms = ms_since(t0);
+    if (!program) {
+        print_diagnostics(sink, file);
+        return exit_script_error;
+    }
+
+    t0 = Clock::now();
+    interp::GlContext gl(scene);
+    if (o.width) {
+        gl.set_window_size(*o.width, *o.height);
+        gl.lock_window_size();
+    }
+    interp::RunOptions run;
+    run.gl_errors = o.gl_errors == GlErrorMode::warn ? interp::GlErrorPolicy::warn : interp::GlErrorPolicy::stop;
+    if (o.max_steps) run.max_steps = o.max_steps;
+    interp::RunStatus status = interp::run_program(*program, file, gl, run, sink);
+    t.interpret_ms = ms_since(t0);
+    print_diagnostics(sink, file);
+    return status == interp::RunStatus::ok ? exit_ok : exit_script_error;
+}
+
+}  // namespace
+
+int run_check(const Options& o) {
+    render::Scene scene;
+    Timings t;
+    return build_scene(o, scene, t);
+}
+
+int run_render(const Options& o) {
+    render::Scene scene;
+    Timings t;
+    if (int status = build_scene(o, scene, t); status != exit_ok) return status;
+
+    render::RenderOptions ro;
+    ro.threads = o.threads;
+    ro.shading_override = o.shading;
+    render::RenderStats stats;
+    render::Framebuffer fb;
+    std::vector<double> times;
+    for (int i = 0; i < o.repeat; ++i) {
+        stats = {};
+        auto t0 = Clock::now();
+        fb = render::render(scene, ro, &stats);
+        times.push_back(ms_since(t0));
+    }
+    std::sort(times.begin(), times.end());
+    t.render_ms = times[times.size() / 2];
+
+    auto t0 = Clock::now();
+    std::vector<unsigned char> png = render::encode_png(fb);
+    std::string error;
+    bool written = !png.empty() && write_atomically(o.output_path, png, o.scene_path, error);
+    t.write_ms = ms_since(t0);
+    if (!written) {
+        std::fprintf(stderr, "glim: error: %s\n", png.empty() ? "cannot encode the PNG" : error.c_str());
+        return exit_io;
+    }
+    if (o.stats) {
+        std::fprintf(stderr,
+                     "{\"parse_ms\": %.3f, \"interpret_ms\": %.3f, \"render_ms\": %.3f, \"write_ms\": %.3f, "
+                     "\"triangles\": %llu, \"fragments\": %llu, \"width\": %d, \"height\": %d, \"repeat\": %d}\n",
+                     t.parse_ms, t.interpret_ms, t.render_ms, t.write_ms,
+                     static_cast<unsigned long long>(stats.triangles), static_cast<unsigned long long>(stats.fragments),
+                     fb.width, fb.height, o.repeat);
+    }
+    return exit_ok;
+}
+
+}  // namespace glim::cli

@@ -1,0 +1,29 @@
+// glim: renders scene scripts written as OpenGL 1.x programs.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "cli/options.hpp"
+
+#ifndef GLIM_VERSION
+#define GLIM_VERSION "unknown"
+#endif
+
+int main(int argc, char** argv) {
+    using namespace glim::cli;
+    std::vector<std::string> args(argv + 1, argv + argc);
+    ParseResult parsed = parse_options(args);
+    if (!parsed.options) {
+        std::fprintf(stderr, "glim: %s\n\n%s", parsed.error.c_str(), usage_text());
+        return exit_usage;
+    }
+    const Options& o = *parsed.options;
+    switch (o.command) {
+        case Command::help: std::fputs(usage_text(), stdout); return exit_ok;
+        case Command::version: std::printf("glim %s\n", GLIM_VERSION); return exit_ok;
+        case Command::check: return run_check(o);
+        case Command::render: return run_render(o);
+    }
+    return exit_usage;
+}

@@ -1,0 +1,39 @@
+// Command-line parsing for the glim tool: argv in, a validated Options out,
+// or a usage error message (exit status 2).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "renderer/scene.hpp"
+
+namespace glim::cli {
+
+enum class Command { help, version, render, check };
+enum class GlErrorMode { stop, warn };
+
+struct Options {
+    Command command = Command::help;
+    std::string scene_path;   // "-" is standard input
+    std::string output_path;  // render only
+    std::optional<int> width, height;
+    std::optional<render::ShadeModel> shading;
+    bool stats = false;
+    int repeat = 1;
+    int threads = 0;  // 0: all cores
+    GlErrorMode gl_errors = GlErrorMode::stop;
+    unsigned long long max_steps = 0;  // 0: the interpreter's default
+};
+
+struct ParseResult {
+    std::optional<Options> options;
+    std::string error;  // set when options is empty
+};
+
+ParseResult parse_options(const std::vector<std::string>& args);
+
+/// The text `glim --help` prints.
+const char* usage_text();
+
+}  // namespace glim::cli
