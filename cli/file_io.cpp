@@ -7,6 +7,7 @@
 #include <iostream>
 #include <iterator>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace glim::cli {

@@ -20,3 +20,11 @@ endfunction()
 
 # GL state machine (lead)
 glim_add_test(gl_state_test SOURCES gl_state_test.cpp LIBS glim_glcontext)
+
+# GLU and GLUT geometry (geometry engineer): compared call for call against
+# libGLU and freeglut, whose GL calls the test executables interpose.
+glim_add_test(glu_test SOURCES glu_test.cpp LIBS glim_geometry ${GLU_LINK_LIBRARIES})
+target_include_directories(glu_test SYSTEM PRIVATE ${GLU_INCLUDE_DIRS})
+
+# Command line (lead)
+glim_add_test(cli_test SOURCES cli_test.cpp LIBS glim_cli_support)
