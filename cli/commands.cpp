@@ -59,7 +59,9 @@ int build_scene(const Options& o, render::Scene& scene, Timings& t) {
         gl.lock_window_size();
     }
     interp::RunOptions run;
-    run.gl_errors = o.gl_errors == GlErrorMode::warn ? interp::GlErrorPolicy::warn : interp::GlErrorPolicy::stop;
+    run.gl_errors = o.gl_errors == GlErrorMode::warn ? interp::GlErrorMode::warn : interp::GlErrorMode::error;
+    run.output = &std::cout;  // the script's printf
+    run.ignore_window_size = o.width.has_value();
     if (o.max_steps) run.max_steps = o.max_steps;
     interp::RunStatus status = interp::run_program(*program, file, gl, run, sink);
     t.interpret_ms = ms_since(t0);
