@@ -28,3 +28,6 @@ target_include_directories(glu_test SYSTEM PRIVATE ${GLU_INCLUDE_DIRS})
 
 # Command line (lead)
 glim_add_test(cli_test SOURCES cli_test.cpp LIBS glim_cli_support)
+
+# --- conformance against Mesa (owner: conformance) ---
+add_subdirectory(conformance)

@@ -1,0 +1,98 @@
+# Conformance against Mesa: every C-compatible scene in tests/scenes/ and
+# examples/ is compiled as a C program against OSMesa (llvmpipe) and libGLU,
+# rendered by both Mesa and glim at the same size, and compared
+# (tests/scenes/README.md defines the metrics and the scene markers).
+#
+# Per scene <name>:
+#   target glim_ref_<name>      the Mesa reference renderer of that scene
+#   ctest  conformance.<name>   glim vs Mesa (when the glim CLI target exists)
+#   ctest  conformance_reference.<name>   Mesa only, when it does not
+# Images go to ${CMAKE_CURRENT_BINARY_DIR}/images/<name>.{mesa,glim,diff}.png.
+
+set(GLIM_CONF_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+set(GLIM_CONF_IMAGES ${CMAKE_CURRENT_BINARY_DIR}/images)
+file(MAKE_DIRECTORY ${GLIM_CONF_IMAGES})
+
+# The harness around a scene: driver, call hooks and GLSL programs, compiled once.
+add_library(glim_ref_harness OBJECT
+  reference/ref_driver.c
+  reference/ref_hooks.c
+  reference/ref_shaders.c)
+set_target_properties(glim_ref_harness PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+target_include_directories(glim_ref_harness PRIVATE ${PROJECT_SOURCE_DIR})
+target_include_directories(glim_ref_harness SYSTEM PRIVATE ${STB_INCLUDE_DIR} ${OSMESA_INCLUDE_DIRS})
+target_compile_options(glim_ref_harness PRIVATE -Wall -Wextra -Wno-unused-parameter)
+
+# Image comparison (shared by the comparison tool and its unit test).
+add_library(glim_conformance_images STATIC compare/image_compare.cpp compare/stb_impl.cpp)
+target_include_directories(glim_conformance_images PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(glim_conformance_images PUBLIC glim_deps)
+target_compile_options(glim_conformance_images PRIVATE ${GLIM_WARNINGS})
+
+add_executable(glim_conformance_compare compare/conformance_compare.cpp)
+target_link_libraries(glim_conformance_compare PRIVATE glim_conformance_images)
+target_compile_options(glim_conformance_compare PRIVATE ${GLIM_WARNINGS})
+
+glim_add_test(conformance_metrics_test
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/compare/conformance_metrics_test.cpp
+  LIBS glim_conformance_images)
+
+# ---- scene discovery ----
+file(GLOB GLIM_CONF_OWN_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/scenes/*.glim)
+file(GLOB_RECURSE GLIM_CONF_EXAMPLE_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.glim)
+
+# glim_conformance_scene(FILE NAME): one reference target and one test.
+function(glim_conformance_scene file name)
+  # Markers (first 4 KiB): "// glim: not-c" skips the file; "// glim: size WxH"
+  # sets the image size (default 256x256).
+  file(READ ${file} head LIMIT 4096)
+  if(head MATCHES "^[ \t\r\n]*//[ \t]*glim:[ \t]*not-c")
+    return()
+  endif()
+  set(size 256x256)
+  if(head MATCHES "//[ \t]*glim:[ \t]*size[ \t]+([0-9]+x[0-9]+)")
+    set(size ${CMAKE_MATCH_1})
+  endif()
+
+  string(REPLACE "." "_" target_suffix ${name})
+  set(target glim_ref_${target_suffix})
+  set(unit ${CMAKE_CURRENT_BINARY_DIR}/scene_units/${target_suffix}.c)
+  # The scene as one C translation unit, after the prelude; #line keeps
+  # compiler messages pointing at the scene file.
+  file(GENERATE OUTPUT ${unit} CONTENT
+    "/* generated: ${file} compiled against Mesa */\n#include \"ref_prelude.h\"\n#line 1 \"${file}\"\n#include \"${file}\"\n")
+  add_executable(${target} ${unit} $<TARGET_OBJECTS:glim_ref_harness>)
+  set_source_files_properties(${unit} PROPERTIES OBJECT_DEPENDS ${file})
+  set_target_properties(${target} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bin)
+  target_include_directories(${target} PRIVATE ${GLIM_CONF_DIR}/reference ${PROJECT_SOURCE_DIR})
+  target_include_directories(${target} SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS} ${GLU_INCLUDE_DIRS})
+  # Scenes must be valid C: undeclared functions are errors, style warnings are not ours.
+  target_compile_options(${target} PRIVATE -w -Werror=implicit-function-declaration -Werror=implicit-int
+    -Werror=incompatible-pointer-types -Werror=int-conversion)
+  # OSMesa comes first so that libGLU's and freeglut's GL calls bind to it,
+  # not to the GLX libGL they were linked against.
+  target_link_libraries(${target} PRIVATE ${OSMESA_LINK_LIBRARIES} ${GLU_LINK_LIBRARIES} glut m ${CMAKE_DL_LIBS})
+
+  set(command glim_conformance_compare --name ${name} --scene ${file} --size ${size}
+              --reference $<TARGET_FILE:${target}> --out ${GLIM_CONF_IMAGES})
+  if(TARGET glim)
+    set(test conformance.${name})
+    list(APPEND command --glim $<TARGET_FILE:glim>)
+  else()
+    set(test conformance_reference.${name})
+  endif()
+  add_test(NAME ${test} COMMAND ${command})
+  set_tests_properties(${test} PROPERTIES SKIP_RETURN_CODE 77 LABELS conformance)
+endfunction()
+
+foreach(file ${GLIM_CONF_OWN_SCENES})
+  get_filename_component(stem ${file} NAME_WE)
+  glim_conformance_scene(${file} ${stem})
+endforeach()
+foreach(file ${GLIM_CONF_EXAMPLE_SCENES})
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/examples ${file})
+  string(REGEX REPLACE "\\.glim$" "" rel ${rel})
+  string(REPLACE "/" "." rel ${rel})
+  glim_conformance_scene(${file} examples.${rel})
+endforeach()

@@ -1,0 +1,181 @@
+/* The calls ref_prelude.h routes here from the scene: they forward to Mesa
+ * and keep the GLSL programs' uniforms in step with the GL state, emulate
+ * GL_PHONG_WIN and glim's extensions, and stand in for GLUT's window system. */
+#define GLIM_REF_NO_WRAP 1
+#include "ref_prelude.h"
+
+#include "ref_harness.h"
+
+/* The shade model the scene asked for (GL_PHONG_WIN included). */
+static GLenum requested_shade_model = GL_SMOOTH;
+/* glLightModeli(GLIM_SPECULAR_MODEL, GLIM_REFLECTION): Phong's R.V instead of N.H. */
+static int reflection_specular = 0;
+static GlimRefProgram bound_program = GLIM_REF_FIXED_FUNCTION;
+
+GLfloat glim_ref_background[4] = {0, 0, 0, 0};
+
+/* Fixed function is Mesa's own lighting, the reference wherever GL defines
+ * the result; the GLSL programs only stand in for what GL lacks. */
+static GlimRefProgram wanted_program(void)
+{
+    if (requested_shade_model == GLIM_REF_PHONG_WIN) return GLIM_REF_PER_FRAGMENT;
+    if (reflection_specular) return GLIM_REF_PER_VERTEX;
+    return GLIM_REF_FIXED_FUNCTION;
+}
+
+/* Called after every hooked state change: picks the program and refreshes
+ * its uniforms, so they are current for the next draw, whoever issues it
+ * (the scene, libGLU or freeglut). */
+void glim_ref_sync_program(void)
+{
+    if (!glim_ref_window.created) return; /* no GL yet: nothing to bind */
+    GlimRefProgram want = wanted_program();
+    if (want != bound_program) {
+        glim_ref_use_program(want);
+        bound_program = want;
+    }
+    if (bound_program != GLIM_REF_FIXED_FUNCTION) glim_ref_update_uniforms(reflection_specular);
+}
+
+void glim_ref_shade_model(GLenum mode)
+{
+    if (mode == GLIM_REF_PHONG_WIN) {
+        requested_shade_model = mode;
+        /* Varyings interpolate smoothly; the program does the rest. */
+        glShadeModel(GL_SMOOTH);
+    } else {
+        glShadeModel(mode);
+        if (mode == GL_FLAT || mode == GL_SMOOTH) requested_shade_model = mode;
+    }
+    glim_ref_sync_program();
+}
+
+void glim_ref_enable(GLenum cap)
+{
+    glEnable(cap);
+    glim_ref_sync_program();
+}
+
+void glim_ref_disable(GLenum cap)
+{
+    glDisable(cap);
+    glim_ref_sync_program();
+}
+
+/* Returns 1 if pname is glim's and was handled here. */
+static int glim_light_model(GLenum pname, GLint param)
+{
+    if (pname != GLIM_SPECULAR_MODEL) return 0;
+    if (param == GLIM_REFLECTION) reflection_specular = 1;
+    else if (param == GLIM_HALFWAY) reflection_specular = 0;
+    else glim_ref_unsupported("glLightModel(GLIM_SPECULAR_MODEL) with an unknown value");
+    glim_ref_sync_program();
+    return 1;
+}
+
+void glim_ref_light_modeli(GLenum pname, GLint param)
+{
+    if (glim_light_model(pname, param)) return;
+    glLightModeli(pname, param);
+    glim_ref_sync_program();
+}
+
+void glim_ref_light_modelf(GLenum pname, GLfloat param)
+{
+    if (glim_light_model(pname, (GLint)param)) return;
+    glLightModelf(pname, param);
+    glim_ref_sync_program();
+}
+
+void glim_ref_light_modeliv(GLenum pname, const GLint *params)
+{
+    if (glim_light_model(pname, params[0])) return;
+    glLightModeliv(pname, params);
+    glim_ref_sync_program();
+}
+
+void glim_ref_light_modelfv(GLenum pname, const GLfloat *params)
+{
+    if (glim_light_model(pname, (GLint)params[0])) return;
+    glLightModelfv(pname, params);
+    glim_ref_sync_program();
+}
+
+void glim_ref_color_material(GLenum face, GLenum mode)
+{
+    glColorMaterial(face, mode);
+    glim_ref_sync_program();
+}
+
+void glim_ref_clear(GLbitfield mask)
+{
+    if (mask & GL_COLOR_BUFFER_BIT) glGetFloatv(GL_COLOR_CLEAR_VALUE, glim_ref_background);
+    glClear(mask);
+}
+
+/* ---- glim extensions ---- */
+
+void glimVertexNormals(GLenum weighting)
+{
+    (void)weighting;
+    glim_ref_unsupported("glimVertexNormals");
+}
+
+void glimDrawGLTF(const char *path)
+{
+    (void)path;
+    glim_ref_unsupported("glimDrawGLTF");
+}
+
+/* Only affects glimDrawGLTF, which is reported on its own. */
+void glimGLTFMaterials(GLboolean on) { (void)on; }
+
+/* ---- GLUT: one offscreen window, one frame ---- */
+
+void glim_ref_glut_init(int *argc, char **argv)
+{
+    (void)argc;
+    (void)argv;
+}
+
+void glim_ref_glut_init_display_mode(unsigned int mode) { (void)mode; }
+
+void glim_ref_glut_init_window_size(int width, int height)
+{
+    glim_ref_window.requested_width = width;
+    glim_ref_window.requested_height = height;
+}
+
+void glim_ref_glut_init_window_position(int x, int y)
+{
+    (void)x;
+    (void)y;
+}
+
+int glim_ref_glut_create_window(const char *title)
+{
+    (void)title;
+    if (!glim_ref_window.created && !glim_ref_create_context()) exit(1);
+    return 1;
+}
+
+void glim_ref_glut_display_func(void (*callback)(void)) { glim_ref_window.display = callback; }
+
+void glim_ref_glut_reshape_func(void (*callback)(int, int)) { glim_ref_window.reshape = callback; }
+
+void glim_ref_glut_idle_func(void (*callback)(void)) { (void)callback; }
+
+void glim_ref_glut_keyboard_func(void (*callback)(unsigned char, int, int)) { (void)callback; }
+
+/* GLUT's loop never returns: it draws the frame, then the driver writes the
+ * image and exits, as closing the window would. */
+void glim_ref_glut_main_loop(void)
+{
+    glim_ref_window.main_loop_entered = 1;
+    glim_ref_run_display();
+    exit(glim_ref_finish());
+}
+
+void glim_ref_glut_swap_buffers(void) { glFinish(); }
+
+void glim_ref_glut_post_redisplay(void) {}
