@@ -31,6 +31,7 @@ add_subdirectory(grammar)
 add_subdirectory(interpreter)
 add_subdirectory(renderer)
 add_subdirectory(cli)
+add_subdirectory(tools)
 
 if(GLIM_BUILD_TESTS)
   enable_testing()

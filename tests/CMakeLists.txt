@@ -31,3 +31,9 @@ glim_add_test(cli_test SOURCES cli_test.cpp LIBS glim_cli_support)
 
 # --- conformance against Mesa (owner: conformance) ---
 add_subdirectory(conformance)
+
+# The analytic sphere reference (lead); needs the whole tool.
+if(TARGET glim)
+  glim_add_test(analytic_sphere_test SOURCES analytic_sphere_test.cpp LIBS glim_sphere_reference)
+  add_dependencies(analytic_sphere_test glim)
+endif()
