@@ -1,0 +1,427 @@
+// glim's GLU against Debian's libGLU itself. This executable defines the GL
+// entry points libGLU calls (glBegin, glNormal3f, glMultMatrixd, ...): the
+// dynamic linker binds libGLU's references to the executable's definitions
+// first, so every call gluSphere & co. make lands in a log, without any GL
+// context. glim's implementation runs into a recording GlSink and the two
+// logs must agree call for call and bit for bit.
+#include <GL/glu.h>
+
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <random>
+
+#include "interpreter/glu_enums.hpp"
+#include "interpreter/glu_matrix.hpp"
+#include "interpreter/glu_quadric.hpp"
+#include "tests/gl_call_log.hpp"
+
+using glim::test::GlCall;
+using glim::test::GlCallLog;
+
+namespace {
+
+GlCallLog reference_log;
+int unexpected_calls = 0;
+GLenum last_glu_error = 0;
+
+} // namespace
+
+extern "C" {
+void glBegin(GLenum mode) { reference_log.begin(mode); }
+void glEnd(void) { reference_log.end(); }
+void glNormal3f(GLfloat x, GLfloat y, GLfloat z) { reference_log.floats(GlCall::Kind::normal, {x, y, z}); }
+void glNormal3fv(const GLfloat* v) { reference_log.floats(GlCall::Kind::normal, {v[0], v[1], v[2]}); }
+void glVertex3f(GLfloat x, GLfloat y, GLfloat z) { reference_log.floats(GlCall::Kind::vertex, {x, y, z}); }
+void glVertex3fv(const GLfloat* v) { reference_log.floats(GlCall::Kind::vertex, {v[0], v[1], v[2]}); }
+void glTexCoord2f(GLfloat s, GLfloat t) { reference_log.floats(GlCall::Kind::tex_coord, {s, t}); }
+void glMultMatrixd(const GLdouble* m) { reference_log.doubles(GlCall::Kind::mult_matrix_d, m, 16); }
+void glMultMatrixf(const GLfloat* m) { reference_log.floats_n(GlCall::Kind::mult_matrix_f, m, 16); }
+void glTranslated(GLdouble x, GLdouble y, GLdouble z)
+{
+    const double v[3] = {x, y, z};
+    reference_log.doubles(GlCall::Kind::translate_d, v, 3);
+}
+void glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f)
+{
+    const double v[6] = {l, r, b, t, n, f};
+    reference_log.doubles(GlCall::Kind::ortho, v, 6);
+}
+// Entry points libGLU imports that glim's geometry never emits: if libGLU's
+// quadric or matrix code called one, the comparison must fail.
+void glVertex2f(GLfloat, GLfloat) { ++unexpected_calls; }
+void glVertex2fv(const GLfloat*) { ++unexpected_calls; }
+void glTranslatef(GLfloat, GLfloat, GLfloat) { ++unexpected_calls; }
+void glScalef(GLfloat, GLfloat, GLfloat) { ++unexpected_calls; }
+}
+
+namespace {
+
+void GLAPIENTRY record_glu_error(GLenum code) { last_glu_error = code; }
+
+namespace gi = glim::interp;
+
+struct Totals {
+    std::size_t runs = 0;
+    std::size_t calls = 0;
+    std::size_t values = 0;
+    std::uint64_t max_ulp = 0;
+};
+
+// One quadric configuration on both sides.
+struct QuadricPair {
+    GLUquadric* glu = nullptr;
+    gi::QuadricState glim;
+
+    QuadricPair(GLenum normals, GLenum orientation, bool texture)
+    {
+        glu = gluNewQuadric();
+        gluQuadricCallback(glu, GLU_ERROR, reinterpret_cast<_GLUfuncptr>(&record_glu_error));
+        gluQuadricNormals(glu, normals);
+        gluQuadricOrientation(glu, orientation);
+        gluQuadricTexture(glu, texture ? GL_TRUE : GL_FALSE);
+        REQUIRE(gi::glu_quadric_normals(glim, normals) == gi::GluStatus::ok);
+        REQUIRE(gi::glu_quadric_orientation(glim, orientation) == gi::GluStatus::ok);
+        glim.texture = texture;
+    }
+    ~QuadricPair() { gluDeleteQuadric(glu); }
+    QuadricPair(const QuadricPair&) = delete;
+    QuadricPair& operator=(const QuadricPair&) = delete;
+};
+
+// Runs `reference` (libGLU) and `ours` (glim), compares the logs and the
+// error status, and accumulates the figures.
+template <class Ref, class Ours, class Skip>
+void check_same(const char* what, Ref reference, Ours ours, Skip skip, Totals& totals)
+{
+    reference_log.clear();
+    last_glu_error = 0;
+    unexpected_calls = 0;
+    reference();
+    static GlCallLog our_log; // reused: keeps its capacity between runs
+    our_log.clear();
+    glim::test::RecordingSink sink(our_log);
+    const gi::GluStatus status = ours(sink);
+
+    INFO(what);
+    CHECK(unexpected_calls == 0);
+    CHECK(static_cast<GLenum>(status) == last_glu_error);
+    const auto cmp = glim::test::compare_logs(reference_log, our_log, skip);
+    INFO(cmp.first_difference);
+    CHECK(cmp.structure_equal);
+    CHECK(cmp.values_differing == 0);
+    ++totals.runs;
+    totals.calls += cmp.calls_compared;
+    totals.values += cmp.values_compared;
+    totals.max_ulp = std::max(totals.max_ulp, cmp.max_ulp);
+}
+
+template <class Ref, class Ours>
+void check_same(const char* what, Ref reference, Ours ours, Totals& totals)
+{
+    check_same(what, reference, ours, [](std::size_t, int) { return false; }, totals);
+}
+
+void report(const char* name, const Totals& t)
+{
+    std::printf("%-16s %6zu runs, %9zu calls, %10zu values compared, max difference %llu ulp\n", name,
+                t.runs, t.calls, t.values, static_cast<unsigned long long>(t.max_ulp));
+}
+
+const GLenum all_normals[] = {GLU_NONE, GLU_FLAT, GLU_SMOOTH};
+const GLenum all_orientations[] = {GLU_OUTSIDE, GLU_INSIDE};
+// Slices/stacks/loops: small counts one by one, powers of two and odd
+// neighbours, and the clamp at 239 (libGLU's table size is 240).
+const int tessellations[] = {1, 2, 3, 4, 5, 6, 7, 8, 11, 16, 17, 24, 31, 32, 48, 64, 100, 239, 240, 400};
+const int few_tessellations[] = {1, 2, 3, 4, 7, 16, 33, 64, 239, 400};
+std::size_t exempt_values = 0;
+
+} // namespace
+
+TEST_CASE("the interposed GL entry points receive libGLU's calls")
+{
+    reference_log.clear();
+    GLUquadric* q = gluNewQuadric();
+    gluSphere(q, 1.0, 8, 4);
+    gluDeleteQuadric(q);
+    // If libGLU's calls went to libOpenGL instead, the log would be empty and
+    // every comparison below would compare nothing.
+    REQUIRE(reference_log.calls.size() > 100);
+}
+
+TEST_CASE("GLU enum values match GL/glu.h")
+{
+    STATIC_REQUIRE(gi::glu_smooth == GLU_SMOOTH);
+    STATIC_REQUIRE(gi::glu_flat == GLU_FLAT);
+    STATIC_REQUIRE(gi::glu_none == GLU_NONE);
+    STATIC_REQUIRE(gi::glu_point == GLU_POINT);
+    STATIC_REQUIRE(gi::glu_line == GLU_LINE);
+    STATIC_REQUIRE(gi::glu_fill == GLU_FILL);
+    STATIC_REQUIRE(gi::glu_silhouette == GLU_SILHOUETTE);
+    STATIC_REQUIRE(gi::glu_outside == GLU_OUTSIDE);
+    STATIC_REQUIRE(gi::glu_inside == GLU_INSIDE);
+    STATIC_REQUIRE(gi::glu_invalid_enum == GLU_INVALID_ENUM);
+    STATIC_REQUIRE(gi::glu_invalid_value == GLU_INVALID_VALUE);
+    STATIC_REQUIRE(gi::glu_out_of_memory == GLU_OUT_OF_MEMORY);
+    STATIC_REQUIRE(gi::glu_invalid_operation == GLU_INVALID_OPERATION);
+    STATIC_REQUIRE(gi::glu_error == GLU_ERROR);
+    STATIC_REQUIRE(gi::gl_triangles == GL_TRIANGLES);
+    STATIC_REQUIRE(gi::gl_triangle_strip == GL_TRIANGLE_STRIP);
+    STATIC_REQUIRE(gi::gl_triangle_fan == GL_TRIANGLE_FAN);
+    STATIC_REQUIRE(gi::gl_quad_strip == GL_QUAD_STRIP);
+}
+
+TEST_CASE("gluSphere matches libGLU bit for bit")
+{
+    Totals totals;
+    const double radii[] = {1.0, 0.5, 1.7, 3.25e-3, 123.456, 0.0, 2.0 / 3.0};
+    int r = 0;
+    for (GLenum normals : all_normals)
+        for (GLenum orientation : all_orientations)
+            for (bool texture : {false, true}) {
+                QuadricPair q(normals, orientation, texture);
+                for (int slices : tessellations)
+                    for (int stacks : tessellations) {
+                        // Big counts on both axes only on the diagonal, to bound the run time.
+                        if (slices > 64 && stacks > 64 && slices != stacks) continue;
+                        const double radius = radii[r++ % std::size(radii)];
+                        // libGLU's smooth south-pole normal reads its longitude
+                        // table at index `stacks`, which is uninitialised when
+                        // stacks > min(slices, 239): exempt that normal's x and y.
+                        const int clamped_slices = std::min(slices, 239);
+                        const int clamped_stacks = std::min(stacks, 239);
+                        const bool undefined_normal = normals == GLU_SMOOTH && !texture &&
+                                                      clamped_stacks > clamped_slices && slices >= 2;
+                        std::size_t second_fan_normal = SIZE_MAX;
+                        auto skip = [&](std::size_t call, int value) {
+                            if (!undefined_normal) return false;
+                            if (second_fan_normal == SIZE_MAX) {
+                                int fans = 0;
+                                for (std::size_t k = 0; k < reference_log.calls.size(); ++k) {
+                                    const auto& c = reference_log.calls[k];
+                                    if (c.kind == GlCall::Kind::begin && c.mode == GL_TRIANGLE_FAN && ++fans == 2) {
+                                        second_fan_normal = k - 1;
+                                        break;
+                                    }
+                                }
+                            }
+                            const bool exempt = call == second_fan_normal && value < 2;
+                            exempt_values += exempt;
+                            return exempt;
+                        };
+                        char what[160];
+                        std::snprintf(what, sizeof what, "gluSphere(%g, %d, %d) normals %u orientation %u texture %d",
+                                      radius, slices, stacks, normals, orientation, int(texture));
+                        check_same(
+                            what, [&] { gluSphere(q.glu, radius, slices, stacks); },
+                            [&](glim::test::RecordingSink& s) { return gi::glu_sphere(s, q.glim, radius, slices, stacks); },
+                            skip, totals);
+                    }
+            }
+    report("gluSphere", totals);
+    std::printf("gluSphere: %zu normal components exempt (libGLU reads them from uninitialised memory)\n",
+                exempt_values);
+}
+
+TEST_CASE("gluCylinder matches libGLU bit for bit")
+{
+    Totals totals;
+    struct Shape {
+        double base, top, height;
+    };
+    const Shape shapes[] = {{1, 1, 1}, {1, 0, 2}, {0, 1, 2}, {0.5, 0.25, 3}, {2, 3, 0}, {1.3, 0.7, 0.1}, {1e-3, 5, 7.5}};
+    for (GLenum normals : all_normals)
+        for (GLenum orientation : all_orientations)
+            for (bool texture : {false, true}) {
+                QuadricPair q(normals, orientation, texture);
+                for (const Shape& sh : shapes)
+                    for (int slices : tessellations)
+                        for (int stacks : {1, 2, 3, 5, 13, 64}) {
+                            char what[160];
+                            std::snprintf(what, sizeof what, "gluCylinder(%g, %g, %g, %d, %d) normals %u orientation %u texture %d",
+                                          sh.base, sh.top, sh.height, slices, stacks, normals, orientation, int(texture));
+                            check_same(
+                                what, [&] { gluCylinder(q.glu, sh.base, sh.top, sh.height, slices, stacks); },
+                                [&](glim::test::RecordingSink& s) {
+                                    return gi::glu_cylinder(s, q.glim, sh.base, sh.top, sh.height, slices, stacks);
+                                },
+                                totals);
+                        }
+            }
+    report("gluCylinder", totals);
+}
+
+TEST_CASE("gluDisk and gluPartialDisk match libGLU bit for bit")
+{
+    Totals disk_totals, partial_totals;
+    struct Ring {
+        double inner, outer;
+    };
+    const Ring rings[] = {{0, 1}, {0.5, 1}, {0.25, 2.5}, {1, 1}, {0, 1e-3}, {3, 7.25}};
+    const double sweeps[][2] = {{0, 360}, {0, 90}, {45, 180}, {-30, 270}, {10, -90}, {0, -360}, {90, -400},
+                                {0, 400}, {-720, 45}, {30, 359.5}, {0, 0}, {12.5, 1}};
+    for (GLenum normals : all_normals)
+        for (GLenum orientation : all_orientations)
+            for (bool texture : {false, true}) {
+                QuadricPair q(normals, orientation, texture);
+                for (const Ring& ring : rings)
+                    for (int slices : few_tessellations)
+                        for (int loops : {1, 2, 3, 5, 16}) {
+                            char what[160];
+                            std::snprintf(what, sizeof what, "gluDisk(%g, %g, %d, %d) normals %u orientation %u texture %d",
+                                          ring.inner, ring.outer, slices, loops, normals, orientation, int(texture));
+                            check_same(
+                                what, [&] { gluDisk(q.glu, ring.inner, ring.outer, slices, loops); },
+                                [&](glim::test::RecordingSink& s) {
+                                    return gi::glu_disk(s, q.glim, ring.inner, ring.outer, slices, loops);
+                                },
+                                disk_totals);
+                            for (const auto& sw : sweeps) {
+                                std::snprintf(what, sizeof what,
+                                              "gluPartialDisk(%g, %g, %d, %d, %g, %g) normals %u orientation %u texture %d",
+                                              ring.inner, ring.outer, slices, loops, sw[0], sw[1], normals, orientation,
+                                              int(texture));
+                                check_same(
+                                    what,
+                                    [&] { gluPartialDisk(q.glu, ring.inner, ring.outer, slices, loops, sw[0], sw[1]); },
+                                    [&](glim::test::RecordingSink& s) {
+                                        return gi::glu_partial_disk(s, q.glim, ring.inner, ring.outer, slices, loops,
+                                                                    sw[0], sw[1]);
+                                    },
+                                    partial_totals);
+                            }
+                        }
+            }
+    report("gluDisk", disk_totals);
+    report("gluPartialDisk", partial_totals);
+}
+
+TEST_CASE("invalid quadric parameters raise GLU_INVALID_VALUE and draw nothing, as libGLU")
+{
+    Totals totals;
+    QuadricPair q(GLU_SMOOTH, GLU_OUTSIDE, false);
+    auto sphere = [&](double radius, int slices, int stacks) {
+        check_same(
+            "invalid gluSphere", [&] { gluSphere(q.glu, radius, slices, stacks); },
+            [&](glim::test::RecordingSink& s) { return gi::glu_sphere(s, q.glim, radius, slices, stacks); }, totals);
+    };
+    sphere(-1, 8, 8);
+    sphere(1, 1, 8);
+    sphere(1, 8, 0);
+    sphere(1, -3, 8);
+    auto cylinder = [&](double base, double top, double height, int slices, int stacks) {
+        check_same(
+            "invalid gluCylinder", [&] { gluCylinder(q.glu, base, top, height, slices, stacks); },
+            [&](glim::test::RecordingSink& s) { return gi::glu_cylinder(s, q.glim, base, top, height, slices, stacks); },
+            totals);
+    };
+    cylinder(-1, 1, 1, 8, 1);
+    cylinder(1, -1, 1, 8, 1);
+    cylinder(1, 1, -1, 8, 1);
+    cylinder(1, 1, 1, 1, 1);
+    cylinder(1, 1, 1, 8, 0);
+    cylinder(1, 1, 0, 8, 1); // zero slope length
+    cylinder(0, 0, 0, 8, 1);
+    auto disk = [&](double inner, double outer, int slices, int loops) {
+        check_same(
+            "invalid gluPartialDisk", [&] { gluPartialDisk(q.glu, inner, outer, slices, loops, 0, 90); },
+            [&](glim::test::RecordingSink& s) { return gi::glu_partial_disk(s, q.glim, inner, outer, slices, loops, 0, 90); },
+            totals);
+    };
+    disk(0, 0, 8, 1);
+    disk(-0.5, 1, 8, 1);
+    disk(2, 1, 8, 1);
+    disk(0, 1, 1, 1);
+    disk(0, 1, 8, 0);
+    CHECK(totals.runs == 16);
+    CHECK(totals.calls == 0);
+}
+
+TEST_CASE("quadric state setters reject unknown enums and keep the state, as libGLU")
+{
+    gi::QuadricState q;
+    CHECK(gi::glu_quadric_normals(q, GLU_FILL) == gi::GluStatus::invalid_enum);
+    CHECK(q.normals == GLU_SMOOTH);
+    CHECK(gi::glu_quadric_orientation(q, GLU_SMOOTH) == gi::GluStatus::invalid_enum);
+    CHECK(q.orientation == GLU_OUTSIDE);
+    CHECK(gi::glu_quadric_draw_style(q, GLU_INSIDE) == gi::GluStatus::invalid_enum);
+    CHECK(q.draw_style == GLU_FILL);
+
+    // libGLU reports the same codes through its error callback.
+    GLUquadric* glu = gluNewQuadric();
+    gluQuadricCallback(glu, GLU_ERROR, reinterpret_cast<_GLUfuncptr>(&record_glu_error));
+    last_glu_error = 0;
+    gluQuadricNormals(glu, GLU_FILL);
+    CHECK(last_glu_error == GLU_INVALID_ENUM);
+    gluDeleteQuadric(glu);
+}
+
+TEST_CASE("draw styles other than GLU_FILL are reported unsupported after validation")
+{
+    for (GLenum style : {GLU_POINT, GLU_LINE, GLU_SILHOUETTE}) {
+        gi::QuadricState q;
+        REQUIRE(gi::glu_quadric_draw_style(q, style) == gi::GluStatus::ok);
+        GlCallLog log;
+        glim::test::RecordingSink sink(log);
+        CHECK(gi::glu_sphere(sink, q, 1, 8, 8) == gi::GluStatus::unsupported_draw_style);
+        CHECK(gi::glu_cylinder(sink, q, 1, 1, 1, 8, 1) == gi::GluStatus::unsupported_draw_style);
+        CHECK(gi::glu_disk(sink, q, 0, 1, 8, 1) == gi::GluStatus::unsupported_draw_style);
+        CHECK(gi::glu_sphere(sink, q, -1, 8, 8) == gi::GluStatus::invalid_value);
+        CHECK(log.calls.empty());
+    }
+}
+
+TEST_CASE("gluPerspective, gluLookAt and gluOrtho2D match libGLU bit for bit")
+{
+    Totals totals;
+    std::mt19937 rng(12345);
+    std::uniform_real_distribution<double> coord(-10.0, 10.0);
+    std::uniform_real_distribution<double> fov(1.0, 179.0);
+    std::uniform_real_distribution<double> positive(0.01, 100.0);
+    for (int n = 0; n < 2000; ++n) {
+        const double fovy = fov(rng), aspect = positive(rng), z_near = positive(rng) * 0.1, z_far = z_near + positive(rng);
+        check_same(
+            "gluPerspective", [&] { gluPerspective(fovy, aspect, z_near, z_far); },
+            [&](glim::test::RecordingSink& s) {
+                gi::glu_perspective(s, fovy, aspect, z_near, z_far);
+                return gi::GluStatus::ok;
+            },
+            totals);
+        double p[9];
+        for (double& v : p) v = coord(rng);
+        check_same(
+            "gluLookAt", [&] { gluLookAt(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8]); },
+            [&](glim::test::RecordingSink& s) {
+                gi::glu_look_at(s, p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8]);
+                return gi::GluStatus::ok;
+            },
+            totals);
+        check_same(
+            "gluOrtho2D", [&] { gluOrtho2D(p[0], p[1], p[2], p[3]); },
+            [&](glim::test::RecordingSink& s) {
+                gi::glu_ortho_2d(s, p[0], p[1], p[2], p[3]);
+                return gi::GluStatus::ok;
+            },
+            totals);
+    }
+    // Degenerate cases: libGLU emits nothing for these, or an unnormalised basis.
+    const double degenerate[][4] = {{45, 1, 1, 1}, {0, 1, 1, 10}, {45, 0, 1, 10}, {360, 1, 1, 10}, {90, -1, -1, 1}};
+    for (const auto& d : degenerate)
+        check_same(
+            "degenerate gluPerspective", [&] { gluPerspective(d[0], d[1], d[2], d[3]); },
+            [&](glim::test::RecordingSink& s) {
+                gi::glu_perspective(s, d[0], d[1], d[2], d[3]);
+                return gi::GluStatus::ok;
+            },
+            totals);
+    const double look[][9] = {{0, 0, 5, 0, 0, 5, 0, 1, 0}, {0, 0, 5, 0, 0, 0, 0, 0, 1}, {1, 2, 3, 4, 5, 6, 0, 0, 0}};
+    for (const auto& p : look)
+        check_same(
+            "degenerate gluLookAt", [&] { gluLookAt(p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8]); },
+            [&](glim::test::RecordingSink& s) {
+                gi::glu_look_at(s, p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8]);
+                return gi::GluStatus::ok;
+            },
+            totals);
+    report("GLU matrices", totals);
+}
