@@ -1,1 +1,15 @@
-# renderer library; see the module's sources.
+# glim_render: Scene -> Framebuffer (scanline rasterizer, GL 1.x lighting, Phong) and PNG encoding.
+add_library(glim_render STATIC
+  framebuffer.cpp
+  lighting.cpp
+  png.cpp
+  render.cpp
+  stages.cpp
+  thread_pool.cpp
+)
+target_include_directories(glim_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(glim_render PUBLIC glim_deps Threads::Threads)
+target_compile_options(glim_render PRIVATE ${GLIM_WARNINGS}
+  # Keep float arithmetic as written (no FMA contraction): results then match
+  # across compilers and flags, and track llvmpipe's rounding more closely.
+  -ffp-contract=off)

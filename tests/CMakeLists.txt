@@ -37,3 +37,10 @@ if(TARGET glim)
   glim_add_test(analytic_sphere_test SOURCES analytic_sphere_test.cpp LIBS glim_sphere_reference)
   add_dependencies(analytic_sphere_test glim)
 endif()
+
+# Renderer (renderer engineer): hand-built Scenes; renderer_mesa_test replays
+# the same scenes through OSMesa (llvmpipe) as the reference.
+glim_add_test(renderer_raster_test SOURCES renderer_raster_test.cpp LIBS glim_render)
+glim_add_test(renderer_lighting_test SOURCES renderer_lighting_test.cpp LIBS glim_render)
+glim_add_test(renderer_mesa_test SOURCES renderer_mesa_test.cpp LIBS glim_render ${OSMESA_LINK_LIBRARIES})
+target_include_directories(renderer_mesa_test SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})

@@ -1,0 +1,87 @@
+// Polygon clipping in homogeneous clip space (Sutherland-Hodgman), with the
+// shader's varyings interpolated linearly at the new vertices (linear in clip
+// space is linear in eye space, so this is exact for any projection).
+#pragma once
+
+#include <cstdint>
+
+#include <glm/geometric.hpp>
+#include <glm/vec4.hpp>
+
+namespace glim::render {
+
+/// A vertex on its way through clipping: clip position plus N varyings.
+template <int N>
+struct ClipVertex {
+    glm::vec4 clip;
+    float var[N > 0 ? N : 1];
+};
+
+/// Planes as dot(plane, clip) >= 0 inside: near, far, left, right, bottom, top,
+/// and w > 0. The side planes sit on a guard band around the scissor rectangle,
+/// so ordinary triangles are never cut there (coverage then equals llvmpipe's,
+/// which does not clip at the sides either) while window coordinates stay small
+/// enough for exact fixed-point edge functions.
+struct ClipPlanes {
+    static constexpr int count = 7;
+    glm::vec4 plane[count];
+};
+
+/// Bit i set when `clip` is outside plane i.
+inline std::uint32_t outcode(const ClipPlanes& planes, const glm::vec4& clip) {
+    std::uint32_t code = 0;
+    for (int i = 0; i < ClipPlanes::count; ++i)
+        if (!(glm::dot(planes.plane[i], clip) >= 0.0f)) code |= 1u << i;
+    return code;
+}
+
+/// Interpolates from the inside vertex towards the outside one, so a shared
+/// edge yields the same new vertex from both triangles (no cracks).
+template <int N>
+ClipVertex<N> clip_intersection(const ClipVertex<N>& in, float d_in, const ClipVertex<N>& out, float d_out) {
+    const float denom = d_in - d_out;  // > 0: d_in >= 0 > d_out
+    const float t = denom > 0.0f ? d_in / denom : 0.0f;
+    ClipVertex<N> v;
+    v.clip = in.clip + t * (out.clip - in.clip);
+    for (int k = 0; k < N; ++k) v.var[k] = in.var[k] + t * (out.var[k] - in.var[k]);
+    return v;
+}
+
+/// Largest vertex count a triangle can reach after 7 planes.
+inline constexpr int max_clipped_vertices = 3 + ClipPlanes::count;
+
+/// Clips the convex polygon in `a` (count vertices) against the planes in
+/// `mask`; `b` is scratch of the same size. Returns the resulting vertex
+/// count and sets `result` to the buffer holding it.
+template <int N>
+int clip_polygon(const ClipPlanes& planes, std::uint32_t mask, ClipVertex<N>* a, ClipVertex<N>* b, int count,
+                 ClipVertex<N>*& result) {
+    ClipVertex<N>* src = a;
+    ClipVertex<N>* dst = b;
+    for (int p = 0; p < ClipPlanes::count && count > 0; ++p) {
+        if ((mask & (1u << p)) == 0) continue;
+        const glm::vec4& plane = planes.plane[p];
+        int n = 0;
+        float d_prev = glm::dot(plane, src[count - 1].clip);
+        for (int i = 0; i < count; ++i) {
+            const ClipVertex<N>& prev = src[(i + count - 1) % count];
+            const ClipVertex<N>& cur = src[i];
+            const float d_cur = glm::dot(plane, cur.clip);
+            const bool prev_in = d_prev >= 0.0f, cur_in = d_cur >= 0.0f;
+            if (prev_in != cur_in && n < max_clipped_vertices) {
+                dst[n++] = prev_in ? clip_intersection(prev, d_prev, cur, d_cur)
+                                   : clip_intersection(cur, d_cur, prev, d_prev);
+            }
+            if (cur_in && n < max_clipped_vertices) dst[n++] = cur;
+            d_prev = d_cur;
+        }
+        count = n;
+        ClipVertex<N>* t = src;
+        src = dst;
+        dst = t;
+    }
+    result = src;
+    return count;
+}
+
+}  // namespace glim::render

@@ -1,0 +1,87 @@
+// Per-batch data shared by the vertex stage, the shaders and the triangle
+// loop: what render.cpp prepares once per batch.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "renderer/clip.hpp"
+#include "renderer/lighting.hpp"
+#include "renderer/raster.hpp"
+#include "renderer/scene.hpp"
+#include "renderer/setup.hpp"
+
+namespace glim::render {
+
+/// A vertex after the vertex stage. When outcode == 0 the window position is
+/// valid (x, y shifted by -0.5, see SetupVertex).
+struct PostVertex {
+    glm::vec4 clip;
+    float x = 0, y = 0, z = 0, oow = 0;
+    std::int32_t X = 0, Y = 0;
+    std::uint32_t outcode = 0;
+};
+
+/// Window transform: glViewport and glDepthRange.
+struct ViewportTransform {
+    float sx = 0, tx = 0, sy = 0, ty = 0, sz = 0.5f, tz = 0.5f;
+};
+
+/// Clip space to window space as Mesa's draw module does it: divide, then
+/// scale and translate. Returns false for w <= 0 (never drawn).
+inline bool to_window(const glm::vec4& clip, const ViewportTransform& xf, float& x, float& y, float& z, float& oow) {
+    if (!(clip.w > 0.0f)) return false;
+    oow = 1.0f / clip.w;
+    const float xw = clip.x * oow * xf.sx + xf.tx;
+    const float yw = clip.y * oow * xf.sy + xf.ty;
+    x = xw - 0.5f;
+    y = yw - 0.5f;
+    z = clip.z * oow * xf.sz + xf.tz;
+    return true;
+}
+
+struct BatchPlan;
+
+/// Scratch buffers of the frame, indexed by scene vertex index.
+struct FrameArrays {
+    std::vector<PostVertex> post;
+    std::vector<glm::vec4> lit[2];  // Gouraud/flat colours of the front and back face
+};
+
+/// What one worker needs to draw a batch.
+struct DrawContext {
+    const Scene* scene = nullptr;
+    FrameArrays* arrays = nullptr;
+    RasterTarget target;
+    BandSet bands;
+    RasterCounters counters;
+    std::uint64_t clipped = 0;
+};
+
+using VertexStageFn = void (*)(const BatchPlan&, const Scene&, FrameArrays&, std::uint32_t begin, std::uint32_t end);
+using DrawFn = void (*)(const BatchPlan&, DrawContext&);
+
+struct BatchPlan {
+    const DrawBatch* batch = nullptr;
+    const RenderState* state = nullptr;
+    ShadeModel shading = ShadeModel::smooth;
+    bool lighting = false;
+    LightingContext lighting_context;
+    ClipPlanes planes;
+    Scissor scissor;
+    ViewportTransform viewport;
+    bool depth_test = false;
+    bool cull_front = false, cull_back = false;
+    bool front_is_ccw = true;
+    bool needs_back_colors = false;
+    std::uint32_t vertex_begin = 0, vertex_end = 0;  // vertices the batch uses
+    VertexStageFn vertex_stage = nullptr;
+    DrawFn draw = nullptr;
+};
+
+/// Chooses the vertex stage and draw function instantiations for a plan.
+void select_stages(BatchPlan& plan);
+
+}  // namespace glim::render

@@ -1,0 +1,143 @@
+// Scanline rasterization (llvmpipe's "rast" role): walks the edges that setup
+// computed, row by row, and shades each span. The shader is a template
+// parameter: no virtual call per pixel.
+#pragma once
+
+#include <cstdint>
+
+#include "renderer/framebuffer.hpp"
+#include "renderer/scene.hpp"
+#include "renderer/setup.hpp"
+
+namespace glim::render {
+
+/// Rows are grouped in bands of 2^band_shift scanlines; band k belongs to
+/// worker k % workers. Every worker walks every triangle in order but touches
+/// only its own rows, so each pixel sees the same operations in the same
+/// order for any worker count: the image is bit-identical.
+struct BandSet {
+    int worker = 0, workers = 1;
+    static constexpr int band_shift = 4;
+
+    bool owns_row(int row) const { return ((row >> band_shift) % workers) == worker; }
+    /// First row >= row that this worker owns.
+    int next_owned_row(int row) const {
+        if (workers == 1 || owns_row(row)) return row;
+        const int band = row >> band_shift;
+        const int next_band = band + ((worker - band % workers) + workers) % workers;
+        return next_band << band_shift;
+    }
+    /// End of the owned run of rows starting at `row`.
+    int run_end(int row) const {
+        if (workers == 1) return 1 << 30;
+        return ((row >> band_shift) + 1) << band_shift;
+    }
+    /// Whether rows [lo, hi] contain a row of this worker.
+    bool touches(int lo, int hi) const {
+        if (lo > hi) return false;
+        if (workers == 1) return true;
+        return next_owned_row(lo) <= hi;
+    }
+};
+
+/// Depth state of a batch and the framebuffer planes.
+struct RasterTarget {
+    RGBA8* color = nullptr;
+    float* depth = nullptr;
+    int width = 0;
+    DepthFunc depth_func = DepthFunc::less;
+    bool depth_write = true;
+};
+
+/// Per-worker counters, summed after the frame.
+struct RasterCounters {
+    std::uint64_t fragments = 0;  // covered pixels
+    std::uint64_t shaded = 0;     // fragments that passed the depth test
+};
+
+inline bool depth_passes(DepthFunc f, float z, float stored) {
+    switch (f) {
+        case DepthFunc::never: return false;
+        case DepthFunc::less: return z < stored;
+        case DepthFunc::equal: return z == stored;
+        case DepthFunc::lequal: return z <= stored;
+        case DepthFunc::greater: return z > stored;
+        case DepthFunc::notequal: return z != stored;
+        case DepthFunc::gequal: return z >= stored;
+        case DepthFunc::always: return true;
+    }
+    return false;
+}
+
+/// Rasterizes the rows of `t` that `bands` owns. Shader provides
+///   static constexpr int varyings;
+///   RGBA8 shade(const float* varyings) const;   // perspective-corrected values
+/// DepthTest false means GL_DEPTH_TEST disabled: no test, no depth write.
+template <class Shader, bool DepthTest>
+void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, const RasterTarget& target,
+                     const BandSet& bands, RasterCounters& counters) {
+    constexpr int N = Shader::varyings;
+    int row = bands.next_owned_row(t.row_begin);
+    while (row < t.row_end) {
+        const int run_end = std::min(t.row_end, bands.run_end(row));
+        // Start each edge's DDA exactly at this row.
+        std::int64_t q[3], r[3];
+        for (int k = 0; k < t.edge_count; ++k) {
+            const EdgeWalk& e = t.edges[k];
+            const std::int64_t n = e.b * row + e.c;
+            q[k] = floor_div(n, e.d);
+            r[k] = n - q[k] * e.d;
+        }
+        for (; row < run_end; ++row) {
+            std::int64_t lo = t.x_min, hi = t.x_max;
+            for (int k = 0; k < t.edge_count; ++k) {
+                const EdgeWalk& e = t.edges[k];
+                if (e.left) lo = std::max(lo, -q[k]);
+                else hi = std::min(hi, q[k]);
+                q[k] += e.step_q;
+                r[k] += e.step_r;
+                if (r[k] >= e.d) {
+                    r[k] -= e.d;
+                    ++q[k];
+                }
+            }
+            if (lo > hi) continue;
+            const int x_lo = static_cast<int>(lo), x_hi = static_cast<int>(hi);
+            counters.fragments += static_cast<std::uint64_t>(x_hi - x_lo + 1);
+
+            const float yr = static_cast<float>(row) - t.y0;
+            const float z_row = t.z.base + t.z.dy * yr;
+            const float oow_row = t.oow.base + t.oow.dy * yr;
+            float var_row[N > 0 ? N : 1];
+            for (int k = 0; k < N; ++k) var_row[k] = t.var[k].base + t.var[k].dy * yr;
+
+            const std::size_t row_offset = static_cast<std::size_t>(row) * target.width;
+            RGBA8* color = target.color + row_offset;
+            float* depth = target.depth + row_offset;
+            for (int x = x_lo; x <= x_hi; ++x) {
+                const float xr = static_cast<float>(x) - t.x0;
+                if constexpr (DepthTest) {
+                    float z = z_row + t.z.dx * xr;
+                    z = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
+                    if (!depth_passes(target.depth_func, z, depth[x])) continue;
+                    if (target.depth_write) depth[x] = z;
+                }
+                ++counters.shaded;
+                if constexpr (N == 0) {
+                    color[x] = shader.shade(nullptr);
+                } else {
+                    // Perspective-correct: interpolate var/w and 1/w linearly
+                    // in window space, then divide.
+                    const float oow = oow_row + t.oow.dx * xr;
+                    const float w = oow > 0.0f ? 1.0f / oow : 0.0f;
+                    float v[N];
+                    for (int k = 0; k < N; ++k) v[k] = (var_row[k] + t.var[k].dx * xr) * w;
+                    color[x] = shader.shade(v);
+                }
+            }
+        }
+        row = bands.next_owned_row(row);
+    }
+}
+
+}  // namespace glim::render

@@ -1,0 +1,192 @@
+#include "renderer/render.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "renderer/pipeline.hpp"
+#include "renderer/shaders.hpp"
+#include "renderer/thread_pool.hpp"
+
+namespace glim::render {
+
+namespace {
+
+/// Guard band around the scissor rectangle, in pixels: side clipping only
+/// happens beyond it, and it bounds window coordinates for the fixed-point
+/// edge functions (|X| < 2^23 in 8-bit sub-pixel units).
+constexpr float guard_band_pixels = 4096.0f;
+
+bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions& options, BatchPlan& plan) {
+    if (batch.state >= scene.states.size()) return false;
+    if (batch.first_index > scene.indices.size() || batch.index_count > scene.indices.size() - batch.first_index)
+        return false;
+    const RenderState& st = scene.states[batch.state];
+    plan.batch = &batch;
+    plan.state = &st;
+    plan.shading = options.shading_override.value_or(st.shade_model);
+    plan.lighting = st.lighting;
+    if (plan.lighting) plan.lighting_context = prepare_lighting(st);
+
+    const Viewport& vp = st.viewport;
+    if (vp.width <= 0 || vp.height <= 0) return false;
+    plan.scissor.x0 = std::max(vp.x, 0);
+    plan.scissor.y0 = std::max(vp.y, 0);
+    plan.scissor.x1 = static_cast<int>(std::min<long long>(static_cast<long long>(vp.x) + vp.width, scene.width) - 1);
+    plan.scissor.y1 = static_cast<int>(std::min<long long>(static_cast<long long>(vp.y) + vp.height, scene.height) - 1);
+    if (plan.scissor.x0 > plan.scissor.x1 || plan.scissor.y0 > plan.scissor.y1) return false;
+
+    ViewportTransform& xf = plan.viewport;
+    xf.sx = static_cast<float>(vp.width) * 0.5f;
+    xf.tx = static_cast<float>(vp.x) + xf.sx;
+    xf.sy = static_cast<float>(vp.height) * 0.5f;
+    xf.ty = static_cast<float>(vp.y) + xf.sy;
+    const float n = std::clamp(st.depth_near, 0.0f, 1.0f), f = std::clamp(st.depth_far, 0.0f, 1.0f);
+    xf.sz = (f - n) * 0.5f;
+    xf.tz = (f + n) * 0.5f;
+
+    // Side planes at the guard band, in NDC: x_ndc = (x_window - tx) / sx.
+    const float gx0 = (static_cast<float>(plan.scissor.x0) - guard_band_pixels - xf.tx) / xf.sx;
+    const float gx1 = (static_cast<float>(plan.scissor.x1 + 1) + guard_band_pixels - xf.tx) / xf.sx;
+    const float gy0 = (static_cast<float>(plan.scissor.y0) - guard_band_pixels - xf.ty) / xf.sy;
+    const float gy1 = (static_cast<float>(plan.scissor.y1 + 1) + guard_band_pixels - xf.ty) / xf.sy;
+    ClipPlanes& cp = plan.planes;
+    cp.plane[0] = glm::vec4(0, 0, 1, 1);     // near: z >= -w
+    cp.plane[1] = glm::vec4(0, 0, -1, 1);    // far: z <= w
+    cp.plane[2] = glm::vec4(1, 0, 0, -gx0);  // x >= gx0 w
+    cp.plane[3] = glm::vec4(-1, 0, 0, gx1);  // x <= gx1 w
+    cp.plane[4] = glm::vec4(0, 1, 0, -gy0);
+    cp.plane[5] = glm::vec4(0, -1, 0, gy1);
+    cp.plane[6] = glm::vec4(0, 0, 0, 1);     // w >= 0; w == 0 is rejected at the divide
+
+    plan.depth_test = st.depth_test;
+    plan.front_is_ccw = st.front_face == FrontFace::ccw;
+    plan.cull_front = st.cull && (st.cull_mode == CullMode::front || st.cull_mode == CullMode::front_and_back);
+    plan.cull_back = st.cull && (st.cull_mode == CullMode::back || st.cull_mode == CullMode::front_and_back);
+
+    // The vertex range the batch references (indices past the arrays are skipped later).
+    const std::uint32_t vcount = static_cast<std::uint32_t>(scene.vertices.size());
+    std::uint32_t lo = UINT32_MAX, hi = 0;
+    const std::uint32_t* idx = scene.indices.data() + batch.first_index;
+    const std::uint32_t used = batch.index_count - batch.index_count % 3;
+    for (std::uint32_t i = 0; i < used; ++i) {
+        if (idx[i] >= vcount) continue;
+        lo = std::min(lo, idx[i]);
+        hi = std::max(hi, idx[i]);
+    }
+    if (lo > hi) return false;
+    plan.vertex_begin = lo;
+    plan.vertex_end = hi + 1;
+    select_stages(plan);
+    return true;
+}
+
+void clear(Framebuffer& fb, const ClearOp& op) {
+    if (op.color) {
+        const RGBA8 c{unorm8_from_float(op.clear_color.r), unorm8_from_float(op.clear_color.g),
+                      unorm8_from_float(op.clear_color.b), unorm8_from_float(op.clear_color.a)};
+        std::fill(fb.color.begin(), fb.color.end(), c);
+    }
+    if (op.depth) {
+        const float d = op.clear_depth > 0.0f ? std::min(op.clear_depth, 1.0f) : 0.0f;
+        std::fill(fb.depth.begin(), fb.depth.end(), d);
+    }
+}
+
+bool vertex_data_consistent(const Scene& scene) {
+    const std::size_t n = scene.vertices.position_eye.size();
+    return scene.vertices.normal_eye.size() == n && scene.vertices.color.size() == n;
+}
+
+}  // namespace
+
+Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats* stats) {
+    Framebuffer fb(scene.width, scene.height);
+    RenderStats local;
+    if (fb.width == 0 || fb.height == 0 || !vertex_data_consistent(scene)) {
+        if (stats) *stats = local;
+        return fb;
+    }
+
+    ThreadPool pool(options.threads);
+    const int workers = pool.size();
+    local.threads = workers;
+
+    FrameArrays arrays;
+    arrays.post.resize(scene.vertices.size());
+    arrays.lit[0].resize(scene.vertices.size());
+    arrays.lit[1].resize(scene.vertices.size());
+
+    std::vector<DrawContext> contexts(static_cast<std::size_t>(workers));
+    for (int w = 0; w < workers; ++w) {
+        DrawContext& c = contexts[static_cast<std::size_t>(w)];
+        c.scene = &scene;
+        c.arrays = &arrays;
+        c.target.color = fb.color.data();
+        c.target.depth = fb.depth.data();
+        c.target.width = fb.width;
+        c.bands.worker = w;
+        c.bands.workers = workers;
+    }
+
+    // Consecutive draws form a run: one parallel vertex pass, then one
+    // parallel raster pass over all of them in order. A run ends at a clear
+    // or when a batch reuses vertices of an earlier batch in the run (their
+    // vertex-stage results would differ).
+    std::vector<BatchPlan> run;
+    auto flush_run = [&] {
+        if (run.empty()) return;
+        pool.run([&](int w) {
+            for (const BatchPlan& plan : run) {
+                const std::uint32_t len = plan.vertex_end - plan.vertex_begin;
+                const std::uint32_t begin = plan.vertex_begin + static_cast<std::uint32_t>(
+                                                                    static_cast<std::uint64_t>(len) * w / workers);
+                const std::uint32_t end = plan.vertex_begin + static_cast<std::uint32_t>(
+                                                                  static_cast<std::uint64_t>(len) * (w + 1) / workers);
+                plan.vertex_stage(plan, scene, arrays, begin, end);
+            }
+        });
+        pool.run([&](int w) {
+            DrawContext& ctx = contexts[static_cast<std::size_t>(w)];
+            for (const BatchPlan& plan : run) {
+                ctx.target.depth_func = plan.state->depth_func;
+                ctx.target.depth_write = plan.state->depth_write;
+                plan.draw(plan, ctx);
+            }
+        });
+        run.clear();
+    };
+
+    for (const Command& cmd : scene.commands) {
+        if (cmd.kind == Command::Kind::clear) {
+            if (cmd.index >= scene.clears.size()) continue;
+            flush_run();
+            clear(fb, scene.clears[cmd.index]);
+            ++local.clears;
+            continue;
+        }
+        if (cmd.index >= scene.batches.size()) continue;
+        const DrawBatch& batch = scene.batches[cmd.index];
+        local.triangles += batch.index_count / 3;
+        ++local.batches;
+        BatchPlan plan;
+        if (!plan_batch(scene, batch, options, plan)) continue;
+        for (const BatchPlan& other : run) {
+            if (plan.vertex_begin < other.vertex_end && other.vertex_begin < plan.vertex_end) {
+                flush_run();
+                break;
+            }
+        }
+        run.push_back(plan);
+    }
+    flush_run();
+
+    for (const DrawContext& c : contexts) {
+        local.fragments += c.counters.fragments;
+        local.shaded_fragments += c.counters.shaded;
+        local.clipped_triangles += c.clipped;
+    }
+    if (stats) *stats = local;
+    return fb;
+}
+
+}  // namespace glim::render

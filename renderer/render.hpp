@@ -1,0 +1,30 @@
+// The renderer's entry point: a Scene in, a Framebuffer out, matching what
+// Mesa's llvmpipe draws for the same GL program (plus per-pixel Phong).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "renderer/framebuffer.hpp"
+#include "renderer/scene.hpp"
+
+namespace glim::render {
+
+struct RenderOptions {
+    int threads = 0;  // 0 = hardware concurrency
+    std::optional<ShadeModel> shading_override;  // --shading: replaces every batch's glShadeModel
+};
+
+struct RenderStats {
+    std::uint64_t triangles = 0;         // submitted
+    std::uint64_t fragments = 0;         // covered pixels (before the depth test)
+    std::uint64_t shaded_fragments = 0;  // fragments that passed the depth test and were written
+    std::uint64_t clipped_triangles = 0; // triangles that needed clipping
+    std::uint64_t batches = 0, clears = 0;
+    int threads = 1;
+};
+
+/// Executes the scene's clears and draws in order.
+Framebuffer render(const Scene& scene, const RenderOptions& options = {}, RenderStats* stats = nullptr);
+
+}  // namespace glim::render

@@ -1,0 +1,164 @@
+// Triangle setup (llvmpipe's "setup"): from three window-space vertices to
+// exact fixed-point edge walkers and float attribute planes. The rasterizer
+// only walks what this computes.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace glim::render {
+
+/// Sub-pixel bits of window coordinates, as llvmpipe (FIXED_ORDER 8).
+inline constexpr int subpixel_bits = 8;
+inline constexpr std::int64_t subpixel_one = 1 << subpixel_bits;
+
+/// Window position in llvmpipe's snapped form: iround((w - 0.5) * 256), which
+/// puts pixel (i, j)'s centre at (256 i, 256 j). Round half to even as the
+/// SSE conversion Mesa uses.
+inline std::int32_t snap(float window_coord) {
+    return static_cast<std::int32_t>(std::lrintf((window_coord - 0.5f) * static_cast<float>(subpixel_one)));
+}
+
+inline std::int64_t floor_div(std::int64_t n, std::int64_t d) {  // d > 0
+    std::int64_t q = n / d;
+    if ((n % d) != 0 && n < 0) --q;
+    return q;
+}
+
+/// A window-space vertex ready for setup; x and y are shifted by -0.5 like
+/// the snapped values, so pixel centres are at integers. var holds
+/// varying / w and oow = 1 / w (perspective-correct interpolation).
+template <int N>
+struct SetupVertex {
+    float x, y, z, oow;
+    std::int32_t X, Y;  // snapped
+    float var[N > 0 ? N : 1];
+};
+
+/// f(i, j) = base + dx * (i - x0) + dy * (j - y0), linear in window space.
+struct Plane {
+    float base = 0, dx = 0, dy = 0;
+};
+
+/// One non-horizontal edge as an exact DDA over scanlines: the bound for row j
+/// is floor(n(j) / d) (right edges) or -floor(n(j) / d) (left edges) with
+/// n(j) = b j + c, derived from the edge function of pixel centres and the
+/// fill rule (see setup_triangle).
+struct EdgeWalk {
+    std::int64_t b = 0, c = 0, d = 1;
+    std::int64_t step_q = 0, step_r = 0;  // b = step_q * d + step_r, 0 <= step_r < d
+    bool left = false;
+};
+
+/// Everything rasterization needs; plain data, no allocation.
+template <int N>
+struct TriSetup {
+    int row_begin = 0, row_end = 0;  // rows [begin, end), already clipped to the scissor
+    int x_min = 0, x_max = -1;       // scissor columns, inclusive
+    int edge_count = 0;
+    EdgeWalk edges[3];
+    float x0 = 0, y0 = 0;  // plane reference (vertex 0, shifted)
+    Plane z, oow;
+    Plane var[N > 0 ? N : 1];
+};
+
+/// Scissor rectangle in pixels, inclusive bounds (the viewport clipped to the framebuffer).
+struct Scissor {
+    int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+};
+
+/// Signed doubled area from snapped coordinates (exact).
+template <int N>
+std::int64_t fixed_area(const SetupVertex<N>& a, const SetupVertex<N>& b, const SetupVertex<N>& c) {
+    return static_cast<std::int64_t>(b.X - a.X) * (c.Y - a.Y) - static_cast<std::int64_t>(c.X - a.X) * (b.Y - a.Y);
+}
+
+template <int N>
+float float_area(const SetupVertex<N>& a, const SetupVertex<N>& b, const SetupVertex<N>& c) {
+    return (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+}
+
+inline Plane make_plane(float f0, float f1, float f2, float e1x, float e1y, float e2x, float e2y, float inv_area) {
+    const float d1 = f1 - f0, d2 = f2 - f0;
+    Plane p;
+    p.base = f0;
+    p.dx = (d1 * e2y - d2 * e1y) * inv_area;
+    p.dy = (d2 * e1x - d1 * e2x) * inv_area;
+    if (!std::isfinite(p.dx) || !std::isfinite(p.dy)) p.dx = p.dy = 0.0f;
+    return p;
+}
+
+/// Row range of a triangle from its snapped y extent (no scissor), used to
+/// decide cheaply whether a band has work.
+inline void snapped_row_range(std::int32_t y_a, std::int32_t y_b, std::int32_t y_c, int& lo, int& hi) {
+    const std::int64_t y_min = std::min({y_a, y_b, y_c}), y_max = std::max({y_a, y_b, y_c});
+    lo = static_cast<int>(-floor_div(-y_min, subpixel_one));  // ceil
+    hi = static_cast<int>(floor_div(y_max, subpixel_one));
+}
+
+/// Sets up the triangle (any winding) for rasterization. `area` is its
+/// fixed_area (non-zero). Returns false when no pixel row remains.
+///
+/// Coverage is exact: pixel (i, j) is inside when every edge function
+/// E(p) = DX (p_y - Y0) - DY (p_x - X0) of the counter-clockwise triangle is
+/// > 0 at the centre p = (256 i, 256 j), or == 0 on an edge the fill rule
+/// includes. llvmpipe (probed through OSMesa) includes left edges (DY < 0)
+/// and bottom horizontal edges (DY == 0, DX > 0) in GL window coordinates,
+/// and excludes right and top ones, so shared edges are drawn exactly once.
+template <int N>
+bool setup_triangle(const SetupVertex<N>& v0, const SetupVertex<N>& v1, const SetupVertex<N>& v2,
+                    std::int64_t area, const Scissor& scissor, TriSetup<N>& t) {
+    const SetupVertex<N>* p[3] = {&v0, &v1, &v2};
+    if (area < 0) std::swap(p[1], p[2]);  // walk the edges counter-clockwise
+
+    int row_lo, row_hi;
+    snapped_row_range(v0.Y, v1.Y, v2.Y, row_lo, row_hi);
+    row_lo = std::max(row_lo, scissor.y0);
+    row_hi = std::min(row_hi, scissor.y1);
+
+    t.edge_count = 0;
+    for (int k = 0; k < 3; ++k) {
+        const SetupVertex<N>& a = *p[k];
+        const SetupVertex<N>& b = *p[(k + 1) % 3];
+        const std::int64_t dx = static_cast<std::int64_t>(b.X) - a.X;
+        const std::int64_t dy = static_cast<std::int64_t>(b.Y) - a.Y;
+        if (dy == 0) {
+            // Horizontal: only a row constraint. Bottom edges (dx > 0) keep
+            // rows with 256 j >= Y0, top edges rows with 256 j < Y0.
+            const std::int64_t ceil_row = -floor_div(-static_cast<std::int64_t>(a.Y), subpixel_one);
+            if (dx > 0) row_lo = std::max<std::int64_t>(row_lo, ceil_row);
+            else row_hi = std::min<std::int64_t>(row_hi, ceil_row - 1);
+            continue;
+        }
+        // E(i, j) = a_i i + b j + c with a_i = -256 dy, b = 256 dx,
+        // c = dy X0 - dx Y0. Inclusive edges need E >= 0, exclusive E >= 1.
+        EdgeWalk& e = t.edges[t.edge_count++];
+        e.left = dy < 0;
+        const std::int64_t tie = e.left ? 0 : 1;
+        e.b = subpixel_one * dx;
+        e.c = dy * a.X - dx * a.Y - tie;
+        e.d = subpixel_one * (dy < 0 ? -dy : dy);
+        e.step_q = floor_div(e.b, e.d);
+        e.step_r = e.b - e.step_q * e.d;
+    }
+    if (row_lo > row_hi) return false;
+    t.row_begin = row_lo;
+    t.row_end = row_hi + 1;
+    t.x_min = scissor.x0;
+    t.x_max = scissor.x1;
+
+    // Attribute planes from the float (unsnapped) positions, as llvmpipe.
+    const float e1x = v1.x - v0.x, e1y = v1.y - v0.y;
+    const float e2x = v2.x - v0.x, e2y = v2.y - v0.y;
+    const float farea = e1x * e2y - e2x * e1y;
+    const float inv_area = std::fabs(farea) > 1e-30f ? 1.0f / farea : 0.0f;
+    t.x0 = v0.x;
+    t.y0 = v0.y;
+    t.z = make_plane(v0.z, v1.z, v2.z, e1x, e1y, e2x, e2y, inv_area);
+    t.oow = make_plane(v0.oow, v1.oow, v2.oow, e1x, e1y, e2x, e2y, inv_area);
+    for (int k = 0; k < N; ++k) t.var[k] = make_plane(v0.var[k], v1.var[k], v2.var[k], e1x, e1y, e2x, e2y, inv_area);
+    return true;
+}
+
+}  // namespace glim::render

@@ -1,0 +1,195 @@
+// The vertex stage and the triangle loop, instantiated per shading model and
+// lighting feature set; select_stages() picks the instances for a batch.
+#include <array>
+#include <utility>
+
+#include "renderer/pipeline.hpp"
+#include "renderer/shaders.hpp"
+
+namespace glim::render {
+
+namespace {
+
+/// Clip position, outcode and window position of every vertex; with
+/// `Lit` the vertex colours of both faces (Gouraud and flat shading).
+template <unsigned F, bool Lit, bool Colors>
+void vertex_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, std::uint32_t begin,
+                  std::uint32_t end) {
+    const RenderState& state = *plan.state;
+    const VertexArrays& va = scene.vertices;
+    for (std::uint32_t v = begin; v < end; ++v) {
+        PostVertex& pv = arrays.post[v];
+        pv.clip = state.clip_from_eye * va.position_eye[v];
+        pv.outcode = outcode(plan.planes, pv.clip);
+        if (pv.outcode == 0) {
+            if (to_window(pv.clip, plan.viewport, pv.x, pv.y, pv.z, pv.oow)) {
+                pv.X = static_cast<std::int32_t>(std::lrintf(pv.x * static_cast<float>(subpixel_one)));
+                pv.Y = static_cast<std::int32_t>(std::lrintf(pv.y * static_cast<float>(subpixel_one)));
+            } else {
+                pv.outcode = 1u << 6;  // w == 0: only the clipper may use it (and drops it)
+            }
+        }
+        if constexpr (Colors) {
+            if constexpr (Lit) {
+                const LightingContext& lc = plan.lighting_context;
+                const glm::vec3 p = eye_point(va.position_eye[v]);
+                const glm::vec3 n = va.normal_eye[v];
+                arrays.lit[0][v] = light_face<F>(lc, 0, p, n, va.color[v]);
+                arrays.lit[1][v] = lc.two_side ? light_face<F>(lc, 1, p, -n, va.color[v]) : arrays.lit[0][v];
+            } else {
+                arrays.lit[0][v] = arrays.lit[1][v] = unlit_color(va.color[v]);
+            }
+        }
+    }
+}
+
+template <int N>
+void make_setup_vertex(const PostVertex& pv, const float* var, SetupVertex<N>& sv) {
+    sv.x = pv.x;
+    sv.y = pv.y;
+    sv.z = pv.z;
+    sv.oow = pv.oow;
+    sv.X = pv.X;
+    sv.Y = pv.Y;
+    for (int k = 0; k < N; ++k) sv.var[k] = var[k] * pv.oow;
+}
+
+template <class Shader, bool DepthTest>
+void setup_and_raster(const SetupVertex<Shader::varyings>& a, const SetupVertex<Shader::varyings>& b,
+                      const SetupVertex<Shader::varyings>& c, std::int64_t area, const BatchPlan& plan,
+                      const Shader& shader, DrawContext& ctx) {
+    TriSetup<Shader::varyings> t;
+    if (!setup_triangle(a, b, c, area, plan.scissor, t)) return;
+    raster_triangle<Shader, DepthTest>(t, shader, ctx.target, ctx.bands, ctx.counters);
+}
+
+/// Homogeneous orientation: det[x y w] of the clip positions has the sign of
+/// the window-space area once w > 0, and stays meaningful for triangles that
+/// cross the eye plane (their clipped pieces all share it).
+inline float homogeneous_det(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c) {
+    return a.x * (b.y * c.w - c.y * b.w) - b.x * (a.y * c.w - c.y * a.w) + c.x * (a.y * b.w - b.y * a.w);
+}
+
+template <class Shader, bool DepthTest>
+void draw_batch(const BatchPlan& plan, DrawContext& ctx) {
+    constexpr int N = Shader::varyings;
+    const Scene& scene = *ctx.scene;
+    const FrameArrays& arrays = *ctx.arrays;
+    Shader shader(plan, scene, arrays);
+    const std::uint32_t* idx = scene.indices.data() + plan.batch->first_index;
+    const std::uint32_t tri_count = plan.batch->index_count / 3;
+    const std::uint32_t vcount = static_cast<std::uint32_t>(scene.vertices.size());
+    const PostVertex* post = arrays.post.data();
+    const Scissor& sc = plan.scissor;
+
+    for (std::uint32_t t = 0; t < tri_count; ++t, idx += 3) {
+        const std::uint32_t i0 = idx[0], i1 = idx[1], i2 = idx[2];
+        if (i0 >= vcount || i1 >= vcount || i2 >= vcount) continue;
+        const PostVertex& A = post[i0];
+        const PostVertex& B = post[i1];
+        const PostVertex& C = post[i2];
+        if ((A.outcode & B.outcode & C.outcode) != 0) continue;  // entirely outside one plane
+
+        if ((A.outcode | B.outcode | C.outcode) == 0) {
+            int lo, hi;
+            snapped_row_range(A.Y, B.Y, C.Y, lo, hi);
+            if (!ctx.bands.touches(std::max(lo, sc.y0), std::min(hi, sc.y1))) continue;
+            // Facing from the float window area, as llvmpipe decides culling.
+            const float det = (B.x - A.x) * (C.y - A.y) - (C.x - A.x) * (B.y - A.y);
+            if (!(det != 0.0f)) continue;
+            const bool ccw = det > 0.0f;
+            const bool back = ccw != plan.front_is_ccw;
+            if (back ? plan.cull_back : plan.cull_front) continue;
+            const std::int64_t area = static_cast<std::int64_t>(B.X - A.X) * (C.Y - A.Y) -
+                                      static_cast<std::int64_t>(C.X - A.X) * (B.Y - A.Y);
+            // Snapping can collapse or flip a sliver; llvmpipe drops those.
+            if (area == 0 || (area > 0) != ccw) continue;
+            shader.begin_triangle(i2, back ? 1 : 0);
+            SetupVertex<N> sa, sb, scv;
+            float var[N > 0 ? N : 1];
+            shader.load(i0, var);
+            make_setup_vertex(A, var, sa);
+            shader.load(i1, var);
+            make_setup_vertex(B, var, sb);
+            shader.load(i2, var);
+            make_setup_vertex(C, var, scv);
+            setup_and_raster<Shader, DepthTest>(sa, sb, scv, area, plan, shader, ctx);
+            continue;
+        }
+
+        // Needs clipping: every worker clips (rare), each rasterizes its rows.
+        if (ctx.bands.worker == 0) ++ctx.clipped;
+        const float hdet = homogeneous_det(A.clip, B.clip, C.clip);
+        if (!(hdet != 0.0f)) continue;
+        const bool ccw = hdet > 0.0f;
+        const bool back = ccw != plan.front_is_ccw;
+        if (back ? plan.cull_back : plan.cull_front) continue;
+        shader.begin_triangle(i2, back ? 1 : 0);
+
+        ClipVertex<N> buf_a[max_clipped_vertices + 1], buf_b[max_clipped_vertices + 1];
+        buf_a[0].clip = A.clip;
+        buf_a[1].clip = B.clip;
+        buf_a[2].clip = C.clip;
+        shader.load(i0, buf_a[0].var);
+        shader.load(i1, buf_a[1].var);
+        shader.load(i2, buf_a[2].var);
+        ClipVertex<N>* poly = nullptr;
+        const int n = clip_polygon(plan.planes, A.outcode | B.outcode | C.outcode, buf_a, buf_b, 3, poly);
+        if (n < 3) continue;
+
+        SetupVertex<N> sv[max_clipped_vertices];
+        bool ok = true;
+        for (int k = 0; k < n && ok; ++k) {
+            PostVertex pv;
+            ok = to_window(poly[k].clip, plan.viewport, pv.x, pv.y, pv.z, pv.oow);
+            pv.X = static_cast<std::int32_t>(std::lrintf(pv.x * static_cast<float>(subpixel_one)));
+            pv.Y = static_cast<std::int32_t>(std::lrintf(pv.y * static_cast<float>(subpixel_one)));
+            make_setup_vertex(pv, poly[k].var, sv[k]);
+        }
+        if (!ok) continue;
+        for (int k = 1; k + 1 < n; ++k) {
+            const std::int64_t area = fixed_area(sv[0], sv[k], sv[k + 1]);
+            if (area == 0 || (area > 0) != ccw) continue;
+            int lo, hi;
+            snapped_row_range(sv[0].Y, sv[k].Y, sv[k + 1].Y, lo, hi);
+            if (!ctx.bands.touches(std::max(lo, sc.y0), std::min(hi, sc.y1))) continue;
+            setup_and_raster<Shader, DepthTest>(sv[0], sv[k], sv[k + 1], area, plan, shader, ctx);
+        }
+    }
+}
+
+template <class Shader>
+DrawFn pick_draw(bool depth_test) {
+    return depth_test ? &draw_batch<Shader, true> : &draw_batch<Shader, false>;
+}
+
+// Tables over the specialised feature bits (lf_all).
+template <unsigned... Fs>
+constexpr std::array<VertexStageFn, sizeof...(Fs)> lit_vertex_table(std::integer_sequence<unsigned, Fs...>) {
+    return {&vertex_stage<Fs, true, true>...};
+}
+template <bool HasColor, unsigned... Fs>
+constexpr std::array<DrawFn, sizeof...(Fs)> phong_table(std::integer_sequence<unsigned, Fs...>, bool depth) {
+    return {pick_draw<PhongShader<Fs, HasColor>>(depth)...};
+}
+
+}  // namespace
+
+void select_stages(BatchPlan& plan) {
+    const unsigned f = plan.lighting ? (plan.lighting_context.features & lf_all) : 0;
+    constexpr auto features = std::make_integer_sequence<unsigned, lf_all + 1>{};
+    const bool phong = plan.shading == ShadeModel::phong && plan.lighting;
+    if (phong) {
+        plan.vertex_stage = &vertex_stage<0, false, false>;
+        const bool has_color = plan.lighting_context.color_material;
+        plan.draw = has_color ? phong_table<true>(features, plan.depth_test)[f]
+                              : phong_table<false>(features, plan.depth_test)[f];
+        return;
+    }
+    static constexpr auto lit_stages = lit_vertex_table(features);
+    plan.vertex_stage = plan.lighting ? lit_stages[f] : &vertex_stage<0, false, true>;
+    plan.draw = plan.shading == ShadeModel::flat ? pick_draw<FlatShader>(plan.depth_test)
+                                                 : pick_draw<GouraudShader>(plan.depth_test);
+}
+
+}  // namespace glim::render
