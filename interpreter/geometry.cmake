@@ -4,6 +4,9 @@
 add_library(glim_geometry STATIC
   ${CMAKE_CURRENT_LIST_DIR}/glu_quadric.cpp
   ${CMAKE_CURRENT_LIST_DIR}/glu_matrix.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/glut_polyhedra.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/glut_round.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/glut_teapot.cpp
 )
 target_include_directories(glim_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(glim_geometry PUBLIC glim_deps)

@@ -25,6 +25,8 @@ glim_add_test(gl_state_test SOURCES gl_state_test.cpp LIBS glim_glcontext)
 # libGLU and freeglut, whose GL calls the test executables interpose.
 glim_add_test(glu_test SOURCES glu_test.cpp LIBS glim_geometry ${GLU_LINK_LIBRARIES})
 target_include_directories(glu_test SYSTEM PRIVATE ${GLU_INCLUDE_DIRS})
+# freeglut: libglut.so (no display needed, see glut_test.cpp).
+glim_add_test(glut_test SOURCES glut_test.cpp LIBS glim_geometry glut)
 
 # Command line (lead)
 glim_add_test(cli_test SOURCES cli_test.cpp LIBS glim_cli_support)

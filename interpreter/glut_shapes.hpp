@@ -1,0 +1,51 @@
+// GLUT solids with freeglut 3.4's geometry: the same vertex positions,
+// normals, texture coordinates, winding and primitive order, bit for bit
+// (tests/glut_test.cpp compares against libglut itself).
+//
+// freeglut draws its solids from client vertex arrays (glDrawArrays /
+// glDrawElements with GL_TRIANGLES or GL_TRIANGLE_STRIP). glim emits the
+// equivalent immediate-mode stream: one glBegin/glEnd per draw call and, for
+// each array element in order, tex_coord (teapot only), normal, vertex.
+// One difference remains for the caller: drawing from arrays leaves GL's
+// current normal and texture coordinate as they were before the call, while
+// the immediate-mode stream sets them, so the caller should restore them
+// after a solid if later vertices rely on them.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "interpreter/gl_sink.hpp"
+
+namespace glim::interp {
+
+/// glim refuses counts for which freeglut reads or allocates nonsense
+/// (negative slices and the like) with invalid_value and emits nothing.
+/// Counts freeglut itself ignores (e.g. stacks < 2 for the sphere) return ok
+/// and emit nothing, as freeglut.
+enum class GlutStatus : std::uint8_t { ok, invalid_value };
+
+GlutStatus glut_solid_sphere(GlSink& gl, double radius, int slices, int stacks);
+GlutStatus glut_solid_cone(GlSink& gl, double base, double height, int slices, int stacks);
+GlutStatus glut_solid_cylinder(GlSink& gl, double radius, double height, int slices, int stacks);
+GlutStatus glut_solid_torus(GlSink& gl, double inner_radius, double outer_radius, int sides, int rings);
+
+void glut_solid_cube(GlSink& gl, double size);
+void glut_solid_tetrahedron(GlSink& gl);
+void glut_solid_octahedron(GlSink& gl);
+void glut_solid_dodecahedron(GlSink& gl);
+void glut_solid_icosahedron(GlSink& gl);
+
+/// freeglut computes the teapot's normals once, at the first
+/// glutSolidTeapot call of the process, from that call's size, and reuses
+/// them for every later size. One cache per rendered program reproduces that.
+struct GlutTeapotCache {
+    bool has_normals = false;
+    std::vector<float> normals;
+};
+
+/// glutSolidTeapot: the Utah teapot, 32 bicubic Bezier patches each
+/// evaluated on an 8x8 grid and drawn as 2 x 7 x 7 triangles.
+void glut_solid_teapot(GlSink& gl, GlutTeapotCache& cache, double size);
+
+} // namespace glim::interp

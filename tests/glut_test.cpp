@@ -1,0 +1,323 @@
+// glim's GLUT solids against freeglut 3.4 itself (Debian's libglut.so.3.12).
+// freeglut draws its solids from client arrays; this executable defines the
+// array entry points it calls (glEnableClientState, glVertexPointer,
+// glNormalPointer, glTexCoordPointer, glDrawArrays, glDrawElements), which
+// win over libGL's when the dynamic linker binds libglut, and expands every
+// draw into the immediate-mode stream glim emits (begin; per element
+// tex_coord, normal, vertex; end). No window or display is needed: the
+// solids only check freeglut's "initialised" flag, which the test sets.
+#include <GL/freeglut.h>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+#include "interpreter/glut_shapes.hpp"
+#include "tests/gl_call_log.hpp"
+
+using glim::test::GlCall;
+using glim::test::GlCallLog;
+
+namespace {
+
+GlCallLog reference_log;
+int unexpected_calls = 0;
+
+struct ClientArray {
+    bool enabled = false;
+    int size = 0;
+    const GLfloat* data = nullptr;
+};
+ClientArray vertex_array, normal_array, tex_coord_array;
+
+ClientArray* array_for(GLenum cap)
+{
+    switch (cap) {
+    case GL_VERTEX_ARRAY: return &vertex_array;
+    case GL_NORMAL_ARRAY: return &normal_array;
+    case GL_TEXTURE_COORD_ARRAY: return &tex_coord_array;
+    default: return nullptr;
+    }
+}
+
+void set_pointer(ClientArray& a, GLint size, GLenum type, GLsizei stride, const void* p)
+{
+    // freeglut's arrays are tightly packed floats; anything else would need
+    // a different expansion, so it fails the comparison.
+    if (type != GL_FLOAT || stride != 0) ++unexpected_calls;
+    a.size = size;
+    a.data = static_cast<const GLfloat*>(p);
+}
+
+void emit_element(GLint i)
+{
+    if (tex_coord_array.enabled) {
+        const GLfloat* t = tex_coord_array.data + 2 * i;
+        reference_log.floats(GlCall::Kind::tex_coord, {t[0], t[1]});
+    }
+    if (normal_array.enabled) {
+        const GLfloat* n = normal_array.data + 3 * i;
+        reference_log.floats(GlCall::Kind::normal, {n[0], n[1], n[2]});
+    }
+    if (!vertex_array.enabled) {
+        ++unexpected_calls;
+        return;
+    }
+    const GLfloat* v = vertex_array.data + 3 * i;
+    reference_log.floats(GlCall::Kind::vertex, {v[0], v[1], v[2]});
+}
+
+} // namespace
+
+extern "C" {
+// freeglut's global state (fg_internal.h, SFG_State): `Initialised` is the
+// GLboolean at byte offset 0x1c in freeglut 3.4 on x86-64 (four ints and two
+// GLboolean-padded XYUse pairs before it); glutSolidSphere tests exactly that
+// byte (see `objdump -d libglut.so.3.12`, glutSolidSphere).
+extern unsigned char fgState[];
+
+void glEnableClientState(GLenum cap)
+{
+    if (ClientArray* a = array_for(cap)) a->enabled = true;
+    else ++unexpected_calls;
+}
+void glDisableClientState(GLenum cap)
+{
+    if (ClientArray* a = array_for(cap)) a->enabled = false;
+    else ++unexpected_calls;
+}
+void glVertexPointer(GLint size, GLenum type, GLsizei stride, const void* p)
+{
+    if (size != 3) ++unexpected_calls;
+    set_pointer(vertex_array, size, type, stride, p);
+}
+void glNormalPointer(GLenum type, GLsizei stride, const void* p) { set_pointer(normal_array, 3, type, stride, p); }
+void glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const void* p)
+{
+    if (size != 2) ++unexpected_calls;
+    set_pointer(tex_coord_array, size, type, stride, p);
+}
+void glDrawArrays(GLenum mode, GLint first, GLsizei count)
+{
+    reference_log.begin(mode);
+    for (GLint i = first; i < first + count; ++i) emit_element(i);
+    reference_log.end();
+}
+void glDrawElements(GLenum mode, GLsizei count, GLenum type, const void* indices)
+{
+    if (type != GL_UNSIGNED_SHORT) {
+        ++unexpected_calls;
+        return;
+    }
+    const auto* idx = static_cast<const GLushort*>(indices);
+    reference_log.begin(mode);
+    for (GLsizei k = 0; k < count; ++k) emit_element(idx[k]);
+    reference_log.end();
+}
+// Immediate-mode entry points libglut imports: its solids must not use them.
+void glBegin(GLenum) { ++unexpected_calls; }
+void glEnd(void) { ++unexpected_calls; }
+}
+
+namespace {
+
+namespace gi = glim::interp;
+
+void initialise_freeglut_flag()
+{
+    static bool done = false;
+    if (done) return;
+    REQUIRE(fgState[0x1c] == 0); // not initialised: the offset points at a false flag
+    fgState[0x1c] = 1;
+    done = true;
+}
+
+struct Totals {
+    std::size_t runs = 0;
+    std::size_t calls = 0;
+    std::size_t values = 0;
+    std::uint64_t max_ulp = 0;
+};
+
+template <class Ref, class Ours>
+void check_same(const char* what, Ref reference, Ours ours, Totals& totals)
+{
+    initialise_freeglut_flag();
+    reference_log.clear();
+    unexpected_calls = 0;
+    reference();
+    static GlCallLog our_log;
+    our_log.clear();
+    glim::test::RecordingSink sink(our_log);
+    ours(sink);
+
+    INFO(what);
+    CHECK(unexpected_calls == 0);
+    const auto cmp = glim::test::compare_logs(reference_log, our_log);
+    INFO(cmp.first_difference);
+    CHECK(cmp.structure_equal);
+    CHECK(cmp.values_differing == 0);
+    ++totals.runs;
+    totals.calls += cmp.calls_compared;
+    totals.values += cmp.values_compared;
+    totals.max_ulp = std::max(totals.max_ulp, cmp.max_ulp);
+}
+
+void report(const char* name, const Totals& t)
+{
+    std::printf("%-20s %5zu runs, %9zu calls, %10zu values compared, max difference %llu ulp\n", name, t.runs,
+                t.calls, t.values, static_cast<unsigned long long>(t.max_ulp));
+}
+
+bool has_nan(const GlCallLog& log)
+{
+    for (const auto& c : log.calls)
+        for (int k = 0; k < c.count; ++k)
+            if (std::isnan(c.values[k])) return true;
+    return false;
+}
+
+const int counts[] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 12, 15, 16, 17, 24, 31, 32, 48, 64, 100};
+
+} // namespace
+
+TEST_CASE("the interposed array entry points receive freeglut's draws")
+{
+    initialise_freeglut_flag();
+    reference_log.clear();
+    glutSolidCube(1.0);
+    // 6 quads as 12 triangles in one glDrawElements call.
+    REQUIRE(reference_log.calls.size() == 2 + 36 * 2);
+}
+
+TEST_CASE("glutSolidSphere matches freeglut bit for bit")
+{
+    Totals totals;
+    const double radii[] = {1.0, 0.5, 2.75, 1e-3, 0.0, -1.0, 1.0 / 3.0};
+    int r = 0;
+    for (int slices : counts)
+        for (int stacks : {0, 1, 2, 3, 4, 5, 7, 8, 16, 17, 32, 64}) {
+            const double radius = radii[r++ % std::size(radii)];
+            char what[96];
+            std::snprintf(what, sizeof what, "glutSolidSphere(%g, %d, %d)", radius, slices, stacks);
+            check_same(
+                what, [&] { glutSolidSphere(radius, slices, stacks); },
+                [&](glim::test::RecordingSink& s) { CHECK(gi::glut_solid_sphere(s, radius, slices, stacks) == gi::GlutStatus::ok); },
+                totals);
+        }
+    // Over 65535 vertices: freeglut's 16-bit indices wrap, and glim's with them.
+    check_same(
+        "glutSolidSphere(1, 300, 300)", [&] { glutSolidSphere(1, 300, 300); },
+        [&](glim::test::RecordingSink& s) { gi::glut_solid_sphere(s, 1, 300, 300); }, totals);
+    report("glutSolidSphere", totals);
+}
+
+TEST_CASE("glutSolidCone and glutSolidCylinder match freeglut bit for bit")
+{
+    Totals cone_totals, cylinder_totals;
+    // (0, 0) is left out: freeglut's cone normal is then 0/0 (NaN), see below.
+    const double shapes[][2] = {{1, 2}, {0.5, 0.5}, {2, 0.25}, {1, 0}, {0, 1}, {1.7, 3.3}, {-1, 1}};
+    for (const auto& sh : shapes)
+        for (int slices : counts)
+            for (int stacks : {0, 1, 2, 3, 5, 8, 16, 33}) {
+                char what[96];
+                std::snprintf(what, sizeof what, "glutSolidCone(%g, %g, %d, %d)", sh[0], sh[1], slices, stacks);
+                check_same(
+                    what, [&] { glutSolidCone(sh[0], sh[1], slices, stacks); },
+                    [&](glim::test::RecordingSink& s) { gi::glut_solid_cone(s, sh[0], sh[1], slices, stacks); },
+                    cone_totals);
+                std::snprintf(what, sizeof what, "glutSolidCylinder(%g, %g, %d, %d)", sh[0], sh[1], slices, stacks);
+                check_same(
+                    what, [&] { glutSolidCylinder(sh[0], sh[1], slices, stacks); },
+                    [&](glim::test::RecordingSink& s) { gi::glut_solid_cylinder(s, sh[0], sh[1], slices, stacks); },
+                    cylinder_totals);
+            }
+    report("glutSolidCone", cone_totals);
+    report("glutSolidCylinder", cylinder_totals);
+}
+
+TEST_CASE("a zero-size cone gets zero normals where freeglut computes 0/0")
+{
+    reference_log.clear();
+    initialise_freeglut_flag();
+    glutSolidCone(0, 0, 8, 2);
+    CHECK(has_nan(reference_log));
+    GlCallLog ours;
+    glim::test::RecordingSink sink(ours);
+    gi::glut_solid_cone(sink, 0, 0, 8, 2);
+    CHECK_FALSE(has_nan(ours));
+    CHECK(ours.calls.size() == reference_log.calls.size());
+}
+
+TEST_CASE("glutSolidTorus matches freeglut bit for bit")
+{
+    Totals totals;
+    const double radii[][2] = {{0.25, 1}, {0.5, 0.5}, {1, 0.25}, {0.1, 3}, {0, 1}};
+    for (const auto& rr : radii)
+        for (int sides : {0, 1, 2, 3, 4, 5, 8, 12, 16, 31, 64})
+            for (int rings : {1, 2, 3, 4, 7, 8, 16, 30, 64}) {
+                char what[96];
+                std::snprintf(what, sizeof what, "glutSolidTorus(%g, %g, %d, %d)", rr[0], rr[1], sides, rings);
+                check_same(
+                    what, [&] { glutSolidTorus(rr[0], rr[1], sides, rings); },
+                    [&](glim::test::RecordingSink& s) { gi::glut_solid_torus(s, rr[0], rr[1], sides, rings); },
+                    totals);
+            }
+    report("glutSolidTorus", totals);
+}
+
+TEST_CASE("glutSolidCube and the Platonic solids match freeglut bit for bit")
+{
+    Totals totals;
+    for (double size : {1.0, 0.5, 2.25, 1.0 / 3.0, 0.0, -1.5})
+        check_same(
+            "glutSolidCube", [&] { glutSolidCube(size); },
+            [&](glim::test::RecordingSink& s) { gi::glut_solid_cube(s, size); }, totals);
+    check_same("glutSolidTetrahedron", [] { glutSolidTetrahedron(); },
+               [](glim::test::RecordingSink& s) { gi::glut_solid_tetrahedron(s); }, totals);
+    check_same("glutSolidOctahedron", [] { glutSolidOctahedron(); },
+               [](glim::test::RecordingSink& s) { gi::glut_solid_octahedron(s); }, totals);
+    check_same("glutSolidDodecahedron", [] { glutSolidDodecahedron(); },
+               [](glim::test::RecordingSink& s) { gi::glut_solid_dodecahedron(s); }, totals);
+    check_same("glutSolidIcosahedron", [] { glutSolidIcosahedron(); },
+               [](glim::test::RecordingSink& s) { gi::glut_solid_icosahedron(s); }, totals);
+    report("cube and polyhedra", totals);
+}
+
+TEST_CASE("glutSolidTeapot matches freeglut bit for bit, including its normal cache")
+{
+    // freeglut computes the teapot normals at the process's first call, from
+    // that call's size; this test case is the only one drawing teapots, and
+    // one glim cache follows the same history.
+    Totals totals;
+    gi::GlutTeapotCache cache;
+    for (double size : {1.0, 0.5, 2.0, 1.0, 0.75, 3.3, 1e-2}) {
+        char what[64];
+        std::snprintf(what, sizeof what, "glutSolidTeapot(%g)", size);
+        check_same(
+            what, [&] { glutSolidTeapot(size); },
+            [&](glim::test::RecordingSink& s) { gi::glut_solid_teapot(s, cache, size); }, totals);
+        CHECK_FALSE(has_nan(reference_log));
+    }
+    // 32 patches x 7 x 7 cells x 2 triangles, each vertex with texture
+    // coordinate, normal and position.
+    CHECK(reference_log.calls.size() == 2 + 32 * 7 * 7 * 2 * 3 * 3);
+    report("glutSolidTeapot", totals);
+}
+
+TEST_CASE("counts freeglut cannot handle are refused")
+{
+    GlCallLog log;
+    glim::test::RecordingSink sink(log);
+    CHECK(gi::glut_solid_sphere(sink, 1, -4, 8) == gi::GlutStatus::invalid_value);
+    CHECK(gi::glut_solid_cone(sink, 1, 1, -4, 8) == gi::GlutStatus::invalid_value);
+    CHECK(gi::glut_solid_cylinder(sink, 1, 1, -4, 8) == gi::GlutStatus::invalid_value);
+    CHECK(gi::glut_solid_sphere(sink, 1, 1 << 20, 1 << 20) == gi::GlutStatus::invalid_value);
+    CHECK(gi::glut_solid_torus(sink, 1, 2, 1 << 16, 1 << 16) == gi::GlutStatus::invalid_value);
+    CHECK(log.calls.empty());
+    // Counts freeglut ignores draw nothing and are not errors.
+    CHECK(gi::glut_solid_sphere(sink, 1, 8, 1) == gi::GlutStatus::ok);
+    CHECK(gi::glut_solid_torus(sink, 1, 2, -3, 8) == gi::GlutStatus::ok);
+    CHECK(log.calls.empty());
+}
