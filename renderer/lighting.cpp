@@ -15,6 +15,7 @@ LightingContext prepare_lighting(const RenderState& state) {
     lc.separate_specular = model.separate_specular;
     lc.reflection_model = model.specular_model == SpecularModel::reflection;
     lc.two_side = model.two_side;
+    lc.local_viewer = model.local_viewer;
     lc.color_material = state.color_material;
     lc.color_material_face[0] = state.color_material_front;
     lc.color_material_face[1] = state.color_material_back;

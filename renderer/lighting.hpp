@@ -21,7 +21,7 @@ enum LightFeature : unsigned {
     lf_specular = 1u << 0,       // some light can produce a specular term
     lf_positional = 1u << 1,     // some light has w != 0 (distance, attenuation)
     lf_spot = 1u << 2,           // some positional light has cutoff != 180
-    lf_local_viewer = 1u << 3,   // GL_LIGHT_MODEL_LOCAL_VIEWER
+    lf_local_viewer = 1u << 3,   // GL_LIGHT_MODEL_LOCAL_VIEWER may be on
     lf_all = (1u << 4) - 1,
 };
 
@@ -59,6 +59,7 @@ struct LightingContext {
     bool separate_specular = false;
     bool reflection_model = false;  // Phong's R.V instead of Blinn's N.H
     bool two_side = false;
+    bool local_viewer = false;
     unsigned features = 0;  // LightFeature bits this state needs
 };
 
@@ -111,7 +112,11 @@ glm::vec4 light_face(const LightingContext& lc, int face, glm::vec3 p, glm::vec3
     // material once: a_cm*sum(att*a_cl) == sum(att*a_cm*a_cl) componentwise.
     glm::vec3 ambient_sum(0), diffuse_sum(0), specular_sum(0);
     glm::vec3 to_eye(0, 0, 1);  // VP_e for the infinite viewer
-    if constexpr ((F & lf_local_viewer) != 0) to_eye = safe_normalize(-p);
+    bool local_viewer = false;
+    if constexpr ((F & lf_local_viewer) != 0) {
+        local_viewer = lc.local_viewer;
+        if (local_viewer) to_eye = safe_normalize(-p);
+    }
 
     for (int i = 0; i < lc.light_count; ++i) {
         const PreparedLight& light = lc.lights[i];
@@ -153,8 +158,8 @@ glm::vec4 light_face(const LightingContext& lc, int face, glm::vec3 p, glm::vec3
             } else {
                 glm::vec3 h;
                 if constexpr ((F & (lf_positional | lf_local_viewer)) != 0) {
-                    h = (light.positional || (F & lf_local_viewer) != 0) ? safe_normalize(to_light + to_eye)
-                                                                         : light.half_infinite;
+                    h = (light.positional || local_viewer) ? safe_normalize(to_light + to_eye)
+                                                           : light.half_infinite;
                 } else {
                     h = light.half_infinite;
                 }

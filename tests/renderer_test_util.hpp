@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <initializer_list>
+#include <string>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -102,3 +103,15 @@ inline RenderOptions single_thread() {
 }
 
 }  // namespace glim::render::test
+
+#ifdef CATCH_VERSION_MAJOR
+namespace Catch {
+template <>
+struct StringMaker<glim::render::RGBA8> {
+    static std::string convert(const glim::render::RGBA8& c) {
+        return "(" + std::to_string(c.r) + "," + std::to_string(c.g) + "," + std::to_string(c.b) + "," +
+               std::to_string(c.a) + ")";
+    }
+};
+}  // namespace Catch
+#endif
