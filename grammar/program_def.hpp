@@ -1,0 +1,135 @@
+#pragma once
+// Program rules. A preprocessor line is one token (delimited by the lexer); its text is taken
+// apart by hand, and a #define value is parsed with the expression rule over just that line.
+
+#include "grammar/common.hpp"
+#include "grammar/directive.hpp"
+#include "grammar/error_handler.hpp"
+#include "grammar/expression.hpp"
+#include "grammar/parser_support.hpp"
+#include "grammar/program.hpp"
+#include "grammar/statement.hpp"
+#include "grammar/type_words.hpp"
+
+namespace glim::grammar {
+
+struct program_class : error_handler_base {};
+
+namespace program_rules {
+
+struct top_item_class {};
+struct directive_class {};
+struct function_class : annotate_range {};
+struct params_class {};
+struct param_class : annotate_range {};
+struct param_array_size_class {};
+struct function_body_class {};
+struct close_paren_class {};
+struct close_bracket_class {};
+struct unsupported_top_class {};
+
+const x3::rule<top_item_class, ast::TopLevel> top_item = "declaration or statement";
+const x3::rule<directive_class, ast::TopLevel> directive = "preprocessor directive";
+const x3::rule<function_class, ast::FunctionDef> function_def = "function definition";
+const x3::rule<params_class, std::vector<ast::Param>> params = "parameter declaration";
+const x3::rule<param_class, ast::Param> param = "parameter declaration";
+const x3::rule<param_array_size_class, std::optional<ast::Expression>> param_array_size = "array size";
+const x3::rule<function_body_class, std::optional<ast::Block>> function_body = "function body";
+const x3::rule<close_paren_class> close_paren = "')'";
+const x3::rule<close_bracket_class> close_bracket = "']'";
+const x3::rule<unsupported_top_class> unsupported_top = "declaration";
+
+namespace actions {
+
+template <auto Member>
+inline auto assign = [](auto& ctx) { x3::_val(ctx).*Member = std::move(x3::_attr(ctx)); };
+template <auto Member>
+inline auto push = [](auto& ctx) { (x3::_val(ctx).*Member).push_back(std::move(x3::_attr(ctx))); };
+
+inline auto set = [](auto& ctx) { x3::_val(ctx) = std::move(x3::_attr(ctx)); };
+inline auto set_top = [](auto& ctx) { x3::_val(ctx) = ast::TopLevel(std::move(x3::_attr(ctx))); };
+inline auto push_item = [](auto& ctx) { x3::_val(ctx).items.push_back(std::move(x3::_attr(ctx))); };
+
+inline auto push_param = [](auto& ctx) { x3::_val(ctx).push_back(std::move(x3::_attr(ctx))); };
+
+inline auto set_param_name = [](auto& ctx) {
+    ast::Identifier& id = x3::_attr(ctx);
+    x3::_val(ctx).name = std::move(id.name);
+    x3::_val(ctx).name_range = id.range;
+};
+
+inline auto make_function = [](auto& ctx) {
+    auto& attr = x3::_attr(ctx);
+    auto& fn = x3::_val(ctx);
+    fn.return_type = std::move(boost::fusion::at_c<0>(attr));
+    fn.return_pointer_depth = boost::fusion::at_c<1>(attr);
+    fn.name = std::move(boost::fusion::at_c<2>(attr));
+    fn.params = std::move(boost::fusion::at_c<3>(attr));
+    fn.body = std::move(boost::fusion::at_c<4>(attr));
+};
+
+inline auto make_directive = [](auto& ctx) {
+    ParseState& st = state_of(ctx);
+    const auto& raw = x3::_attr(ctx);
+    // A #define value is parsed with the expression rule in exactly the parse's context type.
+    auto parse_value = [&st](const char* first, const char* last, ast::Expression& value) {
+        bool ok = x3::phrase_parse(first, last, x3::with<state_tag>(std::ref(st))[expression], skipper, value);
+        return std::pair<bool, const char*>{ok, first};
+    };
+    x3::_val(ctx) = parse_directive(st, raw.begin(), raw.end(), parse_value);
+};
+
+inline auto reject_unsupported = [](auto& ctx) {
+    const auto& raw = x3::_attr(ctx);
+    std::string_view text(raw.begin(), static_cast<std::size_t>(raw.end() - raw.begin()));
+    if (const char* message = unsupported_keyword_message(text)) {
+        throw SyntaxError{range_of_raw(ctx, raw), message, unsupported_keyword_hint(text)};
+    }
+    x3::_pass(ctx) = false;
+};
+
+}  // namespace actions
+
+const auto close_paren_def = x3::lit(')');
+const auto close_bracket_def = x3::lit(']');
+
+const auto directive_def = x3::raw[directive_token][actions::make_directive];
+const auto unsupported_top_def = x3::raw[word][actions::reject_unsupported];
+
+const auto param_array_size_def = x3::lit('[') >> -expression[actions::set] > close_bracket;
+
+const auto param_def = type_spec[actions::assign<&ast::Param::type>] >>
+                       stars[actions::assign<&ast::Param::pointer_depth>] >>
+                       -identifier[actions::set_param_name] >>
+                       *param_array_size[actions::push<&ast::Param::array_sizes>];
+
+// `f(void)` and `f()` have no parameters.
+const auto params_def = (keyword("void") >> &x3::lit(')'))
+                      | &x3::lit(')')
+                      | ((x3::eps > param[actions::push_param]) >>
+                         *(x3::lit(',') > param[actions::push_param]));
+
+const auto function_body_def = block[actions::set] | x3::lit(';');
+
+const auto function_def_def =
+    (type_spec >> stars >> identifier >> x3::lit('(') > params > close_paren > function_body)[actions::make_function];
+
+// Order matters: a line starting with a type word followed by `name (` is a function; other
+// type-word lines are global declarations; everything else is a top-level statement.
+const auto top_item_def = directive[actions::set]
+                        | unsupported_top
+                        | function_def[actions::set_top]
+                        | declaration[actions::set_top]
+                        | statement[actions::set_top];
+
+const auto program_def = *((!x3::eoi > top_item)[actions::push_item]);
+
+BOOST_SPIRIT_DEFINE(top_item, directive, function_def, params, param, param_array_size, function_body, close_paren,
+                    close_bracket, unsupported_top)
+
+}  // namespace program_rules
+
+const auto program_def = program_rules::program_def;
+BOOST_SPIRIT_DEFINE(program)
+
+}  // namespace glim::grammar
