@@ -7,9 +7,12 @@
 // equivalent immediate-mode stream: one glBegin/glEnd per draw call and, for
 // each array element in order, tex_coord (teapot only), normal, vertex.
 // One difference remains for the caller: drawing from arrays leaves GL's
-// current normal and texture coordinate as they were before the call, while
-// the immediate-mode stream sets them, so the caller should restore them
-// after a solid if later vertices rely on them.
+// current normal and texture coordinate as they were before the call (Mesa
+// 22.3 does so; checked with OSMesa: glNormal3f(1,2,3), glDrawArrays with a
+// normal array, then GL_CURRENT_NORMAL is still (1,2,3)), while the
+// immediate-mode stream sets them. The caller must therefore save the
+// current normal and texture coordinate before a GLUT solid and restore
+// them after it. (GLU quadrics draw in immediate mode: nothing to restore.)
 #pragma once
 
 #include <cstdint>

@@ -4,6 +4,7 @@
 // compare the two logs value by value (bit patterns, so -0 != +0).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -175,6 +176,102 @@ Comparison compare_logs(const GlCallLog& reference, const GlCallLog& ours, Skip 
 inline Comparison compare_logs(const GlCallLog& reference, const GlCallLog& ours)
 {
     return compare_logs(reference, ours, [](std::size_t, int) { return false; });
+}
+
+/// A triangle as GL assembles it from a call log: positions, the current
+/// normal at each vertex, in GL's winding (strips alternate, quad strips
+/// split (0,1,3)(0,3,2)).
+struct AssembledTriangle {
+    std::array<std::array<float, 3>, 3> p;
+    std::array<std::array<float, 3>, 3> n;
+    int provoking = 2; // the vertex whose normal GL_FLAT shading uses
+};
+
+inline std::vector<AssembledTriangle> assemble_triangles(const GlCallLog& log)
+{
+    std::vector<AssembledTriangle> out;
+    std::array<float, 3> normal{0, 0, 1};
+    std::vector<std::array<std::array<float, 3>, 2>> prim; // (position, normal)
+    std::uint32_t mode = 0;
+    auto tri = [&](std::size_t a, std::size_t b, std::size_t c, int provoking = 2) {
+        out.push_back({{prim[a][0], prim[b][0], prim[c][0]}, {prim[a][1], prim[b][1], prim[c][1]}, provoking});
+    };
+    for (const GlCall& c : log.calls) {
+        switch (c.kind) {
+        case GlCall::Kind::begin:
+            mode = c.mode;
+            prim.clear();
+            break;
+        case GlCall::Kind::normal:
+            normal = {static_cast<float>(c.values[0]), static_cast<float>(c.values[1]), static_cast<float>(c.values[2])};
+            break;
+        case GlCall::Kind::vertex:
+            prim.push_back({{{static_cast<float>(c.values[0]), static_cast<float>(c.values[1]),
+                              static_cast<float>(c.values[2])},
+                             normal}});
+            break;
+        case GlCall::Kind::end: {
+            const std::size_t n = prim.size();
+            if (mode == interp::gl_triangles)
+                for (std::size_t i = 0; i + 2 < n; i += 3) tri(i, i + 1, i + 2);
+            else if (mode == interp::gl_triangle_strip)
+                for (std::size_t i = 0; i + 2 < n; ++i) i % 2 == 0 ? tri(i, i + 1, i + 2) : tri(i + 1, i, i + 2);
+            else if (mode == interp::gl_triangle_fan)
+                for (std::size_t i = 1; i + 1 < n; ++i) tri(0, i, i + 1);
+            else if (mode == interp::gl_quad_strip)
+                for (std::size_t i = 0; i + 3 < n; i += 2) {
+                    tri(i, i + 1, i + 3, 2);
+                    tri(i, i + 3, i + 2, 1);
+                }
+            prim.clear();
+            break;
+        }
+        default: break;
+        }
+    }
+    return out;
+}
+
+/// Geometric facts about an assembled mesh.
+struct MeshFacts {
+    std::size_t triangles = 0;          // non-degenerate ones
+    std::size_t against_normals = 0;    // wound clockwise with respect to their provoking vertex's normal
+    std::size_t unmatched_edges = 0;    // directed edges without their reverse (0: closed and consistently oriented)
+    float max_unmatched_axis_distance = 0; // the farthest an unmatched edge's end gets from the z axis
+};
+
+inline MeshFacts mesh_facts(const std::vector<AssembledTriangle>& tris)
+{
+    MeshFacts f;
+    std::vector<std::array<float, 6>> edges;
+    for (const auto& t : tris) {
+        const auto& a = t.p[0];
+        const auto& b = t.p[1];
+        const auto& c = t.p[2];
+        const double u[3] = {double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2]};
+        const double v[3] = {double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2]};
+        const double g[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+        const double area2 = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+        if (area2 <= 1e-12) continue;
+        ++f.triangles;
+        const auto& n = t.n[t.provoking];
+        if (g[0] * n[0] + g[1] * n[1] + g[2] * n[2] <= 0) ++f.against_normals;
+        for (int k = 0; k < 3; ++k) {
+            const auto& p = t.p[k];
+            const auto& q = t.p[(k + 1) % 3];
+            edges.push_back({p[0], p[1], p[2], q[0], q[1], q[2]});
+        }
+    }
+    std::vector<std::array<float, 6>> sorted = edges;
+    std::sort(sorted.begin(), sorted.end());
+    for (const auto& e : edges) {
+        const std::array<float, 6> r = {e[3], e[4], e[5], e[0], e[1], e[2]};
+        if (std::binary_search(sorted.begin(), sorted.end(), r)) continue;
+        ++f.unmatched_edges;
+        f.max_unmatched_axis_distance = std::max(
+            {f.max_unmatched_axis_distance, std::hypot(e[0], e[1]), std::hypot(e[3], e[4])});
+    }
+    return f;
 }
 
 } // namespace glim::test

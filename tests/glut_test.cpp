@@ -321,3 +321,55 @@ TEST_CASE("counts freeglut cannot handle are refused")
     CHECK(gi::glut_solid_torus(sink, 1, 2, -3, 8) == gi::GlutStatus::ok);
     CHECK(log.calls.empty());
 }
+
+TEST_CASE("GLUT solids: winding agrees with the normals, closed solids are watertight")
+{
+    enum class Expect { closed, open_apex, clockwise };
+    struct Case {
+        const char* name;
+        void (*draw)(glim::interp::GlSink&);
+        Expect expect;
+    };
+    static gi::GlutTeapotCache teapot_cache;
+    const Case cases[] = {
+        {"sphere", [](gi::GlSink& s) { gi::glut_solid_sphere(s, 1.5, 24, 12); }, Expect::closed},
+        {"cone", [](gi::GlSink& s) { gi::glut_solid_cone(s, 1, 2, 24, 5); }, Expect::open_apex},
+        {"cylinder", [](gi::GlSink& s) { gi::glut_solid_cylinder(s, 1, 2, 24, 5); }, Expect::closed},
+        {"torus", [](gi::GlSink& s) { gi::glut_solid_torus(s, 0.3, 1, 12, 24); }, Expect::closed},
+        {"cube", [](gi::GlSink& s) { gi::glut_solid_cube(s, 2); }, Expect::closed},
+        {"tetrahedron", [](gi::GlSink& s) { gi::glut_solid_tetrahedron(s); }, Expect::closed},
+        {"octahedron", [](gi::GlSink& s) { gi::glut_solid_octahedron(s); }, Expect::closed},
+        {"dodecahedron", [](gi::GlSink& s) { gi::glut_solid_dodecahedron(s); }, Expect::closed},
+        {"icosahedron", [](gi::GlSink& s) { gi::glut_solid_icosahedron(s); }, Expect::closed},
+        {"teapot", [](gi::GlSink& s) { gi::glut_solid_teapot(s, teapot_cache, 1); }, Expect::clockwise},
+    };
+    for (const Case& c : cases) {
+        GlCallLog log;
+        glim::test::RecordingSink sink(log);
+        c.draw(sink);
+        const auto facts = glim::test::mesh_facts(glim::test::assemble_triangles(log));
+        std::printf("%-13s %5zu triangles, %4zu wound against their normal, %4zu unmatched edges (max %.3g from the axis)\n",
+                    c.name, facts.triangles, facts.against_normals, facts.unmatched_edges,
+                    facts.max_unmatched_axis_distance);
+        INFO(c.name);
+        CHECK(facts.triangles > 0);
+        switch (c.expect) {
+        case Expect::closed:
+            CHECK(facts.against_normals == 0);
+            CHECK(facts.unmatched_edges == 0);
+            break;
+        case Expect::open_apex:
+            // freeglut steps the cone's radius down by accumulating a float
+            // decrement, which leaves the top ring a few 1e-8 wide: a pinhole.
+            CHECK(facts.against_normals == 0);
+            CHECK(facts.max_unmatched_axis_distance < 1e-6f);
+            break;
+        case Expect::clockwise:
+            // As in the original GLUT, the teapot's triangles wind clockwise
+            // around its (outward) normals; programs that cull back faces draw
+            // it with glFrontFace(GL_CW). Its patches do not close up exactly.
+            CHECK(facts.against_normals > facts.triangles * 99 / 100);
+            break;
+        }
+    }
+}
