@@ -1,4 +1,28 @@
 # interpreter library. The GL state machine is glim_glcontext (gl_context.cmake,
-# the lead's); glim_interp must link it rather than compile gl_context.cpp again.
+# the lead's); the GLU/GLUT geometry is glim_geometry (geometry.cmake, the
+# geometry module's). glim_interp is the evaluator and the builtins on top.
 include(${CMAKE_CURRENT_LIST_DIR}/gl_context.cmake)
-include(geometry.cmake)
+if(EXISTS ${CMAKE_CURRENT_LIST_DIR}/geometry.cmake)
+  include(${CMAKE_CURRENT_LIST_DIR}/geometry.cmake)
+endif()
+
+add_library(glim_interp STATIC
+  types.cpp
+  machine.cpp
+  nodes.cpp
+  resolver.cpp
+  builtins.cpp
+  builtins_math.cpp
+  builtins_printf.cpp
+  builtins_gl.cpp
+  builtins_glu_glut.cpp
+  gl_sink_adapter.cpp
+  run.cpp
+)
+target_include_directories(glim_interp PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(glim_interp PUBLIC glim_grammar glim_glcontext glim_deps)
+if(TARGET glim_geometry)
+  target_link_libraries(glim_interp PUBLIC glim_geometry)
+endif()
+# C's float arithmetic rounds every operation on its own: never fuse a multiply and an add.
+target_compile_options(glim_interp PRIVATE ${GLIM_WARNINGS} -ffp-contract=off)

@@ -46,3 +46,7 @@ glim_add_test(renderer_raster_test SOURCES renderer_raster_test.cpp LIBS glim_re
 glim_add_test(renderer_lighting_test SOURCES renderer_lighting_test.cpp LIBS glim_render)
 glim_add_test(renderer_mesa_test SOURCES renderer_mesa_test.cpp LIBS glim_render ${OSMESA_LINK_LIBRARIES})
 target_include_directories(renderer_mesa_test SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
+
+# interpreter: inline-expectation scripts (tests/scripts) and golden diagnostics (tests/diagnostics)
+glim_add_test(interpreter_test SOURCES interpreter_test.cpp LIBS glim_interp)
+glim_add_test(diagnostics_test SOURCES diagnostics_test.cpp LIBS glim_interp)

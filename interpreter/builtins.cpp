@@ -1,0 +1,180 @@
+#include "interpreter/builtins.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <unordered_map>
+
+namespace glim::interp {
+
+namespace {
+
+struct Tables {
+    std::unordered_map<std::string_view, const BuiltinInfo*> builtins;
+    std::vector<const BuiltinInfo*> builtin_list;
+    std::unordered_map<std::string_view, ConstantInfo> constants;
+    std::vector<std::string_view> constant_names;
+
+    Tables() {
+        for (auto list : {math_builtins(), printf_builtins(), gl_builtins(), glu_glut_builtins()})
+            for (const BuiltinInfo& b : list) {
+                builtins.emplace(b.name, &b);
+                builtin_list.push_back(&b);
+            }
+        // GL enums are int literals in GL/gl.h, unsigned when they exceed INT_MAX (0xFFFFFFFF).
+        auto add_enum = [&](std::string_view name, std::uint64_t value) {
+            ConstantInfo c{};
+            if (value <= 0x7FFFFFFF) {
+                c.kind = ScalarKind::i32;
+                c.value.i = static_cast<std::int32_t>(value);
+            } else {
+                c.kind = ScalarKind::u32;
+                c.value.u = static_cast<std::uint32_t>(value);
+            }
+            constants.emplace(name, c);
+        };
+#define GLIM_ENUM(name, value) add_enum(#name, value);
+#include "interpreter/gl_enum_list.def"
+#include "interpreter/glim_enum_list.def"
+#undef GLIM_ENUM
+        // <math.h>'s constants (glibc, XSI): double.
+        auto add_double = [&](std::string_view name, double v) {
+            ConstantInfo c{};
+            c.kind = ScalarKind::f64;
+            c.value.d = v;
+            constants.emplace(name, c);
+        };
+        add_double("M_E", 2.7182818284590452354);
+        add_double("M_LOG2E", 1.4426950408889634074);
+        add_double("M_LOG10E", 0.43429448190325182765);
+        add_double("M_LN2", 0.69314718055994530942);
+        add_double("M_LN10", 2.30258509299404568402);
+        add_double("M_PI", 3.14159265358979323846);
+        add_double("M_PI_2", 1.57079632679489661923);
+        add_double("M_PI_4", 0.78539816339744830962);
+        add_double("M_1_PI", 0.31830988618379067154);
+        add_double("M_2_PI", 0.63661977236758134308);
+        add_double("M_2_SQRTPI", 1.12837916709551257390);
+        add_double("M_SQRT2", 1.41421356237309504880);
+        add_double("M_SQRT1_2", 0.70710678118654752440);
+        for (const auto& [name, c] : constants) constant_names.push_back(name);
+        std::sort(constant_names.begin(), constant_names.end());
+    }
+};
+
+const Tables& tables() {
+    static const Tables t;
+    return t;
+}
+
+[[noreturn]] void too_short(const BuiltinCall& call, int arg, Ptr p, int n) {
+    throw_error(call.args[arg]->range, std::string(call.name) + " reads " + std::to_string(n) +
+                                           (n == 1 ? " element" : " elements") + " from argument " +
+                                           std::to_string(arg + 1) + ", but it has only " + std::to_string(p.len));
+}
+
+template <class T, class F>
+void read_cells(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, T* out, F get) {
+    if (p.len < static_cast<std::uint32_t>(n)) too_short(call, arg, p, n);
+    for (int i = 0; i < n; ++i) {
+        const Cell& c = m.mem[p.addr + i];
+        if (!c.init)
+            throw_error(call.args[arg]->range, std::string(call.name) + " reads element " + std::to_string(i) +
+                                                   " of argument " + std::to_string(arg + 1) + ", which is uninitialized");
+        out[i] = get(c.v);
+    }
+}
+
+}  // namespace
+
+const BuiltinInfo* find_builtin(std::string_view name) {
+    const auto& t = tables().builtins;
+    auto it = t.find(name);
+    return it == t.end() ? nullptr : it->second;
+}
+
+std::span<const BuiltinInfo* const> all_builtins() { return tables().builtin_list; }
+
+std::optional<ConstantInfo> find_constant(std::string_view name) {
+    const auto& t = tables().constants;
+    auto it = t.find(name);
+    if (it == t.end()) return std::nullopt;
+    return it->second;
+}
+
+std::span<const std::string_view> all_constant_names() { return tables().constant_names; }
+
+const char* builtin_param_type(char c) {
+    switch (c) {
+        case 'f': return "GLfloat";
+        case 'd': return "GLdouble";
+        case 'i': return "GLint";
+        case 'u': return "GLuint";
+        case 'e': return "GLenum";
+        case 'b': return "GLboolean";
+        case 'F': return "const GLfloat *";
+        case 'D': return "const GLdouble *";
+        case 'I': return "const GLint *";
+        case 'B': return "const GLubyte *";
+        case 'G': return "GLfloat *";
+        case 'W': return "GLdouble *";
+        case 'H': return "GLint *";
+        case 'K': return "GLboolean *";
+        case 's': return "const char *";
+        case 'q': return "GLUquadric *";
+        case 'v': return "char **";
+        case '0': return "void (*)(void)";
+        case '2': return "void (*)(int, int)";
+        case '3': return "void (*)(unsigned char, int, int)";
+        case '.': return "...";
+    }
+    return "?";
+}
+
+std::string builtin_prototype(const BuiltinInfo& b) {
+    std::string s = b.ret == 'v' ? "void" : builtin_param_type(b.ret);
+    if (s.back() != '*') s += ' ';
+    s += b.name;
+    s += '(';
+    const std::string_view p = b.params;
+    if (p.empty()) s += "void";
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (i) s += ", ";
+        s += builtin_param_type(p[i]);
+    }
+    s += ')';
+    return s;
+}
+
+void read_floats(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, float* out) {
+    read_cells(m, call, arg, p, n, out, [](Value v) { return v.f; });
+}
+void read_doubles(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, double* out) {
+    read_cells(m, call, arg, p, n, out, [](Value v) { return v.d; });
+}
+void read_ints(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, std::int32_t* out) {
+    read_cells(m, call, arg, p, n, out, [](Value v) { return v.i; });
+}
+void read_ubytes(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, std::uint8_t* out) {
+    read_cells(m, call, arg, p, n, out, [](Value v) { return static_cast<std::uint8_t>(v.i); });
+}
+
+void check_room(const BuiltinCall& call, int arg, Ptr p, int n) {
+    if (p.len < static_cast<std::uint32_t>(n))
+        throw_error(call.args[arg]->range, std::string(call.name) + " writes " + std::to_string(n) +
+                                               (n == 1 ? " element" : " elements") + " to argument " +
+                                               std::to_string(arg + 1) + ", but it has only " + std::to_string(p.len));
+}
+
+template <class T>
+static void check_finite_impl(const BuiltinCall& call, const T* v, int n) {
+    for (int i = 0; i < n; ++i)
+        if (!std::isfinite(v[i]))
+            throw_error(call.range, std::string(call.name) + " received a non-finite value (" +
+                                        (std::isnan(v[i]) ? "NaN" : "infinity") + ")",
+                        "a division by zero or an overflow earlier in the script?");
+}
+void check_finite(const BuiltinCall& call, const float* v, int n) { check_finite_impl(call, v, n); }
+void check_finite(const BuiltinCall& call, const double* v, int n) { check_finite_impl(call, v, n); }
+
+}  // namespace glim::interp

@@ -1,0 +1,63 @@
+// The builtin functions and constants (math.h, printf, GL, GLU, GLUT): their
+// signatures, which the resolver checks calls against, and the thunks that run them.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string_view>
+
+#include "interpreter/nodes.hpp"
+
+namespace glim::interp {
+
+/// A builtin's signature is one character per parameter:
+///   f float   d double   i int   u unsigned (GLuint, GLbitfield)   e GLenum   b GLboolean/GLubyte
+///   F const GLfloat *   D const GLdouble *   I const GLint *   B const GLubyte *
+///   G GLfloat * (written)   H GLint * (written)   K GLboolean * (written)   W GLdouble * (written)
+///   s string literal   q GLUquadric *   v char **argv (of main)
+///   0 a callback void(void)   2 a callback void(int, int)   3 a callback void(unsigned char, int, int)
+///   . any number of further arguments (printf)
+/// The return type is one of v (void) i u e b f d q.
+struct BuiltinInfo {
+    const char* name;
+    char ret;
+    const char* params;
+    BuiltinFn fn;
+};
+
+const BuiltinInfo* find_builtin(std::string_view name);
+/// Every builtin, for "did you mean".
+std::span<const BuiltinInfo* const> all_builtins();
+
+std::span<const BuiltinInfo> math_builtins();
+std::span<const BuiltinInfo> printf_builtins();
+std::span<const BuiltinInfo> gl_builtins();
+std::span<const BuiltinInfo> glu_glut_builtins();
+
+/// A named constant: GL/GLU/GLUT/GLIM enums (type int, or unsigned above INT_MAX) and M_PI & co.
+struct ConstantInfo {
+    Value value;
+    ScalarKind kind;
+};
+std::optional<ConstantInfo> find_constant(std::string_view name);
+std::span<const std::string_view> all_constant_names();
+
+/// The builtin's C prototype for messages: "void glVertex3f(GLfloat, GLfloat, GLfloat)".
+std::string builtin_prototype(const BuiltinInfo& b);
+/// A parameter character as a C type name ("const GLfloat *").
+const char* builtin_param_type(char c);
+
+// Helpers for the thunks. Each checks the array argument `arg` of `call` holds at
+// least n written elements and copies them out; errors point at the argument.
+void read_floats(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, float* out);
+void read_doubles(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, double* out);
+void read_ints(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, std::int32_t* out);
+void read_ubytes(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, std::uint8_t* out);
+/// Checks an output array argument has room for n elements.
+void check_room(const BuiltinCall& call, int arg, Ptr p, int n);
+/// GL rejects nothing for NaN or infinity, but glim stops them at the call: they
+/// would poison every pixel downstream.
+void check_finite(const BuiltinCall& call, const float* v, int n);
+void check_finite(const BuiltinCall& call, const double* v, int n);
+
+}  // namespace glim::interp

@@ -1,0 +1,80 @@
+// printf: the resolver has checked the format against the arguments' types, so
+// here each conversion is handed to the C library's snprintf with its own spec,
+// which makes the output identical to the same program built as C.
+#include <cstdio>
+#include <cstring>
+#include <ostream>
+#include <string>
+
+#include "interpreter/builtins.hpp"
+#include "interpreter/run.hpp"
+
+namespace glim::interp {
+
+namespace {
+
+void append(std::string& out, const char* spec, auto value) {
+    char buf[512];
+    int n = std::snprintf(buf, sizeof buf, spec, value);
+    if (n < 0) return;
+    if (static_cast<std::size_t>(n) < sizeof buf) {
+        out.append(buf, static_cast<std::size_t>(n));
+        return;
+    }
+    std::string big(static_cast<std::size_t>(n) + 1, '\0');
+    std::snprintf(big.data(), big.size(), spec, value);
+    out.append(big.data(), static_cast<std::size_t>(n));
+}
+
+Value printf_builtin(Machine& m, const Value* args, const BuiltinCall& call) {
+    const std::string& fmt = *call.texts[0];
+    std::string out;
+    std::size_t next = 1;
+    for (std::size_t i = 0; i < fmt.size(); ++i) {
+        if (fmt[i] != '%') {
+            out += fmt[i];
+            continue;
+        }
+        if (i + 1 < fmt.size() && fmt[i + 1] == '%') {
+            out += '%';
+            ++i;
+            continue;
+        }
+        const std::size_t start = i++;
+        while (i < fmt.size() && !std::strchr("diuxXocfFeEgGs", fmt[i])) ++i;
+        // Widths above 300 would only make giant strings; C allows them, glim caps them.
+        std::string spec = fmt.substr(start, i - start + 1);
+        const char conv = fmt[i];
+        const std::size_t a = next++;
+        if (conv == 's') {
+            append(out, spec.c_str(), call.texts[a]->c_str());
+        } else if (std::strchr("fFeEgG", conv)) {
+            append(out, spec.c_str(), args[a].d);
+        } else {
+            switch (call.arg_kinds[a]) {
+                case ScalarKind::i64: append(out, spec.c_str(), static_cast<long>(args[a].l)); break;
+                case ScalarKind::u64: append(out, spec.c_str(), static_cast<unsigned long>(args[a].ul)); break;
+                case ScalarKind::u32: append(out, spec.c_str(), args[a].u); break;
+                default: append(out, spec.c_str(), args[a].i); break;
+            }
+        }
+    }
+    if (m.options.output) m.options.output->write(out.data(), static_cast<std::streamsize>(out.size()));
+    return make_int(static_cast<std::int32_t>(out.size()));
+}
+
+Value puts_builtin(Machine& m, const Value*, const BuiltinCall& call) {
+    if (m.options.output) *m.options.output << *call.texts[0] << '\n';
+    return make_int(static_cast<std::int32_t>(call.texts[0]->size() + 1));
+}
+
+const BuiltinInfo table[] = {
+    {"printf", 'i', "s.", &printf_builtin},
+    {"puts", 'i', "s", &puts_builtin},
+};
+
+}  // namespace
+
+std::span<const BuiltinInfo> printf_builtins() { return table; }
+
+}  // namespace glim::interp

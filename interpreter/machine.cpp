@@ -1,0 +1,60 @@
+#include "interpreter/machine.hpp"
+
+#include <string>
+
+#include "interpreter/run.hpp"
+
+namespace glim::interp {
+
+void throw_error(SourceRange range, std::string message, std::string hint) {
+    throw RuntimeError{range, std::move(message), std::move(hint)};
+}
+
+Machine::Machine(GlContext& gl_context, const RunOptions& run_options, DiagnosticSink& diagnostics,
+                 const SourceFile& source)
+    : max_steps(run_options.max_steps),
+      max_depth(run_options.max_call_depth),
+      max_cells(run_options.max_memory_cells),
+      gl(gl_context),
+      options(run_options),
+      sink(diagnostics),
+      file(source) {}
+
+void Machine::reserve_cells(std::uint64_t top, SourceRange where) {
+    if (top <= memory.size()) return;
+    if (top > max_cells)
+        throw_error(where, "out of memory: the program needs more than " + std::to_string(max_cells) + " cells",
+                    "the limit is RunOptions::max_memory_cells");
+    // Grow geometrically so deep call chains do not reallocate on every call.
+    std::uint64_t n = memory.size() < 1024 ? 1024 : memory.size() * 2;
+    while (n < top) n *= 2;
+    if (n > max_cells) n = max_cells;
+    memory.resize(n, Cell{Value{}, false});
+    mem = memory.data();
+}
+
+void Machine::gl_failed(const GlStatus& status, const char* function, SourceRange where) {
+    std::string message = std::string(gl_error_name(status.error)) + " in " + function;
+    if (!status.reason.empty()) message += ": " + std::string(status.reason);
+    if (options.gl_errors == GlErrorMode::warn) {
+        sink.warning(where, std::move(message));
+        gl.latch_error(status.error);
+        return;
+    }
+    throw_error(where, std::move(message));
+}
+
+void Machine::glu_failed(std::string message, SourceRange where) {
+    if (options.gl_errors == GlErrorMode::warn) {
+        sink.warning(where, std::move(message));
+        return;
+    }
+    throw_error(where, std::move(message));
+}
+
+void Machine::step_budget_exhausted(SourceRange where) {
+    throw_error(where, "step budget of " + std::to_string(max_steps) + " steps exhausted",
+                "an endless loop? raise the budget with --max-steps");
+}
+
+}  // namespace glim::interp

@@ -1,0 +1,400 @@
+// The resolved form a program runs as: a tree of expression and statement
+// nodes whose names are already slots, whose types are fixed and whose
+// conversions are explicit nodes. Evaluating one is a virtual call; it never
+// looks up a name, inspects a type tag or allocates.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "interpreter/machine.hpp"
+
+namespace glim::interp {
+
+struct Expr {
+    SourceRange range;
+    virtual ~Expr() = default;
+    virtual Value eval(Machine& m) const = 0;
+};
+
+/// A scalar object: evaluating it loads the value (an error if never written).
+struct LValue : Expr {
+    const std::string* name = nullptr;  // for messages; null for elements
+    virtual std::uint32_t address(Machine& m) const = 0;
+    Value eval(Machine& m) const final {
+        const Cell& c = m.mem[address(m)];
+        if (!c.init) uninitialized(m);
+        return c.v;
+    }
+    [[noreturn]] void uninitialized(Machine& m) const;
+};
+
+/// An array or what a pointer points to: evaluating it gives the pointer it decays to.
+struct Region : Expr {
+    virtual Ptr region(Machine& m) const = 0;
+    Value eval(Machine& m) const final {
+        Value v;
+        v.p = region(m);
+        return v;
+    }
+};
+
+enum class Flow : std::uint8_t { normal, break_, continue_, return_ };
+
+struct Stmt {
+    SourceRange range;
+    virtual ~Stmt() = default;
+    virtual Flow exec(Machine& m) const = 0;
+};
+
+/// Owns every node of a resolved program; nodes refer to each other by raw pointer.
+class NodeArena {
+  public:
+    template <class T, class... A>
+    T* make(A&&... a) {
+        auto p = std::make_unique<T>(std::forward<A>(a)...);
+        T* raw = p.get();
+        if constexpr (std::is_base_of_v<Expr, T>)
+            exprs_.push_back(std::move(p));
+        else
+            stmts_.push_back(std::move(p));
+        return raw;
+    }
+
+  private:
+    std::vector<std::unique_ptr<Expr>> exprs_;
+    std::vector<std::unique_ptr<Stmt>> stmts_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Typed access to a Value's fields.
+
+template <Rep R> struct RepTraits;
+template <> struct RepTraits<Rep::i32> { using T = std::int32_t; static T get(Value v) { return v.i; } static Value make(T x) { Value v{}; v.i = x; return v; } };
+template <> struct RepTraits<Rep::u32> { using T = std::uint32_t; static T get(Value v) { return v.u; } static Value make(T x) { Value v{}; v.u = x; return v; } };
+template <> struct RepTraits<Rep::i64> { using T = std::int64_t; static T get(Value v) { return v.l; } static Value make(T x) { Value v{}; v.l = x; return v; } };
+template <> struct RepTraits<Rep::u64> { using T = std::uint64_t; static T get(Value v) { return v.ul; } static Value make(T x) { Value v{}; v.ul = x; return v; } };
+template <> struct RepTraits<Rep::f32> { using T = float; static T get(Value v) { return v.f; } static Value make(T x) { Value v{}; v.f = x; return v; } };
+template <> struct RepTraits<Rep::f64> { using T = double; static T get(Value v) { return v.d; } static Value make(T x) { Value v{}; v.d = x; return v; } };
+
+inline Value make_int(std::int32_t x) { return RepTraits<Rep::i32>::make(x); }
+
+/// A value of kind `k` as a double, for messages and printf.
+double value_as_double(Value v, ScalarKind k);
+/// "3", "2.5", "4294967295": a value for messages.
+std::string value_text(Value v, ScalarKind k);
+
+// Function-pointer forms of the operations, for compound assignment, ++/-- and
+// constant folding, where one node serves every type.
+using ConvertFn = Value (*)(Value, Machine&, SourceRange);
+using BinaryFn = Value (*)(Value, Value, Machine&, SourceRange);
+
+/// C's conversion of a value of kind `from` to kind `to` (6.3.1); floating to
+/// integer out of range is an error instead of undefined behaviour.
+ConvertFn convert_fn(ScalarKind from, ScalarKind to);
+
+enum class ArithOp : std::uint8_t { add, sub, mul, div, mod, shl, shr, bit_and, bit_or, bit_xor, lt, gt, le, ge, eq, ne };
+/// The operation on two operands already converted to `rep` (for shifts: the
+/// left operand's rep; the right operand is then converted to i64 by the caller).
+BinaryFn binary_fn(ArithOp op, Rep rep);
+
+// ---------------------------------------------------------------------------------------------
+// Leaves
+
+struct Constant final : Expr {
+    Value value;
+    Value eval(Machine&) const override { return value; }
+};
+
+struct LocalVar final : LValue {
+    std::uint32_t slot = 0;
+    std::uint32_t address(Machine& m) const override { return m.fp + slot; }
+};
+
+struct GlobalVar final : LValue {
+    std::uint32_t addr = 0;
+    std::uint32_t address(Machine&) const override { return addr; }
+};
+
+struct LocalArray final : Region {
+    std::uint32_t slot = 0, len = 0;
+    Ptr region(Machine& m) const override { return {m.fp + slot, len}; }
+};
+
+struct GlobalArray final : Region {
+    std::uint32_t addr = 0, len = 0;
+    Ptr region(Machine&) const override { return {addr, len}; }
+};
+
+/// What a pointer variable points to: its value.
+struct PointerTarget final : Region {
+    const LValue* pointer = nullptr;
+    Ptr region(Machine& m) const override { return pointer->eval(m).p; }
+};
+
+/// a[i] where a[i] is itself an array (a row of a 2-D array, or of a pointer to rows).
+struct IndexRow final : Region {
+    const Region* base = nullptr;
+    const Expr* index = nullptr;  // converted to i64
+    std::uint32_t stride = 1;     // scalars per row
+    Ptr region(Machine& m) const override;
+};
+
+/// a[i] where a[i] is a scalar.
+struct IndexElement final : LValue {
+    const Region* base = nullptr;
+    const Expr* index = nullptr;  // converted to i64
+    std::uint32_t address(Machine& m) const override;
+};
+
+/// &x: a pointer to one scalar.
+struct AddressOf final : Region {
+    const LValue* target = nullptr;
+    Ptr region(Machine& m) const override { return {target->address(m), 1}; }
+};
+
+/// &a[i]: a pointer into an array, which may index up to the array's end.
+struct AddressOfElement final : Region {
+    const IndexElement* element = nullptr;
+    Ptr region(Machine& m) const override;
+};
+
+[[noreturn]] void index_out_of_bounds(SourceRange where, std::int64_t index, std::uint64_t count);
+
+// ---------------------------------------------------------------------------------------------
+// Operators
+
+/// Any conversion, by function pointer (the conversion table has 60 entries).
+struct ConvertNode final : Expr {
+    const Expr* operand = nullptr;
+    ConvertFn fn = nullptr;
+    Value eval(Machine& m) const override { return fn(operand->eval(m), m, range); }
+};
+
+struct BinaryNode final : Expr {
+    const Expr* lhs = nullptr;
+    const Expr* rhs = nullptr;
+    BinaryFn fn = nullptr;
+    Value eval(Machine& m) const override {
+        Value a = lhs->eval(m);
+        Value b = rhs->eval(m);
+        return fn(a, b, m, range);
+    }
+};
+
+/// 0 or 1 (as int) from a value of some rep: C's "compares unequal to 0".
+template <Rep R>
+struct Truth final : Expr {
+    const Expr* operand = nullptr;
+    Value eval(Machine& m) const override { return make_int(RepTraits<R>::get(operand->eval(m)) != 0); }
+};
+
+struct LogicalNot final : Expr {
+    const Expr* operand = nullptr;  // a Truth node
+    Value eval(Machine& m) const override { return make_int(operand->eval(m).i == 0); }
+};
+
+struct LogicalAnd final : Expr {
+    const Expr* lhs = nullptr;  // Truth nodes
+    const Expr* rhs = nullptr;
+    Value eval(Machine& m) const override { return make_int(lhs->eval(m).i && rhs->eval(m).i); }
+};
+
+struct LogicalOr final : Expr {
+    const Expr* lhs = nullptr;
+    const Expr* rhs = nullptr;
+    Value eval(Machine& m) const override { return make_int(lhs->eval(m).i || rhs->eval(m).i); }
+};
+
+struct Conditional final : Expr {
+    const Expr* cond = nullptr;  // a Truth node
+    const Expr* then_expr = nullptr;
+    const Expr* else_expr = nullptr;
+    Value eval(Machine& m) const override { return cond->eval(m).i ? then_expr->eval(m) : else_expr->eval(m); }
+};
+
+struct Comma final : Expr {
+    const Expr* lhs = nullptr;
+    const Expr* rhs = nullptr;
+    Value eval(Machine& m) const override {
+        lhs->eval(m);
+        return rhs->eval(m);
+    }
+};
+
+/// -x, ~x on a promoted operand.
+struct UnaryNode final : Expr {
+    const Expr* operand = nullptr;
+    ConvertFn fn = nullptr;
+    Value eval(Machine& m) const override { return fn(operand->eval(m), m, range); }
+};
+ConvertFn negate_fn(Rep rep);
+ConvertFn bit_not_fn(Rep rep);
+
+/// x = v (v already converted to x's kind).
+struct Assign final : Expr {
+    const LValue* target = nullptr;
+    const Expr* value = nullptr;
+    Value eval(Machine& m) const override {
+        std::uint32_t a = target->address(m);
+        Value v = value->eval(m);
+        m.mem[a] = {v, true};
+        return v;
+    }
+};
+
+/// Pointer assignment p = q: the same shape as Assign, with a Region on the right.
+struct AssignPointer final : Expr {
+    const LValue* target = nullptr;
+    const Region* value = nullptr;
+    Value eval(Machine& m) const override {
+        std::uint32_t a = target->address(m);
+        Value v = value->eval(m);
+        m.mem[a] = {v, true};
+        return v;
+    }
+};
+
+/// x op= v, ++x, x++, --x, x--: x is evaluated once; the arithmetic happens in
+/// the common type and the result converts back to x's kind.
+struct CompoundAssign final : Expr {
+    const LValue* target = nullptr;
+    const Expr* value = nullptr;  // already in the operation's rep (or i64 for shifts)
+    ConvertFn to_common = nullptr;
+    BinaryFn op = nullptr;
+    ConvertFn to_target = nullptr;
+    bool yields_old = false;  // postfix ++/--
+    Value eval(Machine& m) const override;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Calls
+
+struct UserCall final : Expr {
+    const Function* function = nullptr;
+    std::vector<const Expr*> args;  // converted to the parameter types
+    Value eval(Machine& m) const override;
+};
+
+/// Calls a user function with arguments already evaluated (glutMainLoop's callbacks).
+Value call_function(Machine& m, const Function& f, const Value* args, std::size_t count, SourceRange where);
+
+struct BuiltinCall;
+using BuiltinFn = Value (*)(Machine& m, const Value* args, const BuiltinCall& call);
+
+struct BuiltinCall final : Expr {
+    BuiltinFn fn = nullptr;
+    const char* name = nullptr;
+    SourceLoc loc;  // of the call, for GlContext::set_source_position
+    std::vector<const Expr*> args;
+    std::vector<ScalarKind> arg_kinds;  // each argument's kind as passed (printf needs them)
+    std::vector<const std::string*> texts;  // string literal arguments by position (else null)
+    std::int32_t function_arg = -1;     // index into the resolved functions (glutDisplayFunc)
+    Value eval(Machine& m) const override;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Statements
+
+struct ExprStmt final : Stmt {
+    const Expr* expr = nullptr;
+    Flow exec(Machine& m) const override {
+        expr->eval(m);
+        return Flow::normal;
+    }
+};
+
+struct Block final : Stmt {
+    std::vector<const Stmt*> body;
+    Flow exec(Machine& m) const override {
+        for (const Stmt* s : body) {
+            m.tick(s->range);
+            Flow f = s->exec(m);
+            if (f != Flow::normal) return f;
+        }
+        return Flow::normal;
+    }
+};
+
+struct If final : Stmt {
+    const Expr* cond = nullptr;  // Truth
+    const Stmt* then_branch = nullptr;
+    const Stmt* else_branch = nullptr;
+    Flow exec(Machine& m) const override {
+        if (cond->eval(m).i) return then_branch->exec(m);
+        if (else_branch) return else_branch->exec(m);
+        return Flow::normal;
+    }
+};
+
+/// for, while and do-while: init; [cond]; body; step.
+struct Loop final : Stmt {
+    const Stmt* init = nullptr;
+    const Expr* cond = nullptr;  // Truth, or null
+    const Stmt* body = nullptr;
+    const Expr* step = nullptr;
+    bool test_first = true;  // false for do-while
+    Flow exec(Machine& m) const override;
+};
+
+struct Jump final : Stmt {
+    Flow flow = Flow::break_;
+    Flow exec(Machine&) const override { return flow; }
+};
+
+struct Return final : Stmt {
+    const Expr* value = nullptr;  // converted to the return type, or null
+    Flow exec(Machine& m) const override {
+        if (value) m.ret = value->eval(m);
+        return Flow::return_;
+    }
+};
+
+/// Marks cells [slot, slot+len) of the frame unwritten: a declaration without
+/// initializer, executed again on every pass (the object's value is indeterminate).
+struct ClearLocal final : Stmt {
+    std::uint32_t slot = 0, len = 0;
+    Flow exec(Machine& m) const override {
+        for (std::uint32_t i = 0; i < len; ++i) m.mem[m.fp + slot + i].init = false;
+        return Flow::normal;
+    }
+};
+
+/// Writes initial values into cells of an object: `base + offsets[i] = values[i]`,
+/// the rest of [base, base+len) zero (C's partial initializers).
+struct InitObject final : Stmt {
+    bool local = true;
+    std::uint32_t base = 0, len = 0;
+    std::vector<std::uint32_t> offsets;
+    std::vector<const Expr*> values;  // converted to the element kind
+    Value zero{};                     // all bits zero: 0 and +0.0 alike
+    Flow exec(Machine& m) const override;
+};
+
+/// A scalar (or pointer) object's initializer: `float t = i * 0.5f;`.
+struct InitScalar final : Stmt {
+    bool local = true;
+    std::uint32_t addr = 0;
+    const Expr* value = nullptr;  // converted to the object's kind
+    Flow exec(Machine& m) const override {
+        Value v = value->eval(m);
+        m.mem[local ? m.fp + addr : addr] = {v, true};
+        return Flow::normal;
+    }
+};
+
+struct Sequence final : Stmt {
+    std::vector<const Stmt*> body;
+    Flow exec(Machine& m) const override {
+        for (const Stmt* s : body) s->exec(m);
+        return Flow::normal;
+    }
+};
+
+struct Nop final : Stmt {
+    Flow exec(Machine&) const override { return Flow::normal; }
+};
+
+}  // namespace glim::interp

@@ -1,0 +1,1550 @@
+#include "interpreter/resolver.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "interpreter/builtins.hpp"
+
+namespace glim::interp {
+
+namespace {
+
+namespace x3 = boost::spirit::x3;
+
+/// What kind of node an expression resolved to.
+enum class Cat : std::uint8_t {
+    rvalue,    // node evaluates to a value of `type`
+    lvalue,    // node is an LValue (a scalar, pointer or handle object)
+    region,    // node is a Region (an array, or a computed pointer)
+    string,    // a string literal: no node
+    function,  // a user function's name: no node
+};
+
+struct RExpr {
+    const Expr* node = nullptr;
+    Type type;
+    Cat cat = Cat::rvalue;
+    bool constant = false;
+    const std::string* text = nullptr;
+    int function = -1;
+    SourceRange range;
+};
+
+struct Symbol {
+    bool global = false;
+    Type type;
+    std::uint32_t slot = 0;
+    const std::string* name = nullptr;
+};
+
+ScalarKind kind_of_ast(ast::Scalar s) {
+    switch (s) {
+        case ast::Scalar::char_:
+        case ast::Scalar::schar: return ScalarKind::i8;
+        case ast::Scalar::uchar: return ScalarKind::u8;
+        case ast::Scalar::short_: return ScalarKind::i16;
+        case ast::Scalar::ushort: return ScalarKind::u16;
+        case ast::Scalar::int_: return ScalarKind::i32;
+        case ast::Scalar::uint_: return ScalarKind::u32;
+        case ast::Scalar::long_:
+        case ast::Scalar::longlong: return ScalarKind::i64;
+        case ast::Scalar::ulong:
+        case ast::Scalar::ulonglong: return ScalarKind::u64;
+        case ast::Scalar::float_: return ScalarKind::f32;
+        case ast::Scalar::double_: return ScalarKind::f64;
+        default: return ScalarKind::i32;
+    }
+}
+
+std::uint64_t scalar_size(ScalarKind k) {
+    switch (k) {
+        case ScalarKind::i8:
+        case ScalarKind::u8: return 1;
+        case ScalarKind::i16:
+        case ScalarKind::u16: return 2;
+        case ScalarKind::i32:
+        case ScalarKind::u32:
+        case ScalarKind::f32: return 4;
+        default: return 8;
+    }
+}
+
+/// The C type a builtin parameter character stands for, as a glim Type.
+Type builtin_param_as_type(char c) {
+    switch (c) {
+        case 'f': return Type::scalar(ScalarKind::f32);
+        case 'd': return Type::scalar(ScalarKind::f64);
+        case 'i': return Type::scalar(ScalarKind::i32);
+        case 'u':
+        case 'e': return Type::scalar(ScalarKind::u32);
+        case 'b': return Type::scalar(ScalarKind::u8);
+        case 'F': return Type::pointer(ScalarKind::f32, 0, true);
+        case 'D': return Type::pointer(ScalarKind::f64, 0, true);
+        case 'I': return Type::pointer(ScalarKind::i32, 0, true);
+        case 'B': return Type::pointer(ScalarKind::u8, 0, true);
+        case 'G': return Type::pointer(ScalarKind::f32);
+        case 'W': return Type::pointer(ScalarKind::f64);
+        case 'H': return Type::pointer(ScalarKind::i32);
+        case 'K': return Type::pointer(ScalarKind::u8);
+        case 'q': return Type::opaque(Type::Shape::quadric);
+        case 'v': return Type::opaque(Type::Shape::argv);
+        default: return Type::void_type();
+    }
+}
+
+Type builtin_return_type(char c) {
+    if (c == 'v') return Type::void_type();
+    return builtin_param_as_type(c);
+}
+
+class Resolver {
+  public:
+    Resolver(const RunOptions& options, Machine& m, DiagnosticSink& sink, ResolvedProgram& out)
+        : options_(options), m_(m), sink_(sink), out_(out), arena_(out.arena) {
+        scopes_.emplace_back();
+    }
+
+    bool run(const ast::Program& program);
+
+  private:
+    const RunOptions& options_;
+    Machine& m_;
+    DiagnosticSink& sink_;
+    ResolvedProgram& out_;
+    NodeArena& arena_;
+    bool failed_ = false;
+
+    std::vector<std::unordered_map<std::string, Symbol>> scopes_;  // [0]: globals
+    std::unordered_map<std::string, const ast::Define*> defines_;
+    std::unordered_set<std::string> active_defines_;
+    std::unordered_map<std::string, int> function_index_;
+
+    // The function (or the top-level script) whose body is being resolved.
+    Function* function_ = nullptr;
+    std::uint32_t* frame_ = nullptr;
+    int loop_depth_ = 0;
+
+    void report(const RuntimeError& e) {
+        sink_.error(e.range, e.message, e.hint);
+        failed_ = true;
+    }
+
+    // --- declarations ---------------------------------------------------------------
+    void declare_functions(const ast::Program& program);
+    Function* signature(const ast::FunctionDef& def);
+    void resolve_function(const ast::FunctionDef& def);
+    Type object_type(const ast::TypeSpec& spec, std::uint8_t pointer_depth,
+                     const std::vector<std::optional<ast::Expression>>& sizes, const ast::Initializer* init,
+                     SourceRange where);
+    Type param_type(const ast::Param& p);
+    std::uint32_t array_dimension(const ast::Expression& e);
+    const Stmt* declaration(const ast::Declaration& d, bool global);
+    const Stmt* declarator(const ast::TypeSpec& spec, const ast::Declarator& d, bool global);
+    void check_redefinition(const std::string& name, SourceRange where);
+    void flatten_init(const ast::InitList& list, const Type& t, std::vector<std::uint32_t>& offsets,
+                      std::vector<const ast::Expression*>& exprs);
+
+    // --- statements -----------------------------------------------------------------
+    const Stmt* statement(const ast::Statement& s);
+    const Stmt* guarded(const ast::Statement& s);
+    const Stmt* block(const ast::Block& b, bool new_scope);
+    const Stmt* substatement(const ast::Statement& s);
+    RExpr scalar_or_void(const ast::Expression& e);
+
+    // --- expressions ----------------------------------------------------------------
+    RExpr expr(const ast::Expression& e);
+    RExpr scalar_expr(const ast::Expression& e, const char* what);
+    RExpr identifier(const ast::Identifier& id);
+    RExpr unary(const ast::Unary& u);
+    RExpr cast(const ast::Cast& c);
+    RExpr binary(const ast::Binary& b);
+    RExpr conditional(const ast::Conditional& c);
+    RExpr assign(const ast::Assign& a);
+    RExpr call(const ast::Call& c);
+    RExpr builtin_call(const ast::Call& c, const BuiltinInfo& b);
+    RExpr index(const ast::Index& ix);
+    RExpr element(const RExpr& base, const RExpr& idx, SourceRange where);
+    RExpr size_of(const ast::SizeOf& s);
+
+    const Expr* convert(const RExpr& e, ScalarKind to);
+    const Expr* convert_for(const RExpr& e, const Type& to, const char* context, SourceRange where);
+    const Region* as_region(const RExpr& e);
+    const Expr* truth(const RExpr& e);
+    const Expr* fold(const Expr* node);
+    RExpr constant(Value v, ScalarKind k, SourceRange r);
+    RExpr arith(ArithOp op, const RExpr& l, const RExpr& r, SourceRange where, SourceRange op_range,
+                const char* spelling);
+    void check_printf(const BuiltinCall& call, const ast::Call& c, const std::vector<RExpr>& args);
+    [[noreturn]] void undeclared(const std::string& name, SourceRange where);
+
+    template <class T>
+    T* make(SourceRange r) {
+        T* n = arena_.make<T>();
+        n->range = r;
+        return n;
+    }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Helpers
+
+const Expr* Resolver::fold(const Expr* node) {
+    auto* c = make<Constant>(node->range);
+    c->value = node->eval(m_);
+    return c;
+}
+
+RExpr Resolver::constant(Value v, ScalarKind k, SourceRange r) {
+    auto* c = make<Constant>(r);
+    c->value = v;
+    RExpr e;
+    e.node = c;
+    e.type = Type::scalar(k);
+    e.constant = true;
+    e.range = r;
+    return e;
+}
+
+const Expr* Resolver::convert(const RExpr& e, ScalarKind to) {
+    ScalarKind from = e.type.elem;
+    if (from == to) return e.node;
+    // A wider kind with the same register form needs no work (char -> int); a
+    // narrower one must truncate (int -> char).
+    if (rep_of(from) == rep_of(to) && kind_of(rep_of(to)) == to) return e.node;
+    auto* n = make<ConvertNode>(e.range);
+    n->operand = e.node;
+    n->fn = convert_fn(from, to);
+    if (e.constant) return fold(n);
+    return n;
+}
+
+const Expr* Resolver::truth(const RExpr& e) {
+    if (!e.type.is_scalar())
+        throw_error(e.range, "value of type '" + type_name(e.type) + "' used where a number is required");
+    Expr* n = nullptr;
+    switch (rep_of(e.type.elem)) {
+        case Rep::i32: { auto* t = make<Truth<Rep::i32>>(e.range); t->operand = e.node; n = t; break; }
+        case Rep::u32: { auto* t = make<Truth<Rep::u32>>(e.range); t->operand = e.node; n = t; break; }
+        case Rep::i64: { auto* t = make<Truth<Rep::i64>>(e.range); t->operand = e.node; n = t; break; }
+        case Rep::u64: { auto* t = make<Truth<Rep::u64>>(e.range); t->operand = e.node; n = t; break; }
+        case Rep::f32: { auto* t = make<Truth<Rep::f32>>(e.range); t->operand = e.node; n = t; break; }
+        case Rep::f64: { auto* t = make<Truth<Rep::f64>>(e.range); t->operand = e.node; n = t; break; }
+    }
+    if (e.constant) return fold(n);
+    return n;
+}
+
+const Region* Resolver::as_region(const RExpr& e) {
+    if (e.cat == Cat::region) return static_cast<const Region*>(e.node);
+    // A pointer object: what it points to is its value.
+    auto* t = make<PointerTarget>(e.range);
+    t->pointer = static_cast<const LValue*>(e.node);
+    return t;
+}
+
+/// Whether a value of type `from` may initialise a pointer of type `to` (C's
+/// assignment rules for pointers: same element type and row length, and no const dropped).
+bool pointer_compatible(const Type& from, const Type& to) {
+    if (!from.is_indexable() || !to.is_pointer()) return false;
+    if (from.elem != to.elem) return false;
+    std::uint32_t from_row = from.is_array() ? (from.rank == 2 ? from.dims[1] : 0) : from.row;
+    if (from_row != to.row) return false;
+    if (from.is_const && !to.is_const) return false;
+    return true;
+}
+
+/// Implicit conversion as for assignment, initialisation, argument passing and return.
+const Expr* Resolver::convert_for(const RExpr& e, const Type& to, const char* context, SourceRange where) {
+    if (to.is_scalar()) {
+        if (!e.type.is_scalar())
+            throw_error(e.range, std::string(context) + " '" + type_name(to) + "' from incompatible type '" +
+                                     type_name(e.type) + "'");
+        return convert(e, to.elem);
+    }
+    if (to.is_pointer()) {
+        if (!pointer_compatible(e.type, to)) {
+            std::string hint;
+            if (e.type.is_indexable() && e.type.is_const && !to.is_const && e.type.elem == to.elem)
+                hint = "the argument is const; declare the parameter 'const' too";
+            throw_error(e.range, std::string(context) + " '" + type_name(to) + "' from incompatible type '" +
+                                     type_name(e.type) + "'",
+                        hint);
+        }
+        return as_region(e);
+    }
+    if (to.shape == Type::Shape::quadric) {
+        if (e.type.shape != Type::Shape::quadric)
+            throw_error(e.range, std::string(context) + " 'GLUquadric *' from incompatible type '" +
+                                     type_name(e.type) + "'");
+        return e.node;
+    }
+    if (to.shape == Type::Shape::argv) {
+        if (e.type.shape != Type::Shape::argv)
+            throw_error(e.range, std::string(context) + " 'char **' from incompatible type '" + type_name(e.type) + "'");
+        return e.node;
+    }
+    throw_error(where, std::string(context) + " '" + type_name(to) + "' is not supported");
+}
+
+void Resolver::undeclared(const std::string& name, SourceRange where) {
+    NearestName nearest(name);
+    for (const auto& scope : scopes_)
+        for (const auto& [n, s] : scope) nearest.consider(n);
+    for (const auto& [n, d] : defines_) nearest.consider(n);
+    for (const auto& [n, i] : function_index_) nearest.consider(n);
+    for (std::string_view n : all_constant_names()) nearest.consider(n);
+    for (const BuiltinInfo* b : all_builtins()) nearest.consider(b->name);
+    std::string hint;
+    if (auto best = nearest.best()) hint = "did you mean " + *best + "?";
+    throw_error(where, "use of undeclared identifier '" + name + "'", hint);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Types and declarations
+
+std::uint32_t Resolver::array_dimension(const ast::Expression& e) {
+    RExpr r = expr(e);
+    if (!r.type.is_scalar() || !is_integer(r.type.elem) || !r.constant)
+        throw_error(r.range, "array size must be an integer constant expression");
+    Value v = static_cast<const Constant*>(convert(r, ScalarKind::i64))->value;
+    if (v.l <= 0) throw_error(r.range, "array size must be positive, got " + std::to_string(v.l));
+    if (static_cast<std::uint64_t>(v.l) > options_.max_array_elements)
+        throw_error(r.range, "array size " + std::to_string(v.l) + " exceeds the limit of " +
+                                 std::to_string(options_.max_array_elements) + " elements");
+    return static_cast<std::uint32_t>(v.l);
+}
+
+/// Rows a braced initializer fills in an array of rows of `cols` (C's brace elision).
+std::uint64_t initializer_rows(const ast::InitList& list, std::uint32_t cols) {
+    std::uint64_t pos = 0;
+    for (const ast::Initializer& item : list.items) {
+        if (item.get().which() == 1) {
+            pos = (pos + cols - 1) / cols * cols + cols;
+        } else {
+            ++pos;
+        }
+    }
+    return (pos + cols - 1) / cols;
+}
+
+Type Resolver::object_type(const ast::TypeSpec& spec, std::uint8_t pointer_depth,
+                           const std::vector<std::optional<ast::Expression>>& sizes, const ast::Initializer* init,
+                           SourceRange where) {
+    if (spec.scalar == ast::Scalar::quadric) {
+        if (pointer_depth != 1 || !sizes.empty())
+            throw_error(where, "GLUquadric objects exist only behind a pointer: declare 'GLUquadric *q'");
+        return Type::opaque(Type::Shape::quadric);
+    }
+    if (spec.scalar == ast::Scalar::void_) throw_error(where, "variable has incomplete type 'void'");
+    ScalarKind k = kind_of_ast(spec.scalar);
+    if (pointer_depth > 1) throw_error(where, "pointers to pointers are not supported");
+    if (pointer_depth == 1) {
+        if (!sizes.empty()) throw_error(where, "arrays of pointers are not supported");
+        return Type::pointer(k, 0, spec.is_const);
+    }
+    if (sizes.empty()) return Type::scalar(k, spec.is_const);
+    if (sizes.size() > 2) throw_error(where, "arrays of more than 2 dimensions are not supported");
+    Type t;
+    t.shape = Type::Shape::array;
+    t.elem = k;
+    t.is_const = spec.is_const;
+    t.rank = static_cast<std::uint8_t>(sizes.size());
+    for (std::size_t i = 1; i < sizes.size(); ++i) {
+        if (!sizes[i]) throw_error(where, "only the first array dimension may be left out");
+        t.dims[i] = array_dimension(*sizes[i]);
+    }
+    if (sizes[0]) {
+        t.dims[0] = array_dimension(*sizes[0]);
+    } else {
+        const ast::InitList* list = nullptr;
+        if (init && init->get().which() == 1) list = &ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(init->get()));
+        if (!list) throw_error(where, "array size missing: give a size or an initializer list");
+        std::uint64_t n = t.rank == 1 ? list->items.size() : initializer_rows(*list, t.dims[1]);
+        if (n == 0) throw_error(where, "zero-size arrays are not allowed");
+        if (n > options_.max_array_elements)
+            throw_error(where, "array size " + std::to_string(n) + " exceeds the limit of " +
+                                   std::to_string(options_.max_array_elements) + " elements");
+        t.dims[0] = static_cast<std::uint32_t>(n);
+    }
+    if (t.cell_count() > options_.max_array_elements)
+        throw_error(where, "array size " + std::to_string(t.cell_count()) + " exceeds the limit of " +
+                               std::to_string(options_.max_array_elements) + " elements");
+    return t;
+}
+
+Type Resolver::param_type(const ast::Param& p) {
+    const ast::TypeSpec& spec = p.type;
+    if (spec.scalar == ast::Scalar::quadric) {
+        if (p.pointer_depth != 1 || !p.array_sizes.empty())
+            throw_error(p.range, "GLUquadric parameters must be 'GLUquadric *'");
+        return Type::opaque(Type::Shape::quadric);
+    }
+    if (spec.scalar == ast::Scalar::void_) throw_error(p.range, "parameter has incomplete type 'void'");
+    ScalarKind k = kind_of_ast(spec.scalar);
+    const int depth = p.pointer_depth + static_cast<int>(p.array_sizes.size() > 0 && p.pointer_depth > 0 ? 1 : 0);
+    // char **argv and char *argv[] are main's argument vector.
+    if (k == ScalarKind::i8 && depth == 2) return Type::opaque(Type::Shape::argv);
+    if (p.pointer_depth > 1 || (p.pointer_depth == 1 && !p.array_sizes.empty()))
+        throw_error(p.range, "pointers to pointers are not supported");
+    if (p.pointer_depth == 1) return Type::pointer(k, 0, spec.is_const);
+    if (p.array_sizes.empty()) return Type::scalar(k, spec.is_const);
+    if (p.array_sizes.size() > 2) throw_error(p.range, "arrays of more than 2 dimensions are not supported");
+    // An array parameter is a pointer to its first element (C99 6.7.5.3).
+    std::uint32_t row = 0;
+    if (p.array_sizes.size() == 2) {
+        if (!p.array_sizes[1]) throw_error(p.range, "only the first array dimension may be left out");
+        row = array_dimension(*p.array_sizes[1]);
+    }
+    if (p.array_sizes[0]) array_dimension(*p.array_sizes[0]);  // checked, then decays
+    return Type::pointer(k, row, spec.is_const);
+}
+
+Function* Resolver::signature(const ast::FunctionDef& def) {
+    auto f = std::make_unique<Function>();
+    f->name = def.name.name;
+    f->range = def.name.range;
+    const ast::TypeSpec& rt = def.return_type;
+    if (def.return_pointer_depth > 0) throw_error(def.name.range, "functions returning pointers are not supported");
+    if (rt.scalar == ast::Scalar::quadric) throw_error(def.name.range, "functions returning GLUquadric are not supported");
+    f->return_type = rt.scalar == ast::Scalar::void_ ? Type::void_type() : Type::scalar(kind_of_ast(rt.scalar));
+    for (const ast::Param& p : def.params) f->params.push_back(param_type(p));
+    f->is_main = f->name == "main";
+    if (def.body) f->end_range = {def.body->range.end - 1, def.body->range.end};
+    return f.release();
+}
+
+bool same_signature(const Function& a, const Function& b) {
+    if (a.params.size() != b.params.size()) return false;
+    if (type_name(a.return_type) != type_name(b.return_type)) return false;
+    for (std::size_t i = 0; i < a.params.size(); ++i) {
+        Type x = a.params[i], y = b.params[i];
+        x.is_const = y.is_const = false;  // top-level qualifiers do not change a function's type
+        if (a.params[i].is_pointer()) x.is_const = a.params[i].is_const;
+        if (b.params[i].is_pointer()) y.is_const = b.params[i].is_const;
+        if (type_name(x) != type_name(y)) return false;
+    }
+    return true;
+}
+
+void Resolver::declare_functions(const ast::Program& program) {
+    for (const ast::TopLevel& item : program.items) {
+        if (item.get().which() != 0) continue;
+        const auto& def = boost::get<ast::FunctionDef>(item.get());
+        try {
+            std::unique_ptr<Function> f(signature(def));
+            if (find_builtin(f->name))
+                throw_error(def.name.range, "redefinition of builtin function '" + f->name + "'");
+            auto it = function_index_.find(f->name);
+            if (it == function_index_.end()) {
+                f->defined = def.body.has_value();
+                function_index_[f->name] = static_cast<int>(out_.functions.size());
+                out_.functions.push_back(std::move(f));
+                continue;
+            }
+            Function& prev = *out_.functions[it->second];
+            if (!same_signature(prev, *f))
+                throw_error(def.name.range, "conflicting types for '" + f->name + "'",
+                            "the other declaration is at line " + std::to_string(m_.file.loc_of(prev.range.begin).line));
+            if (def.body) {
+                if (prev.defined) throw_error(def.name.range, "redefinition of '" + f->name + "'");
+                prev.defined = true;
+                prev.range = f->range;
+                prev.end_range = f->end_range;
+                prev.params = f->params;  // the definition's parameter names and qualifiers win
+            }
+        } catch (const RuntimeError& e) {
+            report(e);
+        }
+    }
+}
+
+void Resolver::check_redefinition(const std::string& name, SourceRange where) {
+    if (scopes_.back().count(name)) throw_error(where, "redefinition of '" + name + "'");
+    if (scopes_.size() == 1 && function_index_.count(name))
+        throw_error(where, "redefinition of '" + name + "' as a different kind of symbol");
+}
+
+void Resolver::flatten_init(const ast::InitList& list, const Type& t, std::vector<std::uint32_t>& offsets,
+                            std::vector<const ast::Expression*>& exprs) {
+    auto scalar_item = [&](const ast::Initializer& item) -> const ast::Expression* {
+        if (item.get().which() == 0) return &boost::get<ast::Expression>(item.get());
+        const auto& inner = ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(item.get()));
+        if (inner.items.size() != 1 || inner.items[0].get().which() != 0)
+            throw_error(inner.range, "braces around a scalar initializer must hold exactly one value");
+        return &boost::get<ast::Expression>(inner.items[0].get());
+    };
+    if (t.rank == 1) {
+        for (std::size_t i = 0; i < list.items.size(); ++i) {
+            if (i >= t.dims[0]) throw_error(list.range, "excess elements in array initializer");
+            offsets.push_back(static_cast<std::uint32_t>(i));
+            exprs.push_back(scalar_item(list.items[i]));
+        }
+        return;
+    }
+    const std::uint64_t rows = t.dims[0], cols = t.dims[1];
+    std::uint64_t pos = 0;
+    for (const ast::Initializer& item : list.items) {
+        if (item.get().which() == 1) {
+            const auto& row = ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(item.get()));
+            std::uint64_t r = (pos + cols - 1) / cols;
+            if (r >= rows) throw_error(row.range, "excess elements in array initializer");
+            if (row.items.size() > cols) throw_error(row.range, "excess elements in array initializer");
+            for (std::size_t j = 0; j < row.items.size(); ++j) {
+                offsets.push_back(static_cast<std::uint32_t>(r * cols + j));
+                exprs.push_back(scalar_item(row.items[j]));
+            }
+            pos = (r + 1) * cols;
+        } else {
+            if (pos >= rows * cols) throw_error(list.range, "excess elements in array initializer");
+            offsets.push_back(static_cast<std::uint32_t>(pos++));
+            exprs.push_back(&boost::get<ast::Expression>(item.get()));
+        }
+    }
+}
+
+const Stmt* Resolver::declarator(const ast::TypeSpec& spec, const ast::Declarator& d, bool global) {
+    const ast::Initializer* init = d.init ? &*d.init : nullptr;
+    Type t = object_type(spec, d.pointer_depth, d.array_sizes, init, d.name_range);
+    check_redefinition(d.name, d.name_range);
+    const bool is_static = spec.is_static && !global;
+    const bool in_global_memory = global || is_static;
+    const std::uint64_t cells = t.cell_count();
+    std::uint32_t slot;
+    if (in_global_memory) {
+        if (out_.global_cells + cells > options_.max_memory_cells)
+            throw_error(d.name_range, "out of memory: globals exceed " + std::to_string(options_.max_memory_cells) + " cells");
+        slot = out_.global_cells;
+        out_.global_cells += static_cast<std::uint32_t>(cells);
+    } else {
+        if (*frame_ + cells > options_.max_memory_cells)
+            throw_error(d.name_range, "out of memory: locals exceed " + std::to_string(options_.max_memory_cells) + " cells");
+        slot = *frame_;
+        *frame_ += static_cast<std::uint32_t>(cells);
+    }
+    // The name is in scope from its declarator on (C99 6.2.1), so `int x = x;` reads
+    // the new, unwritten x, as in C.
+    scopes_.back()[d.name] = Symbol{in_global_memory, t, slot, &d.name};
+
+    const bool local = !in_global_memory;
+    if (t.is_array()) {
+        auto* s = make<InitObject>(d.range);
+        s->local = local;
+        s->base = slot;
+        s->len = static_cast<std::uint32_t>(cells);
+        if (!init) {
+            if (in_global_memory) return s;  // static storage starts zeroed
+            auto* c = make<ClearLocal>(d.range);
+            c->slot = slot;
+            c->len = static_cast<std::uint32_t>(cells);
+            return c;
+        }
+        if (init->get().which() != 1) throw_error(d.range, "array initializer must be an initializer list");
+        const auto& list = ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(init->get()));
+        std::vector<const ast::Expression*> exprs;
+        flatten_init(list, t, s->offsets, exprs);
+        Type elem = Type::scalar(t.elem);
+        for (const ast::Expression* e : exprs) {
+            RExpr r = expr(*e);
+            if (is_static && !r.constant) throw_error(r.range, "initializer of a static variable must be constant");
+            s->values.push_back(convert_for(r, elem, "initializing", r.range));
+        }
+        return s;
+    }
+    // Scalars, pointers and handles: one cell.
+    if (!init) {
+        if (in_global_memory) {
+            // A null pointer or handle: reading it is an error until assigned.
+            if (t.is_pointer() || t.shape == Type::Shape::quadric) return make<Nop>(d.range);
+            auto* s = make<InitObject>(d.range);
+            s->local = false;
+            s->base = slot;
+            s->len = 1;
+            return s;
+        }
+        auto* c = make<ClearLocal>(d.range);
+        c->slot = slot;
+        c->len = 1;
+        return c;
+    }
+    const ast::Expression* e = nullptr;
+    if (init->get().which() == 0) {
+        e = &boost::get<ast::Expression>(init->get());
+    } else {
+        const auto& list = ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(init->get()));
+        if (list.items.size() != 1 || list.items[0].get().which() != 0)
+            throw_error(list.range, "scalar initializer must be a single value");
+        e = &boost::get<ast::Expression>(list.items[0].get());
+    }
+    RExpr r = expr(*e);
+    if (is_static && !r.constant) throw_error(r.range, "initializer of a static variable must be constant");
+    auto* s = make<InitScalar>(d.range);
+    s->local = local;
+    s->addr = slot;
+    s->value = convert_for(r, t, "initializing", r.range);
+    return s;
+}
+
+const Stmt* Resolver::declaration(const ast::Declaration& d, bool global) {
+    auto* seq = make<Sequence>(d.range);
+    for (const ast::Declarator& dd : d.declarators) {
+        const Stmt* s = declarator(d.type, dd, global);
+        if (d.type.is_static && !global) {
+            // A static local is initialised once, before the program starts.
+            out_.prelude.push_back({s, true});
+            continue;
+        }
+        seq->body.push_back(s);
+    }
+    return seq;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Statements
+
+const Stmt* Resolver::guarded(const ast::Statement& s) {
+    // Panic mode: one error per statement, then carry on with the next one.
+    try {
+        return statement(s);
+    } catch (const RuntimeError& e) {
+        report(e);
+        return make<Nop>(ast::range_of(s));
+    }
+}
+
+const Stmt* Resolver::block(const ast::Block& b, bool new_scope) {
+    if (new_scope) scopes_.emplace_back();
+    auto* blk = make<Block>(b.range);
+    for (const ast::Statement& s : b.statements) blk->body.push_back(guarded(s));
+    if (new_scope) scopes_.pop_back();
+    return blk;
+}
+
+const Stmt* Resolver::statement(const ast::Statement& st) {
+    struct Visitor {
+        Resolver& r;
+        const Stmt* operator()(const ast::ExprStmt& s) {
+            RExpr e = r.expr(s.expr);
+            if (e.cat == Cat::string || e.cat == Cat::function)
+                throw_error(e.range, "expression result unused");
+            auto* n = r.make<ExprStmt>(s.range);
+            n->expr = e.node;
+            return n;
+        }
+        const Stmt* operator()(const ast::Declaration& d) {
+            const Stmt* s = r.declaration(d, false);
+            return s;
+        }
+        const Stmt* operator()(const ast::Block& b) { return r.block(b, true); }
+        const Stmt* operator()(const ast::If& s) {
+            auto* n = r.make<If>(s.range);
+            n->cond = r.truth(r.expr(s.cond));
+            n->then_branch = r.substatement(s.then_branch);
+            if (s.else_branch) n->else_branch = r.substatement(*s.else_branch);
+            return n;
+        }
+        const Stmt* operator()(const ast::For& s) {
+            r.scopes_.emplace_back();
+            auto* n = r.make<Loop>(s.range);
+            if (s.init_decl) n->init = r.declaration(*s.init_decl, false);
+            if (s.init_expr) {
+                auto* es = r.make<ExprStmt>(range_of(*s.init_expr));
+                es->expr = r.scalar_or_void(*s.init_expr).node;
+                n->init = es;
+            }
+            if (s.cond) n->cond = r.truth(r.expr(*s.cond));
+            if (s.step) n->step = r.scalar_or_void(*s.step).node;
+            ++r.loop_depth_;
+            n->body = r.substatement(s.body);
+            --r.loop_depth_;
+            r.scopes_.pop_back();
+            return n;
+        }
+        const Stmt* operator()(const ast::While& s) {
+            auto* n = r.make<Loop>(s.range);
+            n->cond = r.truth(r.expr(s.cond));
+            ++r.loop_depth_;
+            n->body = r.substatement(s.body);
+            --r.loop_depth_;
+            return n;
+        }
+        const Stmt* operator()(const ast::DoWhile& s) {
+            auto* n = r.make<Loop>(s.range);
+            n->test_first = false;
+            ++r.loop_depth_;
+            n->body = r.substatement(s.body);
+            --r.loop_depth_;
+            n->cond = r.truth(r.expr(s.cond));
+            return n;
+        }
+        const Stmt* operator()(const ast::Break& s) {
+            if (r.loop_depth_ == 0) throw_error(s.range, "'break' statement not in loop statement");
+            auto* n = r.make<Jump>(s.range);
+            n->flow = Flow::break_;
+            return n;
+        }
+        const Stmt* operator()(const ast::Continue& s) {
+            if (r.loop_depth_ == 0) throw_error(s.range, "'continue' statement not in loop statement");
+            auto* n = r.make<Jump>(s.range);
+            n->flow = Flow::continue_;
+            return n;
+        }
+        const Stmt* operator()(const ast::Return& s) {
+            auto* n = r.make<Return>(s.range);
+            Function* f = r.function_;
+            const bool is_void = !f || f->return_type.is_void();
+            const std::string fname = f ? f->name : std::string("the top-level script");
+            if (s.value) {
+                RExpr e = r.expr(*s.value);
+                if (is_void) {
+                    if (!e.type.is_void())
+                        throw_error(e.range, "void function '" + fname + "' should not return a value");
+                    n->value = nullptr;
+                    // `return f();` with f void: still evaluate the call.
+                    auto* es = r.make<ExprStmt>(e.range);
+                    es->expr = e.node;
+                    auto* blk = r.make<Block>(s.range);
+                    blk->body = {es, n};
+                    return blk;
+                }
+                n->value = r.convert_for(e, f->return_type, "returning", e.range);
+            } else if (!is_void) {
+                throw_error(s.range, "non-void function '" + fname + "' should return a value");
+            }
+            return n;
+        }
+        const Stmt* operator()(const ast::Empty& s) { return r.make<Nop>(s.range); }
+    };
+    return ast::visit(Visitor{*this}, st);
+}
+
+const Stmt* Resolver::substatement(const ast::Statement& s) {
+    // Each substatement of if/for/while is a block of its own (C99 6.8.4, 6.8.5).
+    scopes_.emplace_back();
+    const Stmt* r = guarded(s);
+    scopes_.pop_back();
+    return r;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Expressions
+
+RExpr Resolver::scalar_or_void(const ast::Expression& e) {
+    RExpr r = expr(e);
+    if (r.cat == Cat::string || r.cat == Cat::function) throw_error(r.range, "expression result unused");
+    return r;
+}
+
+RExpr Resolver::scalar_expr(const ast::Expression& e, const char* what) {
+    RExpr r = expr(e);
+    if (!r.type.is_scalar())
+        throw_error(r.range, std::string(what) + " must be a number, not '" + type_name(r.type) + "'");
+    return r;
+}
+
+RExpr Resolver::expr(const ast::Expression& e) {
+    struct Visitor {
+        Resolver& r;
+        RExpr operator()(const ast::IntLiteral& x) {
+            Value v{};
+            ScalarKind k = ScalarKind::i32;
+            switch (x.type) {
+                case ast::IntType::int_: k = ScalarKind::i32; v.i = static_cast<std::int32_t>(x.value); break;
+                case ast::IntType::uint_: k = ScalarKind::u32; v.u = static_cast<std::uint32_t>(x.value); break;
+                case ast::IntType::long_:
+                case ast::IntType::longlong: k = ScalarKind::i64; v.l = static_cast<std::int64_t>(x.value); break;
+                case ast::IntType::ulong:
+                case ast::IntType::ulonglong: k = ScalarKind::u64; v.ul = x.value; break;
+            }
+            return r.constant(v, k, x.range);
+        }
+        RExpr operator()(const ast::FloatLiteral& x) {
+            Value v{};
+            if (x.is_float) {
+                v.f = static_cast<float>(x.value);
+                return r.constant(v, ScalarKind::f32, x.range);
+            }
+            v.d = x.value;
+            return r.constant(v, ScalarKind::f64, x.range);
+        }
+        RExpr operator()(const ast::CharLiteral& x) { return r.constant(make_int(x.value), ScalarKind::i32, x.range); }
+        RExpr operator()(const ast::StringLiteral& x) {
+            RExpr e;
+            e.cat = Cat::string;
+            e.type = Type::opaque(Type::Shape::string);
+            e.text = &x.value;
+            e.range = x.range;
+            return e;
+        }
+        RExpr operator()(const ast::Identifier& x) { return r.identifier(x); }
+        RExpr operator()(const ast::Unary& x) { return r.unary(x); }
+        RExpr operator()(const ast::Cast& x) { return r.cast(x); }
+        RExpr operator()(const ast::Binary& x) { return r.binary(x); }
+        RExpr operator()(const ast::Conditional& x) { return r.conditional(x); }
+        RExpr operator()(const ast::Assign& x) { return r.assign(x); }
+        RExpr operator()(const ast::Call& x) { return r.call(x); }
+        RExpr operator()(const ast::Index& x) { return r.index(x); }
+        RExpr operator()(const ast::SizeOf& x) { return r.size_of(x); }
+    };
+    RExpr r = ast::visit(Visitor{*this}, e);
+    r.range = ast::range_of(e);
+    return r;
+}
+
+RExpr Resolver::identifier(const ast::Identifier& id) {
+    const std::string& name = id.name;
+    if (auto d = defines_.find(name); d != defines_.end()) {
+        const ast::Define& def = *d->second;
+        if (!def.value) throw_error(id.range, "macro '" + name + "' has no value");
+        if (active_defines_.count(name)) throw_error(id.range, "macro '" + name + "' refers to itself");
+        // A named constant is evaluated where it is used, as C's macro expansion would.
+        active_defines_.insert(name);
+        RExpr r;
+        try {
+            r = expr(*def.value);
+        } catch (...) {
+            active_defines_.erase(name);
+            throw;
+        }
+        active_defines_.erase(name);
+        if (r.cat == Cat::lvalue) r.cat = Cat::rvalue;
+        return r;
+    }
+    for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s) {
+        auto it = s->find(name);
+        if (it == s->end()) continue;
+        const Symbol& sym = it->second;
+        RExpr r;
+        r.type = sym.type;
+        r.range = id.range;
+        if (sym.type.is_array()) {
+            const std::uint32_t len = static_cast<std::uint32_t>(sym.type.cell_count());
+            if (sym.global) {
+                auto* n = make<GlobalArray>(id.range);
+                n->addr = sym.slot;
+                n->len = len;
+                r.node = n;
+            } else {
+                auto* n = make<LocalArray>(id.range);
+                n->slot = sym.slot;
+                n->len = len;
+                r.node = n;
+            }
+            r.cat = Cat::region;
+            return r;
+        }
+        if (sym.global) {
+            auto* n = make<GlobalVar>(id.range);
+            n->addr = sym.slot;
+            n->name = sym.name;
+            r.node = n;
+        } else {
+            auto* n = make<LocalVar>(id.range);
+            n->slot = sym.slot;
+            n->name = sym.name;
+            r.node = n;
+        }
+        r.cat = Cat::lvalue;
+        return r;
+    }
+    if (auto f = function_index_.find(name); f != function_index_.end()) {
+        RExpr r;
+        r.cat = Cat::function;
+        r.type = Type::opaque(Type::Shape::function);
+        r.function = f->second;
+        r.range = id.range;
+        return r;
+    }
+    if (auto c = find_constant(name)) return constant(c->value, c->kind, id.range);
+    if (find_builtin(name))
+        throw_error(id.range, "builtin function '" + name + "' can only be called");
+    undeclared(name, id.range);
+}
+
+RExpr Resolver::unary(const ast::Unary& u) {
+    using ast::UnaryOp;
+    switch (u.op) {
+        case UnaryOp::negate:
+        case UnaryOp::plus:
+        case UnaryOp::bit_not: {
+            RExpr a = expr(u.operand);
+            if (!a.type.is_scalar() || (u.op == UnaryOp::bit_not && !is_integer(a.type.elem)))
+                throw_error(u.range, std::string("invalid argument type '") + type_name(a.type) +
+                                         "' to unary expression '" + ast::unary_op_spelling(u.op) + "'");
+            const ScalarKind k = promote(a.type.elem);
+            RExpr r;
+            r.type = Type::scalar(k);
+            r.range = u.range;
+            r.constant = a.constant;
+            const Expr* operand = convert(a, k);
+            if (u.op == UnaryOp::plus) {
+                r.node = operand;
+                return r;
+            }
+            auto* n = make<UnaryNode>(u.range);
+            n->operand = operand;
+            n->fn = u.op == UnaryOp::negate ? negate_fn(rep_of(k)) : bit_not_fn(rep_of(k));
+            r.node = a.constant ? fold(n) : n;
+            return r;
+        }
+        case UnaryOp::logical_not: {
+            RExpr a = expr(u.operand);
+            auto* n = make<LogicalNot>(u.range);
+            n->operand = truth(a);
+            RExpr r;
+            r.type = Type::scalar(ScalarKind::i32);
+            r.range = u.range;
+            r.constant = a.constant;
+            r.node = a.constant ? fold(n) : n;
+            return r;
+        }
+        case UnaryOp::pre_inc:
+        case UnaryOp::pre_dec:
+        case UnaryOp::post_inc:
+        case UnaryOp::post_dec: {
+            RExpr a = expr(u.operand);
+            const char* sp = ast::unary_op_spelling(u.op);
+            if (a.cat != Cat::lvalue || !a.type.is_scalar()) {
+                if (a.type.is_pointer())
+                    throw_error(u.range, std::string("pointer arithmetic ('") + sp + "' on a pointer) is not supported");
+                throw_error(u.range, std::string("expression is not assignable (operand of '") + sp + "')");
+            }
+            if (a.type.is_const)
+                throw_error(u.range, "cannot modify '" + (static_cast<const LValue*>(a.node)->name
+                                                              ? *static_cast<const LValue*>(a.node)->name
+                                                              : std::string("element")) +
+                                         "' with const-qualified type '" + type_name(a.type) + "'");
+            const ScalarKind k = a.type.elem;
+            const ScalarKind common = usual_arithmetic(k, ScalarKind::i32);
+            auto* n = make<CompoundAssign>(u.range);
+            n->target = static_cast<const LValue*>(a.node);
+            n->value = convert(constant(make_int(1), ScalarKind::i32, u.range), common);
+            n->to_common = convert_fn(k, common);
+            const bool inc = u.op == UnaryOp::pre_inc || u.op == UnaryOp::post_inc;
+            n->op = binary_fn(inc ? ArithOp::add : ArithOp::sub, rep_of(common));
+            n->to_target = convert_fn(common, k);
+            n->yields_old = u.op == UnaryOp::post_inc || u.op == UnaryOp::post_dec;
+            RExpr r;
+            r.node = n;
+            r.type = Type::scalar(k);
+            r.range = u.range;
+            return r;
+        }
+        case UnaryOp::deref: {
+            RExpr a = expr(u.operand);
+            if (!a.type.is_indexable())
+                throw_error(u.range, "indirection requires a pointer or array operand, not '" + type_name(a.type) + "'");
+            RExpr zero = constant(Value{}, ScalarKind::i64, u.range);
+            return element(a, zero, u.range);
+        }
+        case UnaryOp::address_of: {
+            RExpr a = expr(u.operand);
+            if (a.cat != Cat::lvalue || !a.type.is_scalar())
+                throw_error(u.range, "cannot take the address of this expression (only of a scalar variable or element)");
+            RExpr r;
+            r.type = Type::pointer(a.type.elem, 0, a.type.is_const);
+            r.range = u.range;
+            r.cat = Cat::region;
+            if (auto* el = dynamic_cast<const IndexElement*>(a.node)) {
+                // &a[i] points into the array: it may index up to the array's end.
+                auto* n = make<AddressOfElement>(u.range);
+                n->element = el;
+                r.node = n;
+            } else {
+                auto* n = make<AddressOf>(u.range);
+                n->target = static_cast<const LValue*>(a.node);
+                r.node = n;
+            }
+            return r;
+        }
+    }
+    throw_error(u.range, "unsupported unary operator");
+}
+
+RExpr Resolver::element(const RExpr& base, const RExpr& idx, SourceRange where) {
+    if (!idx.type.is_scalar() || !is_integer(idx.type.elem))
+        throw_error(idx.range, "array subscript is not an integer");
+    const Expr* i = convert(idx, ScalarKind::i64);
+    const Region* b = as_region(base);
+    const bool rows = base.type.is_array() ? base.type.rank == 2 : base.type.row != 0;
+    if (idx.constant && base.type.is_array()) {
+        // Out of bounds with a constant index: caught before running.
+        const std::int64_t k = static_cast<const Constant*>(i)->value.l;
+        if (k < 0 || static_cast<std::uint64_t>(k) >= base.type.dims[0]) index_out_of_bounds(idx.range, k, base.type.dims[0]);
+    }
+    RExpr r;
+    r.range = where;
+    if (rows) {
+        auto* n = make<IndexRow>(where);
+        n->base = b;
+        n->index = i;
+        n->stride = base.type.is_array() ? base.type.dims[1] : base.type.row;
+        r.node = n;
+        r.cat = Cat::region;
+        r.type.shape = Type::Shape::array;
+        r.type.elem = base.type.elem;
+        r.type.is_const = base.type.is_const;
+        r.type.rank = 1;
+        r.type.dims[0] = n->stride;
+        return r;
+    }
+    auto* n = make<IndexElement>(where);
+    n->base = b;
+    n->index = i;
+    r.node = n;
+    r.cat = Cat::lvalue;
+    r.type = Type::scalar(base.type.elem, base.type.is_const);
+    return r;
+}
+
+RExpr Resolver::index(const ast::Index& ix) {
+    RExpr base = expr(ix.base);
+    if (!base.type.is_indexable())
+        throw_error(range_of(ix.base), "subscripted value of type '" + type_name(base.type) + "' is not an array or pointer");
+    RExpr i = expr(ix.index);
+    return element(base, i, ix.range);
+}
+
+RExpr Resolver::cast(const ast::Cast& c) {
+    RExpr a = expr(c.operand);
+    const ast::TypeName& tn = c.type;
+    if (tn.pointer_depth > 0 || tn.spec.scalar == ast::Scalar::quadric)
+        throw_error(c.range, "casts to pointer types are not supported");
+    RExpr r;
+    r.range = c.range;
+    if (tn.spec.scalar == ast::Scalar::void_) {
+        // (void)x evaluates x and discards it.
+        if (a.cat == Cat::string || a.cat == Cat::function) throw_error(a.range, "expression result unused");
+        r.node = a.node;
+        r.type = Type::void_type();
+        return r;
+    }
+    if (!a.type.is_scalar())
+        throw_error(c.range, "cannot cast '" + type_name(a.type) + "' to '" + tn.spec.spelling + "'");
+    const ScalarKind k = kind_of_ast(tn.spec.scalar);
+    r.type = Type::scalar(k);
+    r.constant = a.constant;
+    r.node = convert(a, k);
+    if (r.node == a.node && a.cat == Cat::lvalue) {
+        // A cast is never an lvalue, even when no conversion happens.
+        auto* n = make<ConvertNode>(c.range);
+        n->operand = a.node;
+        n->fn = convert_fn(a.type.elem, k);
+        r.node = n;
+    }
+    return r;
+}
+
+RExpr Resolver::arith(ArithOp op, const RExpr& l, const RExpr& r, SourceRange where, SourceRange op_range,
+                      const char* spelling) {
+    if (!l.type.is_scalar() || !r.type.is_scalar()) {
+        std::string hint;
+        if ((l.type.is_indexable() || r.type.is_indexable()) && (op == ArithOp::add || op == ArithOp::sub))
+            hint = "pointer arithmetic is not supported; index the array instead";
+        throw_error(op_range, "invalid operands to binary expression ('" + type_name(l.type) + "' and '" +
+                                  type_name(r.type) + "')",
+                    hint);
+    }
+    const bool integer_only = op == ArithOp::mod || op == ArithOp::shl || op == ArithOp::shr ||
+                              op == ArithOp::bit_and || op == ArithOp::bit_or || op == ArithOp::bit_xor;
+    if (integer_only && (!is_integer(l.type.elem) || !is_integer(r.type.elem)))
+        throw_error(op_range, std::string("invalid operands to binary expression '") + spelling + "' ('" +
+                                  type_name(l.type) + "' and '" + type_name(r.type) + "'): integers required");
+    auto* n = make<BinaryNode>(where);
+    RExpr out;
+    out.range = where;
+    out.constant = l.constant && r.constant;
+    if (op == ArithOp::shl || op == ArithOp::shr) {
+        const ScalarKind k = promote(l.type.elem);
+        n->lhs = convert(l, k);
+        RExpr rp = r;
+        n->rhs = convert(rp, ScalarKind::i64);
+        if (r.type.elem == ScalarKind::u64) {
+            // An unsigned long count above INT64_MAX is out of range either way.
+            n->rhs = convert(rp, ScalarKind::i64);
+        }
+        n->fn = binary_fn(op, rep_of(k));
+        out.type = Type::scalar(k);
+    } else {
+        const ScalarKind k = usual_arithmetic(l.type.elem, r.type.elem);
+        n->lhs = convert(l, k);
+        n->rhs = convert(r, k);
+        n->fn = binary_fn(op, rep_of(k));
+        const bool comparison = op == ArithOp::lt || op == ArithOp::gt || op == ArithOp::le || op == ArithOp::ge ||
+                                op == ArithOp::eq || op == ArithOp::ne;
+        out.type = Type::scalar(comparison ? ScalarKind::i32 : k);
+    }
+    out.node = out.constant ? fold(n) : n;
+    return out;
+}
+
+ArithOp arith_op_of(ast::BinaryOp op) {
+    using ast::BinaryOp;
+    switch (op) {
+        case BinaryOp::mul: return ArithOp::mul;
+        case BinaryOp::div: return ArithOp::div;
+        case BinaryOp::mod: return ArithOp::mod;
+        case BinaryOp::add: return ArithOp::add;
+        case BinaryOp::sub: return ArithOp::sub;
+        case BinaryOp::shl: return ArithOp::shl;
+        case BinaryOp::shr: return ArithOp::shr;
+        case BinaryOp::less: return ArithOp::lt;
+        case BinaryOp::greater: return ArithOp::gt;
+        case BinaryOp::less_equal: return ArithOp::le;
+        case BinaryOp::greater_equal: return ArithOp::ge;
+        case BinaryOp::equal: return ArithOp::eq;
+        case BinaryOp::not_equal: return ArithOp::ne;
+        case BinaryOp::bit_and: return ArithOp::bit_and;
+        case BinaryOp::bit_xor: return ArithOp::bit_xor;
+        case BinaryOp::bit_or: return ArithOp::bit_or;
+        default: return ArithOp::add;
+    }
+}
+
+RExpr Resolver::binary(const ast::Binary& b) {
+    using ast::BinaryOp;
+    if (b.op == BinaryOp::logical_and || b.op == BinaryOp::logical_or) {
+        RExpr l = expr(b.lhs), r = expr(b.rhs);
+        const Expr* lt = truth(l);
+        const Expr* rt = truth(r);
+        RExpr out;
+        out.type = Type::scalar(ScalarKind::i32);
+        out.range = b.range;
+        out.constant = l.constant && r.constant;
+        if (b.op == BinaryOp::logical_and) {
+            auto* n = make<LogicalAnd>(b.range);
+            n->lhs = lt;
+            n->rhs = rt;
+            out.node = out.constant ? fold(n) : n;
+        } else {
+            auto* n = make<LogicalOr>(b.range);
+            n->lhs = lt;
+            n->rhs = rt;
+            out.node = out.constant ? fold(n) : n;
+        }
+        return out;
+    }
+    if (b.op == BinaryOp::comma) {
+        RExpr l = scalar_or_void(b.lhs), r = scalar_or_void(b.rhs);
+        if (!r.type.is_scalar() && !r.type.is_void())
+            throw_error(r.range, "the right operand of ',' must be a number here");
+        auto* n = make<Comma>(b.range);
+        n->lhs = l.node;
+        n->rhs = r.node;
+        RExpr out;
+        out.node = n;
+        out.type = r.type;
+        out.range = b.range;
+        return out;
+    }
+    RExpr l = expr(b.lhs), r = expr(b.rhs);
+    return arith(arith_op_of(b.op), l, r, b.range, b.op_range, ast::binary_op_spelling(b.op));
+}
+
+RExpr Resolver::conditional(const ast::Conditional& c) {
+    RExpr cond = expr(c.cond);
+    RExpr a = expr(c.then_expr), b = expr(c.else_expr);
+    auto* n = make<Conditional>(c.range);
+    n->cond = truth(cond);
+    RExpr out;
+    out.range = c.range;
+    if (a.type.is_scalar() && b.type.is_scalar()) {
+        const ScalarKind k = usual_arithmetic(a.type.elem, b.type.elem);
+        n->then_expr = convert(a, k);
+        n->else_expr = convert(b, k);
+        out.type = Type::scalar(k);
+        out.constant = cond.constant && a.constant && b.constant;
+        out.node = out.constant ? fold(n) : n;
+        return out;
+    }
+    if (a.type.is_void() && b.type.is_void()) {
+        n->then_expr = a.node;
+        n->else_expr = b.node;
+        out.node = n;
+        out.type = Type::void_type();
+        return out;
+    }
+    throw_error(c.range, "incompatible operand types ('" + type_name(a.type) + "' and '" + type_name(b.type) + "')");
+}
+
+RExpr Resolver::assign(const ast::Assign& a) {
+    RExpr lhs = expr(a.lhs);
+    if (lhs.type.is_array()) throw_error(a.op_range, "array type '" + type_name(lhs.type) + "' is not assignable");
+    if (lhs.cat != Cat::lvalue) throw_error(range_of(a.lhs), "expression is not assignable");
+    const auto* target = static_cast<const LValue*>(lhs.node);
+    if (lhs.type.is_const && (lhs.type.is_scalar())) {
+        if (target->name)
+            throw_error(range_of(a.lhs), "cannot assign to variable '" + *target->name + "' with const-qualified type '" +
+                                             type_name(lhs.type) + "'");
+        throw_error(range_of(a.lhs), "cannot assign to an element of a const array");
+    }
+    RExpr rhs = expr(a.rhs);
+    RExpr out;
+    out.range = a.range;
+    out.type = lhs.type;
+    out.type.is_const = false;
+    if (a.op == ast::AssignOp::assign) {
+        if (lhs.type.is_pointer()) {
+            auto* n = make<AssignPointer>(a.range);
+            n->target = target;
+            n->value = static_cast<const Region*>(convert_for(rhs, lhs.type, "assigning to", a.range));
+            out.node = n;
+            return out;
+        }
+        auto* n = make<Assign>(a.range);
+        n->target = target;
+        n->value = convert_for(rhs, lhs.type, "assigning to", a.range);
+        out.node = n;
+        return out;
+    }
+    const ast::BinaryOp bop = *ast::compound_binary_op(a.op);
+    const ArithOp op = arith_op_of(bop);
+    if (!lhs.type.is_scalar() || !rhs.type.is_scalar())
+        throw_error(a.op_range, std::string("invalid operands to '") + ast::assign_op_spelling(a.op) + "' ('" +
+                                    type_name(lhs.type) + "' and '" + type_name(rhs.type) + "')");
+    const bool integer_only = op == ArithOp::mod || op == ArithOp::shl || op == ArithOp::shr ||
+                              op == ArithOp::bit_and || op == ArithOp::bit_or || op == ArithOp::bit_xor;
+    if (integer_only && (!is_integer(lhs.type.elem) || !is_integer(rhs.type.elem)))
+        throw_error(a.op_range, std::string("invalid operands to '") + ast::assign_op_spelling(a.op) + "' ('" +
+                                    type_name(lhs.type) + "' and '" + type_name(rhs.type) + "'): integers required");
+    const ScalarKind k = lhs.type.elem;
+    auto* n = make<CompoundAssign>(a.range);
+    n->target = target;
+    ScalarKind common;
+    if (op == ArithOp::shl || op == ArithOp::shr) {
+        common = promote(k);
+        n->value = convert(rhs, ScalarKind::i64);
+    } else {
+        common = usual_arithmetic(k, rhs.type.elem);
+        n->value = convert(rhs, common);
+    }
+    n->to_common = convert_fn(k, common);
+    n->op = binary_fn(op, rep_of(common));
+    n->to_target = convert_fn(common, k);
+    out.node = n;
+    return out;
+}
+
+RExpr Resolver::size_of(const ast::SizeOf& s) {
+    std::uint64_t size = 0;
+    if (s.type) {
+        const ast::TypeName& tn = *s.type;
+        if (tn.pointer_depth > 0) size = 8;
+        else if (tn.spec.scalar == ast::Scalar::void_ || tn.spec.scalar == ast::Scalar::quadric)
+            throw_error(s.range, "invalid application of 'sizeof' to an incomplete type");
+        else size = scalar_size(kind_of_ast(tn.spec.scalar));
+    } else {
+        // The operand is resolved for its type only; it is never evaluated.
+        RExpr e = expr(*s.operand);
+        if (e.type.is_scalar()) size = scalar_size(e.type.elem);
+        else if (e.type.is_array()) size = scalar_size(e.type.elem) * e.type.cell_count();
+        else if (e.type.is_pointer() || e.type.shape == Type::Shape::quadric || e.type.shape == Type::Shape::argv) size = 8;
+        else throw_error(s.range, "invalid application of 'sizeof' to '" + type_name(e.type) + "'");
+    }
+    Value v{};
+    v.ul = size;
+    return constant(v, ScalarKind::u64, s.range);
+}
+
+RExpr Resolver::call(const ast::Call& c) {
+    const std::string& name = c.callee.name;
+    for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s)
+        if (s->count(name)) throw_error(c.callee.range, "called object '" + name + "' is not a function");
+    if (defines_.count(name)) throw_error(c.callee.range, "'" + name + "' is a #define constant, not a function");
+    if (auto f = function_index_.find(name); f != function_index_.end()) {
+        const Function& fn = *out_.functions[f->second];
+        if (c.args.size() != fn.params.size())
+            throw_error(c.range, "function '" + name + "' expects " + std::to_string(fn.params.size()) +
+                                     (fn.params.size() == 1 ? " argument, got " : " arguments, got ") +
+                                     std::to_string(c.args.size()));
+        if (!fn.defined) throw_error(c.callee.range, "function '" + name + "' is declared but never defined");
+        auto* n = make<UserCall>(c.range);
+        n->function = &fn;
+        for (std::size_t i = 0; i < c.args.size(); ++i) {
+            RExpr a = expr(c.args[i]);
+            n->args.push_back(convert_for(a, fn.params[i], "passing argument to parameter of type", a.range));
+        }
+        RExpr r;
+        r.node = n;
+        r.type = fn.return_type;
+        r.range = c.range;
+        return r;
+    }
+    if (const BuiltinInfo* b = find_builtin(name)) return builtin_call(c, *b);
+    undeclared(name, c.callee.range);
+}
+
+RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
+    const std::string_view params = b.params;
+    const bool variadic = !params.empty() && params.back() == '.';
+    const std::size_t fixed = variadic ? params.size() - 1 : params.size();
+    if (c.args.size() < fixed || (!variadic && c.args.size() > fixed)) {
+        std::string expected = std::to_string(fixed) + (variadic ? " or more" : "");
+        throw_error(c.range, std::string(b.name) + " expects " + expected +
+                                 (fixed == 1 && !variadic ? " argument, got " : " arguments, got ") +
+                                 std::to_string(c.args.size()),
+                    builtin_prototype(b));
+    }
+    if (c.args.size() > 16) throw_error(c.range, std::string(b.name) + " takes at most 16 arguments in glim");
+    auto* n = make<BuiltinCall>(c.range);
+    n->fn = b.fn;
+    n->name = b.name;
+    n->loc = m_.file.loc_of(c.range.begin);
+    std::vector<RExpr> args;
+    for (std::size_t i = 0; i < c.args.size(); ++i) {
+        RExpr a = expr(c.args[i]);
+        const char p = i < fixed ? params[i] : '.';
+        auto mismatch = [&]() {
+            throw_error(a.range, "passing '" + type_name(a.type) + "' to parameter " + std::to_string(i + 1) +
+                                     " of type '" + builtin_param_type(p) + "' of " + b.name,
+                        builtin_prototype(b));
+        };
+        const Expr* node = nullptr;
+        ScalarKind kind = a.type.elem;
+        switch (p) {
+            case 'f': case 'd': case 'i': case 'u': case 'e': case 'b': {
+                if (!a.type.is_scalar()) mismatch();
+                Type t = builtin_param_as_type(p);
+                node = convert(a, t.elem);
+                kind = t.elem;
+                break;
+            }
+            case 'F': case 'D': case 'I': case 'B': case 'G': case 'W': case 'H': case 'K': {
+                Type t = builtin_param_as_type(p);
+                // Rows of 2-D arrays and pointers to rows pass their scalars in order, as in C
+                // after a cast; glim accepts them only where the element type matches.
+                Type at = a.type;
+                if (at.is_array() && at.rank == 2) {
+                    at.rank = 1;
+                    at.dims[0] = static_cast<std::uint32_t>(a.type.cell_count());
+                }
+                if (!at.is_indexable() || at.elem != t.elem) mismatch();
+                if (at.is_const && !t.is_const) mismatch();
+                node = as_region(a);
+                break;
+            }
+            case 's':
+                if (a.cat != Cat::string) mismatch();
+                n->texts.resize(c.args.size(), nullptr);
+                n->texts[i] = a.text;
+                node = make<Constant>(a.range);
+                break;
+            case 'q':
+                if (a.type.shape != Type::Shape::quadric) mismatch();
+                node = a.node;
+                break;
+            case 'v':
+                if (a.type.shape != Type::Shape::argv) mismatch();
+                node = a.node;
+                break;
+            case '0': case '2': case '3': {
+                if (a.cat != Cat::function)
+                    throw_error(a.range, std::string(b.name) + " expects the name of a function");
+                const Function& f = *out_.functions[a.function];
+                const std::size_t want = static_cast<std::size_t>(p - '0');
+                if (f.params.size() != want || !f.return_type.is_void())
+                    throw_error(a.range, std::string(b.name) + " expects a function 'void " + f.name + "(" +
+                                             (want == 0 ? "void" : want == 2 ? "int, int" : "unsigned char, int, int") +
+                                             ")'");
+                if (!f.defined) throw_error(a.range, "function '" + f.name + "' is declared but never defined");
+                n->function_arg = a.function;
+                node = make<Constant>(a.range);
+                break;
+            }
+            case '.': {
+                if (a.cat == Cat::string) {
+                    n->texts.resize(c.args.size(), nullptr);
+                    n->texts[i] = a.text;
+                    node = make<Constant>(a.range);
+                    kind = ScalarKind::i8;
+                    break;
+                }
+                if (!a.type.is_scalar())
+                    throw_error(a.range, "passing '" + type_name(a.type) + "' to " + b.name + " is not supported");
+                // The default argument promotions (C99 6.5.2.2): float to double, small integers to int.
+                kind = a.type.elem == ScalarKind::f32 ? ScalarKind::f64 : promote(a.type.elem);
+                node = convert(a, kind);
+                break;
+            }
+            default: mismatch();
+        }
+        n->args.push_back(node);
+        n->arg_kinds.push_back(kind);
+        args.push_back(a);
+    }
+    if (b.params[0] == 's' && variadic) check_printf(*n, c, args);
+    RExpr r;
+    r.node = n;
+    r.type = builtin_return_type(b.ret);
+    r.range = c.range;
+    return r;
+}
+
+void Resolver::check_printf(const BuiltinCall& call, const ast::Call& c, const std::vector<RExpr>& args) {
+    const std::string& fmt = *call.texts[0];
+    std::size_t next = 1;
+    const SourceRange fr = args[0].range;
+    for (std::size_t i = 0; i < fmt.size(); ++i) {
+        if (fmt[i] != '%') continue;
+        ++i;
+        if (i < fmt.size() && fmt[i] == '%') continue;
+        while (i < fmt.size() && std::strchr("-+ #0", fmt[i])) ++i;
+        while (i < fmt.size() && (std::isdigit(static_cast<unsigned char>(fmt[i])))) ++i;
+        if (i < fmt.size() && fmt[i] == '.') {
+            ++i;
+            while (i < fmt.size() && std::isdigit(static_cast<unsigned char>(fmt[i]))) ++i;
+        }
+        if (i < fmt.size() && fmt[i] == '*') throw_error(fr, "'*' widths and precisions are not supported in printf formats");
+        int longs = 0;
+        while (i < fmt.size() && fmt[i] == 'l') {
+            ++longs;
+            ++i;
+        }
+        if (i >= fmt.size()) throw_error(fr, "incomplete conversion specifier at the end of the format string");
+        const char conv = fmt[i];
+        if (!std::strchr("diuxXocfFeEgGs", conv))
+            throw_error(fr, std::string("invalid conversion specifier '") + conv + "'",
+                        "glim's printf knows %d %i %u %x %X %o %c %f %e %g %s and %%");
+        if (next >= args.size()) throw_error(c.range, std::string("more '%' conversions than data arguments"));
+        const ScalarKind k = call.arg_kinds[next];
+        const bool is_text = call.texts.size() > next && call.texts[next];
+        const SourceRange ar = args[next].range;
+        ++next;
+        if (conv == 's') {
+            if (!is_text) throw_error(ar, "format specifies type 'char *' but the argument is not a string literal");
+            continue;
+        }
+        if (is_text) throw_error(ar, std::string("format '%") + conv + "' expects a number, but the argument is a string");
+        if (std::strchr("fFeEgG", conv)) {
+            if (k != ScalarKind::f64)
+                throw_error(ar, std::string("format specifies type 'double' but the argument has type '") +
+                                    scalar_name(args[next - 1].type.elem) + "'",
+                            "convert it: (double)x, or use %d");
+        } else {
+            const bool wide = k == ScalarKind::i64 || k == ScalarKind::u64;
+            if (!is_integer(k) || (conv == 'c' && longs) || (longs > 0) != wide)
+                throw_error(ar, std::string("format specifies type '") + (longs ? "long" : "int") +
+                                    "' but the argument has type '" + scalar_name(args[next - 1].type.elem) + "'",
+                            is_floating(k) ? "convert it: (int)x, or use %f" : "use %ld for long values");
+        }
+    }
+    if (next < args.size()) throw_error(args[next].range, "data argument not used by format string");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Functions and the program
+
+void Resolver::resolve_function(const ast::FunctionDef& def) {
+    Function& f = *out_.functions[function_index_.at(def.name.name)];
+    if (f.body) return;  // reported as a redefinition
+    function_ = &f;
+    std::uint32_t frame = 0;
+    frame_ = &frame;
+    loop_depth_ = 0;
+    scopes_.emplace_back();
+    for (std::size_t i = 0; i < def.params.size(); ++i) {
+        const ast::Param& p = def.params[i];
+        if (p.name.empty()) {
+            ++frame;
+            continue;
+        }
+        try {
+            check_redefinition(p.name, p.name_range);
+        } catch (const RuntimeError& e) {
+            report(e);
+        }
+        scopes_.back()[p.name] = Symbol{false, f.params[i], frame++, &p.name};
+    }
+    const Stmt* body = block(*def.body, true);
+    scopes_.pop_back();
+    f.body = body;
+    f.frame_size = frame;
+    function_ = nullptr;
+    frame_ = nullptr;
+}
+
+bool Resolver::run(const ast::Program& program) {
+    declare_functions(program);
+    std::uint32_t script_frame = 0;
+    for (const ast::TopLevel& item : program.items) {
+        try {
+            switch (item.get().which()) {
+                case 0: {
+                    const auto& def = boost::get<ast::FunctionDef>(item.get());
+                    if (def.body && function_index_.count(def.name.name)) resolve_function(def);
+                    break;
+                }
+                case 1: {
+                    const auto& d = boost::get<ast::Declaration>(item.get());
+                    function_ = nullptr;
+                    frame_ = &script_frame;
+                    // Each global's initializer runs in order with the top-level statements.
+                    for (const ast::Declarator& dd : d.declarators) {
+                        try {
+                            out_.prelude.push_back({declarator(d.type, dd, true), true});
+                        } catch (const RuntimeError& e) {
+                            report(e);
+                        }
+                    }
+                    break;
+                }
+                case 2: {
+                    function_ = nullptr;
+                    frame_ = &script_frame;
+                    loop_depth_ = 0;
+                    out_.has_top_level_statements = true;
+                    out_.prelude.push_back({guarded(boost::get<ast::Statement>(item.get())), false});
+                    break;
+                }
+                case 4: {
+                    const auto& d = boost::get<ast::Define>(item.get());
+                    if (defines_.count(d.name.name)) throw_error(d.name.range, "'" + d.name.name + "' macro redefined");
+                    defines_[d.name.name] = &d;
+                    break;
+                }
+                default: break;  // #include and #pragma: GL, GLU, GLUT and math are built in
+            }
+        } catch (const RuntimeError& e) {
+            report(e);
+        }
+    }
+    out_.script_frame_cells = script_frame;
+    auto entry = [&](const char* name) -> const Function* {
+        auto it = function_index_.find(name);
+        if (it == function_index_.end()) return nullptr;
+        const Function* f = out_.functions[it->second].get();
+        return f->defined ? f : nullptr;
+    };
+    out_.main = entry("main");
+    out_.init = entry("init");
+    out_.display = entry("display");
+    try {
+        if (out_.main) {
+            const Function& f = *out_.main;
+            const bool no_args = f.params.empty();
+            const bool argc_argv = f.params.size() == 2 && f.params[0].is_scalar() && is_integer(f.params[0].elem) &&
+                                   f.params[1].shape == Type::Shape::argv;
+            if (!no_args && !argc_argv)
+                throw_error(f.range, "main must be 'int main(void)' or 'int main(int argc, char **argv)'");
+        }
+        for (const Function* f : {out_.init, out_.display})
+            if (f && !out_.main && (!f->params.empty()))
+                throw_error(f->range, "'" + f->name + "' must take no parameters to be an entry point");
+    } catch (const RuntimeError& e) {
+        report(e);
+    }
+    return !failed_;
+}
+
+}  // namespace
+
+bool resolve_program(const ast::Program& program, const RunOptions& options, Machine& m, DiagnosticSink& sink,
+                     ResolvedProgram& out) {
+    Resolver r(options, m, sink, out);
+    return r.run(program);
+}
+
+}  // namespace glim::interp

@@ -1,0 +1,41 @@
+// The resolver: turns the AST into the resolved node tree (nodes.hpp). It binds
+// every name to a frame slot, a global address, a function or a builtin, gives
+// every expression its C type, inserts C's implicit conversions as nodes, folds
+// constant expressions and checks everything that can be checked before running.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "grammar/ast.hpp"
+#include "grammar/diagnostics.hpp"
+#include "interpreter/nodes.hpp"
+#include "interpreter/run.hpp"
+
+namespace glim::interp {
+
+struct ResolvedProgram {
+    NodeArena arena;
+    std::vector<std::unique_ptr<Function>> functions;
+
+    /// Global and static initializers and top-level statements, in source order.
+    struct Item {
+        const Stmt* stmt;
+        bool is_initializer;
+    };
+    std::vector<Item> prelude;
+    std::uint32_t global_cells = 0;
+    std::uint32_t script_frame_cells = 0;  // locals of the top-level statements
+    bool has_top_level_statements = false;
+
+    const Function* main = nullptr;
+    const Function* init = nullptr;
+    const Function* display = nullptr;
+};
+
+/// Resolves `program`; reports every error found (one per statement) and returns
+/// false if there was any. `m` is used to fold constant expressions.
+bool resolve_program(const ast::Program& program, const RunOptions& options, Machine& m, DiagnosticSink& sink,
+                     ResolvedProgram& out);
+
+}  // namespace glim::interp

@@ -1,0 +1,137 @@
+// Static types of the glim language (the C99 subset) and C's conversion rules
+// between them. The resolver assigns a Type to every expression before the
+// program runs, so evaluation never inspects a type tag.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace glim::interp {
+
+/// C's arithmetic types as glim stores them (LP64: long is 64-bit, char signed).
+enum class ScalarKind : std::uint8_t { i8, u8, i16, u16, i32, u32, i64, u64, f32, f64 };
+
+/// How a scalar of some kind sits in a Scalar register: every integer type of
+/// rank below int is held promoted in the int field, so loads need no work.
+enum class Rep : std::uint8_t { i32, u32, i64, u64, f32, f64 };
+
+constexpr Rep rep_of(ScalarKind k) {
+    switch (k) {
+        case ScalarKind::i8:
+        case ScalarKind::u8:
+        case ScalarKind::i16:
+        case ScalarKind::u16:
+        case ScalarKind::i32: return Rep::i32;
+        case ScalarKind::u32: return Rep::u32;
+        case ScalarKind::i64: return Rep::i64;
+        case ScalarKind::u64: return Rep::u64;
+        case ScalarKind::f32: return Rep::f32;
+        case ScalarKind::f64: return Rep::f64;
+    }
+    return Rep::i32;
+}
+
+constexpr ScalarKind kind_of(Rep r) {
+    switch (r) {
+        case Rep::i32: return ScalarKind::i32;
+        case Rep::u32: return ScalarKind::u32;
+        case Rep::i64: return ScalarKind::i64;
+        case Rep::u64: return ScalarKind::u64;
+        case Rep::f32: return ScalarKind::f32;
+        case Rep::f64: return ScalarKind::f64;
+    }
+    return ScalarKind::i32;
+}
+
+constexpr bool is_floating(ScalarKind k) { return k == ScalarKind::f32 || k == ScalarKind::f64; }
+constexpr bool is_integer(ScalarKind k) { return !is_floating(k); }
+constexpr bool is_signed(ScalarKind k) {
+    return k == ScalarKind::i8 || k == ScalarKind::i16 || k == ScalarKind::i32 || k == ScalarKind::i64 ||
+           is_floating(k);
+}
+
+/// C's integer promotion: everything narrower than int becomes int.
+constexpr ScalarKind promote(ScalarKind k) {
+    switch (k) {
+        case ScalarKind::i8:
+        case ScalarKind::u8:
+        case ScalarKind::i16:
+        case ScalarKind::u16: return ScalarKind::i32;
+        default: return k;
+    }
+}
+
+/// C99 6.3.1.8, the usual arithmetic conversions, for LP64.
+constexpr ScalarKind usual_arithmetic(ScalarKind a, ScalarKind b) {
+    if (a == ScalarKind::f64 || b == ScalarKind::f64) return ScalarKind::f64;
+    if (a == ScalarKind::f32 || b == ScalarKind::f32) return ScalarKind::f32;
+    a = promote(a);
+    b = promote(b);
+    if (a == b) return a;
+    auto rank = [](ScalarKind k) { return (k == ScalarKind::i64 || k == ScalarKind::u64) ? 2 : 1; };
+    bool sa = is_signed(a), sb = is_signed(b);
+    if (sa == sb) return rank(a) >= rank(b) ? a : b;
+    ScalarKind s = sa ? a : b, u = sa ? b : a;
+    if (rank(u) >= rank(s)) return u;
+    // The signed type is wider (long vs unsigned) and holds every unsigned value.
+    return s;
+}
+
+const char* scalar_name(ScalarKind k);
+
+/// A glim type: a scalar, an array of scalars (1-D or 2-D), a pointer to
+/// scalars or to rows, or one of the opaque kinds builtins use.
+struct Type {
+    enum class Shape : std::uint8_t {
+        void_,
+        scalar,
+        array,    // rank 1 (dims[0]) or 2 (dims[0] rows of dims[1])
+        pointer,  // to scalars (row == 0) or to rows of `row` scalars
+        string,   // a string literal: only as a builtin argument
+        quadric,  // GLUquadric *: a handle
+        argv,     // char **argv of main: only passed on to glutInit
+        function, // a function name used as a value (glutDisplayFunc(display))
+    };
+    Shape shape = Shape::void_;
+    ScalarKind elem = ScalarKind::i32;
+    bool is_const = false;
+    std::uint8_t rank = 0;
+    std::uint32_t dims[2] = {0, 0};
+    std::uint32_t row = 0;
+
+    static Type void_type() { return {}; }
+    static Type scalar(ScalarKind k, bool c = false) {
+        Type t;
+        t.shape = Shape::scalar;
+        t.elem = k;
+        t.is_const = c;
+        return t;
+    }
+    static Type pointer(ScalarKind k, std::uint32_t row_len = 0, bool c = false) {
+        Type t;
+        t.shape = Shape::pointer;
+        t.elem = k;
+        t.row = row_len;
+        t.is_const = c;
+        return t;
+    }
+    static Type opaque(Shape s) {
+        Type t;
+        t.shape = s;
+        return t;
+    }
+
+    bool is_void() const { return shape == Shape::void_; }
+    bool is_scalar() const { return shape == Shape::scalar; }
+    bool is_array() const { return shape == Shape::array; }
+    bool is_pointer() const { return shape == Shape::pointer; }
+    /// Arrays and pointers: things that can be indexed and passed as `T *`.
+    bool is_indexable() const { return is_array() || is_pointer(); }
+    /// Number of scalars one object of this type occupies in memory.
+    std::uint64_t cell_count() const;
+};
+
+/// "float", "const float[3]", "float *", "float (*)[3]"... for messages.
+std::string type_name(const Type& t);
+
+}  // namespace glim::interp
