@@ -425,3 +425,38 @@ TEST_CASE("gluPerspective, gluLookAt and gluOrtho2D match libGLU bit for bit")
             totals);
     report("GLU matrices", totals);
 }
+
+TEST_CASE("GLU quadrics: winding agrees with the normals in every orientation, the sphere is watertight")
+{
+    for (GLenum normals : {GLU_FLAT, GLU_SMOOTH})
+        for (GLenum orientation : all_orientations)
+            for (bool texture : {false, true}) {
+                gi::QuadricState q;
+                REQUIRE(gi::glu_quadric_normals(q, normals) == gi::GluStatus::ok);
+                REQUIRE(gi::glu_quadric_orientation(q, orientation) == gi::GluStatus::ok);
+                q.texture = texture;
+                struct Shape {
+                    const char* name;
+                    GlCallLog log;
+                    bool closed;
+                } shapes[] = {{"sphere", {}, true}, {"cylinder", {}, false}, {"cone", {}, false},
+                              {"disk", {}, false},  {"annulus", {}, false},  {"partial disk", {}, false}};
+                {
+                    glim::test::RecordingSink s0(shapes[0].log), s1(shapes[1].log), s2(shapes[2].log),
+                        s3(shapes[3].log), s4(shapes[4].log), s5(shapes[5].log);
+                    gi::glu_sphere(s0, q, 1.25, 24, 12);
+                    gi::glu_cylinder(s1, q, 1, 0.5, 2, 24, 4);
+                    gi::glu_cylinder(s2, q, 1, 0, 2, 24, 4);
+                    gi::glu_disk(s3, q, 0, 1, 24, 3);
+                    gi::glu_disk(s4, q, 0.5, 1, 24, 3);
+                    gi::glu_partial_disk(s5, q, 0.25, 1, 24, 3, 30, -200);
+                }
+                for (auto& sh : shapes) {
+                    const auto facts = glim::test::mesh_facts(glim::test::assemble_triangles(sh.log));
+                    INFO(sh.name << " normals " << normals << " orientation " << orientation << " texture " << texture);
+                    CHECK(facts.triangles > 0);
+                    CHECK(facts.against_normals == 0);
+                    if (sh.closed) CHECK(facts.unmatched_edges == 0);
+                }
+            }
+}
