@@ -6,6 +6,22 @@
 
 #include "grammar/parse_state.hpp"
 
+// A failed expectation names what was expected with x3::what(). For a semantic action or a
+// sequence that would be a mangled type name; name them after their (first) subject instead,
+// so `> rule[action]` reports the rule's readable name.
+namespace boost::spirit::x3 {
+template <class Subject, class Action>
+struct get_info<action<Subject, Action>> {
+    using result_type = std::string;
+    std::string operator()(const action<Subject, Action>& p) const { return what(p.subject); }
+};
+template <class Left, class Right>
+struct get_info<sequence<Left, Right>> {
+    using result_type = std::string;
+    std::string operator()(const sequence<Left, Right>& p) const { return what(p.left); }
+};
+}  // namespace boost::spirit::x3
+
 namespace glim::grammar {
 
 namespace x3 = boost::spirit::x3;

@@ -18,6 +18,15 @@ std::uint32_t TokenTable::end_before(std::uint32_t offset) const {
     return it == tokens.begin() ? 0 : std::prev(it)->range.end;
 }
 
+const Bracket* TokenTable::enclosing(char open, std::uint32_t offset) const {
+    const Bracket* best = nullptr;
+    for (const Bracket& b : brackets) {
+        if (b.open_at >= offset) break;
+        if (b.open == open && (b.close_at == no_close || b.close_at >= offset)) best = &b;
+    }
+    return best;
+}
+
 namespace {
 
 bool is_ident_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
@@ -40,12 +49,12 @@ public:
             if (!ok_ || pos_ >= text_.size()) break;
             scan_token();
         }
-        if (ok_ && !open_.empty()) {
+        if (ok_ && checking_ && !open_.empty()) {
             const Open& open = open_.back();
             std::uint32_t at = table_.tokens.empty() ? 0 : table_.tokens.back().range.end;
-            sink_.error({at, at}, "expected " + quoted(closer_of(open.c)) + " at end of input");
-            sink_.note({open.offset, open.offset + 1}, "to match this " + quoted(open.c));
-            ok_ = false;
+            bracket_error(at, {Severity::error, {at, at}, "expected " + quoted(closer_of(open.c)) + " at end of input", ""});
+            table_.bracket_errors.push_back(
+                {Severity::note, {open.offset, open.offset + 1}, "to match this " + quoted(open.c), ""});
         }
         return ok_;
     }
@@ -54,7 +63,15 @@ private:
     struct Open {
         char c;
         std::uint32_t offset;
+        std::size_t index;  // into table_.brackets
     };
+
+    // Records the first bracket error and stops checking (the stack no longer means anything).
+    void bracket_error(std::uint32_t at, Diagnostic d) {
+        table_.bracket_error_at = at;
+        table_.bracket_errors.push_back(std::move(d));
+        checking_ = false;
+    }
 
     std::uint32_t pos32() const { return static_cast<std::uint32_t>(pos_); }
     char peek(std::size_t ahead = 0) const { return pos_ + ahead < text_.size() ? text_[pos_ + ahead] : '\0'; }
@@ -123,7 +140,10 @@ private:
             if (scan_quoted(c)) push(c == '"' ? TokenKind::string : TokenKind::character, begin);
         } else if (c == '(' || c == '[' || c == '{') {
             ++pos_;
-            open_.push_back({c, static_cast<std::uint32_t>(begin)});
+            if (checking_) {
+                open_.push_back({c, static_cast<std::uint32_t>(begin), table_.brackets.size()});
+                table_.brackets.push_back({c, static_cast<std::uint32_t>(begin), no_close});
+            }
             if (open_.size() > max_depth_) {
                 fail({static_cast<std::uint32_t>(begin), pos32()},
                      "brackets nested too deeply (more than " + std::to_string(max_depth_) + " levels)",
@@ -133,8 +153,8 @@ private:
             push(TokenKind::punct, begin);
         } else if (c == ')' || c == ']' || c == '}') {
             ++pos_;
-            scan_closer(c, begin);
-            if (ok_) push(TokenKind::punct, begin);
+            if (checking_) scan_closer(c, begin);
+            push(TokenKind::punct, begin);
         } else if (std::string_view("+-*/%<>=!&|^~?:;,.").find(c) != std::string_view::npos) {
             scan_operator();
             push(TokenKind::punct, begin);
@@ -166,18 +186,21 @@ private:
         SourceRange here{static_cast<std::uint32_t>(begin), pos32()};
         if (open_.empty()) {
             if (c == '}') {
-                fail(here, "extraneous closing brace ('}')", "this '}' has no matching '{'");
+                bracket_error(here.begin, {Severity::error, here, "extraneous closing brace ('}')", "this '}' has no matching '{'"});
             } else {
-                fail(here, "unmatched " + quoted(c), "this " + quoted(c) + " closes nothing");
+                bracket_error(here.begin, {Severity::error, here, "unmatched " + quoted(c), "this " + quoted(c) + " closes nothing"});
             }
             return;
         }
         Open open = open_.back();
         if (closer_of(open.c) != c) {
-            fail(here, "expected " + quoted(closer_of(open.c)) + " before " + quoted(c));
-            sink_.note({open.offset, open.offset + 1}, "to match this " + quoted(open.c));
+            bracket_error(here.begin,
+                          {Severity::error, here, "expected " + quoted(closer_of(open.c)) + " before " + quoted(c), ""});
+            table_.bracket_errors.push_back(
+                {Severity::note, {open.offset, open.offset + 1}, "to match this " + quoted(open.c), ""});
             return;
         }
+        table_.brackets[open.index].close_at = here.begin;
         open_.pop_back();
     }
 
@@ -284,13 +307,14 @@ private:
     std::size_t pos_ = 0;
     bool ok_ = true;
     bool line_has_token_ = false;
+    bool checking_ = true;  // bracket balance, until the first bracket error
     std::vector<Open> open_;
 };
 
 }  // namespace
 
 bool lex(const SourceFile& file, DiagnosticSink& sink, TokenTable& table, unsigned max_depth) {
-    table.tokens.clear();
+    table = TokenTable{};
     return Lexer(file, sink, table, max_depth).run();
 }
 

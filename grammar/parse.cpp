@@ -15,29 +15,51 @@ namespace {
 using grammar::ParseState;
 using grammar::TokenTable;
 
-bool starts_with_semicolon(std::string_view which) { return which.starts_with("';'"); }
+// The diagnostics of a syntax error, and the offset that decides whether it or an earlier
+// bracket imbalance is reported.
+struct PendingError {
+    std::vector<Diagnostic> diagnostics;
+    std::uint32_t at = 0;
+};
 
 // "expected X": for a missing ';' the caret goes just after the previous token, as clang does;
-// otherwise it underlines the token where X was expected (or the end of the input).
-void report_expectation(const ParseState& st, const TokenTable& tokens, DiagnosticSink& sink) {
-    std::string message = "expected " + st.failure_which;
-    if (starts_with_semicolon(st.failure_which)) {
-        std::uint32_t at = tokens.end_before(st.failure_where);
-        if (at == 0) at = st.failure_where;
-        sink.error({at, at}, std::move(message));
-        return;
+// otherwise it underlines the token where X was expected (or marks the end of the input).
+PendingError expectation_error(std::uint32_t where, const std::string& which, const TokenTable& tokens) {
+    PendingError pending;
+    std::string message = "expected " + which;
+    if (which.starts_with("';'")) {
+        std::uint32_t at = tokens.end_before(where);
+        if (at == 0) at = where;
+        pending.diagnostics.push_back({Severity::error, {at, at}, std::move(message), ""});
+        pending.at = where;
+        return pending;
     }
-    const grammar::Token* token = tokens.at_or_after(st.failure_where);
+    const grammar::Token* token = tokens.at_or_after(where);
     if (token == nullptr) {
         std::uint32_t at = tokens.end_before(tokens.file_size);
-        sink.error({at, at}, message + " at end of input");
-        return;
+        pending.diagnostics.push_back({Severity::error, {at, at}, message + " at end of input", ""});
+        pending.at = tokens.file_size;
+    } else {
+        std::string hint;
+        if (token->kind == grammar::TokenKind::directive) hint = "a preprocessor directive must start on its own line";
+        pending.diagnostics.push_back({Severity::error, token->range, std::move(message), std::move(hint)});
+        pending.at = token->range.begin;
     }
-    std::string hint;
-    if (token->kind == grammar::TokenKind::directive) {
-        hint = "a preprocessor directive must start on its own line";
+    // A missing closer: point at the bracket it should match, as clang's "to match this" note.
+    static constexpr std::pair<std::string_view, char> closers[] = {{"')'", '('}, {"']'", '['}, {"'}'", '{'}};
+    for (const auto& [name, open] : closers) {
+        if (which != name) continue;
+        if (const grammar::Bracket* b = tokens.enclosing(open, where)) {
+            pending.diagnostics.push_back(
+                {Severity::note, {b->open_at, b->open_at + 1}, std::string("to match this '") + open + "'", ""});
+        }
     }
-    sink.error(token->range, std::move(message), std::move(hint));
+    return pending;
+}
+
+void report(const PendingError& error, const TokenTable& tokens, DiagnosticSink& sink) {
+    bool brackets_first = !tokens.bracket_errors.empty() && tokens.bracket_error_at <= error.at;
+    for (const Diagnostic& d : brackets_first ? tokens.bracket_errors : error.diagnostics) sink.report(d);
 }
 
 }  // namespace
@@ -60,18 +82,23 @@ std::optional<ast::Program> parse_program(const SourceFile& file, DiagnosticSink
             bool ok = x3::phrase_parse(first, st.end, x3::with<grammar::state_tag>(std::ref(st))[grammar::program],
                                        grammar::skipper, program);
             if (st.failed) {
-                report_expectation(st, tokens, sink);
+                report(expectation_error(st.failure_where, st.failure_which, tokens), tokens, sink);
                 return std::nullopt;
             }
             if (!ok || first != st.end) {
-                ParseState at = st;
-                at.failure_where = st.offset(first);
-                at.failure_which = "declaration or statement";
-                report_expectation(at, tokens, sink);
+                report(expectation_error(st.offset(first), "declaration or statement", tokens), tokens, sink);
                 return std::nullopt;
             }
         } catch (const grammar::SyntaxError& e) {
-            sink.error(e.range, e.message, e.hint);
+            PendingError error;
+            error.diagnostics.push_back({Severity::error, e.range, e.message, e.hint});
+            error.at = e.range.begin;
+            report(error, tokens, sink);
+            return std::nullopt;
+        }
+        if (!tokens.bracket_errors.empty()) {
+            // Unreachable for a successful parse (the grammar balances brackets), kept as a guard.
+            for (const Diagnostic& d : tokens.bracket_errors) sink.report(d);
             return std::nullopt;
         }
         return program;

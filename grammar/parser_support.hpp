@@ -64,6 +64,18 @@ struct deep_directive : x3::unary_parser<Subject, deep_directive<Subject>> {
     }
 };
 
+}  // namespace glim::grammar
+
+namespace boost::spirit::x3 {
+template <class Subject>
+struct get_info<glim::grammar::deep_directive<Subject>> {
+    using result_type = std::string;
+    std::string operator()(const glim::grammar::deep_directive<Subject>& p) const { return what(p.subject); }
+};
+}  // namespace boost::spirit::x3
+
+namespace glim::grammar {
+
 struct deep_gen {
     template <class Subject>
     constexpr deep_directive<typename x3::extension::as_parser<Subject>::value_type> operator[](const Subject& s) const {
