@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <mutex>
 
 #include "renderer/pipeline.hpp"
 #include "renderer/shaders.hpp"
@@ -92,6 +94,32 @@ void clear(Framebuffer& fb, const ClearOp& op) {
     }
 }
 
+/// Frame scratch kept between render() calls: re-touching fresh pages costs
+/// more than the vertex stage itself on large scenes (page faults). One
+/// render at a time may borrow it; concurrent renders allocate their own.
+class ScratchCache {
+  public:
+    std::unique_ptr<FrameArrays> take() {
+        std::lock_guard lock(mutex_);
+        if (cached_) return std::move(cached_);
+        return std::make_unique<FrameArrays>();
+    }
+    void give_back(std::unique_ptr<FrameArrays> a) {
+        std::lock_guard lock(mutex_);
+        // Keep at most one; drop very large ones so a single huge scene does not pin memory.
+        if (a->post.capacity() <= (std::size_t{1} << 22)) cached_ = std::move(a);
+    }
+
+  private:
+    std::mutex mutex_;
+    std::unique_ptr<FrameArrays> cached_;
+};
+
+ScratchCache& scratch_cache() {
+    static ScratchCache cache;
+    return cache;
+}
+
 bool vertex_data_consistent(const Scene& scene) {
     const std::size_t n = scene.vertices.position_eye.size();
     return scene.vertices.normal_eye.size() == n && scene.vertices.color.size() == n;
@@ -101,17 +129,42 @@ bool vertex_data_consistent(const Scene& scene) {
 
 Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats* stats) {
     Framebuffer fb(scene.width, scene.height);
+    render_into(scene, fb, options, stats);
+    return fb;
+}
+
+void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& options, RenderStats* stats) {
+    if (fb.width != std::max(scene.width, 0) || fb.height != std::max(scene.height, 0) ||
+        fb.color.size() != static_cast<std::size_t>(fb.width) * fb.height ||
+        fb.depth.size() != fb.color.size()) {
+        fb = Framebuffer(scene.width, scene.height);
+    } else {
+        // Reused storage: restore GL's initial contents unless the first
+        // command clears both planes anyway.
+        const bool first_clears_all = !scene.commands.empty() &&
+                                      scene.commands.front().kind == Command::Kind::clear &&
+                                      scene.commands.front().index < scene.clears.size() &&
+                                      scene.clears[scene.commands.front().index].color &&
+                                      scene.clears[scene.commands.front().index].depth;
+        if (!first_clears_all) {
+            std::fill(fb.color.begin(), fb.color.end(), RGBA8{});
+            std::fill(fb.depth.begin(), fb.depth.end(), 1.0f);
+        }
+    }
     RenderStats local;
     if (fb.width == 0 || fb.height == 0 || !vertex_data_consistent(scene)) {
         if (stats) *stats = local;
-        return fb;
+        return;
     }
 
     ThreadPool pool(options.threads);
     const int workers = pool.size();
     local.threads = workers;
 
-    FrameArrays arrays;
+    std::unique_ptr<FrameArrays> scratch = scratch_cache().take();
+    FrameArrays& arrays = *scratch;
+    // Every entry a batch reads is written by its vertex stage first, so
+    // resize() without clearing is enough.
     arrays.post.resize(scene.vertices.size());
     arrays.lit[0].resize(scene.vertices.size());
     arrays.lit[1].resize(scene.vertices.size());
@@ -185,8 +238,8 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
         local.shaded_fragments += c.counters.shaded;
         local.clipped_triangles += c.clipped;
     }
+    scratch_cache().give_back(std::move(scratch));
     if (stats) *stats = local;
-    return fb;
 }
 
 }  // namespace glim::render

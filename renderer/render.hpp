@@ -24,7 +24,14 @@ struct RenderStats {
     int threads = 1;
 };
 
-/// Executes the scene's clears and draws in order.
+/// Executes the scene's clears and draws in order on a framebuffer with GL's
+/// initial contents (colour 0, depth 1).
 Framebuffer render(const Scene& scene, const RenderOptions& options = {}, RenderStats* stats = nullptr);
+
+/// The same into `fb`, reusing its storage when the size already matches
+/// (repeated renders then touch no new pages). The result is identical to
+/// render()'s.
+void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& options = {},
+                 RenderStats* stats = nullptr);
 
 }  // namespace glim::render

@@ -20,9 +20,14 @@ inline std::int32_t snap(float window_coord) {
     return static_cast<std::int32_t>(std::lrintf((window_coord - 0.5f) * static_cast<float>(subpixel_one)));
 }
 
-inline std::int64_t floor_div(std::int64_t n, std::int64_t d) {  // d > 0
-    std::int64_t q = n / d;
-    if ((n % d) != 0 && n < 0) --q;
+/// floor(n / d) for d > 0, exact. The quotient comes from a double division
+/// (n and d are below 2^53, so it is off by at most one) and is corrected
+/// with integer arithmetic: several times faster than a 64-bit idiv.
+inline std::int64_t floor_div(std::int64_t n, std::int64_t d) {
+    auto q = static_cast<std::int64_t>(std::floor(static_cast<double>(n) / static_cast<double>(d)));
+    const std::int64_t r = n - q * d;
+    if (r < 0) --q;
+    else if (r >= d) ++q;
     return q;
 }
 
@@ -89,12 +94,23 @@ inline Plane make_plane(float f0, float f1, float f2, float e1x, float e1y, floa
     return p;
 }
 
+/// floor and ceil of n / 256 (arithmetic shift floors negative values too).
+inline std::int64_t floor_subpixel(std::int64_t n) { return n >> subpixel_bits; }
+inline std::int64_t ceil_subpixel(std::int64_t n) { return -((-n) >> subpixel_bits); }
+
+/// Whether a pixel-centre column lies within the snapped x extent [x_a..x_c];
+/// triangles between two columns cover nothing.
+inline bool has_column(std::int32_t x_a, std::int32_t x_b, std::int32_t x_c) {
+    const std::int64_t x_min = std::min({x_a, x_b, x_c}), x_max = std::max({x_a, x_b, x_c});
+    return ceil_subpixel(x_min) <= floor_subpixel(x_max);
+}
+
 /// Row range of a triangle from its snapped y extent (no scissor), used to
 /// decide cheaply whether a band has work.
 inline void snapped_row_range(std::int32_t y_a, std::int32_t y_b, std::int32_t y_c, int& lo, int& hi) {
     const std::int64_t y_min = std::min({y_a, y_b, y_c}), y_max = std::max({y_a, y_b, y_c});
-    lo = static_cast<int>(-floor_div(-y_min, subpixel_one));  // ceil
-    hi = static_cast<int>(floor_div(y_max, subpixel_one));
+    lo = static_cast<int>(ceil_subpixel(y_min));
+    hi = static_cast<int>(floor_subpixel(y_max));
 }
 
 /// Sets up the triangle (any winding) for rasterization. `area` is its
@@ -116,6 +132,7 @@ bool setup_triangle(const SetupVertex<N>& v0, const SetupVertex<N>& v1, const Se
     snapped_row_range(v0.Y, v1.Y, v2.Y, row_lo, row_hi);
     row_lo = std::max(row_lo, scissor.y0);
     row_hi = std::min(row_hi, scissor.y1);
+    if (row_lo > row_hi) return false;
 
     t.edge_count = 0;
     for (int k = 0; k < 3; ++k) {
@@ -126,7 +143,7 @@ bool setup_triangle(const SetupVertex<N>& v0, const SetupVertex<N>& v1, const Se
         if (dy == 0) {
             // Horizontal: only a row constraint. Bottom edges (dx > 0) keep
             // rows with 256 j >= Y0, top edges rows with 256 j < Y0.
-            const std::int64_t ceil_row = -floor_div(-static_cast<std::int64_t>(a.Y), subpixel_one);
+            const std::int64_t ceil_row = ceil_subpixel(a.Y);
             if (dx > 0) row_lo = std::max<std::int64_t>(row_lo, ceil_row);
             else row_hi = std::min<std::int64_t>(row_hi, ceil_row - 1);
             continue;

@@ -94,6 +94,7 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx) {
             int lo, hi;
             snapped_row_range(A.Y, B.Y, C.Y, lo, hi);
             if (!ctx.bands.touches(std::max(lo, sc.y0), std::min(hi, sc.y1))) continue;
+            if (!has_column(A.X, B.X, C.X)) continue;
             // Facing from the float window area, as llvmpipe decides culling.
             const float det = (B.x - A.x) * (C.y - A.y) - (C.x - A.x) * (B.y - A.y);
             if (!(det != 0.0f)) continue;
