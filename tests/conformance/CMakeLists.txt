@@ -7,6 +7,8 @@
 #   target glim_ref_<name>      the Mesa reference renderer of that scene
 #   ctest  conformance.<name>   glim vs Mesa (when the glim CLI target exists)
 #   ctest  conformance_reference.<name>   Mesa only, when it does not
+#   ctest  conformance_selfcheck.<name>   the harness's GLSL lighting vs Mesa's
+#          fixed function (scenes without GL_PHONG_WIN / GLIM_REFLECTION)
 # Images go to ${CMAKE_CURRENT_BINARY_DIR}/images/<name>.{mesa,glim,diff}.png.
 
 set(GLIM_CONF_DIR ${CMAKE_CURRENT_SOURCE_DIR})
@@ -49,6 +51,13 @@ function(glim_conformance_scene file name)
   if(head MATCHES "^[ \t\r\n]*//[ \t]*glim:[ \t]*not-c")
     return()
   endif()
+  # "// glim: reference glsl": Mesa's fixed function is wrong for this scene
+  # (see tests/scenes/README.md); light the reference with the harness's
+  # GLSL program, which the self-checks validate on every other scene.
+  set(reference_glsl)
+  if(head MATCHES "//[ \t]*glim:[ \t]*reference[ \t]+glsl")
+    set(reference_glsl --reference-glsl)
+  endif()
   set(size 256x256)
   if(head MATCHES "//[ \t]*glim:[ \t]*size[ \t]+([0-9]+x[0-9]+)")
     set(size ${CMAKE_MATCH_1})
@@ -75,15 +84,26 @@ function(glim_conformance_scene file name)
   target_link_libraries(${target} PRIVATE ${OSMESA_LINK_LIBRARIES} ${GLU_LINK_LIBRARIES} glut m ${CMAKE_DL_LIBS})
 
   set(command glim_conformance_compare --name ${name} --scene ${file} --size ${size}
-              --reference $<TARGET_FILE:${target}> --out ${GLIM_CONF_IMAGES})
+              --reference $<TARGET_FILE:${target}> --out ${GLIM_CONF_IMAGES} ${reference_glsl})
   if(TARGET glim)
     set(test conformance.${name})
     list(APPEND command --glim $<TARGET_FILE:glim>)
   else()
     set(test conformance_reference.${name})
   endif()
+  set_property(GLOBAL APPEND PROPERTY GLIM_CONF_REFERENCE_TARGETS ${target})
   add_test(NAME ${test} COMMAND ${command})
   set_tests_properties(${test} PROPERTIES SKIP_RETURN_CODE 77 LABELS conformance)
+
+  # The harness's GLSL lighting against Mesa's fixed function, on scenes
+  # where fixed function is the reference (not Phong, not glim's R.V).
+  file(READ ${file} text)
+  if(NOT text MATCHES "GL_PHONG_WIN|GLIM_REFLECTION" AND NOT reference_glsl)
+    add_test(NAME conformance_selfcheck.${name}
+      COMMAND glim_conformance_compare --name ${name} --scene ${file} --size ${size}
+              --reference $<TARGET_FILE:${target}> --out ${GLIM_CONF_IMAGES} --self-check)
+    set_tests_properties(conformance_selfcheck.${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS conformance_selfcheck)
+  endif()
 endfunction()
 
 foreach(file ${GLIM_CONF_OWN_SCENES})
@@ -96,3 +116,7 @@ foreach(file ${GLIM_CONF_EXAMPLE_SCENES})
   string(REPLACE "/" "." rel ${rel})
   glim_conformance_scene(${file} examples.${rel})
 endforeach()
+
+# `cmake --build B --target conformance` builds every reference and the tool.
+get_property(GLIM_CONF_REFERENCE_TARGETS GLOBAL PROPERTY GLIM_CONF_REFERENCE_TARGETS)
+add_custom_target(conformance DEPENDS glim_conformance_compare conformance_metrics_test ${GLIM_CONF_REFERENCE_TARGETS})

@@ -2,9 +2,14 @@
 // glim at the same size, compares the images and prints one line of figures.
 //
 //   glim_conformance_compare --name N --scene FILE --size WxH --reference REF
-//                            --out DIR [--glim GLIM]
+//                            --out DIR [--glim GLIM | --self-check] [--reference-glsl]
 //
 // Without --glim only the reference runs (it must succeed and draw something).
+// --self-check compares the reference with itself lit by the harness's GLSL
+// per-vertex program instead of Mesa's fixed function (--glsl-lighting): it
+// validates the lighting code the GL_PHONG_WIN reference is built on.
+// --reference-glsl lights the reference with that program for scenes marked
+// "// glim: reference glsl", where Mesa's fixed function is known wrong.
 // Exit status: 0 pass, 1 fail, 2 usage, 77 skipped (the reference cannot
 // reproduce the scene, e.g. it loads glTF).
 #include <sys/wait.h>
@@ -26,6 +31,8 @@ using glim::conformance::Rgba8;
 
 struct Options {
     std::string name, scene, size, reference, glim, out;
+    bool self_check = false;
+    bool reference_glsl = false;  // light the reference with the harness's GLSL (a Mesa bug workaround)
 };
 
 struct RunResult {
@@ -107,8 +114,19 @@ int reference_only(const Options& o, const Image& mesa, const Rgba8& bg)
 int main(int argc, char** argv)
 {
     Options o;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        std::string key = argv[i], value = argv[i + 1];
+    std::vector<std::string> args(argv + 1, argv + argc);
+    for (auto it = args.begin(); it != args.end();) {
+        if (*it == "--self-check" || *it == "--reference-glsl") {
+            (*it == "--self-check" ? o.self_check : o.reference_glsl) = true;
+            it = args.erase(it);
+        } else {
+            ++it;
+        }
+    }
+    if (args.size() % 2 != 0) return usage();
+    for (std::size_t i = 0; i + 1 < args.size(); i += 2) {
+        const std::string& key = args[i];
+        const std::string& value = args[i + 1];
         if (key == "--name") o.name = value;
         else if (key == "--scene") o.scene = value;
         else if (key == "--size") o.size = value;
@@ -117,15 +135,17 @@ int main(int argc, char** argv)
         else if (key == "--out") o.out = value;
         else return usage();
     }
-    if (argc % 2 == 0 || o.name.empty() || o.scene.empty() || o.size.empty() || o.reference.empty() || o.out.empty())
+    if (o.name.empty() || o.scene.empty() || o.size.empty() || o.reference.empty() || o.out.empty())
         return usage();
 
     const std::string mesa_png = o.out + "/" + o.name + ".mesa.png";
-    const std::string glim_png = o.out + "/" + o.name + ".glim.png";
+    const std::string glim_png = o.out + "/" + o.name + (o.self_check ? ".glsl.png" : ".glim.png");
     const std::string diff_png = o.out + "/" + o.name + ".diff.png";
     std::remove(diff_png.c_str());
 
-    RunResult ref = run({o.reference, "-o", mesa_png, "--size", o.size});
+    std::vector<std::string> ref_args{o.reference, "-o", mesa_png, "--size", o.size};
+    if (o.reference_glsl) ref_args.push_back("--glsl-lighting");
+    RunResult ref = run(ref_args);
     if (ref.status == 77) {
         std::cout << "conformance " << o.name << " SKIP (see the reference's message above)\n";
         return 77;
@@ -141,12 +161,15 @@ int main(int argc, char** argv)
         std::cout << "conformance " << o.name << " FAIL: " << error << '\n';
         return 1;
     }
-    if (o.glim.empty()) return reference_only(o, mesa, bg);
+    if (o.glim.empty() && !o.self_check) return reference_only(o, mesa, bg);
 
     std::remove(glim_png.c_str());
-    RunResult ours_run = run({o.glim, "render", o.scene, "-o", glim_png, "--size", o.size});
+    const char* label = o.self_check ? "conformance_selfcheck " : "conformance ";
+    RunResult ours_run = o.self_check ? run({o.reference, "-o", glim_png, "--size", o.size, "--glsl-lighting"})
+                                      : run({o.glim, "render", o.scene, "-o", glim_png, "--size", o.size});
     if (ours_run.status != 0) {
-        std::cout << "conformance " << o.name << " FAIL: glim render exited with status " << ours_run.status << '\n';
+        std::cout << label << o.name << " FAIL: " << (o.self_check ? "the GLSL-lit reference" : "glim render")
+                  << " exited with status " << ours_run.status << '\n';
         return 1;
     }
     if (!glim::conformance::read_png(glim_png, ours, error)) {
@@ -163,7 +186,7 @@ int main(int argc, char** argv)
     bool pass = glim::conformance::passes(m);
     char mean[32];
     std::snprintf(mean, sizeof mean, "%.4f", m.mean_abs_diff);
-    std::cout << "conformance " << o.name << ' ' << o.size << " mean=" << mean << " over2=" << percent(m.fraction_over_2)
+    std::cout << label << o.name << ' ' << o.size << " mean=" << mean << " over2=" << percent(m.fraction_over_2)
               << " coverage=" << percent(m.coverage_diff) << " max=" << m.max_channel_diff
               << (pass ? " PASS" : " FAIL") << '\n';
     if (!pass) {

@@ -3,6 +3,7 @@
  * writes the frame Mesa's llvmpipe (through OSMesa) renders:
  *
  *   glim_ref_<scene> -o OUT.png [--size WxH] [--repeat N] [--threads N]
+ *                    [--glsl-lighting]
  *
  * The scene runs through main() if it has one (GLUT calls are handled by
  * ref_hooks.c: glutMainLoop draws one frame), else init() if present and then
@@ -10,7 +11,9 @@
  * 256x256. --repeat N draws the display callback N more times after the
  * written frame and prints the median time of those frames (the first frame
  * includes llvmpipe's shader JIT and is never timed). --threads N sets
- * llvmpipe's LP_NUM_THREADS. Prints one line of key=value facts on stdout:
+ * llvmpipe's LP_NUM_THREADS. --glsl-lighting replaces Mesa's fixed-function
+ * lighting by the harness's per-vertex GLSL program (a self-check of the
+ * lighting code the GL_PHONG_WIN program shares). Prints one line of key=value facts on stdout:
  * renderer, size, background (the cleared colour as RGBA8), median_ms.
  * Exit status: 0 written, 1 error, 2 usage, 77 the scene uses something the
  * reference cannot reproduce (named on stderr). */
@@ -35,6 +38,7 @@ extern int glim_ref_scene_main(int argc, char **argv) __attribute__((weak));
 
 GlimRefWindow glim_ref_window;
 const char *glim_ref_unsupported_feature = NULL;
+int glim_ref_force_glsl = 0;
 
 static const int default_size = 256;
 
@@ -168,7 +172,7 @@ int glim_ref_finish(void)
 
 static int usage(void)
 {
-    fprintf(stderr, "usage: glim_ref_<scene> -o OUT.png [--size WxH] [--repeat N] [--threads N]\n");
+    fprintf(stderr, "usage: glim_ref_<scene> -o OUT.png [--size WxH] [--repeat N] [--threads N] [--glsl-lighting]\n");
     return 2;
 }
 
@@ -177,6 +181,10 @@ int main(int argc, char **argv)
     for (int i = 1; i < argc; ++i) {
         const char *arg = argv[i];
         const char *value = i + 1 < argc ? argv[i + 1] : NULL;
+        if (!strcmp(arg, "--glsl-lighting")) {
+            glim_ref_force_glsl = 1;
+            continue;
+        }
         if (!strcmp(arg, "-o") && value) {
             output_path = value;
         } else if (!strcmp(arg, "--size") && value) {

@@ -40,6 +40,11 @@ int glim_ref_finish(void);
 void glim_ref_unsupported(const char *what);
 extern const char *glim_ref_unsupported_feature;
 
+/* --glsl-lighting: light per vertex with the harness's GLSL program instead
+ * of Mesa's fixed function, to check that program (the same lighting code
+ * serves GL_PHONG_WIN) against Mesa's own lighting on any scene. */
+extern int glim_ref_force_glsl;
+
 /* Clear colour of the last glClear with GL_COLOR_BUFFER_BIT; (0,0,0,0), the
  * default framebuffer's content, if the scene never cleared colour. */
 extern GLfloat glim_ref_background[4];

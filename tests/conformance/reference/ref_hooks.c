@@ -19,7 +19,7 @@ GLfloat glim_ref_background[4] = {0, 0, 0, 0};
 static GlimRefProgram wanted_program(void)
 {
     if (requested_shade_model == GLIM_REF_PHONG_WIN) return GLIM_REF_PER_FRAGMENT;
-    if (reflection_specular) return GLIM_REF_PER_VERTEX;
+    if (reflection_specular || glim_ref_force_glsl) return GLIM_REF_PER_VERTEX;
     return GLIM_REF_FIXED_FUNCTION;
 }
 
@@ -50,8 +50,21 @@ void glim_ref_shade_model(GLenum mode)
     glim_ref_sync_program();
 }
 
+/* Enabling colour material (or changing its mode while enabled) must apply
+ * the current colour at once (spec 2.14.3). Mesa 22.3 applies the colour it
+ * has flushed to its context, which misses a glColor issued after glMaterial
+ * and still pending in its vertex module (checked: glMaterialfv, glColor3f,
+ * glEnable(GL_COLOR_MATERIAL) leaves the old diffuse). Querying the current
+ * colour first flushes it, so the enable sees the right value. */
+static void flush_current_color(void)
+{
+    GLfloat color[4];
+    glGetFloatv(GL_CURRENT_COLOR, color);
+}
+
 void glim_ref_enable(GLenum cap)
 {
+    if (cap == GL_COLOR_MATERIAL) flush_current_color();
     glEnable(cap);
     glim_ref_sync_program();
 }
@@ -103,8 +116,44 @@ void glim_ref_light_modelfv(GLenum pname, const GLfloat *params)
 
 void glim_ref_color_material(GLenum face, GLenum mode)
 {
+    flush_current_color();
     glColorMaterial(face, mode);
     glim_ref_sync_program();
+}
+
+/* Mesa 22.3 keeps a glMaterial issued outside glBegin/glEnd pending in its
+ * vertex module; fixed function picks it up, but the GLSL built-in
+ * gl_FrontMaterial/gl_BackMaterial uniforms kept the old value in the next
+ * draw (checked on lightmodel_ambient). Reading the material back flushes it. */
+static void flush_material(void)
+{
+    GLfloat value[4];
+    if (!glim_ref_window.created) return;
+    glGetMaterialfv(GL_FRONT, GL_DIFFUSE, value);
+}
+
+void glim_ref_materialf(GLenum face, GLenum pname, GLfloat param)
+{
+    glMaterialf(face, pname, param);
+    flush_material();
+}
+
+void glim_ref_materiali(GLenum face, GLenum pname, GLint param)
+{
+    glMateriali(face, pname, param);
+    flush_material();
+}
+
+void glim_ref_materialfv(GLenum face, GLenum pname, const GLfloat *params)
+{
+    glMaterialfv(face, pname, params);
+    flush_material();
+}
+
+void glim_ref_materialiv(GLenum face, GLenum pname, const GLint *params)
+{
+    glMaterialiv(face, pname, params);
+    flush_material();
 }
 
 void glim_ref_clear(GLbitfield mask)

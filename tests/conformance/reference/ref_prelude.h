@@ -6,6 +6,7 @@
  *   - glShadeModel: GL_PHONG_WIN switches to the per-fragment GLSL program;
  *   - glEnable/glDisable, glLightModel*, glColorMaterial: state the GLSL
  *     programs receive as uniforms (GLSL 1.20 cannot query glIsEnabled);
+ *   - glMaterial*: flushed at once, so the GLSL built-ins see the change;
  *   - glClear: records the clear colour, which defines "background" pixels;
  *   - glut*: window management is done by the harness, GLUT geometry comes
  *     from freeglut itself;
@@ -49,6 +50,10 @@ void glim_ref_light_modelf(GLenum pname, GLfloat param);
 void glim_ref_light_modeliv(GLenum pname, const GLint *params);
 void glim_ref_light_modelfv(GLenum pname, const GLfloat *params);
 void glim_ref_color_material(GLenum face, GLenum mode);
+void glim_ref_materialf(GLenum face, GLenum pname, GLfloat param);
+void glim_ref_materiali(GLenum face, GLenum pname, GLint param);
+void glim_ref_materialfv(GLenum face, GLenum pname, const GLfloat *params);
+void glim_ref_materialiv(GLenum face, GLenum pname, const GLint *params);
 void glim_ref_clear(GLbitfield mask);
 
 void glim_ref_glut_init(int *argc, char **argv);
@@ -78,6 +83,10 @@ void glimGLTFMaterials(GLboolean on);
 #define glLightModeliv(pname, params) glim_ref_light_modeliv(pname, params)
 #define glLightModelfv(pname, params) glim_ref_light_modelfv(pname, params)
 #define glColorMaterial(face, mode) glim_ref_color_material(face, mode)
+#define glMaterialf(face, pname, param) glim_ref_materialf(face, pname, param)
+#define glMateriali(face, pname, param) glim_ref_materiali(face, pname, param)
+#define glMaterialfv(face, pname, params) glim_ref_materialfv(face, pname, params)
+#define glMaterialiv(face, pname, params) glim_ref_materialiv(face, pname, params)
 #define glClear(mask) glim_ref_clear(mask)
 
 #define glutInit(argc, argv) glim_ref_glut_init(argc, argv)
