@@ -12,4 +12,6 @@ target_link_libraries(glim_render PUBLIC glim_deps Threads::Threads)
 target_compile_options(glim_render PRIVATE ${GLIM_WARNINGS}
   # Keep float arithmetic as written (no FMA contraction): results then match
   # across compilers and flags, and track llvmpipe's rounding more closely.
-  -ffp-contract=off)
+  -ffp-contract=off
+  # sqrt and friends as plain instructions; nothing here reads errno.
+  -fno-math-errno)

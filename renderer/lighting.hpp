@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -72,12 +74,56 @@ inline glm::vec4 clamp01(glm::vec4 c) {
     return c;
 }
 
+/// log2(x) for finite x > 0: exponent from the bits, mantissa through
+/// 2/ln2 atanh(t) with t = (m - 1) / (m + 1) on [sqrt(1/2), sqrt(2)); the
+/// series error (< 1e-9) is far below float rounding.
+inline float fast_log2(float x) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    int e = static_cast<int>((bits >> 23) & 0xffu) - 127;
+    bits = (bits & 0x7fffffu) | 0x3f800000u;
+    float m;
+    std::memcpy(&m, &bits, sizeof m);
+    if (m > 1.41421356f) {
+        m *= 0.5f;
+        ++e;
+    }
+    const float t = (m - 1.0f) / (m + 1.0f);
+    const float t2 = t * t;
+    const float series =
+        2.88539008f + t2 * (0.961796694f + t2 * (0.577078016f + t2 * (0.412198583f + t2 * 0.320598898f)));
+    return static_cast<float>(e) + t * series;
+}
+
+/// 2^z for z <= 0: 2^round(z) through the exponent bits times e^(f ln 2),
+/// |f| <= 1/2, by its Taylor series to degree 7 (error < 1e-8).
+inline float fast_exp2(float z) {
+    if (!(z > -126.0f)) return 0.0f;
+    const float n = std::nearbyint(z);
+    const float u = (z - n) * 0.693147181f;
+    const float poly =
+        1.0f +
+        u * (1.0f + u * (0.5f + u * (0.166666667f + u * (0.0416666667f + u * (0.00833333333f +
+                                                                             u * (0.00138888889f + u * 0.000198412698f))))));
+    const std::uint32_t scale_bits = static_cast<std::uint32_t>(static_cast<int>(n) + 127) << 23;
+    float scale;
+    std::memcpy(&scale, &scale_bits, sizeof scale);
+    return poly * scale;
+}
+
+/// x^y for x in (0, 1] and y in (0, 128], as llvmpipe evaluates pow: exp2(y
+/// log2 x). Relative error below 2e-5 at y = 128 (0.005 in 8-bit units).
+inline float fast_pow(float x, float y) {
+    if (!(x > 0.0f)) return 0.0f;
+    if (x >= 1.0f) return 1.0f;
+    return fast_exp2(y * fast_log2(x));
+}
+
 /// (n.h)^s for the specular factor. s = 0 gives 1 (also for n.h = 0), which
 /// is GL's f_i rule: full specular wherever n.L > 0.
 inline float specular_power(float n_dot_h, float shininess) {
     if (shininess == 0.0f) return 1.0f;
-    if (n_dot_h <= 0.0f) return 0.0f;
-    return std::pow(n_dot_h, shininess);
+    return fast_pow(n_dot_h, shininess);
 }
 
 /// Unit vector, or zero for a (near) zero vector: never NaN.
@@ -139,7 +185,7 @@ glm::vec4 light_face(const LightingContext& lc, int face, glm::vec3 p, glm::vec3
                         const float spot_dot = -glm::dot(to_light, light.spot_direction);
                         // Outside the cone the light is gone, ambient included.
                         if (!(spot_dot >= light.cos_cutoff)) continue;
-                        if (light.spot_exponent != 0.0f) att *= std::pow(spot_dot, light.spot_exponent);
+                        if (light.spot_exponent != 0.0f) att *= fast_pow(spot_dot, light.spot_exponent);
                     }
                 }
             }

@@ -299,3 +299,21 @@ TEST_CASE("Phong equals Gouraud when the lighting is constant over the triangle"
     CHECK(g.color == p.color);
     CHECK(g.depth == p.depth);
 }
+
+TEST_CASE("fast_pow tracks powf over the specular and spot range", "[renderer][lighting]") {
+    // Relative error bound 2e-5 at the largest exponent, i.e. below 0.005 in
+    // 8-bit units; compared against double-precision pow.
+    double worst = 0;
+    for (float y : {0.5f, 1.0f, 2.0f, 7.3f, 10.0f, 32.0f, 64.0f, 100.0f, 128.0f})
+        for (int i = 1; i <= 4000; ++i) {
+            const float x = static_cast<float>(i) / 4000.0f;
+            const double want = std::pow(static_cast<double>(x), static_cast<double>(y));
+            const double got = fast_pow(x, y);
+            if (want > 1e-30) worst = std::max(worst, std::fabs(got - want) / want);
+            else CHECK(got <= 1e-30);
+        }
+    CHECK(worst < 2e-5);
+    CHECK(fast_pow(0.0f, 5.0f) == 0.0f);
+    CHECK(fast_pow(1.0f, 128.0f) == 1.0f);
+    CHECK(specular_power(0.0f, 0.0f) == 1.0f);
+}
