@@ -166,15 +166,14 @@ void check_room(const BuiltinCall& call, int arg, Ptr p, int n) {
                                                std::to_string(arg + 1) + ", but it has only " + std::to_string(p.len));
 }
 
-template <class T>
-static void check_finite_impl(const BuiltinCall& call, const T* v, int n) {
+bool check_finite(Machine& m, const BuiltinCall& call, const double* v, int n) {
     for (int i = 0; i < n; ++i)
-        if (!std::isfinite(v[i]))
-            throw_error(call.range, std::string(call.name) + " received a non-finite value (" +
-                                        (std::isnan(v[i]) ? "NaN" : "infinity") + ")",
-                        "a division by zero or an overflow earlier in the script?");
+        if (!std::isfinite(v[i])) {
+            m.gl_failed(GlStatus{GlError::invalid_value, "glim rejects NaN and infinite values in GL calls"}, call.name,
+                        call.range);
+            return false;
+        }
+    return true;
 }
-void check_finite(const BuiltinCall& call, const float* v, int n) { check_finite_impl(call, v, n); }
-void check_finite(const BuiltinCall& call, const double* v, int n) { check_finite_impl(call, v, n); }
 
 }  // namespace glim::interp

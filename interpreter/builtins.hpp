@@ -55,9 +55,9 @@ void read_ints(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, std::
 void read_ubytes(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, std::uint8_t* out);
 /// Checks an output array argument has room for n elements.
 void check_room(const BuiltinCall& call, int arg, Ptr p, int n);
-/// GL rejects nothing for NaN or infinity, but glim stops them at the call: they
-/// would poison every pixel downstream.
-void check_finite(const BuiltinCall& call, const float* v, int n);
-void check_finite(const BuiltinCall& call, const double* v, int n);
+/// GL accepts NaN and infinity, but glim rejects them at the call (they would poison
+/// every pixel downstream), as GlContext does for the float entry points: a
+/// GL_INVALID_VALUE, reported like any GL error. False when the call must be skipped.
+bool check_finite(Machine& m, const BuiltinCall& call, const double* v, int n);
 
 }  // namespace glim::interp

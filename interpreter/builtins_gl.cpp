@@ -18,8 +18,9 @@ inline void at(Machine& m, Call c) { m.set_call_position(c.loc); }
 inline void check(Machine& m, Call c, const GlStatus& s) {
     if (!s) m.gl_failed(s, c.name, c.range);
 }
-inline void finite(Call c, std::initializer_list<float> v) { check_finite(c, v.begin(), static_cast<int>(v.size())); }
-inline void finite(Call c, std::initializer_list<double> v) { check_finite(c, v.begin(), static_cast<int>(v.size())); }
+inline bool finite(Machine& m, Call c, std::initializer_list<double> v) {
+    return check_finite(m, c, v.begin(), static_cast<int>(v.size()));
+}
 
 // GL 1.x (table 2.9) maps signed integer colour components linearly onto [-1, 1]:
 // c -> (2c + 1) / (2^32 - 1). The arithmetic is Mesa's INT_TO_FLOAT, so values match it.
@@ -52,7 +53,6 @@ Value shade_model(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.shade
 
 Value light_f(Machine& m, Args a, Call c) {
     at(m, c);
-    finite(c, {a[2].f});
     check(m, c, m.gl.light(a[0].u, a[1].u, &a[2].f, 1));
     return {};
 }
@@ -67,7 +67,6 @@ Value light_fv(Machine& m, Args a, Call c) {
     const int n = vector_count(GlContext::light_value_count(a[1].u));
     float v[4];
     read_floats(m, c, 2, a[2].p, n, v);
-    check_finite(c, v, n);
     check(m, c, m.gl.light(a[0].u, a[1].u, v, n));
     return {};
 }
@@ -85,7 +84,6 @@ Value light_iv(Machine& m, Args a, Call c) {
 
 Value light_model_f(Machine& m, Args a, Call c) {
     at(m, c);
-    finite(c, {a[1].f});
     check(m, c, m.gl.light_model(a[0].u, &a[1].f, 1));
     return {};
 }
@@ -100,7 +98,6 @@ Value light_model_fv(Machine& m, Args a, Call c) {
     const int n = vector_count(GlContext::light_model_value_count(a[0].u));
     float v[4];
     read_floats(m, c, 1, a[1].p, n, v);
-    check_finite(c, v, n);
     check(m, c, m.gl.light_model(a[0].u, v, n));
     return {};
 }
@@ -118,7 +115,6 @@ Value light_model_iv(Machine& m, Args a, Call c) {
 
 Value material_f(Machine& m, Args a, Call c) {
     at(m, c);
-    finite(c, {a[2].f});
     check(m, c, m.gl.material(a[0].u, a[1].u, &a[2].f, 1));
     return {};
 }
@@ -133,7 +129,6 @@ Value material_fv(Machine& m, Args a, Call c) {
     const int n = vector_count(GlContext::material_value_count(a[1].u));
     float v[4];
     read_floats(m, c, 2, a[2].p, n, v);
-    check_finite(c, v, n);
     check(m, c, m.gl.material(a[0].u, a[1].u, v, n));
     return {};
 }
@@ -153,7 +148,6 @@ Value color_material(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.co
 // --- current attributes and vertices (the hot path) ---
 Value color4(Machine& m, Call c, float r, float g, float b, float al) {
     at(m, c);
-    finite(c, {r, g, b, al});
     check(m, c, m.gl.color(r, g, b, al));
     return {};
 }
@@ -200,7 +194,6 @@ Value color_ubv(Machine& m, Args a, Call c) {
 
 Value normal3(Machine& m, Call c, float x, float y, float z) {
     at(m, c);
-    finite(c, {x, y, z});
     check(m, c, m.gl.normal(x, y, z));
     return {};
 }
@@ -224,7 +217,6 @@ Value normal3dv(Machine& m, Args a, Call c) {
 
 Value vertex4(Machine& m, Call c, float x, float y, float z, float w) {
     at(m, c);
-    finite(c, {x, y, z, w});
     check(m, c, m.gl.vertex(x, y, z, w));
     return {};
 }
@@ -274,7 +266,6 @@ Value matrix_f(Machine& m, Args a, Call c) {
     at(m, c);
     float v[16];
     read_floats(m, c, 0, a[0].p, 16, v);
-    check_finite(c, v, 16);
     const glm::mat4 mat = glm::make_mat4(v);  // column-major, as GL
     check(m, c, Mult ? m.gl.mult_matrix(mat) : m.gl.load_matrix(mat));
     return {};
@@ -284,7 +275,7 @@ Value matrix_d(Machine& m, Args a, Call c) {
     at(m, c);
     double d[16];
     read_doubles(m, c, 0, a[0].p, 16, d);
-    check_finite(c, d, 16);
+    if (!check_finite(m, c, d, 16)) return {};
     float v[16];
     for (int i = 0; i < 16; ++i) v[i] = static_cast<float>(d[i]);  // GL keeps float matrices, as Mesa
     const glm::mat4 mat = glm::make_mat4(v);
@@ -293,50 +284,47 @@ Value matrix_d(Machine& m, Args a, Call c) {
 }
 Value translatef(Machine& m, Args a, Call c) {
     at(m, c);
-    finite(c, {a[0].f, a[1].f, a[2].f});
     check(m, c, m.gl.translate(a[0].f, a[1].f, a[2].f));
     return {};
 }
 Value translated(Machine& m, Args a, Call c) {
     at(m, c);
-    finite(c, {a[0].d, a[1].d, a[2].d});
+    if (!finite(m, c, {a[0].d, a[1].d, a[2].d})) return {};
     check(m, c, m.gl.translate(static_cast<float>(a[0].d), static_cast<float>(a[1].d), static_cast<float>(a[2].d)));
     return {};
 }
 Value rotatef(Machine& m, Args a, Call c) {
     at(m, c);
-    finite(c, {a[0].f, a[1].f, a[2].f, a[3].f});
     check(m, c, m.gl.rotate(a[0].f, a[1].f, a[2].f, a[3].f));
     return {};
 }
 Value rotated(Machine& m, Args a, Call c) {
     at(m, c);
-    finite(c, {a[0].d, a[1].d, a[2].d, a[3].d});
+    if (!finite(m, c, {a[0].d, a[1].d, a[2].d, a[3].d})) return {};
     check(m, c, m.gl.rotate(static_cast<float>(a[0].d), static_cast<float>(a[1].d), static_cast<float>(a[2].d),
                             static_cast<float>(a[3].d)));
     return {};
 }
 Value scalef(Machine& m, Args a, Call c) {
     at(m, c);
-    finite(c, {a[0].f, a[1].f, a[2].f});
     check(m, c, m.gl.scale(a[0].f, a[1].f, a[2].f));
     return {};
 }
 Value scaled(Machine& m, Args a, Call c) {
     at(m, c);
-    finite(c, {a[0].d, a[1].d, a[2].d});
+    if (!finite(m, c, {a[0].d, a[1].d, a[2].d})) return {};
     check(m, c, m.gl.scale(static_cast<float>(a[0].d), static_cast<float>(a[1].d), static_cast<float>(a[2].d)));
     return {};
 }
 Value frustum(Machine& m, Args a, Call c) {
     at(m, c);
-    finite(c, {a[0].d, a[1].d, a[2].d, a[3].d, a[4].d, a[5].d});
+    if (!finite(m, c, {a[0].d, a[1].d, a[2].d, a[3].d, a[4].d, a[5].d})) return {};
     check(m, c, m.gl.frustum(a[0].d, a[1].d, a[2].d, a[3].d, a[4].d, a[5].d));
     return {};
 }
 Value ortho(Machine& m, Args a, Call c) {
     at(m, c);
-    finite(c, {a[0].d, a[1].d, a[2].d, a[3].d, a[4].d, a[5].d});
+    if (!finite(m, c, {a[0].d, a[1].d, a[2].d, a[3].d, a[4].d, a[5].d})) return {};
     check(m, c, m.gl.ortho(a[0].d, a[1].d, a[2].d, a[3].d, a[4].d, a[5].d));
     return {};
 }
@@ -345,13 +333,12 @@ Value ortho(Machine& m, Args a, Call c) {
 Value viewport(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.viewport(a[0].i, a[1].i, a[2].i, a[3].i)); return {}; }
 Value clear_color(Machine& m, Args a, Call c) {
     at(m, c);
-    finite(c, {a[0].f, a[1].f, a[2].f, a[3].f});
     check(m, c, m.gl.clear_color(a[0].f, a[1].f, a[2].f, a[3].f));
     return {};
 }
 Value clear_depth(Machine& m, Args a, Call c) {
     at(m, c);
-    finite(c, {a[0].d});
+    if (!finite(m, c, {a[0].d})) return {};
     check(m, c, m.gl.clear_depth(a[0].d));
     return {};
 }
@@ -360,7 +347,7 @@ Value depth_func(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.depth_
 Value depth_mask(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.depth_mask(a[0].i != 0)); return {}; }
 Value depth_range(Machine& m, Args a, Call c) {
     at(m, c);
-    finite(c, {a[0].d, a[1].d});
+    if (!finite(m, c, {a[0].d, a[1].d})) return {};
     check(m, c, m.gl.depth_range(a[0].d, a[1].d));
     return {};
 }

@@ -54,7 +54,8 @@ void check_glu(Machine& m, Call c, GluStatus s, const char* what) {
 // --- GLU matrices ---
 Value perspective(Machine& m, Args a, Call c) {
     m.set_call_position(c.loc);
-    check_finite(c, std::initializer_list<double>{a[0].d, a[1].d, a[2].d, a[3].d}.begin(), 4);
+    double v[4] = {a[0].d, a[1].d, a[2].d, a[3].d};
+    if (!check_finite(m, c, v, 4)) return {};
     GlContextSink sink(m.gl);
     glu_perspective(sink, a[0].d, a[1].d, a[2].d, a[3].d);
     finish(m, c, sink);
@@ -64,7 +65,7 @@ Value look_at(Machine& m, Args a, Call c) {
     m.set_call_position(c.loc);
     double v[9];
     for (int i = 0; i < 9; ++i) v[i] = a[i].d;
-    check_finite(c, v, 9);
+    if (!check_finite(m, c, v, 9)) return {};
     GlContextSink sink(m.gl);
     glu_look_at(sink, v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]);
     finish(m, c, sink);
@@ -73,7 +74,7 @@ Value look_at(Machine& m, Args a, Call c) {
 Value ortho_2d(Machine& m, Args a, Call c) {
     m.set_call_position(c.loc);
     double v[4] = {a[0].d, a[1].d, a[2].d, a[3].d};
-    check_finite(c, v, 4);
+    if (!check_finite(m, c, v, 4)) return {};
     GlContextSink sink(m.gl);
     glu_ortho_2d(sink, v[0], v[1], v[2], v[3]);
     finish(m, c, sink);
@@ -114,7 +115,7 @@ Value quadric_texture(Machine& m, Args a, Call c) {
 Value sphere(Machine& m, Args a, Call c) {
     const QuadricState q = quadric(m, c, a[0]).state;
     m.set_call_position(c.loc);
-    check_finite(c, &a[1].d, 1);
+    if (!check_finite(m, c, &a[1].d, 1)) return {};
     GlContextSink sink(m.gl);
     GluStatus s = glu_sphere(sink, q, a[1].d, a[2].i, a[3].i);
     finish(m, c, sink);
@@ -125,7 +126,7 @@ Value cylinder(Machine& m, Args a, Call c) {
     const QuadricState q = quadric(m, c, a[0]).state;
     m.set_call_position(c.loc);
     double v[3] = {a[1].d, a[2].d, a[3].d};
-    check_finite(c, v, 3);
+    if (!check_finite(m, c, v, 3)) return {};
     GlContextSink sink(m.gl);
     GluStatus s = glu_cylinder(sink, q, v[0], v[1], v[2], a[4].i, a[5].i);
     finish(m, c, sink);
@@ -136,7 +137,7 @@ Value disk(Machine& m, Args a, Call c) {
     const QuadricState q = quadric(m, c, a[0]).state;
     m.set_call_position(c.loc);
     double v[2] = {a[1].d, a[2].d};
-    check_finite(c, v, 2);
+    if (!check_finite(m, c, v, 2)) return {};
     GlContextSink sink(m.gl);
     GluStatus s = glu_disk(sink, q, v[0], v[1], a[3].i, a[4].i);
     finish(m, c, sink);
@@ -147,7 +148,7 @@ Value partial_disk(Machine& m, Args a, Call c) {
     const QuadricState q = quadric(m, c, a[0]).state;
     m.set_call_position(c.loc);
     double v[4] = {a[1].d, a[2].d, a[5].d, a[6].d};
-    check_finite(c, v, 4);
+    if (!check_finite(m, c, v, 4)) return {};
     GlContextSink sink(m.gl);
     GluStatus s = glu_partial_disk(sink, q, v[0], v[1], a[3].i, a[4].i, v[2], v[3]);
     finish(m, c, sink);

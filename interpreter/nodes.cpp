@@ -1,5 +1,7 @@
 #include "interpreter/nodes.hpp"
 
+#include "interpreter/arith.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -9,41 +11,7 @@ namespace glim::interp {
 
 namespace {
 
-template <ScalarKind K> struct KindTraits;
-template <> struct KindTraits<ScalarKind::i8> { using T = std::int8_t; };
-template <> struct KindTraits<ScalarKind::u8> { using T = std::uint8_t; };
-template <> struct KindTraits<ScalarKind::i16> { using T = std::int16_t; };
-template <> struct KindTraits<ScalarKind::u16> { using T = std::uint16_t; };
-template <> struct KindTraits<ScalarKind::i32> { using T = std::int32_t; };
-template <> struct KindTraits<ScalarKind::u32> { using T = std::uint32_t; };
-template <> struct KindTraits<ScalarKind::i64> { using T = std::int64_t; };
-template <> struct KindTraits<ScalarKind::u64> { using T = std::uint64_t; };
-template <> struct KindTraits<ScalarKind::f32> { using T = float; };
-template <> struct KindTraits<ScalarKind::f64> { using T = double; };
-
-template <Rep From, ScalarKind To>
-Value convert_impl(Value v, Machine&, SourceRange where) {
-    using F = typename RepTraits<From>::T;
-    using T = typename KindTraits<To>::T;
-    constexpr Rep to_rep = rep_of(To);
-    F x = RepTraits<From>::get(v);
-    if constexpr (std::is_floating_point_v<F> && std::is_integral_v<T>) {
-        // C truncates toward zero; a value whose integer part does not fit is
-        // undefined behaviour in C (6.3.1.4) and an error here. The bounds are
-        // exact in long double, x86's 64-bit mantissa format.
-        const long double lo = static_cast<long double>(std::numeric_limits<T>::min()) - 1.0L;
-        const long double hi = static_cast<long double>(std::numeric_limits<T>::max()) + 1.0L;
-        const long double lx = x;
-        if (!(lx > lo && lx < hi)) {
-            char buf[64];
-            std::snprintf(buf, sizeof buf, "%g", static_cast<double>(x));
-            throw_error(where, std::string("value ") + buf + " is out of range for conversion to '" +
-                                   scalar_name(To) + "'");
-        }
-    }
-    T t = static_cast<T>(x);
-    return RepTraits<to_rep>::make(static_cast<typename RepTraits<to_rep>::T>(t));
-}
+using namespace arith;
 
 template <Rep From>
 ConvertFn convert_from(ScalarKind to) {
@@ -60,114 +28,6 @@ ConvertFn convert_from(ScalarKind to) {
         case ScalarKind::f64: return &convert_impl<From, ScalarKind::f64>;
     }
     return nullptr;
-}
-
-template <class T>
-std::string number_text(T x) {
-    if constexpr (std::is_floating_point_v<T>) {
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%g", static_cast<double>(x));
-        return buf;
-    } else {
-        return std::to_string(x);
-    }
-}
-
-template <Rep R>
-const char* rep_name() {
-    return scalar_name(kind_of(R));
-}
-
-template <Rep R>
-[[noreturn]] void overflow(SourceRange where, typename RepTraits<R>::T a, const char* op, typename RepTraits<R>::T b) {
-    throw_error(where, "signed integer overflow: " + number_text(a) + " " + op + " " + number_text(b) +
-                           " cannot be represented in type '" + rep_name<R>() + "'");
-}
-
-template <ArithOp Op, Rep R>
-Value binary_impl(Value va, Value vb, Machine&, SourceRange where) {
-    using T = typename RepTraits<R>::T;
-    constexpr bool floating = std::is_floating_point_v<T>;
-    constexpr bool is_signed_int = std::is_signed_v<T> && !floating;
-    T a = RepTraits<R>::get(va);
-    if constexpr (Op == ArithOp::shl || Op == ArithOp::shr) {
-        if constexpr (floating) {
-            return va;  // rejected by the resolver
-        } else {
-            const std::int64_t n = vb.l;
-            constexpr int bits = sizeof(T) * 8;
-            if (n < 0 || n >= bits)
-                throw_error(where, "shift count " + std::to_string(n) + " is out of range for type '" +
-                                       rep_name<R>() + "' (" + std::to_string(bits) + " bits)");
-            if constexpr (Op == ArithOp::shr) {
-                return RepTraits<R>::make(static_cast<T>(a >> n));
-            } else {
-                if constexpr (is_signed_int) {
-                    if (a < 0)
-                        throw_error(where, "left shift of negative value " + number_text(a));
-                    if (a > (std::numeric_limits<T>::max() >> n))
-                        throw_error(where, "left shift of " + number_text(a) + " by " + std::to_string(n) +
-                                               " places cannot be represented in type '" + rep_name<R>() + "'");
-                }
-                return RepTraits<R>::make(static_cast<T>(a << n));
-            }
-        }
-    } else {
-        T b = RepTraits<R>::get(vb);
-        if constexpr (Op == ArithOp::lt) return make_int(a < b);
-        else if constexpr (Op == ArithOp::gt) return make_int(a > b);
-        else if constexpr (Op == ArithOp::le) return make_int(a <= b);
-        else if constexpr (Op == ArithOp::ge) return make_int(a >= b);
-        else if constexpr (Op == ArithOp::eq) return make_int(a == b);
-        else if constexpr (Op == ArithOp::ne) return make_int(a != b);
-        else if constexpr (Op == ArithOp::add) {
-            if constexpr (is_signed_int) {
-                T r;
-                if (__builtin_add_overflow(a, b, &r)) overflow<R>(where, a, "+", b);
-                return RepTraits<R>::make(r);
-            } else {
-                return RepTraits<R>::make(static_cast<T>(a + b));
-            }
-        } else if constexpr (Op == ArithOp::sub) {
-            if constexpr (is_signed_int) {
-                T r;
-                if (__builtin_sub_overflow(a, b, &r)) overflow<R>(where, a, "-", b);
-                return RepTraits<R>::make(r);
-            } else {
-                return RepTraits<R>::make(static_cast<T>(a - b));
-            }
-        } else if constexpr (Op == ArithOp::mul) {
-            if constexpr (is_signed_int) {
-                T r;
-                if (__builtin_mul_overflow(a, b, &r)) overflow<R>(where, a, "*", b);
-                return RepTraits<R>::make(r);
-            } else {
-                return RepTraits<R>::make(static_cast<T>(a * b));
-            }
-        } else if constexpr (Op == ArithOp::div || Op == ArithOp::mod) {
-            if constexpr (floating) {
-                if constexpr (Op == ArithOp::div) return RepTraits<R>::make(a / b);
-                else return va;  // rejected by the resolver
-            } else {
-                if (b == 0) throw_error(where, Op == ArithOp::div ? "division by zero" : "remainder by zero");
-                if constexpr (is_signed_int) {
-                    if (a == std::numeric_limits<T>::min() && b == -1)
-                        overflow<R>(where, a, Op == ArithOp::div ? "/" : "%", b);
-                }
-                return RepTraits<R>::make(static_cast<T>(Op == ArithOp::div ? a / b : a % b));
-            }
-        } else {
-            if constexpr (floating) {
-                return va;  // rejected by the resolver
-            } else if constexpr (Op == ArithOp::bit_and) {
-                return RepTraits<R>::make(static_cast<T>(a & b));
-            } else if constexpr (Op == ArithOp::bit_or) {
-                return RepTraits<R>::make(static_cast<T>(a | b));
-            } else {
-                return RepTraits<R>::make(static_cast<T>(a ^ b));
-            }
-        }
-    }
 }
 
 template <Rep R>
@@ -193,29 +53,115 @@ BinaryFn binary_for(ArithOp op) {
     return nullptr;
 }
 
-template <Rep R>
-Value negate_impl(Value v, Machine&, SourceRange where) {
-    using T = typename RepTraits<R>::T;
-    T a = RepTraits<R>::get(v);
-    if constexpr (std::is_signed_v<T> && !std::is_floating_point_v<T>) {
-        if (a == std::numeric_limits<T>::min())
-            throw_error(where, "signed integer overflow: -(" + number_text(a) + ") cannot be represented in type '" +
-                                   rep_name<R>() + "'");
+template <ArithOp Op, Rep R>
+struct BinaryT final : Expr {
+    const Expr* lhs = nullptr;
+    const Expr* rhs = nullptr;
+    Value eval(Machine& m) const override {
+        Value a = lhs->eval(m);
+        Value b = rhs->eval(m);
+        return binary_impl<Op, R>(a, b, m, range);
     }
-    return RepTraits<R>::make(static_cast<T>(-a));
+};
+
+template <Rep From, ScalarKind To>
+struct ConvertT final : Expr {
+    const Expr* operand = nullptr;
+    Value eval(Machine& m) const override { return convert_impl<From, To>(operand->eval(m), m, range); }
+};
+
+template <ArithOp Op, Rep R>
+const Expr* binary_node(NodeArena& arena, const Expr* l, const Expr* r, SourceRange where) {
+    auto* n = arena.make<BinaryT<Op, R>>();
+    n->lhs = l;
+    n->rhs = r;
+    n->range = where;
+    return n;
 }
 
 template <Rep R>
-Value bit_not_impl(Value v, Machine&, SourceRange) {
-    using T = typename RepTraits<R>::T;
-    if constexpr (std::is_floating_point_v<T>) {
-        return v;  // rejected by the resolver
-    } else {
-        return RepTraits<R>::make(static_cast<T>(~RepTraits<R>::get(v)));
+const Expr* binary_node_for(NodeArena& a, ArithOp op, const Expr* l, const Expr* r, SourceRange w) {
+    switch (op) {
+        case ArithOp::add: return binary_node<ArithOp::add, R>(a, l, r, w);
+        case ArithOp::sub: return binary_node<ArithOp::sub, R>(a, l, r, w);
+        case ArithOp::mul: return binary_node<ArithOp::mul, R>(a, l, r, w);
+        case ArithOp::div: return binary_node<ArithOp::div, R>(a, l, r, w);
+        case ArithOp::mod: return binary_node<ArithOp::mod, R>(a, l, r, w);
+        case ArithOp::shl: return binary_node<ArithOp::shl, R>(a, l, r, w);
+        case ArithOp::shr: return binary_node<ArithOp::shr, R>(a, l, r, w);
+        case ArithOp::bit_and: return binary_node<ArithOp::bit_and, R>(a, l, r, w);
+        case ArithOp::bit_or: return binary_node<ArithOp::bit_or, R>(a, l, r, w);
+        case ArithOp::bit_xor: return binary_node<ArithOp::bit_xor, R>(a, l, r, w);
+        case ArithOp::lt: return binary_node<ArithOp::lt, R>(a, l, r, w);
+        case ArithOp::gt: return binary_node<ArithOp::gt, R>(a, l, r, w);
+        case ArithOp::le: return binary_node<ArithOp::le, R>(a, l, r, w);
+        case ArithOp::ge: return binary_node<ArithOp::ge, R>(a, l, r, w);
+        case ArithOp::eq: return binary_node<ArithOp::eq, R>(a, l, r, w);
+        case ArithOp::ne: return binary_node<ArithOp::ne, R>(a, l, r, w);
     }
+    return nullptr;
+}
+
+template <Rep From, ScalarKind To>
+const Expr* convert_node(NodeArena& arena, const Expr* operand, SourceRange where) {
+    auto* n = arena.make<ConvertT<From, To>>();
+    n->operand = operand;
+    n->range = where;
+    return n;
+}
+
+template <Rep From>
+const Expr* convert_node_from(NodeArena& a, ScalarKind to, const Expr* e, SourceRange w) {
+    switch (to) {
+        case ScalarKind::i8: return convert_node<From, ScalarKind::i8>(a, e, w);
+        case ScalarKind::u8: return convert_node<From, ScalarKind::u8>(a, e, w);
+        case ScalarKind::i16: return convert_node<From, ScalarKind::i16>(a, e, w);
+        case ScalarKind::u16: return convert_node<From, ScalarKind::u16>(a, e, w);
+        case ScalarKind::i32: return convert_node<From, ScalarKind::i32>(a, e, w);
+        case ScalarKind::u32: return convert_node<From, ScalarKind::u32>(a, e, w);
+        case ScalarKind::i64: return convert_node<From, ScalarKind::i64>(a, e, w);
+        case ScalarKind::u64: return convert_node<From, ScalarKind::u64>(a, e, w);
+        case ScalarKind::f32: return convert_node<From, ScalarKind::f32>(a, e, w);
+        case ScalarKind::f64: return convert_node<From, ScalarKind::f64>(a, e, w);
+    }
+    return nullptr;
 }
 
 }  // namespace
+
+const Expr* make_binary(NodeArena& arena, ArithOp op, Rep rep, const Expr* lhs, const Expr* rhs, SourceRange r) {
+    switch (rep) {
+        case Rep::i32: return binary_node_for<Rep::i32>(arena, op, lhs, rhs, r);
+        case Rep::u32: return binary_node_for<Rep::u32>(arena, op, lhs, rhs, r);
+        case Rep::i64: return binary_node_for<Rep::i64>(arena, op, lhs, rhs, r);
+        case Rep::u64: return binary_node_for<Rep::u64>(arena, op, lhs, rhs, r);
+        case Rep::f32: return binary_node_for<Rep::f32>(arena, op, lhs, rhs, r);
+        case Rep::f64: return binary_node_for<Rep::f64>(arena, op, lhs, rhs, r);
+    }
+    return nullptr;
+}
+
+const Expr* make_convert(NodeArena& arena, ScalarKind from, ScalarKind to, const Expr* operand, SourceRange r) {
+    switch (rep_of(from)) {
+        case Rep::i32: return convert_node_from<Rep::i32>(arena, to, operand, r);
+        case Rep::u32: return convert_node_from<Rep::u32>(arena, to, operand, r);
+        case Rep::i64: return convert_node_from<Rep::i64>(arena, to, operand, r);
+        case Rep::u64: return convert_node_from<Rep::u64>(arena, to, operand, r);
+        case Rep::f32: return convert_node_from<Rep::f32>(arena, to, operand, r);
+        case Rep::f64: return convert_node_from<Rep::f64>(arena, to, operand, r);
+    }
+    return nullptr;
+}
+
+Value IncLocalInt::eval(Machine& m) const {
+    Cell& c = m.mem[m.fp + target->slot];
+    if (!c.init) target->uninitialized(m);
+    const std::int32_t old = c.v.i;
+    std::int32_t r;
+    if (__builtin_add_overflow(old, delta, &r)) overflow<Rep::i32>(range, old, delta > 0 ? "+" : "-", 1);
+    c.v.i = r;
+    return make_int(yields_old ? old : r);
+}
 
 ConvertFn convert_fn(ScalarKind from, ScalarKind to) {
     switch (rep_of(from)) {

@@ -184,6 +184,20 @@ struct BinaryNode final : Expr {
     }
 };
 
+/// The node for `lhs op rhs` on operands already converted to `rep`, with the
+/// arithmetic inlined into its eval (one node type per operation and rep).
+const Expr* make_binary(NodeArena& arena, ArithOp op, Rep rep, const Expr* lhs, const Expr* rhs, SourceRange r);
+/// The node converting `operand` (of kind `from`) to kind `to`.
+const Expr* make_convert(NodeArena& arena, ScalarKind from, ScalarKind to, const Expr* operand, SourceRange r);
+
+/// ++i, i++, --i, i-- on an int local: the loop counter's fast path.
+struct IncLocalInt final : Expr {
+    const LocalVar* target = nullptr;
+    std::int32_t delta = 1;
+    bool yields_old = false;
+    Value eval(Machine& m) const override;
+};
+
 /// 0 or 1 (as int) from a value of some rep: C's "compares unequal to 0".
 template <Rep R>
 struct Truth final : Expr {

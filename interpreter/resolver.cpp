@@ -215,9 +215,7 @@ const Expr* Resolver::convert(const RExpr& e, ScalarKind to) {
     // A wider kind with the same register form needs no work (char -> int); a
     // narrower one must truncate (int -> char).
     if (rep_of(from) == rep_of(to) && kind_of(rep_of(to)) == to) return e.node;
-    auto* n = make<ConvertNode>(e.range);
-    n->operand = e.node;
-    n->fn = convert_fn(from, to);
+    const Expr* n = make_convert(arena_, from, to, e.node, e.range);
     if (e.constant) return fold(n);
     return n;
 }
@@ -225,9 +223,11 @@ const Expr* Resolver::convert(const RExpr& e, ScalarKind to) {
 const Expr* Resolver::truth(const RExpr& e) {
     if (!e.type.is_scalar())
         throw_error(e.range, "value of type '" + type_name(e.type) + "' used where a number is required");
+    // Every consumer of a truth value tests an int for nonzero, so ints pass as they are.
+    if (rep_of(e.type.elem) == Rep::i32) return e.node;
     Expr* n = nullptr;
     switch (rep_of(e.type.elem)) {
-        case Rep::i32: { auto* t = make<Truth<Rep::i32>>(e.range); t->operand = e.node; n = t; break; }
+        case Rep::i32: break;
         case Rep::u32: { auto* t = make<Truth<Rep::u32>>(e.range); t->operand = e.node; n = t; break; }
         case Rep::i64: { auto* t = make<Truth<Rep::i64>>(e.range); t->operand = e.node; n = t; break; }
         case Rep::u64: { auto* t = make<Truth<Rep::u64>>(e.range); t->operand = e.node; n = t; break; }
@@ -918,15 +918,27 @@ RExpr Resolver::unary(const ast::Unary& u) {
                                                               : std::string("element")) +
                                          "' with const-qualified type '" + type_name(a.type) + "'");
             const ScalarKind k = a.type.elem;
+            const bool inc = u.op == UnaryOp::pre_inc || u.op == UnaryOp::post_inc;
+            const bool post = u.op == UnaryOp::post_inc || u.op == UnaryOp::post_dec;
+            if (auto* local = dynamic_cast<const LocalVar*>(a.node); local && k == ScalarKind::i32) {
+                auto* n = make<IncLocalInt>(u.range);
+                n->target = local;
+                n->delta = inc ? 1 : -1;
+                n->yields_old = post;
+                RExpr r;
+                r.node = n;
+                r.type = Type::scalar(k);
+                r.range = u.range;
+                return r;
+            }
             const ScalarKind common = usual_arithmetic(k, ScalarKind::i32);
             auto* n = make<CompoundAssign>(u.range);
             n->target = static_cast<const LValue*>(a.node);
             n->value = convert(constant(make_int(1), ScalarKind::i32, u.range), common);
             n->to_common = convert_fn(k, common);
-            const bool inc = u.op == UnaryOp::pre_inc || u.op == UnaryOp::post_inc;
             n->op = binary_fn(inc ? ArithOp::add : ArithOp::sub, rep_of(common));
             n->to_target = convert_fn(common, k);
-            n->yields_old = u.op == UnaryOp::post_inc || u.op == UnaryOp::post_dec;
+            n->yields_old = post;
             RExpr r;
             r.node = n;
             r.type = Type::scalar(k);
@@ -1053,26 +1065,20 @@ RExpr Resolver::arith(ArithOp op, const RExpr& l, const RExpr& r, SourceRange wh
     if (integer_only && (!is_integer(l.type.elem) || !is_integer(r.type.elem)))
         throw_error(op_range, std::string("invalid operands to binary expression '") + spelling + "' ('" +
                                   type_name(l.type) + "' and '" + type_name(r.type) + "'): integers required");
-    auto* n = make<BinaryNode>(where);
+    const Expr* n = nullptr;
     RExpr out;
     out.range = where;
     out.constant = l.constant && r.constant;
     if (op == ArithOp::shl || op == ArithOp::shr) {
+        // The count is converted on its own (C99 6.5.7); as a long, a huge unsigned
+        // count stays out of range instead of wrapping into range.
         const ScalarKind k = promote(l.type.elem);
-        n->lhs = convert(l, k);
-        RExpr rp = r;
-        n->rhs = convert(rp, ScalarKind::i64);
-        if (r.type.elem == ScalarKind::u64) {
-            // An unsigned long count above INT64_MAX is out of range either way.
-            n->rhs = convert(rp, ScalarKind::i64);
-        }
-        n->fn = binary_fn(op, rep_of(k));
+        const Expr* count = convert(r, ScalarKind::i64);
+        n = make_binary(arena_, op, rep_of(k), convert(l, k), count, where);
         out.type = Type::scalar(k);
     } else {
         const ScalarKind k = usual_arithmetic(l.type.elem, r.type.elem);
-        n->lhs = convert(l, k);
-        n->rhs = convert(r, k);
-        n->fn = binary_fn(op, rep_of(k));
+        n = make_binary(arena_, op, rep_of(k), convert(l, k), convert(r, k), where);
         const bool comparison = op == ArithOp::lt || op == ArithOp::gt || op == ArithOp::le || op == ArithOp::ge ||
                                 op == ArithOp::eq || op == ArithOp::ne;
         out.type = Type::scalar(comparison ? ScalarKind::i32 : k);

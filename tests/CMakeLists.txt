@@ -50,3 +50,15 @@ target_include_directories(renderer_mesa_test SYSTEM PRIVATE ${OSMESA_INCLUDE_DI
 # interpreter: inline-expectation scripts (tests/scripts) and golden diagnostics (tests/diagnostics)
 glim_add_test(interpreter_test SOURCES interpreter_test.cpp LIBS glim_interp)
 glim_add_test(diagnostics_test SOURCES diagnostics_test.cpp LIBS glim_interp)
+
+# grammar: golden AST dumps and syntax errors (tests/grammar/*.glim + *.expect), diagnostics
+# formatting, nearest_name, source ranges, robustness. GLIM_UPDATE_GOLDENS=1 rewrites the goldens.
+glim_add_test(grammar_test SOURCES grammar_test.cpp LIBS glim_grammar)
+# The C-semantics scripts' expectations, checked against the same files compiled as C by gcc.
+find_program(GLIM_GCC gcc)
+if(GLIM_GCC)
+  add_test(NAME interpreter_gcc_reference
+    COMMAND sh ${PROJECT_SOURCE_DIR}/tests/scripts/gcc_reference.sh ${PROJECT_SOURCE_DIR}/tests/scripts
+            ${PROJECT_BINARY_DIR}/gcc_reference)
+  set_tests_properties(interpreter_gcc_reference PROPERTIES ENVIRONMENT "CC=${GLIM_GCC}")
+endif()

@@ -1,0 +1,96 @@
+// Interpreter speed: a script issuing 1,000,000 glVertex3f calls from nested
+// loops inside glBegin(GL_TRIANGLES)/glEnd. Prints the median of 5 runs of
+// interpretation (resolve + run into a fresh Scene; parsing excluded).
+// Target (language issue): at most 0.3 s on one core.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <vector>
+
+#include "grammar/parse.hpp"
+#include "interpreter/gl_context.hpp"
+#include "interpreter/run.hpp"
+#include "renderer/scene.hpp"
+
+namespace {
+
+// 1000 x 1000 vertices = 333,333 triangles (+1 vertex left for GL to drop).
+const char* vertex_script = R"(
+void display(void) {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glBegin(GL_TRIANGLES);
+    for (int i = 0; i < 1000; i++) {
+        float y = i * 0.002f - 1.0f;
+        for (int j = 0; j < 1000; j++) {
+            glVertex3f(j * 0.002f - 1.0f, y, 0.5f);
+        }
+    }
+    glEnd();
+}
+)";
+
+// The same loops calling glNormal3f, which only sets GL's current normal: what
+// the interpreter itself costs, without the Scene's vertex storage.
+const char* normal_script = R"(
+void display(void) {
+    for (int i = 0; i < 1000; i++) {
+        float y = i * 0.002f - 1.0f;
+        for (int j = 0; j < 1000; j++) {
+            glNormal3f(j * 0.002f - 1.0f, y, 0.5f);
+        }
+    }
+}
+)";
+
+struct Result {
+    double median = 0, min = 0, max = 0;
+    std::size_t vertices = 0;
+};
+
+bool measure(const char* name, const char* script, Result& r) {
+    using namespace glim;
+    SourceFile file(name, script);
+    DiagnosticSink sink;
+    auto program = parse_program(file, sink);
+    if (!program) {
+        std::fputs(format_diagnostics(sink, file).c_str(), stderr);
+        return false;
+    }
+    std::vector<double> seconds;
+    std::size_t vertices = 0;
+    for (int run = 0; run < 5; ++run) {
+        render::Scene scene;
+        interp::GlContext gl(scene);
+        interp::RunOptions options;
+        auto t0 = std::chrono::steady_clock::now();
+        interp::RunStatus status = interp::run_program(*program, file, gl, options, sink);
+        auto t1 = std::chrono::steady_clock::now();
+        if (status != interp::RunStatus::ok) {
+            std::fputs(format_diagnostics(sink, file).c_str(), stderr);
+            return false;
+        }
+        seconds.push_back(std::chrono::duration<double>(t1 - t0).count());
+        vertices = scene.vertices.size();
+    }
+    std::sort(seconds.begin(), seconds.end());
+    r.median = seconds[2];
+    r.min = seconds.front();
+    r.max = seconds.back();
+    r.vertices = vertices;
+    return true;
+}
+
+}  // namespace
+
+int main() {
+    Result v, n;
+    if (!measure("vertex_bench.glim", vertex_script, v) || !measure("normal_bench.glim", normal_script, n)) return 1;
+    std::printf("interp_bench: 1,000,000 glVertex3f calls from nested loops (%zu vertices in the Scene)\n", v.vertices);
+    std::printf("  interpretation time: median %.3f s of 5 runs (min %.3f, max %.3f), %.0f ns per call; target <= 0.300 s\n",
+                v.median, v.min, v.max, v.median * 1e3);
+    std::printf("  the same loops with glNormal3f (no vertex storage): median %.3f s (min %.3f, max %.3f), %.0f ns per call\n",
+                n.median, n.min, n.max, n.median * 1e3);
+    return v.median <= 0.3 ? 0 : 2;
+}
