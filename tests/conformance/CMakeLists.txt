@@ -119,4 +119,8 @@ endforeach()
 
 # `cmake --build B --target conformance` builds every reference and the tool.
 get_property(GLIM_CONF_REFERENCE_TARGETS GLOBAL PROPERTY GLIM_CONF_REFERENCE_TARGETS)
+# With the glim CLI present it is built too, so ctest -L conformance can run.
 add_custom_target(conformance DEPENDS glim_conformance_compare conformance_metrics_test ${GLIM_CONF_REFERENCE_TARGETS})
+if(TARGET glim)
+  add_dependencies(conformance glim)
+endif()

@@ -90,7 +90,7 @@ std::string percent(double fraction)
 int usage()
 {
     std::cerr << "usage: glim_conformance_compare --name N --scene FILE --size WxH --reference REF --out DIR "
-                 "[--glim GLIM]\n";
+                 "[--glim GLIM | --self-check] [--reference-glsl]\n";
     return 2;
 }
 
