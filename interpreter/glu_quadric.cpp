@@ -342,12 +342,12 @@ GluStatus glu_sphere(GlSink& gl, const QuadricState& q, double radius, int slice
             n_sin = sin_lat_n[stacks - 1];
             n_cos = cos_lat_n[stacks - 1];
             // libGLU indexes its longitude table with `stacks` here; for
-            // stacks > slices it reads past the filled part of the table
-            // (uninitialised memory, scaled by sin(pi) ~ 1e-16). glim takes
-            // the table periodically, which equals libGLU whenever
-            // stacks <= slices.
-            const int lon_index = stacks <= slices ? stacks : stacks % slices;
-            gl.normal(sin_lon_n[lon_index] * sin_lat_n[stacks], cos_lon_n[lon_index] * sin_lat_n[stacks],
+            // stacks > slices that reads entries it never filled (uninitialised
+            // stack memory, scaled by sin(pi) ~ -9e-8). glim's tables are
+            // zero-filled, so it emits +-0 there, which is what libGLU emits
+            // whenever that memory happens to be zero (stacks <= 239 < 240
+            // keeps the index inside the table).
+            gl.normal(sin_lon_n[stacks] * sin_lat_n[stacks], cos_lon_n[stacks] * sin_lat_n[stacks],
                       cos_lat_n[stacks]);
         }
         gl.begin(gl_triangle_fan);

@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <random>
 
@@ -22,6 +23,7 @@ using glim::test::GlCallLog;
 namespace {
 
 GlCallLog reference_log;
+GlCallLog our_log; // glim's calls of the last comparison (reused: keeps its capacity)
 int unexpected_calls = 0;
 GLenum last_glu_error = 0;
 
@@ -98,7 +100,6 @@ void check_same(const char* what, Ref reference, Ours ours, Skip skip, Totals& t
     last_glu_error = 0;
     unexpected_calls = 0;
     reference();
-    static GlCallLog our_log; // reused: keeps its capacity between runs
     our_log.clear();
     glim::test::RecordingSink sink(our_log);
     const gi::GluStatus status = ours(sink);
@@ -134,7 +135,30 @@ const GLenum all_orientations[] = {GLU_OUTSIDE, GLU_INSIDE};
 // neighbours, and the clamp at 239 (libGLU's table size is 240).
 const int tessellations[] = {1, 2, 3, 4, 5, 6, 7, 8, 11, 16, 17, 24, 31, 32, 48, 64, 100, 239, 240, 400};
 const int few_tessellations[] = {1, 2, 3, 4, 7, 16, 33, 64, 239, 400};
-std::size_t exempt_values = 0;
+// libGLU's smooth south-pole normal (the call before the sphere's second
+// fan) takes x and y from uninitialised memory when stacks > slices; those
+// two values are exempt from the exact comparison and measured here.
+struct Exemptions {
+    std::size_t values = 0;
+    std::size_t differing = 0;
+    double max_abs_difference = 0;
+
+    void measure(std::size_t call)
+    {
+        if (call >= reference_log.calls.size() || call >= our_log.calls.size()) return;
+        for (int k = 0; k < 2; ++k) {
+            const double d = std::fabs(reference_log.calls[call].values[k] - our_log.calls[call].values[k]);
+            ++values;
+            if (glim::test::ulp_distance(reference_log.calls[call].values[k], our_log.calls[call].values[k], true) != 0) ++differing;
+            max_abs_difference = std::max(max_abs_difference, d);
+        }
+    }
+    void report(const char* name) const
+    {
+        std::printf("%s: %zu normal components exempt (libGLU reads uninitialised memory), %zu differ, by at most %.3g\n",
+                    name, values, differing, max_abs_difference);
+    }
+};
 
 } // namespace
 
@@ -174,6 +198,7 @@ TEST_CASE("GLU enum values match GL/glu.h")
 TEST_CASE("gluSphere matches libGLU bit for bit")
 {
     Totals totals;
+    Exemptions exemptions;
     const double radii[] = {1.0, 0.5, 1.7, 3.25e-3, 123.456, 0.0, 2.0 / 3.0};
     int r = 0;
     for (GLenum normals : all_normals)
@@ -205,9 +230,7 @@ TEST_CASE("gluSphere matches libGLU bit for bit")
                                     }
                                 }
                             }
-                            const bool exempt = call == second_fan_normal && value < 2;
-                            exempt_values += exempt;
-                            return exempt;
+                            return call == second_fan_normal && value < 2;
                         };
                         char what[160];
                         std::snprintf(what, sizeof what, "gluSphere(%g, %d, %d) normals %u orientation %u texture %d",
@@ -216,11 +239,11 @@ TEST_CASE("gluSphere matches libGLU bit for bit")
                             what, [&] { gluSphere(q.glu, radius, slices, stacks); },
                             [&](glim::test::RecordingSink& s) { return gi::glu_sphere(s, q.glim, radius, slices, stacks); },
                             skip, totals);
+                        if (second_fan_normal != SIZE_MAX) exemptions.measure(second_fan_normal);
                     }
             }
     report("gluSphere", totals);
-    std::printf("gluSphere: %zu normal components exempt (libGLU reads them from uninitialised memory)\n",
-                exempt_values);
+    exemptions.report("gluSphere");
 }
 
 TEST_CASE("gluCylinder matches libGLU bit for bit")
@@ -459,4 +482,46 @@ TEST_CASE("GLU quadrics: winding agrees with the normals in every orientation, t
                     if (sh.closed) CHECK(facts.unmatched_edges == 0);
                 }
             }
+}
+
+TEST_CASE("default quadrics match libGLU for every slices/stacks count from 2 to 64")
+{
+    // gluNewQuadric's defaults (smooth normals, outside, no texture): what
+    // nearly every script draws, swept exhaustively.
+    Totals sphere_totals, cylinder_totals, disk_totals;
+    Exemptions exemptions;
+    QuadricPair q(GLU_SMOOTH, GLU_OUTSIDE, false);
+    for (int slices = 2; slices <= 64; ++slices)
+        for (int stacks = 1; stacks <= 64; ++stacks) {
+            auto no_skip = [](std::size_t, int) { return false; };
+            // See the gluSphere test: one normal is undefined in libGLU when stacks > slices.
+            std::size_t undefined_call = SIZE_MAX;
+            auto skip = [&](std::size_t call, int value) {
+                if (stacks <= slices) return false;
+                if (undefined_call == SIZE_MAX) {
+                    int fans = 0;
+                    for (std::size_t k = 0; k < reference_log.calls.size() && undefined_call == SIZE_MAX; ++k)
+                        if (reference_log.calls[k].kind == GlCall::Kind::begin && ++fans == 2) undefined_call = k - 1;
+                }
+                return call == undefined_call && value < 2;
+            };
+            check_same(
+                "gluSphere sweep", [&] { gluSphere(q.glu, 1.0, slices, stacks); },
+                [&](glim::test::RecordingSink& s) { return gi::glu_sphere(s, q.glim, 1.0, slices, stacks); }, skip,
+                sphere_totals);
+            if (undefined_call != SIZE_MAX) exemptions.measure(undefined_call);
+            check_same(
+                "gluCylinder sweep", [&] { gluCylinder(q.glu, 1.0, 0.5, 2.0, slices, stacks); },
+                [&](glim::test::RecordingSink& s) { return gi::glu_cylinder(s, q.glim, 1.0, 0.5, 2.0, slices, stacks); },
+                no_skip, cylinder_totals);
+            if (stacks <= 16)
+                check_same(
+                    "gluDisk sweep", [&] { gluDisk(q.glu, 0.0, 1.0, slices, stacks); },
+                    [&](glim::test::RecordingSink& s) { return gi::glu_disk(s, q.glim, 0.0, 1.0, slices, stacks); },
+                    no_skip, disk_totals);
+        }
+    report("gluSphere 2..64", sphere_totals);
+    exemptions.report("gluSphere 2..64");
+    report("gluCylinder 2..64", cylinder_totals);
+    report("gluDisk 2..64", disk_totals);
 }

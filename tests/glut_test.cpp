@@ -373,3 +373,19 @@ TEST_CASE("GLUT solids: winding agrees with the normals, closed solids are water
         }
     }
 }
+
+TEST_CASE("glutSolidSphere and glutSolidTorus match freeglut for every count from 2 to 64")
+{
+    Totals sphere_totals, torus_totals;
+    for (int a = 2; a <= 64; ++a)
+        for (int b = 2; b <= 64; ++b) {
+            check_same(
+                "glutSolidSphere sweep", [&] { glutSolidSphere(1.0, a, b); },
+                [&](glim::test::RecordingSink& s) { gi::glut_solid_sphere(s, 1.0, a, b); }, sphere_totals);
+            check_same(
+                "glutSolidTorus sweep", [&] { glutSolidTorus(0.25, 1.0, a, b); },
+                [&](glim::test::RecordingSink& s) { gi::glut_solid_torus(s, 0.25, 1.0, a, b); }, torus_totals);
+        }
+    report("glutSolidSphere 2..64", sphere_totals);
+    report("glutSolidTorus 2..64", torus_totals);
+}
