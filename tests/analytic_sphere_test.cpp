@@ -66,16 +66,17 @@ TEST_CASE("gluSphere converges to the analytic sphere, Phong fastest", "[analyti
         CHECK(err["GL_PHONG_WIN"][n].mean < err["GL_SMOOTH"][n].mean);
         CHECK(err["GL_SMOOTH"][n].mean < err["GL_FLAT"][n].mean);
     }
-    // Phong's error falls at every doubling; while it is far above the 8-bit
-    // rounding floor (0.25 units mean) each doubling must cut it by at least 2
-    // (the interpolated normal's error is O(h^2), a factor 4 in theory).
+    // Phong's error falls at every doubling, and by about 4: the interpolated
+    // normal's error is O(h^2) in the facet size h. Below 0.05 units the
+    // differences are single 8-bit rounding flips, which do not scale with h.
     for (std::size_t i = 0; i + 1 < std::size(tessellations); ++i) {
         double a = err["GL_PHONG_WIN"][tessellations[i]].mean, b = err["GL_PHONG_WIN"][tessellations[i + 1]].mean;
         INFO("slices " << tessellations[i] << " -> " << tessellations[i + 1] << ": " << a << " -> " << b);
         CHECK(b < a);
-        if (a > 2.0) CHECK(a / b >= 2.0);
+        if (a > 0.05) CHECK(a / b >= 3.0);
     }
-    // Fine tessellations reach the rounding floor: both sides round to 8 bits,
-    // so a half-unit mean is what exact arithmetic on both sides leaves.
-    CHECK(err["GL_PHONG_WIN"][128].mean < 0.5);
+    // At 128x64 Phong is within rounding of the exact sphere (measured 0.028
+    // mean, max 3 on this machine).
+    CHECK(err["GL_PHONG_WIN"][128].mean < 0.1);
+    CHECK(err["GL_PHONG_WIN"][128].max <= 4);
 }

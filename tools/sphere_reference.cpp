@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
@@ -68,26 +69,34 @@ Image render_sphere_reference(const SphereScene& s) {
     return img;
 }
 
+namespace {
+// A C floating literal: "%.9g" is exact for float, and a '.' keeps it from
+// reading as an integer ("1f" is not C).
+std::string c_float(double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.9g", v);
+    std::string t = buf;
+    if (t.find_first_of(".e") == std::string::npos) t += ".0";
+    return t;
+}
+}  // namespace
+
 std::string sphere_script(const SphereScene& s, int slices, int stacks, const std::string& shade_model) {
     std::ostringstream o;
-    o.precision(17);
-    auto vec = [&](const double* v) {
-        std::ostringstream t;
-        t.precision(9);
-        t << "{" << v[0] << "f, " << v[1] << "f, " << v[2] << "f, 1.0f}";
-        return t.str();
-    };
+    auto f = [](double v) { return c_float(v) + "f"; };
+    auto d = [](double v) { return c_float(v); };
+    auto vec = [&](const double* v) { return "{" + f(v[0]) + ", " + f(v[1]) + ", " + f(v[2]) + ", 1.0f}"; };
     o << "// Generated: the analytic sphere scene, tessellated " << slices << "x" << stacks << ".\n"
       << "void display(void) {\n"
       << "    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);\n"
       << "    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);\n"
       << "    glMatrixMode(GL_PROJECTION);\n"
       << "    glLoadIdentity();\n"
-      << "    glFrustum(" << -s.frustum_half << ", " << s.frustum_half << ", " << -s.frustum_half << ", "
-      << s.frustum_half << ", " << s.near << ", " << s.far << ");\n"
+      << "    glFrustum(" << d(-s.frustum_half) << ", " << d(s.frustum_half) << ", " << d(-s.frustum_half) << ", "
+      << d(s.frustum_half) << ", " << d(s.near) << ", " << d(s.far) << ");\n"
       << "    glMatrixMode(GL_MODELVIEW);\n"
       << "    glLoadIdentity();\n"
-      << "    GLfloat light[] = {" << s.light_dir[0] << "f, " << s.light_dir[1] << "f, " << s.light_dir[2] << "f, 0.0f};\n"
+      << "    GLfloat light[] = {" << f(s.light_dir[0]) << ", " << f(s.light_dir[1]) << ", " << f(s.light_dir[2]) << ", 0.0f};\n"
       << "    glLightfv(GL_LIGHT0, GL_POSITION, light);\n"
       << "    GLfloat global_ambient[] = " << vec(s.global_ambient) << ";\n"
       << "    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, global_ambient);\n"
@@ -97,15 +106,15 @@ std::string sphere_script(const SphereScene& s, int slices, int stacks, const st
       << "    glMaterialfv(GL_FRONT, GL_AMBIENT, ambient);\n"
       << "    glMaterialfv(GL_FRONT, GL_DIFFUSE, diffuse);\n"
       << "    glMaterialfv(GL_FRONT, GL_SPECULAR, specular);\n"
-      << "    glMaterialf(GL_FRONT, GL_SHININESS, " << s.shininess << "f);\n"
+      << "    glMaterialf(GL_FRONT, GL_SHININESS, " << f(s.shininess) << ");\n"
       << "    glEnable(GL_LIGHTING);\n"
       << "    glEnable(GL_LIGHT0);\n"
       << "    glEnable(GL_DEPTH_TEST);\n"
       << "    glShadeModel(" << shade_model << ");\n"
-      << "    glTranslatef(0.0f, 0.0f, " << s.center_z << "f);\n"
+      << "    glTranslatef(0.0f, 0.0f, " << f(s.center_z) << ");\n"
       << "    glRotatef(-90.0f, 1.0f, 0.0f, 0.0f);  // poles up and down, as a globe\n"
       << "    GLUquadric *q = gluNewQuadric();\n"
-      << "    gluSphere(q, " << s.radius << ", " << slices << ", " << stacks << ");\n"
+      << "    gluSphere(q, " << d(s.radius) << ", " << slices << ", " << stacks << ");\n"
       << "    gluDeleteQuadric(q);\n"
       << "}\n";
     return o.str();
