@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <type_traits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -233,6 +234,21 @@ template <class F, class V>
 decltype(auto) visit_mut(F&& f, V& variant) {
     return boost::apply_visitor(
         [&](auto& node) -> decltype(auto) { return f(unwrap(node)); }, variant.get());
+}
+
+/// The node of type T held by a variant (forward_ast looked through), or nullptr:
+/// `if (auto* call = ast::get_if<ast::Call>(expr)) ...`
+template <class T, class V>
+const T* get_if(const V& variant) {
+    return visit(
+        [](const auto& node) -> const T* {
+            if constexpr (std::is_same_v<std::decay_t<decltype(node)>, T>) {
+                return &node;
+            } else {
+                return nullptr;
+            }
+        },
+        variant);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -100,7 +100,7 @@ const auto identifier_def = x3::raw[word][actions::make_identifier];
 const auto spec_word_def = x3::raw[word][actions::make_spec_word];
 const auto type_spec_def = (+spec_word)[actions::resolve_spec];
 const auto stars_def = x3::eps[actions::zero_stars] >> *x3::lit('*')[actions::add_star];
-const auto type_name_def = (type_spec >> stars)[actions::make_type_name];
+const auto type_name_def = ranged[(type_spec >> stars)[actions::make_type_name]];
 
 // A C "preprocessing number": anything that starts like a number and continues with letters,
 // digits, '.', or a sign after an exponent letter; parse_number_literal judges it.
@@ -121,9 +121,9 @@ const auto string_literal_def = (+string_piece)[actions::make_string];
 BOOST_SPIRIT_DEFINE(identifier, spec_word, string_piece, type_spec, stars, type_name, number,
                     char_literal, string_literal)
 
-struct identifier_class : annotate_range {};
-struct type_spec_class : annotate_range {};
-struct type_name_class : annotate_range {};
+struct identifier_class {};
+struct type_spec_class {};
+struct type_name_class {};
 struct stars_class {};
 struct number_class {};
 struct char_literal_class {};

@@ -101,21 +101,22 @@ namespace {
 
 char lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
 
-// Optimal-string-alignment distance in half edits: a substitution that only changes letter case
-// costs 1, every other edit 2. Returns a value > limit as soon as the limit cannot be met.
+// Optimal-string-alignment distance in quarter edits: a substitution that only changes letter
+// case costs 1, every other edit 4 (so gl_light0 -> GL_LIGHT0 is a near miss). Returns a value
+// > limit as soon as the limit cannot be met.
 unsigned edit_cost(std::string_view a, std::string_view b, unsigned limit) {
     std::size_t diff = a.size() > b.size() ? a.size() - b.size() : b.size() - a.size();
-    if (diff * 2 > limit) return limit + 1;
+    if (diff * 4 > limit) return limit + 1;
     std::vector<unsigned> prev2(b.size() + 1), prev(b.size() + 1), cur(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<unsigned>(2 * j);
+    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<unsigned>(4 * j);
     for (std::size_t i = 1; i <= a.size(); ++i) {
-        cur[0] = static_cast<unsigned>(2 * i);
+        cur[0] = static_cast<unsigned>(4 * i);
         unsigned row_min = cur[0];
         for (std::size_t j = 1; j <= b.size(); ++j) {
-            unsigned sub = a[i - 1] == b[j - 1] ? 0 : lower(a[i - 1]) == lower(b[j - 1]) ? 1 : 2;
-            unsigned best = std::min({prev[j] + 2, cur[j - 1] + 2, prev[j - 1] + sub});
+            unsigned sub = a[i - 1] == b[j - 1] ? 0 : lower(a[i - 1]) == lower(b[j - 1]) ? 1 : 4;
+            unsigned best = std::min({prev[j] + 4, cur[j - 1] + 4, prev[j - 1] + sub});
             if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
-                best = std::min(best, prev2[j - 2] + 2);
+                best = std::min(best, prev2[j - 2] + 4);
             }
             cur[j] = best;
             row_min = std::min(row_min, best);
@@ -130,9 +131,9 @@ unsigned edit_cost(std::string_view a, std::string_view b, unsigned limit) {
 }  // namespace
 
 NearestName::NearestName(std::string_view name) : name_(name) {
-    // A third of the length, at least one edit; in half-edit units.
+    // A third of the length, at least one edit; in quarter-edit units.
     unsigned edits = std::max<unsigned>(1, static_cast<unsigned>(name.size() / 3));
-    best_cost_ = 2 * edits;
+    best_cost_ = 4 * edits;
 }
 
 void NearestName::consider(std::string_view candidate) {

@@ -56,7 +56,7 @@ std::string format_diagnostic(const Diagnostic& diagnostic, const SourceFile& fi
 std::string format_diagnostics(const DiagnosticSink& sink, const SourceFile& file);
 
 /// The candidate closest to `name` by edit distance (insertions, deletions, substitutions and
-/// transpositions; a change of letter case costs half), if it is close enough to be a
+/// transpositions; a change of letter case costs a quarter), if it is close enough to be a
 /// plausible typo: at most a third of the name's length (at least 1) edits. Ties go to the
 /// candidate that sorts first. An exact match is never suggested.
 std::optional<std::string> nearest_name(std::string_view name, std::span<const std::string_view> candidates);
@@ -72,7 +72,7 @@ public:
 private:
     std::string name_;
     std::string best_;
-    unsigned best_cost_;  // in half edits
+    unsigned best_cost_;  // in quarter edits
     bool found_ = false;
 };
 

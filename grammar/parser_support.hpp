@@ -24,16 +24,37 @@ std::uint32_t end_of_match(const Context& ctx) {
     return state_of(ctx).offset(x3::_where(ctx).begin());
 }
 
-/// Sets `range` on any node that has one when its rule succeeds (first is already past the
-/// skipped whitespace).
-struct annotate_range {
-    template <class Iterator, class Attribute, class Context>
-    void on_success(const Iterator& first, const Iterator& last, Attribute& attr, const Context& ctx) const {
-        if constexpr (requires { attr.range = SourceRange{}; }) {
-            attr.range = state_of(ctx).range(first, last);
+/// ranged[p]: on success, sets the rule's attribute `range` to the text p matched (leading
+/// whitespace excluded). Works for rules built by semantic actions, whose right-hand side X3
+/// parses without an attribute (so on_success handlers would not see the node).
+template <class Subject>
+struct ranged_directive : x3::unary_parser<Subject, ranged_directive<Subject>> {
+    using base_type = x3::unary_parser<Subject, ranged_directive<Subject>>;
+    static const bool is_pass_through_unary = true;
+    static const bool handles_container = Subject::handles_container;
+
+    constexpr ranged_directive(const Subject& subject) : base_type(subject) {}
+
+    template <class Iterator, class Context, class RContext, class Attribute>
+    bool parse(Iterator& first, const Iterator& last, const Context& ctx, RContext& rctx, Attribute& attr) const {
+        x3::skip_over(first, last, ctx);
+        Iterator begin = first;
+        if (!this->subject.parse(first, last, ctx, rctx, attr)) return false;
+        // rctx is the enclosing rule's attribute (what _val() returns in its actions).
+        if constexpr (requires { rctx.range = SourceRange{}; }) {
+            rctx.range = state_of(ctx).range(begin, first);
         }
+        return true;
     }
 };
+
+struct ranged_gen {
+    template <class Subject>
+    constexpr ranged_directive<typename x3::extension::as_parser<Subject>::value_type> operator[](const Subject& s) const {
+        return {x3::as_parser(s)};
+    }
+};
+inline constexpr ranged_gen ranged{};
 
 /// deep[p]: counts nesting through p and reports an error instead of recursing without bound.
 template <class Subject>

@@ -19,9 +19,9 @@ namespace program_rules {
 
 struct top_item_class {};
 struct directive_class {};
-struct function_class : annotate_range {};
+struct function_class {};
 struct params_class {};
-struct param_class : annotate_range {};
+struct param_class {};
 struct param_array_size_class {};
 struct function_body_class {};
 struct close_paren_class {};
@@ -98,10 +98,10 @@ const auto unsupported_top_def = x3::raw[word][actions::reject_unsupported];
 
 const auto param_array_size_def = x3::lit('[') >> -expression[actions::set] > close_bracket;
 
-const auto param_def = type_spec[actions::assign<&ast::Param::type>] >>
+const auto param_def = ranged[type_spec[actions::assign<&ast::Param::type>] >>
                        stars[actions::assign<&ast::Param::pointer_depth>] >>
                        -identifier[actions::set_param_name] >>
-                       *param_array_size[actions::push<&ast::Param::array_sizes>];
+                       *param_array_size[actions::push<&ast::Param::array_sizes>]];
 
 // `f(void)` and `f()` have no parameters.
 const auto params_def = (keyword("void") >> &x3::lit(')'))
@@ -112,7 +112,7 @@ const auto params_def = (keyword("void") >> &x3::lit(')'))
 const auto function_body_def = block[actions::set] | x3::lit(';');
 
 const auto function_def_def =
-    (type_spec >> stars >> identifier >> x3::lit('(') > params > close_paren > function_body)[actions::make_function];
+    ranged[(type_spec >> stars >> identifier >> x3::lit('(') > params > close_paren > function_body)[actions::make_function]];
 
 // Order matters: a line starting with a type word followed by `name (` is a function; other
 // type-word lines are global declarations; everything else is a top-level statement.

@@ -11,25 +11,25 @@
 
 namespace glim::grammar {
 
-struct statement_class : annotate_range {};
-struct block_class : annotate_range {};
-struct declaration_class : annotate_range {};
+struct statement_class {};
+struct block_class {};
+struct declaration_class {};
 
 namespace stmt_rules {
 
-struct declarator_class : annotate_range {};
+struct declarator_class {};
 struct array_size_class {};
 struct initializer_class {};
-struct init_list_class : annotate_range {};
-struct expr_stmt_class : annotate_range {};
-struct if_class : annotate_range {};
-struct for_class : annotate_range {};
-struct while_class : annotate_range {};
-struct do_class : annotate_range {};
-struct break_class : annotate_range {};
-struct continue_class : annotate_range {};
-struct return_class : annotate_range {};
-struct empty_class : annotate_range {};
+struct init_list_class {};
+struct expr_stmt_class {};
+struct if_class {};
+struct for_class {};
+struct while_class {};
+struct do_class {};
+struct break_class {};
+struct continue_class {};
+struct return_class {};
+struct empty_class {};
 struct unsupported_class {};
 struct misplaced_directive_class {};
 struct stray_else_class {};
@@ -155,47 +155,47 @@ const auto kw_return = keyword("return");
 
 const auto array_size_def = x3::lit('[') >> -expression[actions::set] > close_bracket;
 
-const auto declarator_def = stars[actions::assign<&Declarator::pointer_depth>] >> identifier[actions::set_name] >>
+const auto declarator_def = ranged[stars[actions::assign<&Declarator::pointer_depth>] >> identifier[actions::set_name] >>
                             *array_size[actions::push<&Declarator::array_sizes>] >>
-                            -(x3::lit('=') >> !x3::lit('=') > initializer[actions::assign<&Declarator::init>]);
+                            -(x3::lit('=') >> !x3::lit('=') > initializer[actions::assign<&Declarator::init>])];
 
-const auto declaration_def = type_spec[actions::assign<&ast::Declaration::type>] >
+const auto declaration_def = ranged[type_spec[actions::assign<&ast::Declaration::type>] >
                              declarator[actions::push<&ast::Declaration::declarators>] >>
                              *(x3::lit(',') > declarator[actions::push<&ast::Declaration::declarators>]) >
-                             semi_after_declaration;
+                             semi_after_declaration];
 
 const auto initializer_def = x3::eps[actions::reset_expression_budget] >>
                              (init_list[actions::set_initializer] | assignment[actions::set_initializer]);
 
-const auto init_list_def = x3::lit('{') >>
+const auto init_list_def = ranged[x3::lit('{') >>
                            -(deep[initializer][actions::push<&ast::InitList::items>] >>
                              *(x3::lit(',') >> deep[initializer][actions::push<&ast::InitList::items>])) >>
-                           -x3::lit(',') > close_brace;
+                           -x3::lit(',') > close_brace];
 
-const auto expr_stmt_def = expression[actions::assign<&ast::ExprStmt::expr>] > semi_after_expression;
+const auto expr_stmt_def = ranged[expression[actions::assign<&ast::ExprStmt::expr>] > semi_after_expression];
 
-const auto if_stmt_def = kw_if > open_after_if > expression[actions::assign<&If::cond>] > close_paren >
+const auto if_stmt_def = ranged[kw_if > open_after_if > expression[actions::assign<&If::cond>] > close_paren >
                          deep[statement][actions::assign<&If::then_branch>] >>
-                         -(kw_else > deep[statement][actions::assign<&If::else_branch>]);
+                         -(kw_else > deep[statement][actions::assign<&If::else_branch>])];
 
-const auto for_stmt_def = kw_for > open_after_for >
+const auto for_stmt_def = ranged[kw_for > open_after_for >
                           (declaration[actions::set_for_init_decl] |
                            (-expression[actions::set_for_init_expr] > semi_in_for)) >
                           -expression[actions::assign<&For::cond>] > semi_in_for >
                           -expression[actions::assign<&For::step>] > close_paren >
-                          deep[statement][actions::assign<&For::body>];
+                          deep[statement][actions::assign<&For::body>]];
 
-const auto while_stmt_def = kw_while > open_after_while > expression[actions::assign<&While::cond>] > close_paren >
-                            deep[statement][actions::assign<&While::body>];
+const auto while_stmt_def = ranged[kw_while > open_after_while > expression[actions::assign<&While::cond>] > close_paren >
+                            deep[statement][actions::assign<&While::body>]];
 
-const auto do_stmt_def = kw_do > deep[statement][actions::assign<&DoWhile::body>] > while_after_do >
+const auto do_stmt_def = ranged[kw_do > deep[statement][actions::assign<&DoWhile::body>] > while_after_do >
                          open_after_while > expression[actions::assign<&DoWhile::cond>] > close_paren >
-                         semi_after_do;
+                         semi_after_do];
 
-const auto break_stmt_def = kw_break > semi_after_break;
-const auto continue_stmt_def = kw_continue > semi_after_continue;
-const auto return_stmt_def = kw_return >> -expression[actions::assign<&Return::value>] > semi_after_return;
-const auto empty_stmt_def = x3::omit[x3::lit(';')];
+const auto break_stmt_def = ranged[kw_break > semi_after_break];
+const auto continue_stmt_def = ranged[kw_continue > semi_after_continue];
+const auto return_stmt_def = ranged[kw_return >> -expression[actions::assign<&Return::value>] > semi_after_return];
+const auto empty_stmt_def = ranged[x3::omit[x3::lit(';')]];
 
 const auto unsupported_def = x3::raw[word][actions::reject_unsupported];
 const auto misplaced_directive_def = x3::raw[directive_token][actions::reject_directive];
@@ -210,9 +210,9 @@ BOOST_SPIRIT_DEFINE(declarator, array_size, initializer, init_list, expr_stmt, i
 
 }  // namespace stmt_rules
 
-const auto block_def = x3::lit('{') >>
+const auto block_def = ranged[x3::lit('{') >>
                        *((!x3::lit('}')) > deep[statement][stmt_rules::actions::push<&ast::Block::statements>]) >
-                       stmt_rules::close_brace;
+                       stmt_rules::close_brace];
 
 const auto declaration_def = stmt_rules::declaration_def;
 
