@@ -34,11 +34,13 @@ void Machine::reserve_cells(std::uint64_t top, SourceRange where) {
 }
 
 void Machine::gl_failed(const GlStatus& status, const char* function, SourceRange where) {
-    std::string message = std::string(gl_error_name(status.error)) + " in " + function;
+    // glim's own refusals (GlError::unsupported) are not GL errors: glGetError never sees them.
+    const bool gl_error = status.error != GlError::unsupported;
+    std::string message = gl_error ? std::string(gl_error_name(status.error)) + " in " + function : function;
     if (!status.reason.empty()) message += ": " + std::string(status.reason);
     if (options.gl_errors == GlErrorMode::warn) {
         sink.warning(where, std::move(message));
-        gl.latch_error(status.error);
+        if (gl_error) gl.latch_error(status.error);
         return;
     }
     throw_error(where, std::move(message));

@@ -2,6 +2,8 @@
 //   // expect: <line>              a line printf writes, in order
 //   // expect error: L:C: <msg>    an error diagnostic at line L, column C, in order
 //   // expect warning: L:C: <msg>  a warning diagnostic, in order
+//   // run: gl-errors=warn          run with GL errors as warnings (RunOptions::gl_errors)
+//   // run: max-steps=N             run with a step budget of N
 // A script with no expectation at all is a test defect and fails.
 #include <algorithm>
 #include <filesystem>
@@ -18,6 +20,7 @@ using namespace glim;
 namespace {
 
 struct Expectations {
+    interp::RunOptions options;
     std::vector<std::string> output;
     std::vector<std::string> errors;
     std::vector<std::string> warnings;
@@ -37,6 +40,11 @@ Expectations parse_expectations(const std::string& text) {
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (take("// expect error: ", e.errors)) continue;
         if (take("// expect warning: ", e.warnings)) continue;
+        if (line.find("// run: gl-errors=warn") != std::string::npos) e.options.gl_errors = interp::GlErrorMode::warn;
+        if (auto p = line.find("// run: max-steps="); p != std::string::npos)
+            e.options.max_steps = std::stoull(line.substr(p + 18));
+        if (auto p = line.find("// run: max-call-depth="); p != std::string::npos)
+            e.options.max_call_depth = std::stoi(line.substr(p + 23));
         take("// expect: ", e.output);
     }
     return e;
@@ -74,7 +82,7 @@ TEST_CASE("every script meets its inline expectations", "[interpreter]") {
         SourceFile file(rel, test::read_text(path.string()));
         const Expectations want = parse_expectations(std::string(file.text()));
         test::ScriptResult r;
-        test::run_script(file, r);
+        test::run_script(file, r, want.options);
         std::vector<std::string> errors, warnings;
         for (const Diagnostic& d : r.sink.diagnostics()) {
             if (d.severity == Severity::note) continue;
