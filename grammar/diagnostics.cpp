@@ -46,22 +46,33 @@ namespace {
 
 constexpr unsigned tab_width = 8;
 
-// Display column (0-based) reached after the bytes [0, n) of a line, tabs expanded.
+bool is_utf8_continuation(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
+
+// Display column (0-based) reached after the bytes [0, n) of a line: tabs expanded, a UTF-8
+// sequence counted as one column (as a terminal shows it).
 unsigned display_column(std::string_view line, std::size_t n) {
     unsigned column = 0;
     for (std::size_t i = 0; i < n && i < line.size(); ++i) {
-        column = line[i] == '\t' ? (column / tab_width + 1) * tab_width : column + 1;
+        if (line[i] == '\t') {
+            column = (column / tab_width + 1) * tab_width;
+        } else if (!is_utf8_continuation(line[i])) {
+            ++column;
+        }
     }
     return column;
 }
 
 std::string expand_tabs(std::string_view line) {
     std::string out;
+    unsigned column = 0;
     for (char c : line) {
         if (c == '\t') {
-            out.append(tab_width - out.size() % tab_width, ' ');
+            unsigned next = (column / tab_width + 1) * tab_width;
+            out.append(next - column, ' ');
+            column = next;
         } else {
             out.push_back(c);
+            if (!is_utf8_continuation(c)) ++column;
         }
     }
     return out;
