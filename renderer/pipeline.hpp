@@ -48,6 +48,8 @@ struct BatchPlan;
 struct FrameArrays {
     std::vector<PostVertex> post;
     std::vector<glm::vec4> lit[2];  // Gouraud/flat colours of the front and back face
+    std::vector<std::uint32_t> deferred_ids;                // per pixel, for deferred Phong
+    std::vector<std::vector<DeferredTriangle>> deferred;    // per worker
 };
 
 /// What one worker needs to draw a batch.

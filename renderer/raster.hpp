@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "renderer/framebuffer.hpp"
 #include "renderer/scene.hpp"
@@ -40,6 +41,26 @@ struct BandSet {
     }
 };
 
+/// Deferred Phong shading: a Phong fragment that passes the depth test only
+/// records which triangle it belongs to; the lighting runs once per pixel at
+/// resolve time, for the fragment that is still visible. The triangle keeps
+/// the planes needed to re-interpolate its varyings at any pixel, with the
+/// same arithmetic as immediate shading.
+inline constexpr int max_deferred_varyings = 10;
+inline constexpr std::uint32_t no_deferred = 0xffffffffu;
+
+struct DeferredTriangle;
+using DeferredShadeFn = RGBA8 (*)(const DeferredTriangle&, int x, int y);
+
+struct DeferredTriangle {
+    float x0 = 0, y0 = 0;
+    Plane oow;
+    Plane var[max_deferred_varyings];
+    const void* shader_data = nullptr;  // the batch's lighting context
+    int face = 0;
+    DeferredShadeFn shade = nullptr;
+};
+
 /// Depth state of a batch and the framebuffer planes.
 struct RasterTarget {
     RGBA8* color = nullptr;
@@ -47,12 +68,53 @@ struct RasterTarget {
     int width = 0;
     DepthFunc depth_func = DepthFunc::less;
     bool depth_write = true;
+    // Per-pixel index into `deferred` (no_deferred when the colour buffer
+    // holds the final colour); null when the frame draws no Phong batch.
+    std::uint32_t* deferred_ids = nullptr;
+    std::vector<DeferredTriangle>* deferred = nullptr;  // this worker's triangles
 };
+
+/// Interpolates N perspective-corrected varyings of plane set (x0, y0, oow,
+/// var) at pixel (x, row): the one formula raster and resolve share.
+template <int N>
+inline void interpolate_varyings(float x0, float y0, const Plane& oow_plane, const Plane* planes, int x, int row,
+                                 float* out) {
+    const float yr = static_cast<float>(row) - y0;
+    const float xr = static_cast<float>(x) - x0;
+    const float oow = (oow_plane.base + oow_plane.dy * yr) + oow_plane.dx * xr;
+    const float w = oow > 0.0f ? 1.0f / oow : 0.0f;
+    for (int k = 0; k < N; ++k) out[k] = ((planes[k].base + planes[k].dy * yr) + planes[k].dx * xr) * w;
+}
+
+/// Shades this worker's deferred pixels and forgets them; returns how many.
+inline std::uint64_t resolve_deferred(const RasterTarget& target, const BandSet& bands, int height) {
+    if (target.deferred_ids == nullptr || target.deferred->empty()) return 0;
+    std::uint64_t shaded = 0;
+    const std::vector<DeferredTriangle>& tris = *target.deferred;
+    for (int row = bands.next_owned_row(0); row < height; row = bands.next_owned_row(row)) {
+        const int run_end = std::min(height, bands.run_end(row));
+        for (; row < run_end; ++row) {
+            const std::size_t offset = static_cast<std::size_t>(row) * target.width;
+            std::uint32_t* ids = target.deferred_ids + offset;
+            RGBA8* color = target.color + offset;
+            for (int x = 0; x < target.width; ++x) {
+                const std::uint32_t id = ids[x];
+                if (id == no_deferred) continue;
+                color[x] = tris[id].shade(tris[id], x, row);
+                ids[x] = no_deferred;
+                ++shaded;
+            }
+        }
+    }
+    target.deferred->clear();
+    return shaded;
+}
 
 /// Per-worker counters, summed after the frame.
 struct RasterCounters {
     std::uint64_t fragments = 0;  // covered pixels
     std::uint64_t shaded = 0;     // fragments that passed the depth test
+    std::uint64_t deferred_shaded = 0;  // Phong lighting evaluations at resolve
 };
 
 inline bool depth_passes(DepthFunc f, float z, float stored) {
@@ -71,12 +133,15 @@ inline bool depth_passes(DepthFunc f, float z, float stored) {
 
 /// Rasterizes the rows of `t` that `bands` owns. Shader provides
 ///   static constexpr int varyings;
+///   static constexpr bool deferred;
 ///   RGBA8 shade(const float* varyings) const;   // perspective-corrected values
+///   DeferredTriangle defer(const TriSetup&) const;  // when deferred
 /// DepthTest false means GL_DEPTH_TEST disabled: no test, no depth write.
 template <class Shader, bool DepthTest>
 void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, const RasterTarget& target,
                      const BandSet& bands, RasterCounters& counters) {
     constexpr int N = Shader::varyings;
+    std::uint32_t deferred_index = no_deferred;
     int row = bands.next_owned_row(t.row_begin);
     while (row < t.row_end) {
         const int run_end = std::min(t.row_end, bands.run_end(row));
@@ -114,6 +179,7 @@ void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, 
             const std::size_t row_offset = static_cast<std::size_t>(row) * target.width;
             RGBA8* color = target.color + row_offset;
             float* depth = target.depth + row_offset;
+            std::uint32_t* ids = target.deferred_ids ? target.deferred_ids + row_offset : nullptr;
             for (int x = x_lo; x <= x_hi; ++x) {
                 const float xr = static_cast<float>(x) - t.x0;
                 if constexpr (DepthTest) {
@@ -123,6 +189,16 @@ void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, 
                     if (target.depth_write) depth[x] = z;
                 }
                 ++counters.shaded;
+                if constexpr (Shader::deferred) {
+                    if (deferred_index == no_deferred) {
+                        deferred_index = static_cast<std::uint32_t>(target.deferred->size());
+                        target.deferred->push_back(shader.defer(t));
+                    }
+                    ids[x] = deferred_index;
+                    continue;
+                } else {
+                    if (ids) ids[x] = no_deferred;
+                }
                 if constexpr (N == 0) {
                     color[x] = shader.shade(nullptr);
                 } else {

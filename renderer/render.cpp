@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <memory>
 #include <mutex>
 
@@ -169,6 +170,16 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
     arrays.lit[0].resize(scene.vertices.size());
     arrays.lit[1].resize(scene.vertices.size());
 
+    // Deferred Phong needs a per-pixel index plane, only if some batch shades per pixel.
+    bool uses_deferred = false;
+    for (const DrawBatch& b : scene.batches) {
+        if (b.state >= scene.states.size()) continue;
+        const RenderState& st = scene.states[b.state];
+        if (st.lighting && options.shading_override.value_or(st.shade_model) == ShadeModel::phong) uses_deferred = true;
+    }
+    if (uses_deferred) arrays.deferred_ids.assign(fb.color.size(), no_deferred);
+    arrays.deferred.resize(static_cast<std::size_t>(workers));
+
     std::vector<DrawContext> contexts(static_cast<std::size_t>(workers));
     for (int w = 0; w < workers; ++w) {
         DrawContext& c = contexts[static_cast<std::size_t>(w)];
@@ -177,19 +188,35 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
         c.target.color = fb.color.data();
         c.target.depth = fb.depth.data();
         c.target.width = fb.width;
+        if (uses_deferred) {
+            c.target.deferred_ids = arrays.deferred_ids.data();
+            c.target.deferred = &arrays.deferred[static_cast<std::size_t>(w)];
+            c.target.deferred->clear();
+        }
         c.bands.worker = w;
         c.bands.workers = workers;
     }
+    auto resolve = [&] {
+        if (!uses_deferred) return;
+        pool.run([&](int w) {
+            DrawContext& ctx = contexts[static_cast<std::size_t>(w)];
+            ctx.counters.deferred_shaded += resolve_deferred(ctx.target, ctx.bands, fb.height);
+        });
+    };
 
     // Consecutive draws form a run: one parallel vertex pass, then one
     // parallel raster pass over all of them in order. A run ends at a clear
     // or when a batch reuses vertices of an earlier batch in the run (their
     // vertex-stage results would differ).
-    std::vector<BatchPlan> run;
+    // Plans live until the end of the frame: deferred Phong pixels point at
+    // their lighting contexts.
+    std::deque<BatchPlan> plans;
+    std::vector<const BatchPlan*> run;
     auto flush_run = [&] {
         if (run.empty()) return;
         pool.run([&](int w) {
-            for (const BatchPlan& plan : run) {
+            for (const BatchPlan* p : run) {
+                const BatchPlan& plan = *p;
                 const std::uint32_t len = plan.vertex_end - plan.vertex_begin;
                 const std::uint32_t begin = plan.vertex_begin + static_cast<std::uint32_t>(
                                                                     static_cast<std::uint64_t>(len) * w / workers);
@@ -200,7 +227,8 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
         });
         pool.run([&](int w) {
             DrawContext& ctx = contexts[static_cast<std::size_t>(w)];
-            for (const BatchPlan& plan : run) {
+            for (const BatchPlan* p : run) {
+                const BatchPlan& plan = *p;
                 ctx.target.depth_func = plan.state->depth_func;
                 ctx.target.depth_write = plan.state->depth_write;
                 plan.draw(plan, ctx);
@@ -213,7 +241,15 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
         if (cmd.kind == Command::Kind::clear) {
             if (cmd.index >= scene.clears.size()) continue;
             flush_run();
-            clear(fb, scene.clears[cmd.index]);
+            const ClearOp& op = scene.clears[cmd.index];
+            if (op.color && uses_deferred) {
+                // The clear overwrites every deferred pixel: nothing to shade.
+                std::fill(arrays.deferred_ids.begin(), arrays.deferred_ids.end(), no_deferred);
+                for (auto& list : arrays.deferred) list.clear();
+            } else {
+                resolve();
+            }
+            clear(fb, op);
             ++local.clears;
             continue;
         }
@@ -221,21 +257,26 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
         const DrawBatch& batch = scene.batches[cmd.index];
         local.triangles += batch.index_count / 3;
         ++local.batches;
-        BatchPlan plan;
-        if (!plan_batch(scene, batch, options, plan)) continue;
-        for (const BatchPlan& other : run) {
-            if (plan.vertex_begin < other.vertex_end && other.vertex_begin < plan.vertex_end) {
+        BatchPlan& plan = plans.emplace_back();
+        if (!plan_batch(scene, batch, options, plan)) {
+            plans.pop_back();
+            continue;
+        }
+        for (const BatchPlan* other : run) {
+            if (plan.vertex_begin < other->vertex_end && other->vertex_begin < plan.vertex_end) {
                 flush_run();
                 break;
             }
         }
-        run.push_back(plan);
+        run.push_back(&plan);
     }
     flush_run();
+    resolve();
 
     for (const DrawContext& c : contexts) {
         local.fragments += c.counters.fragments;
         local.shaded_fragments += c.counters.shaded;
+        local.phong_evaluations += c.counters.deferred_shaded;
         local.clipped_triangles += c.clipped;
     }
     scratch_cache().give_back(std::move(scratch));

@@ -24,6 +24,7 @@ inline glm::vec3 eye_point(const glm::vec4& p) {
 /// every piece clipping makes of it).
 struct FlatShader {
     static constexpr int varyings = 0;
+    static constexpr bool deferred = false;
     const glm::vec4* lit[2];
     RGBA8 color;
 
@@ -36,6 +37,7 @@ struct FlatShader {
 /// GL_SMOOTH: per-vertex lit colours, interpolated perspective-correctly.
 struct GouraudShader {
     static constexpr int varyings = 4;
+    static constexpr bool deferred = false;
     const glm::vec4* lit[2];
     const glm::vec4* face_lit = nullptr;
 
@@ -56,16 +58,19 @@ struct GouraudShader {
 
 /// GL_PHONG_WIN: eye position and normal (and the vertex colour when colour
 /// material needs it) interpolated perspective-correctly; the normal is
-/// renormalized and the same lighting equation runs per fragment.
+/// renormalized and the same lighting equation runs per fragment. Shading is
+/// deferred to the end of the frame (or the next clear), so it runs once per
+/// visible pixel however much overdraw there is.
 template <unsigned F, bool HasColor>
 struct PhongShader {
     static constexpr int varyings = HasColor ? 10 : 6;
+    static constexpr bool deferred = true;
+    static_assert(varyings <= max_deferred_varyings);
     const LightingContext* lc;
     const glm::vec4* position;
     const glm::vec3* normal;
     const glm::vec4* color;
     int face = 0;
-    float normal_sign = 1.0f;
 
     PhongShader(const BatchPlan& plan, const Scene& scene, const FrameArrays&)
         : lc(&plan.lighting_context),
@@ -76,7 +81,6 @@ struct PhongShader {
         // One-sided lighting lights back faces with the front material and
         // the normal as given; two-sided uses the back material and -n.
         face = lc->two_side ? f : 0;
-        normal_sign = face == 1 ? -1.0f : 1.0f;
     }
     void load(std::uint32_t v, float* out) const {
         const glm::vec3 p = eye_point(position[v]);
@@ -95,12 +99,30 @@ struct PhongShader {
             out[9] = c.a;
         }
     }
-    RGBA8 shade(const float* v) const {
+    static RGBA8 shade_face(const LightingContext& lc, int face, const float* v) {
         const glm::vec3 p(v[0], v[1], v[2]);
-        const glm::vec3 n = safe_normalize(glm::vec3(v[3], v[4], v[5])) * normal_sign;
+        const glm::vec3 n = safe_normalize(glm::vec3(v[3], v[4], v[5])) * (face == 1 ? -1.0f : 1.0f);
         glm::vec4 c(1.0f);
         if constexpr (HasColor) c = glm::vec4(v[6], v[7], v[8], v[9]);
-        return to_rgba8(light_face<F>(*lc, face, p, n, c));
+        return to_rgba8(light_face<F>(lc, face, p, n, c));
+    }
+    RGBA8 shade(const float* v) const { return shade_face(*lc, face, v); }
+
+    DeferredTriangle defer(const TriSetup<varyings>& t) const {
+        DeferredTriangle d;
+        d.x0 = t.x0;
+        d.y0 = t.y0;
+        d.oow = t.oow;
+        for (int k = 0; k < varyings; ++k) d.var[k] = t.var[k];
+        d.shader_data = lc;
+        d.face = face;
+        d.shade = &resolve;
+        return d;
+    }
+    static RGBA8 resolve(const DeferredTriangle& d, int x, int y) {
+        float v[varyings];
+        interpolate_varyings<varyings>(d.x0, d.y0, d.oow, d.var, x, y, v);
+        return shade_face(*static_cast<const LightingContext*>(d.shader_data), d.face, v);
     }
 };
 

@@ -317,3 +317,66 @@ TEST_CASE("fast_pow tracks powf over the specular and spot range", "[renderer][l
     CHECK(fast_pow(1.0f, 128.0f) == 1.0f);
     CHECK(specular_power(0.0f, 0.0f) == 1.0f);
 }
+
+namespace {
+
+/// `layers` full-viewport Phong quads drawn back to front (each nearer one
+/// passes the depth test), lit by a directional and a point light.
+Scene overdraw_scene(int layers, bool depth_clear_between) {
+    Scene s;
+    s.width = s.height = 24;
+    RenderState st = dark_state();
+    st.clip_from_eye = frustum(-0.1f, 0.1f, -0.1f, 0.1f, 0.1f, 10.0f);
+    st.viewport = Viewport{0, 0, 24, 24};
+    st.depth_test = true;
+    st.shade_model = ShadeModel::phong;
+    st.front.diffuse = glm::vec4(0.6f, 0.5f, 0.4f, 1);
+    st.front.specular = glm::vec4(0.5f);
+    st.front.shininess = 30;
+    st.lights[1].enabled = true;
+    st.lights[1].position_eye = glm::vec4(0.5f, 0.5f, -1, 1);
+    st.lights[1].diffuse = glm::vec4(0.3f, 0.6f, 0.2f, 1);
+    s.states.push_back(st);
+    add_clear(s, glm::vec4(0, 0, 0, 1));
+    for (int l = 0; l < layers; ++l) {
+        if (depth_clear_between && l > 0) add_clear(s, glm::vec4(0), 1.0f, false, true);
+        begin_batch(s, 0);
+        const float z = -3.0f - 0.2f * static_cast<float>(layers - 1 - l);
+        const glm::vec3 n = glm::normalize(glm::vec3(0.1f * l, 0.2f, 1));
+        const auto a = add_vertex(s, {-10, -10, z, 1}, glm::vec4(1), n), b = add_vertex(s, {10, -10, z, 1}, glm::vec4(1), n),
+                   c = add_vertex(s, {10, 10, z, 1}, glm::vec4(1), glm::vec3(0, 0, 1)),
+                   d = add_vertex(s, {-10, 10, z, 1}, glm::vec4(1), n);
+        add_triangle(s, a, b, c);
+        add_triangle(s, a, c, d);
+    }
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("deferred Phong lights each visible pixel once, whatever the overdraw", "[renderer][lighting]") {
+    // The front layer of 8 equals the same layer drawn alone, and the lighting
+    // ran once per covered pixel.
+    Scene eight = overdraw_scene(8, false);
+    RenderStats st8;
+    const Framebuffer f8 = render(eight, single_thread(), &st8);
+    CHECK(st8.shaded_fragments == 8 * st8.phong_evaluations);
+    CHECK(st8.phong_evaluations == 24u * 24u);
+
+    // The same front layer alone: keep only the last batch.
+    Scene one = eight;
+    one.commands.erase(one.commands.begin() + 1, one.commands.end() - 1);
+    const Framebuffer f1 = render(one, single_thread());
+    CHECK(f8.color == f1.color);
+
+    // A depth-only clear between layers keeps the colours: every layer then
+    // passes, the last one drawn is what remains, lit once per pixel per
+    // visible-at-clear generation.
+    Scene cleared = overdraw_scene(3, true);
+    RenderStats stc;
+    const Framebuffer fc = render(cleared, single_thread(), &stc);
+    CHECK(stc.phong_evaluations == 3u * 24u * 24u);
+    Scene last = cleared;
+    last.commands.erase(last.commands.begin() + 1, last.commands.end() - 1);
+    CHECK(fc.color == render(last, single_thread()).color);
+}
