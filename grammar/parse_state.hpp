@@ -16,7 +16,7 @@ struct state_tag;
 struct SyntaxError {
     SourceRange range;
     std::string message;
-    std::string hint;
+    std::string hint = {};
 };
 
 struct ParseState {

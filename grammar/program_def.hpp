@@ -122,7 +122,7 @@ const auto top_item_def = directive[actions::set]
                         | declaration[actions::set_top]
                         | statement[actions::set_top];
 
-const auto program_def = *((!x3::eoi > top_item)[actions::push_item]);
+const auto program_def = *(((!x3::eoi) > top_item)[actions::push_item]);
 
 BOOST_SPIRIT_DEFINE(top_item, directive, function_def, params, param, param_array_size, function_body, close_paren,
                     close_bracket, unsupported_top)
