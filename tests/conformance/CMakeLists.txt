@@ -11,7 +11,10 @@
 #          fixed function (scenes without GL_PHONG_WIN / GLIM_REFLECTION)
 # Images go to ${CMAKE_CURRENT_BINARY_DIR}/images/<name>.{mesa,glim,diff}.png.
 
-set(GLIM_CONF_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+# Cached (internal) so glim_mesa_reference works from any directory.
+set(GLIM_REF_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/reference CACHE INTERNAL "")
+set(GLIM_REF_BIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/bin CACHE INTERNAL "")
+set(GLIM_REF_UNIT_DIR ${CMAKE_CURRENT_BINARY_DIR}/scene_units CACHE INTERNAL "")
 set(GLIM_CONF_IMAGES ${CMAKE_CURRENT_BINARY_DIR}/images)
 file(MAKE_DIRECTORY ${GLIM_CONF_IMAGES})
 
@@ -43,7 +46,31 @@ glim_add_test(conformance_metrics_test
 file(GLOB GLIM_CONF_OWN_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/scenes/*.glim)
 file(GLOB_RECURSE GLIM_CONF_EXAMPLE_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.glim)
 
-# glim_conformance_scene(FILE NAME): one reference target and one test.
+# glim_mesa_reference(TARGET FILE): the Mesa reference renderer of one
+# C-compatible scene, an executable at <build>/tests/conformance/bin/TARGET
+# (usage in reference/ref_driver.c: -o OUT.png --size WxH --repeat N
+# --threads N). Global, so bench/ uses it for its llvmpipe timings.
+function(glim_mesa_reference target file)
+  set(unit ${GLIM_REF_UNIT_DIR}/${target}.c)
+  # The scene as one C translation unit, after the prelude; #line keeps
+  # compiler messages pointing at the scene file.
+  file(GENERATE OUTPUT ${unit} CONTENT
+    "/* generated: ${file} compiled against Mesa */\n#include \"ref_prelude.h\"\n#line 1 \"${file}\"\n#include \"${file}\"\n")
+  add_executable(${target} ${unit} $<TARGET_OBJECTS:glim_ref_harness>)
+  set_source_files_properties(${unit} PROPERTIES OBJECT_DEPENDS ${file})
+  set_target_properties(${target} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
+    RUNTIME_OUTPUT_DIRECTORY ${GLIM_REF_BIN_DIR})
+  target_include_directories(${target} PRIVATE ${GLIM_REF_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+  target_include_directories(${target} SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS} ${GLU_INCLUDE_DIRS})
+  # Scenes must be valid C: undeclared functions are errors, style warnings are not ours.
+  target_compile_options(${target} PRIVATE -w -Werror=implicit-function-declaration -Werror=implicit-int
+    -Werror=incompatible-pointer-types -Werror=int-conversion)
+  # OSMesa comes first so that libGLU's and freeglut's GL calls bind to it,
+  # not to the GLX libGL they were linked against.
+  target_link_libraries(${target} PRIVATE ${OSMESA_LINK_LIBRARIES} ${GLU_LINK_LIBRARIES} glut m ${CMAKE_DL_LIBS})
+endfunction()
+
+# glim_conformance_scene(FILE NAME): one reference target and its tests.
 function(glim_conformance_scene file name)
   # Markers (first 4 KiB): "// glim: not-c" skips the file; "// glim: size WxH"
   # sets the image size (default 256x256).
@@ -65,23 +92,7 @@ function(glim_conformance_scene file name)
 
   string(REPLACE "." "_" target_suffix ${name})
   set(target glim_ref_${target_suffix})
-  set(unit ${CMAKE_CURRENT_BINARY_DIR}/scene_units/${target_suffix}.c)
-  # The scene as one C translation unit, after the prelude; #line keeps
-  # compiler messages pointing at the scene file.
-  file(GENERATE OUTPUT ${unit} CONTENT
-    "/* generated: ${file} compiled against Mesa */\n#include \"ref_prelude.h\"\n#line 1 \"${file}\"\n#include \"${file}\"\n")
-  add_executable(${target} ${unit} $<TARGET_OBJECTS:glim_ref_harness>)
-  set_source_files_properties(${unit} PROPERTIES OBJECT_DEPENDS ${file})
-  set_target_properties(${target} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF
-    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bin)
-  target_include_directories(${target} PRIVATE ${GLIM_CONF_DIR}/reference ${PROJECT_SOURCE_DIR})
-  target_include_directories(${target} SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS} ${GLU_INCLUDE_DIRS})
-  # Scenes must be valid C: undeclared functions are errors, style warnings are not ours.
-  target_compile_options(${target} PRIVATE -w -Werror=implicit-function-declaration -Werror=implicit-int
-    -Werror=incompatible-pointer-types -Werror=int-conversion)
-  # OSMesa comes first so that libGLU's and freeglut's GL calls bind to it,
-  # not to the GLX libGL they were linked against.
-  target_link_libraries(${target} PRIVATE ${OSMESA_LINK_LIBRARIES} ${GLU_LINK_LIBRARIES} glut m ${CMAKE_DL_LIBS})
+  glim_mesa_reference(${target} ${file})
 
   set(command glim_conformance_compare --name ${name} --scene ${file} --size ${size}
               --reference $<TARGET_FILE:${target}> --out ${GLIM_CONF_IMAGES} ${reference_glsl})
