@@ -253,7 +253,12 @@ Value vertex_dv(Machine& m, Args a, Call c) {
                    static_cast<float>(v[3]));
 }
 
-Value begin(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.begin(a[0].u)); return {}; }
+Value begin(Machine& m, Args a, Call c) {
+    at(m, c);
+    check(m, c, m.gl.begin(a[0].u));
+    if (m.gl.inside_begin_end()) m.last_begin = c.range;
+    return {};
+}
 Value end(Machine& m, Args, Call c) { at(m, c); check(m, c, m.gl.end()); return {}; }
 
 // --- matrices ---

@@ -104,6 +104,7 @@ class Machine {
     const Function* display_callback = nullptr;
     const Function* reshape_callback = nullptr;
     bool in_main_loop = false;
+    SourceRange last_begin;  // the latest glBegin call, cited if the script never closes it
 
     /// Counts one step (a statement or loop iteration) against the budget.
     void tick(SourceRange where) {

@@ -66,7 +66,9 @@ RunStatus run_program(const ast::Program& program, const SourceFile& file, GlCon
     if (!stopped) {
         GlStatus s = ctx.finish_scene();
         if (!s) {
-            const SourceRange end{file.size(), file.size()};
+            // An open glBegin is the likely cause: point at it when there is one.
+            const SourceRange end = ctx.inside_begin_end() && !m.last_begin.empty() ? m.last_begin
+                                                                                     : SourceRange{file.size(), file.size()};
             std::string message = std::string(gl_error_name(s.error)) + " at the end of the program";
             if (!s.reason.empty()) message += ": " + std::string(s.reason);
             if (options.gl_errors == GlErrorMode::warn) sink.warning(end, message);
