@@ -35,7 +35,8 @@ LightingContext prepare_lighting(const RenderState& state) {
     if (model.local_viewer) features |= lf_local_viewer;
     for (const Light& src : state.lights) {
         if (!src.enabled) continue;
-        PreparedLight& l = lc.lights[lc.light_count++];
+        PreparedLight& l = lc.lights[lc.light_count];
+        l = PreparedLight{};
         l.ambient = glm::vec3(src.ambient);
         l.diffuse = glm::vec3(src.diffuse);
         l.specular = glm::vec3(src.specular);
@@ -47,19 +48,31 @@ LightingContext prepare_lighting(const RenderState& state) {
             l.kl = src.linear_attenuation;
             l.kq = src.quadratic_attenuation;
             l.attenuated = !(l.kc == 1.0f && l.kl == 0.0f && l.kq == 0.0f);
-            // Mesa applies the spot cone to positional lights only.
             if (src.spot_cutoff != 180.0f) {
                 l.spot = true;
                 features |= lf_spot;
                 l.spot_direction = safe_normalize(src.spot_direction_eye);
                 l.spot_exponent = src.spot_exponent;
-                // Mesa clamps the cosine at 0 (cutoff is at most 90 degrees).
                 l.cos_cutoff = std::max(0.0f, std::cos(glm::radians(src.spot_cutoff)));
             }
         } else {
             l.position = safe_normalize(glm::vec3(src.position_eye));
             l.half_infinite = safe_normalize(l.position + glm::vec3(0, 0, 1));
+            if (src.spot_cutoff != 180.0f) {
+                // A directional spotlight (GL and Mesa apply the cone to it too):
+                // the light-to-vertex direction is the same everywhere, so the
+                // spot factor is a constant that scales the light's colours,
+                // or removes the light, ambient included, outside the cone.
+                const float spot_dot = -glm::dot(l.position, safe_normalize(src.spot_direction_eye));
+                const float cos_cutoff = std::max(0.0f, std::cos(glm::radians(src.spot_cutoff)));
+                if (!(spot_dot >= cos_cutoff)) continue;
+                const float factor = src.spot_exponent != 0.0f ? fast_pow(spot_dot, src.spot_exponent) : 1.0f;
+                l.ambient *= factor;
+                l.diffuse *= factor;
+                l.specular *= factor;
+            }
         }
+        ++lc.light_count;
         l.has_specular = material_specular && !is_zero_rgb(src.specular);
         if (l.has_specular) features |= lf_specular;
     }

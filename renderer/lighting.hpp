@@ -37,7 +37,7 @@ struct PreparedLight {
     float cos_cutoff = -1;
     float kc = 1, kl = 0, kq = 0;
     bool positional = false;
-    bool spot = false;        // positional and cutoff != 180
+    bool spot = false;        // positional and cutoff != 180 (directional spots are folded into the colours)
     bool attenuated = false;  // positional and (kc, kl, kq) != (1, 0, 0)
     bool has_specular = false;
 };
@@ -68,11 +68,9 @@ struct LightingContext {
 /// Builds the context from a state snapshot (lights already in eye space).
 LightingContext prepare_lighting(const RenderState& state);
 
-/// Clamps each component to [0,1]; NaN becomes 0.
-inline glm::vec4 clamp01(glm::vec4 c) {
-    for (int i = 0; i < 4; ++i) c[i] = c[i] > 0.0f ? std::min(c[i], 1.0f) : 0.0f;
-    return c;
-}
+/// Clamps to [0,1]; NaN becomes 0.
+inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+inline glm::vec4 clamp01(const glm::vec4& c) { return {clamp01(c.r), clamp01(c.g), clamp01(c.b), clamp01(c.a)}; }
 
 /// log2(x) for finite x > 0: exponent from the bits, mantissa through
 /// 2/ln2 atanh(t) with t = (m - 1) / (m + 1) on [sqrt(1/2), sqrt(2)); the

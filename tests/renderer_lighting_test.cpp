@@ -380,3 +380,23 @@ TEST_CASE("deferred Phong lights each visible pixel once, whatever the overdraw"
     last.commands.erase(last.commands.begin() + 1, last.commands.end() - 1);
     CHECK(fc.color == render(last, single_thread()).color);
 }
+
+TEST_CASE("a directional spotlight: constant spot factor, or nothing outside the cone", "[renderer][lighting]") {
+    RenderState st = dark_state();
+    st.front.diffuse = glm::vec4(0.5f, 0.5f, 0.5f, 1);
+    st.front.ambient = glm::vec4(1);
+    Light& l = st.lights[0];
+    l.specular = glm::vec4(0, 0, 0, 1);
+    l.ambient = glm::vec4(0.2f, 0.2f, 0.2f, 1);
+    l.position_eye = glm::vec4(0, 0, 1, 0);  // light travels along -z
+    l.spot_cutoff = 45;
+    l.spot_exponent = 3;
+    // Spot axis 30 degrees off the light's travel direction: factor cos^3(30).
+    const float a = 30.0f * 3.14159265f / 180.0f;
+    l.spot_direction_eye = glm::vec3(std::sin(a), 0, -std::cos(a));
+    check_rgb(shade(st, {4, 2, -7}, {0, 0, 1}), glm::vec3(std::pow(std::cos(a), 3.0f) * 0.7f));
+    // 60 degrees off: outside the 45-degree cone, ambient gone too.
+    const float b = 60.0f * 3.14159265f / 180.0f;
+    l.spot_direction_eye = glm::vec3(std::sin(b), 0, -std::cos(b));
+    check_rgb(shade(st, {4, 2, -7}, {0, 0, 1}), glm::vec3(0.0f));
+}

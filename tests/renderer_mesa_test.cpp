@@ -245,3 +245,108 @@ TEST_CASE("color material modes match llvmpipe", "[renderer][mesa]") {
         }
     }
 }
+
+TEST_CASE("clipping, culling, viewports and depth state match llvmpipe", "[renderer][mesa]") {
+    REQUIRE(mesa().ok());
+    // Near-plane crossing: a lit floor from behind the eye to the distance,
+    // and random lit triangles straddling the near plane.
+    for (ShadeModel shading : {ShadeModel::smooth, ShadeModel::flat}) {
+        Scene s = random_lit_scene(128, shading, true, false, false, false, 0);
+        s.states[0].clip_from_eye = frustum(-0.2f, 0.2f, -0.15f, 0.15f, 0.2f, 30.0f);
+        const glm::vec4 c0(1, 0, 0, 1), c1(0, 1, 0, 1), c2(0, 0, 1, 1), c3(1, 1, 0, 1);
+        const auto a = add_vertex(s, {-20, -1, 4, 1}, c0, {0, 1, 0}), b = add_vertex(s, {20, -1, 4, 1}, c1, {0, 1, 0}),
+                   c = add_vertex(s, {20, -1, -25, 1}, c2, {0, 1, 0}), d = add_vertex(s, {-20, -1, -25, 1}, c3, {0, 1, 0});
+        add_triangle(s, a, b, c);
+        add_triangle(s, a, c, d);
+        for (int t = 0; t < 30; ++t) {
+            std::uint32_t ids[3];
+            for (auto& id : ids)
+                id = add_vertex(s, {uniform(-1.5f, 1.5f), uniform(-1, 1), uniform(-3, 1.5f), 1}, random_color(),
+                                glm::normalize(glm::vec3(uniform(-1, 1), uniform(-1, 1), 1)));
+            add_triangle(s, ids[0], ids[1], ids[2]);
+        }
+        check_against_mesa(shading == ShadeModel::flat ? "near plane, flat" : "near plane, smooth", s);
+    }
+    // Culling of each face with both front-face conventions.
+    for (int mode = 0; mode < 3; ++mode)
+        for (FrontFace ff : {FrontFace::ccw, FrontFace::cw}) {
+            Scene s = random_lit_scene(96, ShadeModel::smooth, true, false, false, false, 60);
+            s.states[0].cull = true;
+            s.states[0].cull_mode = mode == 0 ? CullMode::front : mode == 1 ? CullMode::back : CullMode::front_and_back;
+            s.states[0].front_face = ff;
+            check_against_mesa("culling", s);
+        }
+    // Two viewports with different projections and glDepthRange, depth funcs.
+    {
+        Scene s = random_lit_scene(128, ShadeModel::smooth, false, false, false, false, 40);
+        RenderState right = s.states[0];
+        s.states[0].viewport = Viewport{0, 0, 64, 128};
+        right.viewport = Viewport{64, 16, 64, 96};
+        right.clip_from_eye = ortho(-3, 3, -3, 3, 1, 10);
+        right.depth_near = 0.2f;
+        right.depth_far = 0.6f;
+        right.depth_func = DepthFunc::greater;
+        s.states.push_back(right);
+        const DrawBatch copy = s.batches[0];
+        s.batches.push_back(copy);
+        s.batches.back().state = 1;
+        add_clear(s, glm::vec4(0), 0.0f, false, true);  // depth 0 so GREATER passes
+        s.commands.push_back(Command{Command::Kind::draw, 1});
+        check_against_mesa("two viewports, depth range, greater", s);
+    }
+    // Drawing the same triangles again with EQUAL and a different colour.
+    {
+        Scene s = random_lit_scene(96, ShadeModel::smooth, false, false, false, false, 30);
+        RenderState again = s.states[0];
+        again.depth_func = DepthFunc::equal;
+        again.lighting = false;
+        s.states.push_back(again);
+        const DrawBatch copy = s.batches[0];
+        s.batches.push_back(copy);
+        s.batches.back().state = 1;
+        s.commands.push_back(Command{Command::Kind::draw, 1});
+        check_against_mesa("redraw with EQUAL", s);
+    }
+}
+
+TEST_CASE("light and material extremes match llvmpipe", "[renderer][mesa]") {
+    REQUIRE(mesa().ok());
+    for (int variant = 0; variant < 6; ++variant) {
+        Scene s = random_lit_scene(96, ShadeModel::smooth, true, variant % 2 == 1, false, false, 40);
+        RenderState& st = s.states[0];
+        switch (variant) {
+            case 0:
+                // Shininess 0 under directional, unattenuated lights only: for
+                // attenuated and spot lights Mesa's generated vertex program
+                // evaluates LIT with n.L as the exponent, (n.L)^(n.L), where GL
+                // (and glim) give 1.
+                st.front.shininess = 0;
+                st.back.shininess = 0;
+                st.lights[2].enabled = st.lights[5].enabled = false;
+                st.lights[3].enabled = true;
+                st.lights[3].diffuse = random_color(0.2f, 0.6f);
+                st.lights[3].specular = random_color(0.2f, 0.6f);
+                st.lights[3].position_eye = glm::vec4(-0.5f, 0.3f, 0.4f, 0);
+                break;
+            case 1: st.front.shininess = 128; break;
+            case 2: st.lights[5].spot_cutoff = 90; st.lights[5].spot_exponent = 128; break;
+            case 3: st.lights[5].spot_cutoff = 0.5f; break;
+            case 4: st.lights[2].constant_attenuation = 0; st.lights[2].quadratic_attenuation = 2; break;
+            case 5:
+                for (int i = 0; i < max_lights; ++i) {
+                    st.lights[i].enabled = true;
+                    st.lights[i].diffuse = random_color(0, 0.3f);
+                    st.lights[i].specular = random_color(0, 0.3f);
+                    st.lights[i].position_eye = glm::vec4(uniform(-3, 3), uniform(-3, 3), uniform(-5, 1), uniform(0, 1) < 0.5f ? 0.0f : 1.0f);
+                }
+                // A directional spotlight whose cone contains its direction.
+                st.lights[5].position_eye = glm::vec4(0.2f, 0.1f, 1, 0);
+                st.lights[5].spot_direction_eye = glm::vec3(-0.1f, -0.1f, -1);
+                st.lights[5].spot_cutoff = 30;
+                st.lights[5].spot_exponent = 5;
+                st.lights[5].diffuse = glm::vec4(0.5f, 0.4f, 0.3f, 1);
+                break;
+        }
+        check_against_mesa(variant == 5 ? "eight lights" : "extremes", s);
+    }
+}
