@@ -7,6 +7,8 @@
 #   target glim_ref_<name>      the Mesa reference renderer of that scene
 #   ctest  conformance.<name>   glim vs Mesa (when the glim CLI target exists)
 #   ctest  conformance_reference.<name>   Mesa only, when it does not
+#   ctest  conformance_phong.<name>   glim --shading phong vs the GLSL Phong
+#          reference (scenes that do not use GL_PHONG_WIN themselves)
 #   ctest  conformance_selfcheck.<name>   the harness's GLSL lighting vs Mesa's
 #          fixed function (scenes without GL_PHONG_WIN / GLIM_REFLECTION)
 # Images go to ${CMAKE_CURRENT_BINARY_DIR}/images/<name>.{mesa,glim,diff}.png.
@@ -106,9 +108,19 @@ function(glim_conformance_scene file name)
   add_test(NAME ${test} COMMAND ${command})
   set_tests_properties(${test} PROPERTIES SKIP_RETURN_CODE 77 LABELS conformance)
 
+  # The same scene with glim's --shading phong override against the GLSL
+  # per-fragment reference (scenes that do not use Phong themselves).
+  file(READ ${file} text)
+  if(TARGET glim AND NOT text MATCHES "GL_PHONG_WIN")
+    add_test(NAME conformance_phong.${name}
+      COMMAND glim_conformance_compare --name ${name}.phong --scene ${file} --size ${size}
+              --reference $<TARGET_FILE:${target}> --out ${GLIM_CONF_IMAGES} --glim $<TARGET_FILE:glim>
+              --shading phong)
+    set_tests_properties(conformance_phong.${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS conformance_phong)
+  endif()
+
   # The harness's GLSL lighting against Mesa's fixed function, on scenes
   # where fixed function is the reference (not Phong, not glim's R.V).
-  file(READ ${file} text)
   if(NOT text MATCHES "GL_PHONG_WIN|GLIM_REFLECTION" AND NOT reference_glsl)
     add_test(NAME conformance_selfcheck.${name}
       COMMAND glim_conformance_compare --name ${name} --scene ${file} --size ${size}

@@ -3,6 +3,7 @@
 //
 //   glim_conformance_compare --name N --scene FILE --size WxH --reference REF
 //                            --out DIR [--glim GLIM | --self-check] [--reference-glsl]
+//                            [--shading flat|smooth|phong]
 //
 // Without --glim only the reference runs (it must succeed and draw something).
 // --self-check compares the reference with itself lit by the harness's GLSL
@@ -10,6 +11,7 @@
 // validates the lighting code the GL_PHONG_WIN reference is built on.
 // --reference-glsl lights the reference with that program for scenes marked
 // "// glim: reference glsl", where Mesa's fixed function is known wrong.
+// --shading is passed to both renderers (glim's override of glShadeModel).
 // Exit status: 0 pass, 1 fail, 2 usage, 77 skipped (the reference cannot
 // reproduce the scene, e.g. it loads glTF).
 #include <sys/wait.h>
@@ -31,6 +33,7 @@ using glim::conformance::Rgba8;
 
 struct Options {
     std::string name, scene, size, reference, glim, out;
+    std::string shading;  // --shading for both renderers, empty for the scene's own
     bool self_check = false;
     bool reference_glsl = false;  // light the reference with the harness's GLSL (a Mesa bug workaround)
 };
@@ -90,7 +93,7 @@ std::string percent(double fraction)
 int usage()
 {
     std::cerr << "usage: glim_conformance_compare --name N --scene FILE --size WxH --reference REF --out DIR "
-                 "[--glim GLIM | --self-check] [--reference-glsl]\n";
+                 "[--glim GLIM | --self-check] [--reference-glsl] [--shading flat|smooth|phong]\n";
     return 2;
 }
 
@@ -133,6 +136,7 @@ int main(int argc, char** argv)
         else if (key == "--reference") o.reference = value;
         else if (key == "--glim") o.glim = value;
         else if (key == "--out") o.out = value;
+        else if (key == "--shading") o.shading = value;
         else return usage();
     }
     if (o.name.empty() || o.scene.empty() || o.size.empty() || o.reference.empty() || o.out.empty())
@@ -145,6 +149,7 @@ int main(int argc, char** argv)
 
     std::vector<std::string> ref_args{o.reference, "-o", mesa_png, "--size", o.size};
     if (o.reference_glsl) ref_args.push_back("--glsl-lighting");
+    if (!o.shading.empty()) ref_args.insert(ref_args.end(), {"--shading", o.shading});
     RunResult ref = run(ref_args);
     if (ref.status == 77) {
         std::cout << "conformance " << o.name << " SKIP (see the reference's message above)\n";
@@ -165,8 +170,11 @@ int main(int argc, char** argv)
 
     std::remove(glim_png.c_str());
     const char* label = o.self_check ? "conformance_selfcheck " : "conformance ";
-    RunResult ours_run = o.self_check ? run({o.reference, "-o", glim_png, "--size", o.size, "--glsl-lighting"})
-                                      : run({o.glim, "render", o.scene, "-o", glim_png, "--size", o.size});
+    std::vector<std::string> ours_args =
+        o.self_check ? std::vector<std::string>{o.reference, "-o", glim_png, "--size", o.size, "--glsl-lighting"}
+                     : std::vector<std::string>{o.glim, "render", o.scene, "-o", glim_png, "--size", o.size};
+    if (!o.shading.empty()) ours_args.insert(ours_args.end(), {"--shading", o.shading});
+    RunResult ours_run = run(ours_args);
     if (ours_run.status != 0) {
         std::cout << label << o.name << " FAIL: " << (o.self_check ? "the GLSL-lit reference" : "glim render")
                   << " exited with status " << ours_run.status << '\n';

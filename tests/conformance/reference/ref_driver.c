@@ -3,7 +3,7 @@
  * writes the frame Mesa's llvmpipe (through OSMesa) renders:
  *
  *   glim_ref_<scene> -o OUT.png [--size WxH] [--repeat N] [--threads N]
- *                    [--glsl-lighting]
+ *                    [--shading flat|smooth|phong] [--glsl-lighting]
  *
  * The scene runs through main() if it has one (GLUT calls are handled by
  * ref_hooks.c: glutMainLoop draws one frame), else init() if present and then
@@ -11,7 +11,8 @@
  * 256x256. --repeat N draws the display callback N more times after the
  * written frame and prints the median time of those frames (the first frame
  * includes llvmpipe's shader JIT and is never timed). --threads N sets
- * llvmpipe's LP_NUM_THREADS. --glsl-lighting replaces Mesa's fixed-function
+ * llvmpipe's LP_NUM_THREADS. --shading overrides every glShadeModel, as
+ * glim's option does. --glsl-lighting replaces Mesa's fixed-function
  * lighting by the harness's per-vertex GLSL program (a self-check of the
  * lighting code the GL_PHONG_WIN program shares). Prints one line of key=value facts on stdout:
  * renderer, size, background (the cleared colour as RGBA8), median_ms.
@@ -39,6 +40,7 @@ extern int glim_ref_scene_main(int argc, char **argv) __attribute__((weak));
 GlimRefWindow glim_ref_window;
 const char *glim_ref_unsupported_feature = NULL;
 int glim_ref_force_glsl = 0;
+GLenum glim_ref_forced_shade_model = 0;
 
 static const int default_size = 256;
 
@@ -90,6 +92,8 @@ int glim_ref_create_context(void)
     glim_ref_window.created = 1;
     if (!glim_ref_shaders_init()) return 0;
     glim_ref_sync_program();
+    /* The forced model also replaces the initial GL_SMOOTH. */
+    if (glim_ref_forced_shade_model) glim_ref_shade_model(glim_ref_forced_shade_model);
     return 1;
 }
 
@@ -172,7 +176,7 @@ int glim_ref_finish(void)
 
 static int usage(void)
 {
-    fprintf(stderr, "usage: glim_ref_<scene> -o OUT.png [--size WxH] [--repeat N] [--threads N] [--glsl-lighting]\n");
+    fprintf(stderr, "usage: glim_ref_<scene> -o OUT.png [--size WxH] [--repeat N] [--threads N] [--shading flat|smooth|phong] [--glsl-lighting]\n");
     return 2;
 }
 
@@ -195,6 +199,11 @@ int main(int argc, char **argv)
         } else if (!strcmp(arg, "--repeat") && value) {
             repeat_count = atoi(value);
             if (repeat_count < 0) return usage();
+        } else if (!strcmp(arg, "--shading") && value) {
+            if (!strcmp(value, "flat")) glim_ref_forced_shade_model = GL_FLAT;
+            else if (!strcmp(value, "smooth")) glim_ref_forced_shade_model = GL_SMOOTH;
+            else if (!strcmp(value, "phong")) glim_ref_forced_shade_model = GLIM_REF_PHONG_WIN;
+            else return usage();
         } else if (!strcmp(arg, "--threads") && value) {
             /* llvmpipe reads it when the first context creates its screen. */
             setenv("LP_NUM_THREADS", value, 1);

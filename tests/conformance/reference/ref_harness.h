@@ -45,6 +45,11 @@ extern const char *glim_ref_unsupported_feature;
  * serves GL_PHONG_WIN) against Mesa's own lighting on any scene. */
 extern int glim_ref_force_glsl;
 
+/* --shading flat|smooth|phong, as glim's option: replaces every
+ * glShadeModel and the initial GL_SMOOTH; 0 when not given. */
+extern GLenum glim_ref_forced_shade_model;
+void glim_ref_shade_model(GLenum mode); /* the glShadeModel hook (ref_hooks.c) */
+
 /* Clear colour of the last glClear with GL_COLOR_BUFFER_BIT; (0,0,0,0), the
  * default framebuffer's content, if the scene never cleared colour. */
 extern GLfloat glim_ref_background[4];

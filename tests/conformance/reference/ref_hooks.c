@@ -39,6 +39,7 @@ void glim_ref_sync_program(void)
 
 void glim_ref_shade_model(GLenum mode)
 {
+    if (glim_ref_forced_shade_model) mode = glim_ref_forced_shade_model;
     if (mode == GLIM_REF_PHONG_WIN) {
         requested_shade_model = mode;
         /* Varyings interpolate smoothly; the program does the rest. */
