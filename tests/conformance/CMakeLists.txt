@@ -140,10 +140,12 @@ foreach(file ${GLIM_CONF_EXAMPLE_SCENES})
   glim_conformance_scene(${file} examples.${rel})
 endforeach()
 
-# `cmake --build B --target conformance` builds every reference and the tool.
+# `--target conformance_references`: every Mesa reference and the tools;
+# `--target conformance`: those and the glim CLI, all that ctest -L conformance runs.
 get_property(GLIM_CONF_REFERENCE_TARGETS GLOBAL PROPERTY GLIM_CONF_REFERENCE_TARGETS)
-# With the glim CLI present it is built too, so ctest -L conformance can run.
-add_custom_target(conformance DEPENDS glim_conformance_compare conformance_metrics_test ${GLIM_CONF_REFERENCE_TARGETS})
+add_custom_target(conformance_references
+  DEPENDS glim_conformance_compare conformance_metrics_test ${GLIM_CONF_REFERENCE_TARGETS})
+add_custom_target(conformance DEPENDS conformance_references)
 if(TARGET glim)
   add_dependencies(conformance glim)
 endif()
