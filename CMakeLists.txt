@@ -30,6 +30,7 @@ set(GLIM_WARNINGS -Wall -Wextra -Wshadow=local -Wno-unused-parameter)
 add_subdirectory(grammar)
 add_subdirectory(interpreter)
 add_subdirectory(renderer)
+add_subdirectory(gltf)
 add_subdirectory(cli)
 add_subdirectory(tools)
 

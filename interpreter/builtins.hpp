@@ -33,6 +33,7 @@ std::span<const BuiltinInfo> math_builtins();
 std::span<const BuiltinInfo> printf_builtins();
 std::span<const BuiltinInfo> gl_builtins();
 std::span<const BuiltinInfo> glu_glut_builtins();
+std::span<const BuiltinInfo> glim_builtins();  // builtins_glim.cpp (glTF engineer)
 
 /// A named constant: GL/GLU/GLUT/GLIM enums (type int, or unsigned above INT_MAX) and M_PI & co.
 struct ConstantInfo {

@@ -891,7 +891,7 @@ GlStatus GlContext::get_floats(GLenum pname, float* out, int& count) const {
 
 GlStatus GlContext::finish_scene() {
     if (primitive_mode_ != no_primitive) return fail(GlError::invalid_operation, "the script ended inside glBegin/glEnd (missing glEnd)");
-    return gl_ok;
+    return end_normal_group();
 }
 
 }  // namespace glim::interp

@@ -13,6 +13,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "interpreter/vertex_normals.hpp"
 #include "renderer/scene.hpp"
 
 namespace glim::interp {
@@ -121,9 +122,24 @@ class GlContext {
     GlStatus set_window_size(int width, int height);
     void lock_window_size() { window_size_locked_ = true; }
 
-    /// Call when the script has finished: flushes pending state; errors if a
-    /// glBegin is still open.
+    /// Call when the script has finished: flushes pending state (ends an open
+    /// normal group); errors if a glBegin is still open.
     GlStatus finish_scene();
+
+    // glimVertexNormals (glim extension, gl_context_normals.cpp): the triangles
+    // drawn from begin_normal_group to end_normal_group get computed normals,
+    // welded by eye-space position across the whole group; ending the group
+    // overwrites their Scene normals (duplicating a vertex where a crease gives
+    // its corners different normals). Beginning a group ends the open one.
+    GlStatus begin_normal_group(NormalWeight weight);
+    GlStatus end_normal_group();
+    /// glimCreaseAngle: for the open group and later ones; 180 turns creases off.
+    GlStatus set_crease_angle(float degrees);
+    const VertexNormalOptions& normal_options() const { return normal_options_; }
+    bool normal_group_open() const { return normal_group_open_; }
+    /// glimGLTFMaterials: whether glimDrawGLTF applies the file's materials.
+    void set_gltf_materials(bool on) { gltf_materials_ = on; }
+    bool gltf_materials() const { return gltf_materials_; }
 
     const glm::mat4& eye_from_object() const { return modelview_.back(); }
     const glm::mat4& clip_from_eye() const { return projection_.back(); }
@@ -173,6 +189,12 @@ class GlContext {
     std::uint32_t batch_index_ = 0;      // the batch this glBegin appends to
 
     std::uint32_t line_ = 0, column_ = 0;
+
+    // glim extensions.
+    VertexNormalOptions normal_options_;
+    bool normal_group_open_ = false;
+    std::uint32_t normal_group_first_vertex_ = 0, normal_group_first_index_ = 0;
+    bool gltf_materials_ = false;
 };
 
 }  // namespace glim::interp

@@ -1,0 +1,356 @@
+#include "gltf/gltf_export.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <unordered_map>
+
+#include <tiny_gltf.h>
+
+#include <glm/geometric.hpp>
+
+#include "gltf/gltf_materials.hpp"
+
+namespace glim::gltf {
+
+namespace {
+
+using tinygltf::Value;
+
+Value number(double d) { return Value(d); }
+
+template <int N>
+Value numbers(const glm::vec<N, float>& v) {
+    Value::Array a;
+    for (int i = 0; i < N; ++i) a.push_back(number(v[i]));
+    return Value(std::move(a));
+}
+
+template <int N>
+std::vector<double> doubles(const glm::vec<N, float>& v) {
+    std::vector<double> d;
+    for (int i = 0; i < N; ++i) d.push_back(v[i]);
+    return d;
+}
+
+bool same(const render::Material& a, const render::Material& b) {
+    return a.ambient == b.ambient && a.diffuse == b.diffuse && a.specular == b.specular && a.emission == b.emission &&
+           a.shininess == b.shininess;
+}
+
+/// The unit quaternion (x, y, z, w) turning -Z into the unit vector d.
+std::vector<double> rotation_from_minus_z(const glm::vec3& d) {
+    const glm::dvec3 a(0, 0, -1), b(d);
+    const double c = glm::dot(a, b);
+    if (c < -1.0 + 1e-9) return {1, 0, 0, 0};  // d = +Z: half a turn about X
+    // q = (a x b, 1 + a.b) normalized is the rotation by the angle between them.
+    glm::dvec3 axis = glm::cross(a, b);
+    double w = 1.0 + c;
+    const double len = std::sqrt(glm::dot(axis, axis) + w * w);
+    axis /= len;
+    w /= len;
+    return {axis.x, axis.y, axis.z, w};
+}
+
+/// The material GL lit this batch with: glColorMaterial replaces the tracked
+/// parameters by the vertex colour (taken from the batch's first vertex).
+render::Material effective_material(const render::RenderState& st, const glm::vec4& first_color) {
+    render::Material m = st.front;
+    if (!st.color_material || !st.color_material_front) return m;
+    switch (st.color_material_mode) {
+        case render::ColorMaterialMode::ambient: m.ambient = first_color; break;
+        case render::ColorMaterialMode::diffuse: m.diffuse = first_color; break;
+        case render::ColorMaterialMode::specular: m.specular = first_color; break;
+        case render::ColorMaterialMode::emission: m.emission = first_color; break;
+        case render::ColorMaterialMode::ambient_and_diffuse: m.ambient = m.diffuse = first_color; break;
+    }
+    return m;
+}
+
+class Builder {
+  public:
+    Builder(const render::Scene& scene, std::vector<std::string>& notes) : scene_(scene), notes_(notes) {
+        model_.asset.version = "2.0";
+        model_.asset.generator = "glim export";
+        model_.buffers.emplace_back();
+    }
+
+    tinygltf::Model build() {
+        const render::RenderState* last = nullptr;
+        for (const render::Command& c : scene_.commands) {
+            if (c.kind != render::Command::Kind::draw) continue;
+            const render::DrawBatch& b = scene_.batches[c.index];
+            if (b.index_count == 0) continue;
+            add_batch(b);
+            last = &scene_.states[b.state];
+        }
+        if (!last && !scene_.states.empty()) last = &scene_.states.back();
+        if (last) {
+            add_camera(*last);
+            add_lights(*last);
+            add_scene_extras(*last);
+        }
+        tinygltf::Scene s;
+        for (std::size_t i = 0; i < model_.nodes.size(); ++i) s.nodes.push_back(static_cast<int>(i));
+        s.extras = Value(scene_extras_);
+        model_.scenes.push_back(std::move(s));
+        model_.defaultScene = 0;
+        return std::move(model_);
+    }
+
+  private:
+    void note(std::string s) {
+        if (std::find(notes_.begin(), notes_.end(), s) == notes_.end()) notes_.push_back(std::move(s));
+    }
+
+    int add_view(const void* data, std::size_t size, int target) {
+        std::vector<unsigned char>& buf = model_.buffers[0].data;
+        while (buf.size() % 4) buf.push_back(0);
+        tinygltf::BufferView v;
+        v.buffer = 0;
+        v.byteOffset = buf.size();
+        v.byteLength = size;
+        v.target = target;
+        const auto* bytes = static_cast<const unsigned char*>(data);
+        buf.insert(buf.end(), bytes, bytes + size);
+        model_.bufferViews.push_back(v);
+        return static_cast<int>(model_.bufferViews.size() - 1);
+    }
+
+    int add_accessor(int view, int component, int type, std::size_t count) {
+        tinygltf::Accessor a;
+        a.bufferView = view;
+        a.componentType = component;
+        a.type = type;
+        a.count = count;
+        model_.accessors.push_back(a);
+        return static_cast<int>(model_.accessors.size() - 1);
+    }
+
+    int material_index(const render::Material& m, bool two_side) {
+        for (std::size_t i = 0; i < materials_.size(); ++i)
+            if (same(materials_[i], m) && model_.materials[i].doubleSided == two_side) return static_cast<int>(i);
+        const PbrMaterial p = gltf_material_from_gl(m);
+        tinygltf::Material t;
+        t.name = "material" + std::to_string(materials_.size());
+        t.pbrMetallicRoughness.baseColorFactor = doubles(p.base_color);
+        t.pbrMetallicRoughness.metallicFactor = p.metallic;
+        t.pbrMetallicRoughness.roughnessFactor = p.roughness;
+        t.emissiveFactor = doubles(p.emissive);
+        t.doubleSided = two_side;
+        Value::Object gl;
+        gl["ambient"] = numbers(m.ambient);
+        gl["diffuse"] = numbers(m.diffuse);
+        gl["specular"] = numbers(m.specular);
+        gl["emission"] = numbers(m.emission);
+        gl["shininess"] = number(m.shininess);
+        Value::Object extras;
+        extras["glim_gl_material"] = Value(std::move(gl));
+        t.extras = Value(std::move(extras));
+        model_.materials.push_back(std::move(t));
+        materials_.push_back(m);
+        return static_cast<int>(materials_.size() - 1);
+    }
+
+    void add_batch(const render::DrawBatch& b) {
+        const render::RenderState& st = scene_.states[b.state];
+        const render::VertexArrays& va = scene_.vertices;
+        std::unordered_map<std::uint32_t, std::uint32_t> local;
+        std::vector<glm::vec3> positions, normals;
+        std::vector<std::uint32_t> indices;
+        indices.reserve(b.index_count);
+        for (std::uint32_t i = b.first_index; i < b.first_index + b.index_count; ++i) {
+            const std::uint32_t v = scene_.indices[i];
+            auto [it, inserted] = local.try_emplace(v, static_cast<std::uint32_t>(positions.size()));
+            if (inserted) {
+                const glm::vec4& p = va.position_eye[v];
+                if (p.w != 1.0f) note("vertices with w != 1 are exported as (x/w, y/w, z/w)");
+                positions.push_back(p.w != 0.0f ? glm::vec3(p) / p.w : glm::vec3(p));
+                const glm::vec3& n = va.normal_eye[v];
+                const float len = glm::length(n);
+                if (std::fabs(len - 1.0f) > 1e-3f)
+                    note("normals that are not unit length are normalized (glTF requires unit normals)");
+                normals.push_back(len > 0 && std::isfinite(len) ? n / len : glm::vec3(0, 0, 1));
+            }
+            indices.push_back(it->second);
+        }
+        if (!st.lighting) note("a batch drawn without lighting is exported with its material (glTF viewers light it)");
+        if (st.light_model.two_side && !same(st.front, st.back))
+            note("the back material of two-sided lighting is not exported");
+
+        glm::vec3 lo(positions[0]), hi(positions[0]);
+        for (const glm::vec3& p : positions) {
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+        const int pos = add_accessor(add_view(positions.data(), positions.size() * sizeof(glm::vec3), TINYGLTF_TARGET_ARRAY_BUFFER),
+                                     TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, positions.size());
+        model_.accessors[pos].minValues = {lo.x, lo.y, lo.z};
+        model_.accessors[pos].maxValues = {hi.x, hi.y, hi.z};
+        const int nor = add_accessor(add_view(normals.data(), normals.size() * sizeof(glm::vec3), TINYGLTF_TARGET_ARRAY_BUFFER),
+                                     TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, normals.size());
+        const int idx = add_accessor(add_view(indices.data(), indices.size() * sizeof(std::uint32_t),
+                                              TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
+                                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, indices.size());
+
+        tinygltf::Primitive prim;
+        prim.attributes["POSITION"] = pos;
+        prim.attributes["NORMAL"] = nor;
+        prim.indices = idx;
+        prim.mode = TINYGLTF_MODE_TRIANGLES;
+        const glm::vec4 first_color = va.color[scene_.indices[b.first_index]];
+        prim.material = material_index(effective_material(st, first_color), st.light_model.two_side);
+        tinygltf::Mesh mesh;
+        mesh.name = "batch" + std::to_string(model_.meshes.size()) + " (line " + std::to_string(b.source_line) + ")";
+        mesh.primitives.push_back(std::move(prim));
+        model_.meshes.push_back(std::move(mesh));
+        tinygltf::Node node;
+        node.mesh = static_cast<int>(model_.meshes.size() - 1);
+        node.name = model_.meshes.back().name;
+        model_.nodes.push_back(std::move(node));
+    }
+
+    void add_camera(const render::RenderState& st) {
+        const glm::mat4& p = st.clip_from_eye;
+        tinygltf::Camera cam;
+        tinygltf::Node node;
+        node.name = "camera";
+        if (p[2][3] == -1.0f && p[3][3] == 0.0f && p[0][0] != 0 && p[1][1] != 0) {
+            // glFrustum: p[1][1] = 2n / (t - b) = cot(yfov / 2), p[0][0] = p[1][1] / aspect,
+            // p[2][2] = -(f + n) / (f - n), p[3][2] = -2 f n / (f - n).
+            cam.type = "perspective";
+            cam.perspective.yfov = 2.0 * std::atan(1.0 / std::fabs(p[1][1]));
+            cam.perspective.aspectRatio = std::fabs(p[1][1] / p[0][0]);
+            cam.perspective.znear = p[3][2] / (p[2][2] - 1.0);
+            cam.perspective.zfar = p[3][2] / (p[2][2] + 1.0);
+            if (p[2][0] != 0 || p[2][1] != 0) note("an off-centre glFrustum is exported as a centred perspective camera");
+        } else if (p[0][3] == 0 && p[1][3] == 0 && p[2][3] == 0 && p[3][3] == 1.0f && p[0][0] != 0 && p[1][1] != 0 &&
+                   p[2][2] != 0) {
+            // glOrtho: p[0][0] = 2 / (r - l), p[3][0] = -(r + l) / (r - l); likewise y;
+            // p[2][2] = -2 / (f - n), p[3][2] = -(f + n) / (f - n).
+            cam.type = "orthographic";
+            cam.orthographic.xmag = 1.0 / std::fabs(p[0][0]);
+            cam.orthographic.ymag = 1.0 / std::fabs(p[1][1]);
+            const double n = (p[3][2] + 1.0) / p[2][2], f = (p[3][2] - 1.0) / p[2][2];
+            // glTF needs 0 <= znear < zfar; GL allows a negative near plane. Moving
+            // the camera back by -n keeps the same volume; so does shifting it to
+            // the centre of an off-centre box.
+            const double back = n < 0 ? -n : 0.0;
+            cam.orthographic.znear = n + back;
+            cam.orthographic.zfar = f + back;
+            node.translation = {-p[3][0] / p[0][0], -p[3][1] / p[1][1], back};
+        } else {
+            note("the projection is neither glFrustum nor glOrtho: no camera exported");
+            return;
+        }
+        Value::Object size;
+        size["width"] = Value(scene_.width);
+        size["height"] = Value(scene_.height);
+        cam.extras = Value(std::move(size));
+        model_.cameras.push_back(cam);
+        node.camera = static_cast<int>(model_.cameras.size() - 1);
+        model_.nodes.push_back(std::move(node));
+    }
+
+    void add_lights(const render::RenderState& st) {
+        for (int i = 0; i < render::max_lights; ++i) {
+            const render::Light& l = st.lights[i];
+            if (!l.enabled) continue;
+            tinygltf::Light out;
+            tinygltf::Node node;
+            out.name = node.name = "GL_LIGHT" + std::to_string(i);
+            const glm::vec3 pos(l.position_eye);
+            if (l.position_eye.w == 0.0f) {
+                if (glm::length(pos) == 0) {
+                    note("a directional light with direction (0, 0, 0) is not exported");
+                    continue;
+                }
+                out.type = "directional";
+                node.rotation = rotation_from_minus_z(-glm::normalize(pos));
+            } else {
+                node.translation = doubles(pos / l.position_eye.w);
+                if (l.spot_cutoff != 180.0f) {
+                    if (glm::length(l.spot_direction_eye) == 0) {
+                        note("a spot light with direction (0, 0, 0) is not exported");
+                        continue;
+                    }
+                    out.type = "spot";
+                    // glTF requires 0 <= inner < outer <= pi/2.
+                    out.spot.outerConeAngle = std::max(1e-6, l.spot_cutoff * (3.14159265358979323846 / 180.0));
+                    out.spot.innerConeAngle = 0.0;
+                    node.rotation = rotation_from_minus_z(glm::normalize(l.spot_direction_eye));
+                } else {
+                    out.type = "point";
+                }
+                if (l.constant_attenuation != 1 || l.linear_attenuation != 0 || l.quadratic_attenuation != 0)
+                    note("GL attenuation has no glTF equivalent: kept in extras.glim_gl_light");
+            }
+            const glm::vec3 diffuse(l.diffuse);
+            const float intensity = std::max({diffuse.r, diffuse.g, diffuse.b, 0.0f});
+            out.intensity = intensity;
+            out.color = intensity > 0 ? doubles(diffuse / intensity) : std::vector<double>{1, 1, 1};
+            Value::Object gl;
+            gl["ambient"] = numbers(l.ambient);
+            gl["diffuse"] = numbers(l.diffuse);
+            gl["specular"] = numbers(l.specular);
+            gl["position_eye"] = numbers(l.position_eye);
+            gl["spot_direction_eye"] = numbers(l.spot_direction_eye);
+            gl["spot_exponent"] = number(l.spot_exponent);
+            gl["spot_cutoff"] = number(l.spot_cutoff);
+            gl["constant_attenuation"] = number(l.constant_attenuation);
+            gl["linear_attenuation"] = number(l.linear_attenuation);
+            gl["quadratic_attenuation"] = number(l.quadratic_attenuation);
+            Value::Object extras;
+            extras["glim_gl_light"] = Value(std::move(gl));
+            out.extras = Value(std::move(extras));
+            model_.lights.push_back(std::move(out));
+            Value::Object ext;
+            ext["light"] = Value(static_cast<int>(model_.lights.size() - 1));
+            node.extensions["KHR_lights_punctual"] = Value(std::move(ext));
+            model_.nodes.push_back(std::move(node));
+        }
+    }
+
+    void add_scene_extras(const render::RenderState& st) {
+        Value::Object g;
+        g["light_model_ambient"] = numbers(st.light_model.ambient);
+        g["local_viewer"] = Value(st.light_model.local_viewer);
+        g["two_side"] = Value(st.light_model.two_side);
+        for (const render::Command& c : scene_.commands)
+            if (c.kind == render::Command::Kind::clear && scene_.clears[c.index].color)
+                g["clear_color"] = numbers(scene_.clears[c.index].clear_color);
+        scene_extras_["glim"] = Value(std::move(g));
+    }
+
+    const render::Scene& scene_;
+    std::vector<std::string>& notes_;
+    tinygltf::Model model_;
+    std::vector<render::Material> materials_;
+    Value::Object scene_extras_;
+};
+
+}  // namespace
+
+std::optional<ExportResult> export_gltf(const render::Scene& scene, bool binary, std::string& error) {
+    ExportResult result;
+    try {
+        tinygltf::Model model = Builder(scene, result.notes).build();
+        if (model.buffers[0].data.empty()) model.buffers.clear();
+        if (model.meshes.empty()) result.notes.push_back("the script drew no triangles: the export has no meshes");
+        std::ostringstream out;
+        tinygltf::TinyGLTF writer;
+        if (!writer.WriteGltfSceneToStream(&model, out, !binary, binary)) {
+            error = "tinygltf could not write the glTF";
+            return std::nullopt;
+        }
+        const std::string s = out.str();
+        result.bytes.assign(s.begin(), s.end());
+    } catch (const std::exception& e) {
+        error = std::string("cannot export: ") + e.what();
+        return std::nullopt;
+    }
+    return result;
+}
+
+}  // namespace glim::gltf
