@@ -18,7 +18,9 @@ namespace glim::render {
 /// order for any worker count: the image is bit-identical.
 struct BandSet {
     int worker = 0, workers = 1;
-    static constexpr int band_shift = 4;
+    // 32-row bands: most small triangles fall in one band (set up once), and
+    // 1080 rows still give 34 bands to balance.
+    static constexpr int band_shift = 5;
 
     bool owns_row(int row) const { return ((row >> band_shift) % workers) == worker; }
     /// First row >= row that this worker owns.
@@ -172,7 +174,8 @@ void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, 
 
             const float yr = static_cast<float>(row) - t.y0;
             const float z_row = t.z.base + t.z.dy * yr;
-            const float oow_row = t.oow.base + t.oow.dy * yr;
+            float oow_row = 0.0f;
+            if constexpr (N > 0) oow_row = t.oow.base + t.oow.dy * yr;
             float var_row[N > 0 ? N : 1];
             for (int k = 0; k < N; ++k) var_row[k] = t.var[k].base + t.var[k].dy * yr;
 

@@ -21,10 +21,12 @@ inline std::int32_t snap(float window_coord) {
 }
 
 /// floor(n / d) for d > 0, exact. The quotient comes from a double division
-/// (n and d are below 2^53, so it is off by at most one) and is corrected
-/// with integer arithmetic: several times faster than a 64-bit idiv.
+/// truncated toward zero (|n|, d < 2^53: the double is monotonically rounded,
+/// so the result is off by at most one either way) and is corrected with
+/// integer arithmetic: several times faster than a 64-bit idiv, and no
+/// floor() call on targets without SSE4.1.
 inline std::int64_t floor_div(std::int64_t n, std::int64_t d) {
-    auto q = static_cast<std::int64_t>(std::floor(static_cast<double>(n) / static_cast<double>(d)));
+    auto q = static_cast<std::int64_t>(static_cast<double>(n) / static_cast<double>(d));
     const std::int64_t r = n - q * d;
     if (r < 0) --q;
     else if (r >= d) ++q;
@@ -42,8 +44,10 @@ struct SetupVertex {
 };
 
 /// f(i, j) = base + dx * (i - x0) + dy * (j - y0), linear in window space.
+/// No default member initializers here and below: setup fills every field it
+/// uses, and zero-filling a TriSetup per triangle showed up in profiles.
 struct Plane {
-    float base = 0, dx = 0, dy = 0;
+    float base, dx, dy;
 };
 
 /// One non-horizontal edge as an exact DDA over scanlines: the bound for row j
@@ -51,19 +55,19 @@ struct Plane {
 /// n(j) = b j + c, derived from the edge function of pixel centres and the
 /// fill rule (see setup_triangle).
 struct EdgeWalk {
-    std::int64_t b = 0, c = 0, d = 1;
-    std::int64_t step_q = 0, step_r = 0;  // b = step_q * d + step_r, 0 <= step_r < d
-    bool left = false;
+    std::int64_t b, c, d;
+    std::int64_t step_q, step_r;  // b = step_q * d + step_r, 0 <= step_r < d
+    bool left;
 };
 
 /// Everything rasterization needs; plain data, no allocation.
 template <int N>
 struct TriSetup {
-    int row_begin = 0, row_end = 0;  // rows [begin, end), already clipped to the scissor
-    int x_min = 0, x_max = -1;       // scissor columns, inclusive
-    int edge_count = 0;
+    int row_begin, row_end;  // rows [begin, end), already clipped to the scissor
+    int x_min, x_max;        // scissor columns, inclusive
+    int edge_count;
     EdgeWalk edges[3];
-    float x0 = 0, y0 = 0;  // plane reference (vertex 0, shifted)
+    float x0, y0;  // plane reference (vertex 0, shifted)
     Plane z, oow;
     Plane var[N > 0 ? N : 1];
 };
@@ -173,7 +177,7 @@ bool setup_triangle(const SetupVertex<N>& v0, const SetupVertex<N>& v1, const Se
     t.x0 = v0.x;
     t.y0 = v0.y;
     t.z = make_plane(v0.z, v1.z, v2.z, e1x, e1y, e2x, e2y, inv_area);
-    t.oow = make_plane(v0.oow, v1.oow, v2.oow, e1x, e1y, e2x, e2y, inv_area);
+    if constexpr (N > 0) t.oow = make_plane(v0.oow, v1.oow, v2.oow, e1x, e1y, e2x, e2y, inv_area);
     for (int k = 0; k < N; ++k) t.var[k] = make_plane(v0.var[k], v1.var[k], v2.var[k], e1x, e1y, e2x, e2y, inv_area);
     return true;
 }

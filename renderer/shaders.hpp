@@ -109,7 +109,7 @@ struct PhongShader {
     RGBA8 shade(const float* v) const { return shade_face(*lc, face, v); }
 
     DeferredTriangle defer(const TriSetup<varyings>& t) const {
-        DeferredTriangle d;
+        DeferredTriangle d{};
         d.x0 = t.x0;
         d.y0 = t.y0;
         d.oow = t.oow;

@@ -9,6 +9,7 @@
 #define STB_IMAGE_IMPLEMENTATION
 #include <stb/stb_image.h>
 
+#include "renderer/setup.hpp"
 #include "renderer_test_util.hpp"
 
 using namespace glim::render;
@@ -428,4 +429,18 @@ TEST_CASE("encode_png writes the top row first", "[renderer][png]") {
     CHECK(pixels[(0 * 3 + 2) * 4 + 3] == 128);
     CHECK(pixels[(1 * 3 + 0) * 4 + 0] == 255);
     stbi_image_free(pixels);
+}
+
+TEST_CASE("floor_div is exact near every integer boundary", "[renderer][raster]") {
+    std::mt19937_64 rng(5);
+    for (int i = 0; i < 200000; ++i) {
+        const std::int64_t d = static_cast<std::int64_t>(rng() % (std::uint64_t{1} << (1 + rng() % 40))) + 1;
+        std::int64_t n = static_cast<std::int64_t>(rng() % (std::uint64_t{1} << (1 + rng() % 52)));
+        if (rng() & 1) n = -n;
+        n += static_cast<std::int64_t>(rng() % 3) - 1;  // around multiples too
+        std::int64_t want = n / d;
+        if (n % d != 0 && n < 0) --want;
+        REQUIRE(floor_div(n, d) == want);
+        REQUIRE(floor_div(want * d, d) == want);
+    }
 }
