@@ -121,6 +121,10 @@ class Resolver {
     std::vector<std::unordered_map<std::string, Symbol>> scopes_;  // [0]: globals
     std::unordered_map<std::string, const ast::Define*> defines_;
     std::unordered_set<std::string> active_defines_;
+    // Constant #define values, resolved once: a chain of defines each using the
+    // previous one twice would otherwise expand exponentially.
+    std::unordered_map<std::string, RExpr> define_constants_;
+    std::uint64_t define_expansions_ = 0;
     std::unordered_map<std::string, int> function_index_;
 
     // The function (or the top-level script) whose body is being resolved.
@@ -799,7 +803,14 @@ RExpr Resolver::identifier(const ast::Identifier& id) {
     if (auto d = defines_.find(name); d != defines_.end()) {
         const ast::Define& def = *d->second;
         if (!def.value) throw_error(id.range, "macro '" + name + "' has no value");
+        if (auto c = define_constants_.find(name); c != define_constants_.end()) {
+            RExpr r = c->second;
+            r.range = id.range;
+            return r;
+        }
         if (active_defines_.count(name)) throw_error(id.range, "macro '" + name + "' refers to itself");
+        if (++define_expansions_ > 100'000 || active_defines_.size() >= 64)
+            throw_error(id.range, "macro '" + name + "' expands too deeply or too often");
         // A named constant is evaluated where it is used, as C's macro expansion would.
         active_defines_.insert(name);
         RExpr r;
@@ -810,7 +821,7 @@ RExpr Resolver::identifier(const ast::Identifier& id) {
             throw;
         }
         active_defines_.erase(name);
-        if (r.cat == Cat::lvalue) r.cat = Cat::rvalue;
+        if (r.constant) define_constants_[name] = r;
         return r;
     }
     for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s) {

@@ -76,7 +76,7 @@ std::string join(const std::vector<std::string>& v) {
 
 TEST_CASE("every script meets its inline expectations", "[interpreter]") {
     const auto files = scripts();
-    REQUIRE(files.size() >= 1);
+    REQUIRE(files.size() >= 40);
     for (const fs::path& path : files) {
         const std::string rel = fs::relative(path, fs::path(GLIM_SOURCE_DIR) / "tests" / "scripts").string();
         SourceFile file(rel, test::read_text(path.string()));
