@@ -62,3 +62,8 @@ if(GLIM_GCC)
             ${PROJECT_BINARY_DIR}/gcc_reference)
   set_tests_properties(interpreter_gcc_reference PROPERTIES ENVIRONMENT "CC=${GLIM_GCC}")
 endif()
+
+# glTF and vertex normals (glTF engineer): hand-computed normals, GlContext
+# normal groups, the glTF loader against good and bad files, the material rule,
+# and the export round trip rendered and compared.
+glim_add_test(vertex_normals_test SOURCES vertex_normals_test.cpp LIBS glim_glcontext glim_vertex_normals)
