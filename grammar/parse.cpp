@@ -24,13 +24,19 @@ struct PendingError {
 
 // "expected X": for a missing ';' the caret goes just after the previous token, as clang does;
 // otherwise it underlines the token where X was expected (or marks the end of the input).
-PendingError expectation_error(std::uint32_t where, const std::string& which, const TokenTable& tokens) {
+PendingError expectation_error(std::uint32_t where, const std::string& which, const TokenTable& tokens,
+                               std::string_view text) {
     PendingError pending;
     std::string message = "expected " + which;
     if (which.starts_with("';'")) {
         std::uint32_t at = tokens.end_before(where);
         if (at == 0) at = where;
-        pending.diagnostics.push_back({Severity::error, {at, at}, std::move(message), ""});
+        std::string hint;
+        if (const grammar::Token* next = tokens.at_or_after(where)) {
+            std::string_view spelled = text.substr(next->range.begin, next->range.end - next->range.begin);
+            if (spelled == "." || spelled == "->") hint = "glim has no structures: member access with '.' or '->' is not supported";
+        }
+        pending.diagnostics.push_back({Severity::error, {at, at}, std::move(message), std::move(hint)});
         pending.at = where;
         return pending;
     }
@@ -41,7 +47,7 @@ PendingError expectation_error(std::uint32_t where, const std::string& which, co
         pending.at = tokens.file_size;
     } else {
         std::string hint;
-        if (token->kind == grammar::TokenKind::directive) hint = "a preprocessor directive must start on its own line";
+        if (token->kind == grammar::TokenKind::directive) hint = "a preprocessor line cannot appear inside a declaration, statement or expression";
         pending.diagnostics.push_back({Severity::error, token->range, std::move(message), std::move(hint)});
         pending.at = token->range.begin;
     }
@@ -82,11 +88,11 @@ std::optional<ast::Program> parse_program(const SourceFile& file, DiagnosticSink
             bool ok = x3::phrase_parse(first, st.end, x3::with<grammar::state_tag>(std::ref(st))[grammar::program],
                                        grammar::skipper, program);
             if (st.failed) {
-                report(expectation_error(st.failure_where, st.failure_which, tokens), tokens, sink);
+                report(expectation_error(st.failure_where, st.failure_which, tokens, file.text()), tokens, sink);
                 return std::nullopt;
             }
             if (!ok || first != st.end) {
-                report(expectation_error(st.offset(first), "declaration or statement", tokens), tokens, sink);
+                report(expectation_error(st.offset(first), "declaration or statement", tokens, file.text()), tokens, sink);
                 return std::nullopt;
             }
         } catch (const grammar::SyntaxError& e) {

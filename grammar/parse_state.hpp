@@ -29,7 +29,7 @@ struct ParseState {
     /// lists build trees taller than their syntactic nesting, so their size is bounded too:
     /// later phases (and the AST's destructor) recurse over the tree.
     unsigned expression_nodes = 0;
-    unsigned max_expression_nodes = 4096;
+    unsigned max_expression_nodes = 1024;
 
     /// The first failed expectation, recorded by the program rule's on_error handler.
     bool failed = false;

@@ -47,6 +47,7 @@ template <auto Member>
 inline auto push = [](auto& ctx) { (x3::_val(ctx).*Member).push_back(std::move(x3::_attr(ctx))); };
 
 inline auto set = [](auto& ctx) { x3::_val(ctx) = std::move(x3::_attr(ctx)); };
+inline auto reset_expression_budget = [](auto& ctx) { state_of(ctx).expression_nodes = 0; };
 inline auto set_top = [](auto& ctx) { x3::_val(ctx) = ast::TopLevel(std::move(x3::_attr(ctx))); };
 inline auto push_item = [](auto& ctx) { x3::_val(ctx).items.push_back(std::move(x3::_attr(ctx))); };
 
@@ -116,11 +117,11 @@ const auto function_def_def =
 
 // Order matters: a line starting with a type word followed by `name (` is a function; other
 // type-word lines are global declarations; everything else is a top-level statement.
-const auto top_item_def = directive[actions::set]
+const auto top_item_def = x3::eps[actions::reset_expression_budget] >> (directive[actions::set]
                         | unsupported_top
                         | function_def[actions::set_top]
                         | declaration[actions::set_top]
-                        | statement[actions::set_top];
+                        | statement[actions::set_top]);
 
 const auto program_def = *(((!x3::eoi) > top_item)[actions::push_item]);
 

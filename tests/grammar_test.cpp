@@ -354,7 +354,7 @@ TEST_CASE("hostile input: nesting limits and no crash", "[grammar][robustness]")
     fails_with("x = " + repeat("(float)", 100000) + "1;", "nesting too deep");
     fails_with("void f() " + repeat("{", 300) + repeat("}", 300), "nested too deeply");
     CHECK(run("s.glim", "x = " + repeat("(", 200) + "1" + repeat(")", 200) + ";").program);
-    CHECK(run("s.glim", "x = a" + repeat(" + a", 4000) + ";").program);
+    CHECK(run("s.glim", "x = a" + repeat(" + a", 1000) + ";").program);
     CHECK(run("s.glim", "float a[] = {" + repeat("1, ", 100000) + "1};").program);
 
     // Random token soup and random bytes: every outcome is either a program or at least one
