@@ -35,6 +35,7 @@ struct RExpr {
 };
 
 struct Symbol {
+    bool poisoned = false;  // its declaration failed: uses are silent errors, not cascades
     bool global = false;
     Type type;
     std::uint32_t slot = 0;
@@ -133,8 +134,17 @@ class Resolver {
     int loop_depth_ = 0;
 
     void report(const RuntimeError& e) {
-        sink_.error(e.range, e.message, e.hint);
+        // An empty message is a use of a name whose declaration already failed.
+        if (!e.message.empty()) sink_.error(e.range, e.message, e.hint);
         failed_ = true;
+    }
+    /// Declares a name whose declaration failed, so later uses do not cascade.
+    void poison(const std::string& name) {
+        if (!scopes_.back().count(name)) {
+            Symbol s;
+            s.poisoned = true;
+            scopes_.back()[name] = s;
+        }
     }
 
     // --- declarations ---------------------------------------------------------------
@@ -531,7 +541,7 @@ const Stmt* Resolver::declarator(const ast::TypeSpec& spec, const ast::Declarato
     }
     // The name is in scope from its declarator on (C99 6.2.1), so `int x = x;` reads
     // the new, unwritten x, as in C.
-    scopes_.back()[d.name] = Symbol{in_global_memory, t, slot, &d.name};
+    scopes_.back()[d.name] = Symbol{false, in_global_memory, t, slot, &d.name};
 
     const bool local = !in_global_memory;
     if (t.is_array()) {
@@ -595,7 +605,14 @@ const Stmt* Resolver::declarator(const ast::TypeSpec& spec, const ast::Declarato
 const Stmt* Resolver::declaration(const ast::Declaration& d, bool global) {
     auto* seq = make<Sequence>(d.range);
     for (const ast::Declarator& dd : d.declarators) {
-        const Stmt* s = declarator(d.type, dd, global);
+        const Stmt* s = nullptr;
+        try {
+            s = declarator(d.type, dd, global);
+        } catch (const RuntimeError& e) {
+            report(e);
+            poison(dd.name);
+            continue;
+        }
         if (d.type.is_static && !global) {
             // A static local is initialised once, before the program starts.
             out_.prelude.push_back({s, true});
@@ -828,6 +845,7 @@ RExpr Resolver::identifier(const ast::Identifier& id) {
         auto it = s->find(name);
         if (it == s->end()) continue;
         const Symbol& sym = it->second;
+        if (sym.poisoned) throw_error(id.range, "");
         RExpr r;
         r.type = sym.type;
         r.range = id.range;
@@ -1473,7 +1491,7 @@ void Resolver::resolve_function(const ast::FunctionDef& def) {
         } catch (const RuntimeError& e) {
             report(e);
         }
-        scopes_.back()[p.name] = Symbol{false, f.params[i], frame++, &p.name};
+        scopes_.back()[p.name] = Symbol{false, false, f.params[i], frame++, &p.name};
     }
     const Stmt* body = block(*def.body, true);
     scopes_.pop_back();
@@ -1504,6 +1522,7 @@ bool Resolver::run(const ast::Program& program) {
                             out_.prelude.push_back({declarator(d.type, dd, true), true});
                         } catch (const RuntimeError& e) {
                             report(e);
+                            poison(dd.name);
                         }
                     }
                     break;

@@ -12,6 +12,9 @@
 
 #include <catch2/catch.hpp>
 
+#include "interpreter/gl_sink.hpp"
+#include "interpreter/glu_quadric.hpp"
+#include "interpreter/glut_shapes.hpp"
 #include "tests/script_runner.hpp"
 
 namespace fs = std::filesystem;
@@ -99,4 +102,94 @@ TEST_CASE("every script meets its inline expectations", "[interpreter]") {
         CHECK(join(warnings) == join(want.warnings));
         CHECK((r.status == interp::RunStatus::ok) == want.errors.empty());
     }
+}
+
+namespace {
+
+/// Records the vertices and normals the geometry emits, for comparison with the Scene.
+struct RecordingSink final : interp::GlSink {
+    std::vector<float> vertices, normals;
+    float n[3] = {0, 0, 1};
+    void begin(interp::GLenum) override {}
+    void end() override {}
+    void normal(float x, float y, float z) override { n[0] = x, n[1] = y, n[2] = z; }
+    void vertex(float x, float y, float z) override {
+        vertices.insert(vertices.end(), {x, y, z});
+        normals.insert(normals.end(), {n[0], n[1], n[2]});
+    }
+    void mult_matrix(const double*) override {}
+    void mult_matrix_f(const float*) override {}
+    void translate(double, double, double) override {}
+    void ortho(double, double, double, double, double, double) override {}
+};
+
+test::ScriptResult run_text(const std::string& text, interp::RunOptions options = {}) {
+    SourceFile file("inline.glim", text);
+    test::ScriptResult r;
+    test::run_script(file, r, options);
+    INFO(format_diagnostics(r.sink, file));
+    REQUIRE(r.status == interp::RunStatus::ok);
+    return r;
+}
+
+}  // namespace
+
+TEST_CASE("GLU and GLUT builtins put exactly the geometry's vertices into the Scene", "[interpreter]") {
+    RecordingSink want;
+    interp::QuadricState q;
+    glu_sphere(want, q, 1.5, 12, 6);
+    interp::glut_solid_torus(want, 0.25, 1.0, 6, 8);
+    test::ScriptResult r = run_text(R"(
+        void display(void) {
+            GLUquadric *q = gluNewQuadric();
+            gluSphere(q, 1.5, 12, 6);
+            glNormal3f(0.0f, 1.0f, 0.0f);
+            glutSolidTorus(0.25, 1.0, 6, 8);
+            GLfloat n[3];
+            glGetFloatv(GL_CURRENT_NORMAL, n);
+            printf("%g %g %g\n", n[0], n[1], n[2]);
+        })");
+    const auto& va = r.scene.vertices;
+    REQUIRE(va.size() * 3 == want.vertices.size());
+    for (std::size_t i = 0; i < va.size(); ++i) {
+        // Identity modelview: eye space is object space, bit for bit.
+        CHECK(va.position_eye[i].x == want.vertices[3 * i]);
+        CHECK(va.position_eye[i].y == want.vertices[3 * i + 1]);
+        CHECK(va.position_eye[i].z == want.vertices[3 * i + 2]);
+        CHECK(va.normal_eye[i].z == want.normals[3 * i + 2]);
+    }
+    // freeglut draws from arrays: the current normal is the script's, not the solid's last.
+    CHECK(r.output == "0 1 0\n");
+}
+
+TEST_CASE("printf with no output stream is discarded, and limits are options", "[interpreter]") {
+    SourceFile file("inline.glim", "int main(void) { printf(\"x\\n\"); float big[1000]; big[0] = 1; return 0; }");
+    DiagnosticSink sink;
+    auto program = parse_program(file, sink);
+    REQUIRE(program);
+    render::Scene scene;
+    interp::GlContext gl(scene);
+    interp::RunOptions options;  // output == nullptr
+    CHECK(interp::run_program(*program, file, gl, options, sink) == interp::RunStatus::ok);
+    options.max_array_elements = 999;
+    render::Scene scene2;
+    interp::GlContext gl2(scene2);
+    CHECK(interp::run_program(*program, file, gl2, options, sink) == interp::RunStatus::error);
+    REQUIRE(sink.error_count() == 1);
+    CHECK(sink.diagnostics().back().message == "array size 1000 exceeds the limit of 999 elements");
+}
+
+TEST_CASE("a million-cell frame is bounded by max_memory_cells", "[interpreter]") {
+    SourceFile file("inline.glim", "void f(int n) { float a[100000]; a[0] = n; if (n > 0) f(n - 1); }\n"
+                                   "int main(void) { f(100); return 0; }");
+    DiagnosticSink sink;
+    auto program = parse_program(file, sink);
+    REQUIRE(program);
+    render::Scene scene;
+    interp::GlContext gl(scene);
+    interp::RunOptions options;
+    options.max_memory_cells = 5'000'000;
+    CHECK(interp::run_program(*program, file, gl, options, sink) == interp::RunStatus::error);
+    REQUIRE(sink.error_count() == 1);
+    CHECK(sink.diagnostics().back().message.rfind("out of memory", 0) == 0);
 }
