@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/export_command.hpp"
 #include "cli/options.hpp"
 
 #ifndef GLIM_VERSION
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
         case Command::version: std::printf("glim %s\n", GLIM_VERSION); return exit_ok;
         case Command::check: return run_check(o);
         case Command::render: return run_render(o);
+        case Command::export_gltf: return run_export(o);
     }
     return exit_usage;
 }

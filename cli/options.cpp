@@ -29,6 +29,7 @@ bool parse_size(const std::string& text, int& w, int& h) {
 const char* usage_text() {
     return "usage: glim render SCENE -o OUT.png [options]   render a scene script to a PNG\n"
            "       glim check SCENE                        report the script's errors only\n"
+           "       glim export SCENE -o OUT.gltf|OUT.glb   write what the script draws as glTF 2.0\n"
            "       glim --help | --version\n"
            "\n"
            "SCENE is a scene script (.glim or .c), or - for standard input.\n"
@@ -40,7 +41,8 @@ const char* usage_text() {
            "  --threads N             render threads (default: all cores; output is identical)\n"
            "  --repeat N              render N times and report the median render time\n"
            "  --stats                 print timings and counts as JSON on standard error\n"
-           "options of render and check:\n"
+           "export options: -o FILE (.gltf, or .glb for binary glTF), --size WxH\n"
+           "options of render, check and export:\n"
            "  --gl-errors=stop|warn   stop at the first GL error (default) or report and go on\n"
            "  --max-steps N           the interpreter's step budget\n"
            "\n"
@@ -62,7 +64,8 @@ ParseResult parse_options(const std::vector<std::string>& args) {
     }
     if (cmd == "render") o.command = Command::render;
     else if (cmd == "check") o.command = Command::check;
-    else return usage("unknown command '" + cmd + "' (expected render or check)");
+    else if (cmd == "export") o.command = Command::export_gltf;
+    else return usage("unknown command '" + cmd + "' (expected render, check or export)");
 
     for (std::size_t i = 1; i < args.size(); ++i) {
         const std::string& a = args[i];
@@ -138,10 +141,19 @@ ParseResult parse_options(const std::vector<std::string>& args) {
         } else {
             return usage("unknown option '" + a + "'");
         }
-        if (render_only && o.command != Command::render) return usage("option " + name + " is for glim render only");
+        const bool export_option = name == "-o" || name == "--output" || name == "--size";
+        if (render_only && o.command != Command::render && !(o.command == Command::export_gltf && export_option))
+            return usage("option " + name + " is for glim render only");
     }
     if (o.scene_path.empty()) return usage("no scene given");
     if (o.command == Command::render && o.output_path.empty()) return usage("glim render needs -o OUT.png");
+    if (o.command == Command::export_gltf) {
+        auto ends_with = [&](const char* ext) {
+            const std::string e(ext);
+            return o.output_path.size() > e.size() && o.output_path.compare(o.output_path.size() - e.size(), e.size(), e) == 0;
+        };
+        if (!ends_with(".gltf") && !ends_with(".glb")) return usage("glim export needs -o OUT.gltf or -o OUT.glb");
+    }
     return {o, {}};
 }
 

@@ -10,13 +10,13 @@
 
 namespace glim::cli {
 
-enum class Command { help, version, render, check };
+enum class Command { help, version, render, check, export_gltf };
 enum class GlErrorMode { stop, warn };
 
 struct Options {
     Command command = Command::help;
     std::string scene_path;   // "-" is standard input
-    std::string output_path;  // render only
+    std::string output_path;  // render (.png) and export (.gltf or .glb)
     std::optional<int> width, height;
     std::optional<render::ShadeModel> shading;
     bool stats = false;

@@ -67,3 +67,4 @@ endif()
 # normal groups, the glTF loader against good and bad files, the material rule,
 # and the export round trip rendered and compared.
 glim_add_test(vertex_normals_test SOURCES vertex_normals_test.cpp LIBS glim_glcontext glim_vertex_normals)
+glim_add_test(gltf_load_test SOURCES gltf_load_test.cpp LIBS glim_gltf)

@@ -172,12 +172,13 @@ def main():
     lamp = b.node(name="lamp", mesh=2, translation=[0, 0.6, 0], scale=[1.3, 0.25, 1.3])
     # A matrix node (column-major): scale (0.3, 1.5, 0.3) then translate (-0.8, 0.5, 0).
     left = b.node(name="left arm", mesh=1, matrix=[0.3, 0, 0, 0, 0, 1.5, 0, 0, 0, 0, 0.3, 0, -0.8, 0.5, 0, 1])
-    s = math.sin(math.radians(15))
-    c = math.cos(math.radians(15))
+    # glTF quaternions are (x, y, z, w) = (sin(a/2) axis, cos(a/2)) for a rotation by a.
+    s = math.sin(math.radians(7.5))
+    c = math.cos(math.radians(7.5))
     right = b.node(name="right arm", mesh=1, translation=[0.8, 0.5, 0], rotation=[0, 0, s, c],
                    scale=[0.3, 1.5, 0.3], children=[lamp])
-    root = b.node(name="robot", mesh=0, translation=[0, -0.3, 0], rotation=[0, math.sin(math.radians(-15)), 0,
-                  math.cos(math.radians(-15))], children=[left, right])
+    root = b.node(name="robot", mesh=0, translation=[0, -0.3, 0], rotation=[0, math.sin(math.radians(-7.5)), 0,
+                  math.cos(math.radians(-7.5))], children=[left, right])
     b.doc["scenes"][0]["nodes"].append(root)
     b.write_gltf("hierarchy.gltf")
 
