@@ -76,6 +76,16 @@ bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions&
         lo = std::min(lo, idx[i]);
         hi = std::max(hi, idx[i]);
     }
+    // Explicit provoking vertices need their vertex-stage colours too.
+    if (!scene.provoking.empty() && scene.provoking.size() * 3 >= scene.indices.size() && batch.first_index % 3 == 0) {
+        const std::uint32_t first = batch.first_index / 3;
+        for (std::uint32_t t = 0; t < used / 3; ++t) {
+            const std::uint32_t v = scene.provoking[first + t];
+            if (v >= vcount) continue;
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+    }
     if (lo > hi) return false;
     plan.vertex_begin = lo;
     plan.vertex_end = hi + 1;

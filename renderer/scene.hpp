@@ -118,6 +118,12 @@ struct Scene {
     std::vector<RenderState> states;
     VertexArrays vertices;
     std::vector<std::uint32_t> indices;
+    /// Optional, one entry per triangle (indices.size() / 3): the vertex whose
+    /// colour flat shading takes when it is not the triangle's third. llvmpipe
+    /// splits a quad (v0 v1 v2 v3) into (v0 v1 v2) (v0 v2 v3), both provoked
+    /// by v3; this keeps that split exact under smooth shading. Empty: the
+    /// provoking vertex is always the third.
+    std::vector<std::uint32_t> provoking;
     std::vector<DrawBatch> batches;
     std::vector<ClearOp> clears;
     std::vector<Command> commands;

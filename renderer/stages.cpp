@@ -78,6 +78,12 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx) {
     Shader shader(plan, scene, arrays);
     const std::uint32_t* idx = scene.indices.data() + plan.batch->first_index;
     const std::uint32_t tri_count = plan.batch->index_count / 3;
+    // Explicit provoking vertices, if the scene has them for every triangle.
+    const std::uint32_t first_triangle = plan.batch->first_index / 3;
+    const std::uint32_t* provoking =
+        scene.provoking.size() * 3 >= scene.indices.size() && !scene.provoking.empty() && plan.batch->first_index % 3 == 0
+            ? scene.provoking.data() + first_triangle
+            : nullptr;
     const std::uint32_t vcount = static_cast<std::uint32_t>(scene.vertices.size());
     const PostVertex* post = arrays.post.data();
     const Scissor& sc = plan.scissor;
@@ -85,6 +91,8 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx) {
     for (std::uint32_t t = 0; t < tri_count; ++t, idx += 3) {
         const std::uint32_t i0 = idx[0], i1 = idx[1], i2 = idx[2];
         if (i0 >= vcount || i1 >= vcount || i2 >= vcount) continue;
+        std::uint32_t pv = i2;
+        if (provoking != nullptr && provoking[t] < vcount) pv = provoking[t];
         const PostVertex& A = post[i0];
         const PostVertex& B = post[i1];
         const PostVertex& C = post[i2];
@@ -105,7 +113,7 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx) {
                                       static_cast<std::int64_t>(C.X - A.X) * (B.Y - A.Y);
             // Snapping can collapse or flip a sliver; llvmpipe drops those.
             if (area == 0 || (area > 0) != ccw) continue;
-            shader.begin_triangle(i2, back ? 1 : 0);
+            shader.begin_triangle(pv, back ? 1 : 0);
             SetupVertex<N> sa, sb, scv;
             float var[N > 0 ? N : 1];
             shader.load(i0, var);
@@ -125,7 +133,7 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx) {
         const bool ccw = hdet > 0.0f;
         const bool back = ccw != plan.front_is_ccw;
         if (back ? plan.cull_back : plan.cull_front) continue;
-        shader.begin_triangle(i2, back ? 1 : 0);
+        shader.begin_triangle(pv, back ? 1 : 0);
 
         ClipVertex<N> buf_a[max_clipped_vertices + 1], buf_b[max_clipped_vertices + 1];
         buf_a[0].clip = A.clip;

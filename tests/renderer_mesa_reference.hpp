@@ -56,6 +56,31 @@ class MesaReference {
         return fb;
     }
 
+    /// Raw GL: a w x h context in GL's initial state (identity matrices),
+    /// drawn by `draw`, read back.
+    template <class Draw>
+    Framebuffer render_gl(int w, int h, Draw draw) {
+        Framebuffer fb(w, h);
+        buffer_.assign(static_cast<std::size_t>(w) * h * 4, 0);
+        if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, w, h)) return {};
+        glViewport(0, 0, w, h);
+        glClearColor(0, 0, 0, 0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glDisable(GL_LIGHTING);
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_CULL_FACE);
+        glDisable(GL_COLOR_MATERIAL);
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+        draw();
+        glFinish();
+        for (std::size_t i = 0; i < fb.color.size(); ++i)
+            fb.color[i] = RGBA8{buffer_[4 * i], buffer_[4 * i + 1], buffer_[4 * i + 2], buffer_[4 * i + 3]};
+        return fb;
+    }
+
   private:
     static GLenum depth_func(DepthFunc f) {
         switch (f) {

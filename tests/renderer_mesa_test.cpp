@@ -350,3 +350,40 @@ TEST_CASE("light and material extremes match llvmpipe", "[renderer][mesa]") {
         check_against_mesa(variant == 5 ? "eight lights" : "extremes", s);
     }
 }
+
+TEST_CASE("GL_QUADS as llvmpipe splits them: (v0 v1 v2)(v0 v2 v3), provoked by v3", "[renderer][mesa]") {
+    REQUIRE(mesa().ok());
+    // llvmpipe interpolates a smooth quad along the v0-v2 diagonal (probed);
+    // Scene::provoking lets flat shading still take v3 for both halves.
+    const glm::vec2 p[4] = {{0.05f, 0.1f}, {0.9f, 0.05f}, {0.8f, 0.95f}, {0.1f, 0.8f}};
+    const glm::vec4 c[4] = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {1, 1, 0, 1}};
+    for (ShadeModel shading : {ShadeModel::smooth, ShadeModel::flat}) {
+        const Framebuffer ref = mesa().render_gl(48, 48, [&] {
+            glShadeModel(shading == ShadeModel::flat ? GL_FLAT : GL_SMOOTH);
+            glBegin(GL_QUADS);
+            for (int i = 0; i < 4; ++i) {
+                glColor4f(c[i].r, c[i].g, c[i].b, c[i].a);
+                glVertex2f(p[i].x * 2 - 1, p[i].y * 2 - 1);
+            }
+            glEnd();
+        });
+        Scene s;
+        s.width = s.height = 48;
+        RenderState st;
+        st.viewport = Viewport{0, 0, 48, 48};
+        st.shade_model = shading;
+        s.states.push_back(st);
+        begin_batch(s, 0);
+        std::uint32_t v[4];
+        for (int i = 0; i < 4; ++i) v[i] = add_vertex(s, {p[i].x * 2 - 1, p[i].y * 2 - 1, 0, 1}, c[i]);
+        add_triangle(s, v[0], v[1], v[2]);
+        add_triangle(s, v[0], v[2], v[3]);
+        s.provoking = {v[3], v[3]};
+        const Framebuffer ours = render(s, single_thread());
+        const ImageDiff d = compare_images(ours, ref, RGBA8{0, 0, 0, 0});
+        std::printf("[renderer_mesa] GL_QUADS %s: coverage mismatches %lld, max channel diff %d\n",
+                    shading == ShadeModel::flat ? "flat" : "smooth", d.coverage_mismatches, d.max_diff);
+        CHECK(d.coverage_mismatches == 0);
+        CHECK(d.max_diff <= 1);
+    }
+}
