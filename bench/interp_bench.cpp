@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "grammar/parse.hpp"
@@ -49,7 +50,7 @@ struct Result {
     std::size_t vertices = 0;
 };
 
-bool measure(const char* name, const char* script, Result& r) {
+bool measure(const char* name, const char* script, Result& r, bool reserve = false) {
     using namespace glim;
     SourceFile file(name, script);
     DiagnosticSink sink;
@@ -62,6 +63,13 @@ bool measure(const char* name, const char* script, Result& r) {
     std::size_t vertices = 0;
     for (int run = 0; run < 5; ++run) {
         render::Scene scene;
+        if (reserve) {
+            // What the run costs when the Scene's arrays never grow (see the report line).
+            scene.vertices.position_eye.reserve(1'000'000);
+            scene.vertices.normal_eye.reserve(1'000'000);
+            scene.vertices.color.reserve(1'000'000);
+            scene.indices.reserve(1'000'000);
+        }
         interp::GlContext gl(scene);
         interp::RunOptions options;
         auto t0 = std::chrono::steady_clock::now();
@@ -84,13 +92,24 @@ bool measure(const char* name, const char* script, Result& r) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
     Result v, n;
-    if (!measure("vertex_bench.glim", vertex_script, v) || !measure("normal_bench.glim", normal_script, n)) return 1;
+    if (argc > 1 && std::string(argv[1]) == "--interpreter-only") {
+        // For profiling the evaluator alone.
+        if (!measure("normal_bench.glim", normal_script, n)) return 1;
+        std::printf("glNormal3f loops: median %.3f s\n", n.median);
+        return 0;
+    }
+    Result pre;
+    if (!measure("vertex_bench.glim", vertex_script, v) || !measure("normal_bench.glim", normal_script, n) ||
+        !measure("vertex_bench.glim", vertex_script, pre, true))
+        return 1;
     std::printf("interp_bench: 1,000,000 glVertex3f calls from nested loops (%zu vertices in the Scene)\n", v.vertices);
     std::printf("  interpretation time: median %.3f s of 5 runs (min %.3f, max %.3f), %.0f ns per call; target <= 0.300 s\n",
                 v.median, v.min, v.max, v.median * 1e3);
     std::printf("  the same loops with glNormal3f (no vertex storage): median %.3f s (min %.3f, max %.3f), %.0f ns per call\n",
                 n.median, n.min, n.max, n.median * 1e3);
+    std::printf("  the glVertex3f loops into a Scene with its arrays reserved in advance: median %.3f s (min %.3f, max %.3f)\n",
+                pre.median, pre.min, pre.max);
     return v.median <= 0.3 ? 0 : 2;
 }

@@ -64,6 +64,21 @@ struct BinaryT final : Expr {
     }
 };
 
+/// lhs op constant (`i * 0.002f`, `i < 1000`): one virtual call fewer.
+template <ArithOp Op, Rep R>
+struct BinaryConstRightT final : Expr {
+    const Expr* lhs = nullptr;
+    Value rhs{};
+    Value eval(Machine& m) const override { return binary_impl<Op, R>(lhs->eval(m), rhs, m, range); }
+};
+
+template <ArithOp Op, Rep R>
+struct BinaryConstLeftT final : Expr {
+    Value lhs{};
+    const Expr* rhs = nullptr;
+    Value eval(Machine& m) const override { return binary_impl<Op, R>(lhs, rhs->eval(m), m, range); }
+};
+
 template <Rep From, ScalarKind To>
 struct ConvertT final : Expr {
     const Expr* operand = nullptr;
@@ -72,6 +87,22 @@ struct ConvertT final : Expr {
 
 template <ArithOp Op, Rep R>
 const Expr* binary_node(NodeArena& arena, const Expr* l, const Expr* r, SourceRange where) {
+    const auto* lc = dynamic_cast<const Constant*>(l);
+    const auto* rc = dynamic_cast<const Constant*>(r);
+    if (rc && !lc) {
+        auto* n = arena.make<BinaryConstRightT<Op, R>>();
+        n->lhs = l;
+        n->rhs = rc->value;
+        n->range = where;
+        return n;
+    }
+    if (lc && !rc) {
+        auto* n = arena.make<BinaryConstLeftT<Op, R>>();
+        n->lhs = lc->value;
+        n->rhs = r;
+        n->range = where;
+        return n;
+    }
     auto* n = arena.make<BinaryT<Op, R>>();
     n->lhs = l;
     n->rhs = r;

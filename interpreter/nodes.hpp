@@ -23,7 +23,7 @@ struct Expr {
 struct LValue : Expr {
     const std::string* name = nullptr;  // for messages; null for elements
     virtual std::uint32_t address(Machine& m) const = 0;
-    Value eval(Machine& m) const final {
+    Value eval(Machine& m) const override {
         const Cell& c = m.mem[address(m)];
         if (!c.init) uninitialized(m);
         return c.v;
@@ -111,6 +111,11 @@ struct Constant final : Expr {
 struct LocalVar final : LValue {
     std::uint32_t slot = 0;
     std::uint32_t address(Machine& m) const override { return m.fp + slot; }
+    Value eval(Machine& m) const override {  // the commonest load: no second virtual call
+        const Cell& c = m.mem[m.fp + slot];
+        if (!c.init) uninitialized(m);
+        return c.v;
+    }
 };
 
 struct GlobalVar final : LValue {
