@@ -68,3 +68,8 @@ endif()
 # and the export round trip rendered and compared.
 glim_add_test(vertex_normals_test SOURCES vertex_normals_test.cpp LIBS glim_glcontext glim_vertex_normals)
 glim_add_test(gltf_load_test SOURCES gltf_load_test.cpp LIBS glim_gltf)
+if(TARGET glim_conformance_images)
+  find_package(TinyGLTF CONFIG REQUIRED)
+  glim_add_test(gltf_roundtrip_test SOURCES gltf_roundtrip_test.cpp
+    LIBS glim_interp glim_render glim_gltf glim_conformance_images TinyGLTF::TinyGLTF)
+endif()

@@ -1,0 +1,300 @@
+// glim export round trip: run a scene, export it as glTF, draw the export with
+// glimDrawGLTF in a replay script with the same camera and lights, render both
+// and compare with the conformance metrics and tolerances. Also what the
+// export contains (camera, lights, materials) and the glim* builtins' errors.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <tiny_gltf.h>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "gltf/gltf_export.hpp"
+#include "renderer/framebuffer.hpp"
+#include "renderer/render.hpp"
+#include "tests/conformance/compare/image_compare.hpp"
+#include "tests/script_runner.hpp"
+
+using namespace glim;
+
+namespace {
+
+const std::string models = std::string(GLIM_SOURCE_DIR) + "/tests/gltf/";
+
+std::filesystem::path scratch_dir() {
+    auto dir = std::filesystem::path(GLIM_BINARY_DIR) / "gltf_roundtrip_test";
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+/// Runs a script (text under the name `path`, which sets its directory) into a Scene.
+render::Scene run(const std::string& path, const std::string& text) {
+    SourceFile file(path, text);
+    test::ScriptResult r;
+    test::run_script(file, r);
+    INFO(format_diagnostics(r.sink, file));
+    REQUIRE(r.parsed);
+    REQUIRE(r.status == interp::RunStatus::ok);
+    return std::move(r.scene);
+}
+
+conformance::Image image_of(const render::Scene& scene) {
+    render::RenderOptions ro;
+    ro.threads = 1;
+    const render::Framebuffer fb = render::render(scene, ro);
+    conformance::Image img{fb.width, fb.height, {}};
+    for (const render::RGBA8& c : fb.color) img.rgba.insert(img.rgba.end(), {c.r, c.g, c.b, c.a});
+    return img;
+}
+
+conformance::Rgba8 background_of(const render::Scene& scene) {
+    const glm::vec4 c = scene.clears.empty() ? glm::vec4(0) : scene.clears.back().clear_color;
+    return {render::unorm8_from_float(c.r), render::unorm8_from_float(c.g), render::unorm8_from_float(c.b),
+            render::unorm8_from_float(c.a)};
+}
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+    for (std::size_t at = 0; (at = s.find(from, at)) != std::string::npos; at += to.size()) s.replace(at, from.size(), to);
+    return s;
+}
+
+struct RoundTrip {
+    render::Scene original;
+    gltf::ExportResult exported;
+    conformance::Metrics metrics;
+};
+
+/// Exports `scene_name`.glim to `export_name`, replays it with `scene_name`_replay.glim.
+/// `rule_only` renames the exact GL materials away, leaving the glTF factors.
+RoundTrip round_trip(const std::string& scene_name, const std::string& export_name, bool rule_only) {
+    RoundTrip rt;
+    const std::string scene_path = models + scene_name + ".glim";
+    rt.original = run(scene_path, test::read_text(scene_path));
+    std::string error;
+    const bool binary = export_name.size() > 4 && export_name.substr(export_name.size() - 4) == ".glb";
+    std::optional<gltf::ExportResult> ex = gltf::export_gltf(rt.original, binary, error);
+    INFO(error);
+    REQUIRE(ex);
+    rt.exported = *ex;
+    std::string bytes(ex->bytes.begin(), ex->bytes.end());
+    if (rule_only) {
+        REQUIRE(bytes.find("glim_gl_material") != std::string::npos);
+        bytes = replace_all(bytes, "glim_gl_material", "glim_gl_materiaX");
+    }
+    const std::string export_path = (scratch_dir() / export_name).string();
+    std::ofstream(export_path, std::ios::binary) << bytes;
+
+    const std::string replay_path = models + scene_name + "_replay.glim";
+    const std::string replay_text = replace_all(test::read_text(replay_path), "@EXPORT@", export_path);
+    const render::Scene replay = run(replay_path, replay_text);
+
+    const conformance::Image a = image_of(rt.original), b = image_of(replay);
+    REQUIRE(a.width == b.width);
+    REQUIRE(a.height == b.height);
+    rt.metrics = conformance::compare(a, b, background_of(rt.original));
+    std::printf("round trip %s -> %s%s: mean abs %.4f, over 2: %.4f%%, coverage: %.4f%%, max %d, %zu triangles\n",
+                scene_name.c_str(), export_name.c_str(), rule_only ? " (material rule only)" : "",
+                rt.metrics.mean_abs_diff, 100 * rt.metrics.fraction_over_2, 100 * rt.metrics.coverage_diff,
+                rt.metrics.max_channel_diff, rt.original.triangle_count());
+    return rt;
+}
+
+tinygltf::Model parse_export(const gltf::ExportResult& ex) {
+    tinygltf::TinyGLTF loader;
+    tinygltf::Model m;
+    std::string err, warn;
+    const std::string s(ex.bytes.begin(), ex.bytes.end());
+    const bool ok = s.compare(0, 4, "glTF") == 0
+                        ? loader.LoadBinaryFromMemory(&m, &err, &warn, ex.bytes.data(), static_cast<unsigned>(ex.bytes.size()))
+                        : loader.LoadASCIIFromString(&m, &err, &warn, s.data(), static_cast<unsigned>(s.size()), "");
+    INFO(err);
+    REQUIRE(ok);
+    return m;
+}
+
+/// The direction a node's -Z points to after its rotation.
+glm::vec3 minus_z_of(const tinygltf::Node& n) {
+    REQUIRE(n.rotation.size() == 4);
+    const glm::dquat q(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);
+    return glm::vec3(q * glm::dvec3(0, 0, -1));
+}
+
+bool near(const glm::vec3& a, const glm::vec3& b, float eps = 1e-5f) { return glm::length(a - b) <= eps; }
+
+}  // namespace
+
+TEST_CASE("round trip: lit GLUT/GLU solids through .gltf and .glb match within the conformance tolerances") {
+    for (const char* name : {"roundtrip_lit.gltf", "roundtrip_lit.glb"}) {
+        RoundTrip rt = round_trip("roundtrip_lit", name, false);
+        CHECK(conformance::passes(rt.metrics));
+        CHECK(rt.metrics.mean_abs_diff <= 0.3);
+        CHECK(rt.metrics.fraction_over_2 <= 0.003);
+        CHECK(rt.metrics.coverage_diff <= 0.0005);
+    }
+}
+
+TEST_CASE("round trip: orthographic scene with glimVertexNormals and a glTF model, materials by the rule alone") {
+    RoundTrip rt = round_trip("roundtrip_ortho", "roundtrip_ortho.gltf", true);
+    CHECK(conformance::passes(rt.metrics));
+}
+
+TEST_CASE("round trip: the comparison notices a wrong replay") {
+    // The lit export drawn without its materials (the current GL material instead).
+    RoundTrip rt;
+    const std::string scene_path = models + "roundtrip_lit.glim";
+    rt.original = run(scene_path, test::read_text(scene_path));
+    std::string error;
+    auto ex = gltf::export_gltf(rt.original, false, error);
+    REQUIRE(ex);
+    const std::string export_path = (scratch_dir() / "roundtrip_lit_wrong.gltf").string();
+    std::ofstream(export_path, std::ios::binary).write(reinterpret_cast<const char*>(ex->bytes.data()),
+                                                        static_cast<std::streamsize>(ex->bytes.size()));
+    const std::string replay_path = models + "roundtrip_lit_replay.glim";
+    std::string text = replace_all(test::read_text(replay_path), "@EXPORT@", export_path);
+    text = replace_all(text, "glimGLTFMaterials(GL_TRUE);", "glimGLTFMaterials(GL_FALSE);");
+    const render::Scene replay = run(replay_path, text);
+    const auto m = conformance::compare(image_of(rt.original), image_of(replay), background_of(rt.original));
+    CHECK_FALSE(conformance::passes(m));
+    CHECK(m.coverage_diff == 0);  // same geometry, other colours
+}
+
+TEST_CASE("export: camera, KHR_lights_punctual lights and materials") {
+    const std::string scene_path = models + "roundtrip_lit.glim";
+    const render::Scene scene = run(scene_path, test::read_text(scene_path));
+    std::string error;
+    auto ex = gltf::export_gltf(scene, false, error);
+    REQUIRE(ex);
+    const tinygltf::Model m = parse_export(*ex);
+    CHECK(m.asset.version == "2.0");
+    CHECK(std::find(m.extensionsUsed.begin(), m.extensionsUsed.end(), "KHR_lights_punctual") != m.extensionsUsed.end());
+    CHECK(m.meshes.size() == scene.batches.size());
+
+    // gluPerspective(35, 4/3, 1, 30).
+    REQUIRE(m.cameras.size() == 1);
+    const tinygltf::Camera& cam = m.cameras[0];
+    CHECK(cam.type == "perspective");
+    CHECK(cam.perspective.yfov == Approx(35.0 * M_PI / 180.0).epsilon(1e-6));
+    CHECK(cam.perspective.aspectRatio == Approx(4.0 / 3.0).epsilon(1e-6));
+    CHECK(cam.perspective.znear == Approx(1.0).epsilon(1e-5));
+    CHECK(cam.perspective.zfar == Approx(30.0).epsilon(1e-4));
+
+    // The three lights, in eye space as GL stored them.
+    REQUIRE(m.lights.size() == 3);
+    const render::RenderState& st = scene.states[scene.batches.back().state];
+    auto node_of_light = [&](int light) -> const tinygltf::Node& {
+        for (const tinygltf::Node& n : m.nodes) {
+            auto it = n.extensions.find("KHR_lights_punctual");
+            if (it != n.extensions.end() && it->second.Get("light").GetNumberAsInt() == light) return n;
+        }
+        FAIL("no node for light " << light);
+        return m.nodes[0];
+    };
+    CHECK(m.lights[0].type == "directional");
+    // The light shines from its position towards the origin: -Z along -position.
+    CHECK(near(minus_z_of(node_of_light(0)), -glm::normalize(glm::vec3(st.lights[0].position_eye))));
+    CHECK(m.lights[1].type == "point");
+    const tinygltf::Node& bulb = node_of_light(1);
+    REQUIRE(bulb.translation.size() == 3);
+    CHECK(near(glm::vec3(bulb.translation[0], bulb.translation[1], bulb.translation[2]),
+               glm::vec3(st.lights[1].position_eye)));
+    CHECK(m.lights[1].intensity == Approx(0.9));
+    CHECK(m.lights[1].color[1] == Approx(0.6 / 0.9));
+    CHECK(m.lights[2].type == "spot");
+    CHECK(m.lights[2].spot.outerConeAngle == Approx(30.0 * M_PI / 180.0));
+    CHECK(m.lights[2].spot.innerConeAngle == 0.0);
+    CHECK(near(minus_z_of(node_of_light(2)), glm::normalize(st.lights[2].spot_direction_eye)));
+    CHECK(m.lights[1].extras.Get("glim_gl_light").Get("quadratic_attenuation").GetNumberAsDouble() == Approx(0.05));
+    bool noted = false;
+    for (const std::string& n : ex->notes) noted = noted || n.find("attenuation") != std::string::npos;
+    CHECK(noted);
+
+    // The teapot's material by the inverse rule, the exact one in extras.
+    const tinygltf::Material& teapot = m.materials[m.meshes[0].primitives[0].material];
+    CHECK(teapot.pbrMetallicRoughness.baseColorFactor == std::vector<double>{0.7f, 0.1f, 0.1f, 1.0f});
+    CHECK(teapot.pbrMetallicRoughness.roughnessFactor == Approx(std::pow(2.0 / 42.0, 0.25)));
+    CHECK(teapot.extras.Get("glim_gl_material").Get("shininess").GetNumberAsDouble() == 40.0);
+}
+
+TEST_CASE("export: orthographic camera with an off-centre box and a negative near plane") {
+    const std::string scene_path = models + "roundtrip_ortho.glim";
+    const render::Scene scene = run(scene_path, test::read_text(scene_path));
+    std::string error;
+    auto ex = gltf::export_gltf(scene, true, error);
+    REQUIRE(ex);
+    const tinygltf::Model m = parse_export(*ex);
+    REQUIRE(m.cameras.size() == 1);
+    // glOrtho(-2.5, 1.5, -2, 2, -3, 10): half sizes 2 and 2, centre (-0.5, 0),
+    // near -3 moved to 0 by putting the camera 3 units back.
+    const tinygltf::Camera& cam = m.cameras[0];
+    CHECK(cam.type == "orthographic");
+    CHECK(cam.orthographic.xmag == Approx(2.0));
+    CHECK(cam.orthographic.ymag == Approx(2.0));
+    CHECK(cam.orthographic.znear == Approx(0.0).margin(1e-5));
+    CHECK(cam.orthographic.zfar == Approx(13.0).epsilon(1e-5));
+    for (const tinygltf::Node& n : m.nodes)
+        if (n.camera == 0) {
+            REQUIRE(n.translation.size() == 3);
+            CHECK(n.translation[0] == Approx(-0.5));
+            CHECK(n.translation[1] == Approx(0.0).margin(1e-6));
+            CHECK(n.translation[2] == Approx(3.0).epsilon(1e-5));
+        }
+}
+
+TEST_CASE("export: a script that draws nothing gives a valid glTF without meshes") {
+    const render::Scene scene = run("empty.glim", "glClear(GL_COLOR_BUFFER_BIT);");
+    std::string error;
+    auto ex = gltf::export_gltf(scene, false, error);
+    REQUIRE(ex);
+    const tinygltf::Model m = parse_export(*ex);
+    CHECK(m.meshes.empty());
+    CHECK(m.buffers.empty());
+}
+
+// ------------------------------------------------------------------ builtins
+
+namespace {
+
+std::string run_errors(const std::string& path, const std::string& text) {
+    SourceFile file(path, text);
+    test::ScriptResult r;
+    test::run_script(file, r);
+    REQUIRE(r.parsed);
+    return format_diagnostics(r.sink, file);
+}
+
+}  // namespace
+
+TEST_CASE("glimDrawGLTF reports a bad file at the call, naming the file and the reason") {
+    const std::string script = models + "probe.glim";
+    const std::string d = run_errors(script, "glLoadIdentity();\n  glimDrawGLTF(\"no_such.gltf\");\n");
+    INFO(d);
+    CHECK(d.find("probe.glim:2:3") != std::string::npos);
+    // Relative to the script's directory.
+    CHECK(d.find("glimDrawGLTF: " + models + "no_such.gltf: the file does not exist") != std::string::npos);
+    const std::string bad = (scratch_dir() / "bad.gltf").string();
+    std::ofstream(bad) << "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [{\"primitives\": [{\"attributes\": "
+                          "{\"POSITION\": 3}}]}], \"nodes\": [{\"mesh\": 0}]}";
+    const std::string d2 = run_errors(script, "glimDrawGLTF(\"" + bad + "\");\n");
+    INFO(d2);
+    CHECK(d2.find("refers to accessor 3, but the file has 0") != std::string::npos);
+}
+
+TEST_CASE("glimVertexNormals and glimCreaseAngle validate like GL calls") {
+    const std::string script = models + "probe.glim";
+    CHECK(run_errors(script, "glimVertexNormals(GL_LIGHTING);\n").find("GL_INVALID_ENUM") != std::string::npos);
+    CHECK(run_errors(script, "glimCreaseAngle(200.0f);\n").find("GL_INVALID_VALUE") != std::string::npos);
+    CHECK(run_errors(script, "glBegin(GL_TRIANGLES);\nglimVertexNormals(GLIM_WEIGHT_AREA);\nglEnd();\n")
+              .find("GL_INVALID_OPERATION") != std::string::npos);
+    // Left on at the end of the script: the group ends there, normals computed.
+    SourceFile file(script, "glimVertexNormals(GLIM_WEIGHT_UNIFORM);\nglBegin(GL_TRIANGLES);\nglNormal3f(1, 0, 0);\n"
+                            "glVertex3f(0, 0, 0); glVertex3f(1, 0, 0); glVertex3f(0, 1, 0);\nglEnd();\n");
+    test::ScriptResult r;
+    test::run_script(file, r);
+    REQUIRE(r.status == interp::RunStatus::ok);
+    for (const glm::vec3& n : r.scene.vertices.normal_eye) CHECK(n == glm::vec3(0, 0, 1));
+}
