@@ -24,7 +24,7 @@ using namespace glim::gltf;
 
 namespace {
 
-const std::string models = std::string(GLIM_SOURCE_DIR) + "/tests/gltf/";
+const std::string models = std::string(GLIM_SOURCE_DIR) + "/examples/gltf/";
 
 std::filesystem::path scratch_dir() {
     auto dir = std::filesystem::path(GLIM_BINARY_DIR) / "gltf_load_test";

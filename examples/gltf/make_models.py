@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the small glTF test and example models of tests/gltf/ (run from anywhere).
+"""Writes the small glTF example models of examples/gltf/, which the tests also load (run from anywhere).
 
 cube.gltf         a unit cube, 24 vertices with flat normals, indexed (UNSIGNED_SHORT), one material
 cube_shared.glb   the same cube with 8 shared vertices and no normals (glim computes them), binary
@@ -20,7 +20,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 class Builder:
     def __init__(self):
         self.buf = bytearray()
-        self.doc = {"asset": {"version": "2.0", "generator": "glim tests/gltf/make_models.py"},
+        self.doc = {"asset": {"version": "2.0", "generator": "glim examples/gltf/make_models.py"},
                     "buffers": [], "bufferViews": [], "accessors": [], "meshes": [], "nodes": [],
                     "scenes": [{"nodes": []}], "scene": 0, "materials": []}
 
