@@ -526,6 +526,9 @@ const Stmt* Resolver::declarator(const ast::TypeSpec& spec, const ast::Declarato
     check_redefinition(d.name, d.name_range);
     const bool is_static = spec.is_static && !global;
     const bool in_global_memory = global || is_static;
+    if (t.is_pointer() && in_global_memory)
+        throw_error(d.name_range, "pointer variables must be local in glim",
+                    "a global or static pointer could outlive the array it points to");
     const std::uint64_t cells = t.cell_count();
     std::uint32_t slot;
     if (in_global_memory) {
@@ -1427,10 +1430,17 @@ void Resolver::check_printf(const BuiltinCall& call, const ast::Call& c, const s
         ++i;
         if (i < fmt.size() && fmt[i] == '%') continue;
         while (i < fmt.size() && std::strchr("-+ #0", fmt[i])) ++i;
-        while (i < fmt.size() && (std::isdigit(static_cast<unsigned char>(fmt[i])))) ++i;
+        auto number = [&]() {
+            std::size_t start = i;
+            while (i < fmt.size() && std::isdigit(static_cast<unsigned char>(fmt[i]))) ++i;
+            // C allows any width; glim caps it so one printf cannot allocate gigabytes.
+            if (i - start > 4 || (i > start && std::stoi(fmt.substr(start, i - start)) > 4096))
+                throw_error(fr, "printf widths and precisions above 4096 are not supported");
+        };
+        number();
         if (i < fmt.size() && fmt[i] == '.') {
             ++i;
-            while (i < fmt.size() && std::isdigit(static_cast<unsigned char>(fmt[i]))) ++i;
+            number();
         }
         if (i < fmt.size() && fmt[i] == '*') throw_error(fr, "'*' widths and precisions are not supported in printf formats");
         int longs = 0;
@@ -1493,7 +1503,8 @@ void Resolver::resolve_function(const ast::FunctionDef& def) {
         }
         scopes_.back()[p.name] = Symbol{false, false, f.params[i], frame++, &p.name};
     }
-    const Stmt* body = block(*def.body, true);
+    // The parameters and the body's outermost declarations share one scope (C99 6.2.1).
+    const Stmt* body = block(*def.body, false);
     scopes_.pop_back();
     f.body = body;
     f.frame_size = frame;
