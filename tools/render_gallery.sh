@@ -1,0 +1,29 @@
+#!/bin/sh
+# Renders the lecture gallery: every examples/lecture/*.glim to
+# docs/images/<name>.png, plus the teaching outputs the README shows
+# (lighting terms, shading comparison, wireframe overlay).
+#   tools/render_gallery.sh [path/to/glim]      (default: build/glim)
+set -eu
+here=$(cd "$(dirname "$0")/.." && pwd)
+glim=${1:-"$here/build/glim"}
+out="$here/docs/images"
+mkdir -p "$out"
+if [ ! -x "$glim" ]; then
+    echo "render_gallery.sh: no glim at $glim (build it first, or pass its path)" >&2
+    exit 2
+fi
+for scene in "$here"/examples/lecture/*.glim; do
+    name=$(basename "$scene" .glim)
+    "$glim" render "$scene" -o "$out/$name.png"
+    echo "$out/$name.png"
+done
+# Teaching outputs on the lecture's sphere (available when glim has them).
+if "$glim" --help | grep -q -- '--terms'; then
+    "$glim" render "$here/examples/lecture/lecture_sphere.glim" --size 256x256 \
+        -o "$out/terms.png" --terms ambient,diffuse,specular,emission
+    "$glim" render "$here/examples/lecture/flat_gouraud_phong.glim" --size 192x192 \
+        -o "$out/compare.png" --compare flat,smooth,phong
+    "$glim" render "$here/examples/lecture/flat_gouraud_phong.glim" \
+        -o "$out/wireframe.png" --wireframe
+    echo "$out/terms-*.png $out/compare.png $out/wireframe.png"
+fi
