@@ -102,6 +102,7 @@ void glim_ref_run_display(void)
     /* GLUT reshapes the window once before its first display. */
     if (frames_drawn == 0 && glim_ref_window.reshape) glim_ref_window.reshape(width, height);
     if (glim_ref_window.display) glim_ref_window.display();
+    glim_ref_end_normal_group(); /* the end of the script ends an open group */
     glFinish();
     ++frames_drawn;
 }

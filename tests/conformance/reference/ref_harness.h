@@ -29,6 +29,9 @@ int glim_ref_create_context(void);
  * (ref_hooks.c); called after each hooked call and at context creation. */
 void glim_ref_sync_program(void);
 
+/* Ends an open glimVertexNormals group: draws what it recorded (ref_normals.c). */
+void glim_ref_end_normal_group(void);
+
 /* Runs the display callback once (the frame glim renders). */
 void glim_ref_run_display(void);
 

@@ -39,6 +39,7 @@ void glim_ref_sync_program(void)
 
 void glim_ref_shade_model(GLenum mode)
 {
+    glim_ref_state_change("glShadeModel in a glimVertexNormals group");
     if (glim_ref_forced_shade_model) mode = glim_ref_forced_shade_model;
     if (mode == GLIM_REF_PHONG_WIN) {
         requested_shade_model = mode;
@@ -65,6 +66,7 @@ static void flush_current_color(void)
 
 void glim_ref_enable(GLenum cap)
 {
+    glim_ref_state_change("glEnable in a glimVertexNormals group");
     if (cap == GL_COLOR_MATERIAL) flush_current_color();
     glEnable(cap);
     glim_ref_sync_program();
@@ -72,6 +74,7 @@ void glim_ref_enable(GLenum cap)
 
 void glim_ref_disable(GLenum cap)
 {
+    glim_ref_state_change("glDisable in a glimVertexNormals group");
     glDisable(cap);
     glim_ref_sync_program();
 }
@@ -79,6 +82,7 @@ void glim_ref_disable(GLenum cap)
 /* Returns 1 if pname is glim's and was handled here. */
 static int glim_light_model(GLenum pname, GLint param)
 {
+    glim_ref_state_change("glLightModel in a glimVertexNormals group");
     if (pname != GLIM_SPECULAR_MODEL) return 0;
     if (param == GLIM_REFLECTION) reflection_specular = 1;
     else if (param == GLIM_HALFWAY) reflection_specular = 0;
@@ -117,6 +121,7 @@ void glim_ref_light_modelfv(GLenum pname, const GLfloat *params)
 
 void glim_ref_color_material(GLenum face, GLenum mode)
 {
+    glim_ref_state_change("glColorMaterial in a glimVertexNormals group");
     flush_current_color();
     glColorMaterial(face, mode);
     glim_ref_sync_program();
@@ -129,6 +134,7 @@ void glim_ref_color_material(GLenum face, GLenum mode)
 static void flush_material(void)
 {
     GLfloat value[4];
+    glim_ref_state_change("glMaterial in a glimVertexNormals group");
     if (!glim_ref_window.created) return;
     glGetMaterialfv(GL_FRONT, GL_DIFFUSE, value);
 }
@@ -159,17 +165,12 @@ void glim_ref_materialiv(GLenum face, GLenum pname, const GLint *params)
 
 void glim_ref_clear(GLbitfield mask)
 {
+    glim_ref_state_change("glClear in a glimVertexNormals group");
     if (mask & GL_COLOR_BUFFER_BIT) glGetFloatv(GL_COLOR_CLEAR_VALUE, glim_ref_background);
     glClear(mask);
 }
 
 /* ---- glim extensions ---- */
-
-void glimVertexNormals(GLenum weighting)
-{
-    (void)weighting;
-    glim_ref_unsupported("glimVertexNormals");
-}
 
 void glimDrawGLTF(const char *path)
 {

@@ -10,6 +10,9 @@
  *   - glClear: records the clear colour, which defines "background" pixels;
  *   - glut*: window management is done by the harness, GLUT geometry comes
  *     from freeglut itself;
+ *   - glBegin, glVertex (every form), glEnd: recorded inside glimVertexNormals groups
+ *     (ref_normals.c), where glLight*, GLU and GLUT geometry are reported
+ *     as unsupported;
  *   - glim* extensions: emulated or reported as unsupported.
  * Only the scene's translation unit sees these macros; the harness calls the
  * real GL entry points. */
@@ -69,10 +72,44 @@ void glim_ref_glut_main_loop(void);
 void glim_ref_glut_swap_buffers(void);
 void glim_ref_glut_post_redisplay(void);
 
+/* glimVertexNormals groups (ref_normals.c). */
+void glim_ref_begin(GLenum mode);
+void glim_ref_end(void);
+void glim_ref_vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+int glim_ref_normal_group_open(void);
+/* Reports `call` as unsupported if it changes state inside an open group. */
+void glim_ref_state_change(const char *call);
+
 /* glim extensions (documented in glim's README). */
 void glimVertexNormals(GLenum weighting);
+void glimCreaseAngle(GLfloat degrees);
 void glimDrawGLTF(const char *path);
 void glimGLTFMaterials(GLboolean on);
+
+
+/* Every glVertex form funnels into one recorder (doubles and integers
+ * become floats, as in Mesa). */
+static inline void glim_ref_vertex2fv(const GLfloat *v) { glim_ref_vertex4f(v[0], v[1], 0.0f, 1.0f); }
+static inline void glim_ref_vertex3fv(const GLfloat *v) { glim_ref_vertex4f(v[0], v[1], v[2], 1.0f); }
+static inline void glim_ref_vertex4fv(const GLfloat *v) { glim_ref_vertex4f(v[0], v[1], v[2], v[3]); }
+static inline void glim_ref_vertex2dv(const GLdouble *v) { glim_ref_vertex4f((GLfloat)v[0], (GLfloat)v[1], 0.0f, 1.0f); }
+static inline void glim_ref_vertex3dv(const GLdouble *v)
+{
+    glim_ref_vertex4f((GLfloat)v[0], (GLfloat)v[1], (GLfloat)v[2], 1.0f);
+}
+static inline void glim_ref_vertex4dv(const GLdouble *v)
+{
+    glim_ref_vertex4f((GLfloat)v[0], (GLfloat)v[1], (GLfloat)v[2], (GLfloat)v[3]);
+}
+static inline void glim_ref_vertex2iv(const GLint *v) { glim_ref_vertex4f((GLfloat)v[0], (GLfloat)v[1], 0.0f, 1.0f); }
+static inline void glim_ref_vertex3iv(const GLint *v)
+{
+    glim_ref_vertex4f((GLfloat)v[0], (GLfloat)v[1], (GLfloat)v[2], 1.0f);
+}
+
+/* GLU and GLUT draw through their own GL calls, which a normal group cannot
+ * record: inside one they are reported as unsupported. */
+#define GLIM_REF_GEOMETRY(call) (glim_ref_normal_group_open() ? glim_ref_state_change(#call " in a glimVertexNormals group") : (void)0, call)
 
 #ifndef GLIM_REF_NO_WRAP
 #define glShadeModel(mode) glim_ref_shade_model(mode)
@@ -88,6 +125,43 @@ void glimGLTFMaterials(GLboolean on);
 #define glMaterialfv(face, pname, params) glim_ref_materialfv(face, pname, params)
 #define glMaterialiv(face, pname, params) glim_ref_materialiv(face, pname, params)
 #define glClear(mask) glim_ref_clear(mask)
+#define glLightf(light, pname, param) (glim_ref_state_change("glLight in a glimVertexNormals group"), glLightf(light, pname, param))
+#define glLighti(light, pname, param) (glim_ref_state_change("glLight in a glimVertexNormals group"), glLighti(light, pname, param))
+#define glLightfv(light, pname, params) (glim_ref_state_change("glLight in a glimVertexNormals group"), glLightfv(light, pname, params))
+#define glLightiv(light, pname, params) (glim_ref_state_change("glLight in a glimVertexNormals group"), glLightiv(light, pname, params))
+
+#define glBegin(mode) glim_ref_begin(mode)
+#define glEnd() glim_ref_end()
+#define glVertex2f(x, y) glim_ref_vertex4f((GLfloat)(x), (GLfloat)(y), 0.0f, 1.0f)
+#define glVertex2d(x, y) glim_ref_vertex4f((GLfloat)(x), (GLfloat)(y), 0.0f, 1.0f)
+#define glVertex2i(x, y) glim_ref_vertex4f((GLfloat)(x), (GLfloat)(y), 0.0f, 1.0f)
+#define glVertex3f(x, y, z) glim_ref_vertex4f((GLfloat)(x), (GLfloat)(y), (GLfloat)(z), 1.0f)
+#define glVertex3d(x, y, z) glim_ref_vertex4f((GLfloat)(x), (GLfloat)(y), (GLfloat)(z), 1.0f)
+#define glVertex3i(x, y, z) glim_ref_vertex4f((GLfloat)(x), (GLfloat)(y), (GLfloat)(z), 1.0f)
+#define glVertex4f(x, y, z, w) glim_ref_vertex4f((GLfloat)(x), (GLfloat)(y), (GLfloat)(z), (GLfloat)(w))
+#define glVertex4d(x, y, z, w) glim_ref_vertex4f((GLfloat)(x), (GLfloat)(y), (GLfloat)(z), (GLfloat)(w))
+#define glVertex2fv(v) glim_ref_vertex2fv(v)
+#define glVertex3fv(v) glim_ref_vertex3fv(v)
+#define glVertex4fv(v) glim_ref_vertex4fv(v)
+#define glVertex2dv(v) glim_ref_vertex2dv(v)
+#define glVertex3dv(v) glim_ref_vertex3dv(v)
+#define glVertex4dv(v) glim_ref_vertex4dv(v)
+#define glVertex2iv(v) glim_ref_vertex2iv(v)
+#define glVertex3iv(v) glim_ref_vertex3iv(v)
+
+#define gluSphere(q, r, sl, st) GLIM_REF_GEOMETRY(gluSphere(q, r, sl, st))
+#define gluCylinder(q, b, t, h, sl, st) GLIM_REF_GEOMETRY(gluCylinder(q, b, t, h, sl, st))
+#define gluDisk(q, i, o, sl, l) GLIM_REF_GEOMETRY(gluDisk(q, i, o, sl, l))
+#define gluPartialDisk(q, i, o, sl, l, s, w) GLIM_REF_GEOMETRY(gluPartialDisk(q, i, o, sl, l, s, w))
+#define glutSolidSphere(r, sl, st) GLIM_REF_GEOMETRY(glutSolidSphere(r, sl, st))
+#define glutSolidCube(s) GLIM_REF_GEOMETRY(glutSolidCube(s))
+#define glutSolidCone(b, h, sl, st) GLIM_REF_GEOMETRY(glutSolidCone(b, h, sl, st))
+#define glutSolidTorus(i, o, s, r) GLIM_REF_GEOMETRY(glutSolidTorus(i, o, s, r))
+#define glutSolidTeapot(s) GLIM_REF_GEOMETRY(glutSolidTeapot(s))
+#define glutSolidTetrahedron() GLIM_REF_GEOMETRY(glutSolidTetrahedron())
+#define glutSolidOctahedron() GLIM_REF_GEOMETRY(glutSolidOctahedron())
+#define glutSolidDodecahedron() GLIM_REF_GEOMETRY(glutSolidDodecahedron())
+#define glutSolidIcosahedron() GLIM_REF_GEOMETRY(glutSolidIcosahedron())
 
 #define glutInit(argc, argv) glim_ref_glut_init(argc, argv)
 #define glutInitDisplayMode(mode) glim_ref_glut_init_display_mode(mode)
