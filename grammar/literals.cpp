@@ -86,7 +86,6 @@ ast::Expression parse_integer(std::string_view text, SourceRange range) {
     }
     std::uint64_t value = 0;
     bool overflow = false;
-    std::size_t digits_begin = i;
     while (i < n) {
         int d = digit_value(text[i]);
         if (base != 16 && d >= 10) break;
@@ -99,7 +98,6 @@ ast::Expression parse_integer(std::string_view text, SourceRange range) {
         value = value * base + static_cast<unsigned>(d);
         ++i;
     }
-    (void)digits_begin;
     if (overflow) fail(range, "integer constant is too large");
     std::string_view suffix = text.substr(i);
     bool has_u = false;

@@ -67,10 +67,6 @@ const x3::rule<punct_class<10>> close_paren = "')'";
 const x3::rule<punct_class<11>> close_bracket = "']'";
 const x3::rule<punct_class<12>> close_brace = "'}'";
 const x3::rule<punct_class<13>> while_after_do = "'while' after do body";
-const x3::rule<punct_class<14>> statement_expected = "statement";
-const x3::rule<punct_class<15>> expression_expected = "expression";
-const x3::rule<punct_class<16>> initializer_expected = "initializer";
-const x3::rule<punct_class<17>> declarator_expected = "variable name";
 
 namespace actions {
 
@@ -139,10 +135,6 @@ const auto close_paren_def = x3::lit(')');
 const auto close_bracket_def = x3::lit(']');
 const auto close_brace_def = x3::lit('}');
 const auto while_after_do_def = keyword("while");
-const auto statement_expected_def = x3::eps;  // never used as a parser, only named
-const auto expression_expected_def = x3::eps;
-const auto initializer_expected_def = x3::eps;
-const auto declarator_expected_def = x3::eps;
 
 const auto kw_if = keyword("if");
 const auto kw_else = keyword("else");
@@ -205,8 +197,7 @@ BOOST_SPIRIT_DEFINE(declarator, array_size, initializer, init_list, expr_stmt, i
                     do_stmt, break_stmt, continue_stmt, return_stmt, empty_stmt, unsupported, misplaced_directive,
                     stray_else, semi_after_expression, semi_after_declaration, semi_after_return, semi_after_break,
                     semi_after_continue, semi_after_do, semi_in_for, open_after_if, open_after_while,
-                    open_after_for, close_paren, close_bracket, close_brace, while_after_do, statement_expected,
-                    expression_expected, initializer_expected, declarator_expected)
+                    open_after_for, close_paren, close_bracket, close_brace, while_after_do)
 
 }  // namespace stmt_rules
 
