@@ -7,6 +7,7 @@
 #include "grammar/config.hpp"
 #include "grammar/lexer.hpp"
 #include "grammar/program.hpp"
+#include "grammar/type_words.hpp"
 
 namespace glim {
 
@@ -22,12 +23,45 @@ struct PendingError {
     std::uint32_t at = 0;
 };
 
+std::string_view spelling(const grammar::Token& token, std::string_view text) {
+    return text.substr(token.range.begin, token.range.end - token.range.begin);
+}
+
+// `vec3 v;` parses as the expression `vec3` followed by a stray word. When a statement is a
+// single unknown word followed by another word, the first one was meant as a type (clang:
+// "unknown type name").
+const grammar::Token* unknown_type_name(std::uint32_t where, const TokenTable& tokens, std::string_view text) {
+    const grammar::Token* next = tokens.at_or_after(where);
+    if (next == nullptr || next->kind != grammar::TokenKind::word || next == tokens.tokens.data()) return nullptr;
+    const grammar::Token* word = next - 1;
+    if (word->kind != grammar::TokenKind::word || grammar::is_reserved_word(spelling(*word, text))) return nullptr;
+    if (word != tokens.tokens.data()) {
+        const grammar::Token* before = word - 1;
+        std::string_view b = spelling(*before, text);
+        bool starts_statement = before->kind == grammar::TokenKind::directive ||
+                                (before->kind == grammar::TokenKind::punct &&
+                                 (b == ";" || b == "{" || b == "}" || b == ")" || b == "("));
+        if (!starts_statement) return nullptr;
+    }
+    return word;
+}
+
 // "expected X": for a missing ';' the caret goes just after the previous token, as clang does;
 // otherwise it underlines the token where X was expected (or marks the end of the input).
 PendingError expectation_error(std::uint32_t where, const std::string& which, const TokenTable& tokens,
                                std::string_view text) {
     PendingError pending;
     std::string message = "expected " + which;
+    if (which.starts_with("';' after expression") || which.starts_with("';' in 'for'")) {
+        if (const grammar::Token* word = unknown_type_name(where, tokens, text)) {
+            pending.diagnostics.push_back(
+                {Severity::error, word->range, "unknown type name '" + std::string(spelling(*word, text)) + "'",
+                 "glim knows the C arithmetic types and the GL typedefs (GLfloat, GLint, ...); typedef and "
+                 "struct are not supported"});
+            pending.at = word->range.begin;
+            return pending;
+        }
+    }
     if (which.starts_with("';'")) {
         std::uint32_t at = tokens.end_before(where);
         if (at == 0) at = where;
