@@ -47,7 +47,7 @@ Value printf_builtin(Machine& m, const Value* args, const BuiltinCall& call) {
         const char conv = fmt[i];
         const std::size_t a = next++;
         if (conv == 's') {
-            append(out, spec.c_str(), call.texts[a]->c_str());
+            append(out, spec.c_str(), reinterpret_cast<const std::string*>(args[a].ul)->c_str());
         } else if (std::strchr("fFeEgG", conv)) {
             append(out, spec.c_str(), args[a].d);
         } else {

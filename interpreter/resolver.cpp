@@ -796,11 +796,13 @@ RExpr Resolver::expr(const ast::Expression& e) {
         }
         RExpr operator()(const ast::CharLiteral& x) { return r.constant(make_int(x.value), ScalarKind::i32, x.range); }
         RExpr operator()(const ast::StringLiteral& x) {
-            RExpr e;
+            // The value is the literal's address; the AST outlives the run.
+            Value v{};
+            v.ul = reinterpret_cast<std::uintptr_t>(&x.value);
+            RExpr e = r.constant(v, ScalarKind::u64, x.range);
             e.cat = Cat::string;
             e.type = Type::opaque(Type::Shape::string);
             e.text = &x.value;
-            e.range = x.range;
             return e;
         }
         RExpr operator()(const ast::Identifier& x) { return r.identifier(x); }
@@ -1198,6 +1200,14 @@ RExpr Resolver::conditional(const ast::Conditional& c) {
         out.node = out.constant ? fold(n) : n;
         return out;
     }
+    if (a.cat == Cat::string && b.cat == Cat::string) {
+        n->then_expr = a.node;
+        n->else_expr = b.node;
+        out.node = n;
+        out.cat = Cat::string;
+        out.type = a.type;
+        return out;
+    }
     if (a.type.is_void() && b.type.is_void()) {
         n->then_expr = a.node;
         n->else_expr = b.node;
@@ -1366,6 +1376,7 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
             }
             case 's':
                 if (a.cat != Cat::string) mismatch();
+                if (!a.text) throw_error(a.range, std::string(b.name) + " needs a string literal here");
                 n->texts.resize(c.args.size(), nullptr);
                 n->texts[i] = a.text;
                 node = make<Constant>(a.range);
@@ -1394,10 +1405,11 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
             }
             case '.': {
                 if (a.cat == Cat::string) {
+                    // A string (a literal or a choice between literals): evaluates to its address.
                     n->texts.resize(c.args.size(), nullptr);
                     n->texts[i] = a.text;
-                    node = make<Constant>(a.range);
-                    kind = ScalarKind::i8;
+                    node = a.node;
+                    kind = ScalarKind::i8;  // no promoted argument has kind char: it marks strings
                     break;
                 }
                 if (!a.type.is_scalar())
@@ -1455,7 +1467,7 @@ void Resolver::check_printf(const BuiltinCall& call, const ast::Call& c, const s
                         "glim's printf knows %d %i %u %x %X %o %c %f %e %g %s and %%");
         if (next >= args.size()) throw_error(c.range, std::string("more '%' conversions than data arguments"));
         const ScalarKind k = call.arg_kinds[next];
-        const bool is_text = call.texts.size() > next && call.texts[next];
+        const bool is_text = k == ScalarKind::i8;
         const SourceRange ar = args[next].range;
         ++next;
         if (conv == 's') {
