@@ -380,3 +380,169 @@ TEST_CASE("hostile input: nesting limits and no crash", "[grammar][robustness]")
         }
     }
 }
+
+namespace {
+
+// Dumps every node with the exact source text of its range (and of its operator), so that a
+// caret under any node is known to be in the right place.
+class RangeDumper {
+public:
+    explicit RangeDumper(const std::string& text) : text_(text) {}
+
+    std::string program(const ast::Program& p) {
+        for (const auto& item : p.items) ast::visit([&](const auto& node) { top(node); }, item);
+        return out_;
+    }
+
+private:
+    void line(const std::string& what, SourceRange r) {
+        out_ += std::string(static_cast<std::size_t>(depth_ * 2), ' ') + what + " \"" +
+                text_.substr(r.begin, r.end - r.begin) + "\"\n";
+    }
+    struct Nest {
+        int& d;
+        explicit Nest(int& depth) : d(depth) { ++d; }
+        ~Nest() { --d; }
+    };
+
+    void top(const ast::FunctionDef& f) {
+        line("FunctionDef", f.range);
+        Nest n(depth_);
+        line("TypeSpec", f.return_type.range);
+        line("Identifier", f.name.range);
+        for (const auto& p : f.params) {
+            line("Param", p.range);
+            Nest m(depth_);
+            line("name", p.name_range);
+            for (const auto& d : p.array_sizes) if (d) expr(*d);
+        }
+        if (f.body) stmt(ast::Statement(*f.body));
+    }
+    void top(const ast::Declaration& d) { decl(d); }
+    void top(const ast::Statement& s) { stmt(s); }
+    void top(const ast::Include& i) { line("Include", i.range); }
+    void top(const ast::Define& d) {
+        line("Define", d.range);
+        Nest n(depth_);
+        line("Identifier", d.name.range);
+        if (d.value) expr(*d.value);
+    }
+    void top(const ast::Pragma& p) { line("Pragma", p.range); }
+
+    void decl(const ast::Declaration& d) {
+        line("Declaration", d.range);
+        Nest n(depth_);
+        line("TypeSpec", d.type.range);
+        for (const auto& v : d.declarators) {
+            line("Declarator", v.range);
+            Nest m(depth_);
+            line("name", v.name_range);
+            for (const auto& size : v.array_sizes) if (size) expr(*size);
+            if (v.init) init(*v.init);
+        }
+    }
+    void init(const ast::Initializer& i) {
+        if (const auto* e = ast::get_if<ast::Expression>(i)) return expr(*e);
+        const auto& list = *ast::get_if<ast::InitList>(i);
+        line("InitList", list.range);
+        Nest n(depth_);
+        for (const auto& item : list.items) init(item);
+    }
+    void stmt(const ast::Statement& s) {
+        ast::visit([&](const auto& node) { statement(node); }, s);
+    }
+    void statement(const ast::ExprStmt& s) { line("ExprStmt", s.range); Nest n(depth_); expr(s.expr); }
+    void statement(const ast::Declaration& d) { decl(d); }
+    void statement(const ast::Block& b) { line("Block", b.range); Nest n(depth_); for (const auto& s : b.statements) stmt(s); }
+    void statement(const ast::If& s) {
+        line("If", s.range);
+        Nest n(depth_);
+        expr(s.cond);
+        stmt(s.then_branch);
+        if (s.else_branch) stmt(*s.else_branch);
+    }
+    void statement(const ast::For& s) {
+        line("For", s.range);
+        Nest n(depth_);
+        if (s.init_decl) decl(*s.init_decl);
+        if (s.init_expr) expr(*s.init_expr);
+        if (s.cond) expr(*s.cond);
+        if (s.step) expr(*s.step);
+        stmt(s.body);
+    }
+    void statement(const ast::While& s) { line("While", s.range); Nest n(depth_); expr(s.cond); stmt(s.body); }
+    void statement(const ast::DoWhile& s) { line("DoWhile", s.range); Nest n(depth_); stmt(s.body); expr(s.cond); }
+    void statement(const ast::Break& s) { line("Break", s.range); }
+    void statement(const ast::Continue& s) { line("Continue", s.range); }
+    void statement(const ast::Return& s) { line("Return", s.range); Nest n(depth_); if (s.value) expr(*s.value); }
+    void statement(const ast::Empty& s) { line("Empty", s.range); }
+
+    void expr(const ast::Expression& e) {
+        ast::visit([&](const auto& node) { expression(node); }, e);
+    }
+    void expression(const ast::IntLiteral& n) { line("IntLiteral", n.range); }
+    void expression(const ast::FloatLiteral& n) { line("FloatLiteral", n.range); }
+    void expression(const ast::CharLiteral& n) { line("CharLiteral", n.range); }
+    void expression(const ast::StringLiteral& n) { line("StringLiteral", n.range); }
+    void expression(const ast::Identifier& n) { line("Identifier", n.range); }
+    void expression(const ast::Unary& n) {
+        line("Unary", n.range);
+        Nest d(depth_);
+        line("op", n.op_range);
+        expr(n.operand);
+    }
+    void expression(const ast::Cast& n) { line("Cast", n.range); Nest d(depth_); line("TypeName", n.type.range); expr(n.operand); }
+    void expression(const ast::Binary& n) {
+        line("Binary", n.range);
+        Nest d(depth_);
+        line("op", n.op_range);
+        expr(n.lhs);
+        expr(n.rhs);
+    }
+    void expression(const ast::Conditional& n) {
+        line("Conditional", n.range);
+        Nest d(depth_);
+        expr(n.cond);
+        expr(n.then_expr);
+        expr(n.else_expr);
+    }
+    void expression(const ast::Assign& n) {
+        line("Assign", n.range);
+        Nest d(depth_);
+        line("op", n.op_range);
+        expr(n.lhs);
+        expr(n.rhs);
+    }
+    void expression(const ast::Call& n) {
+        line("Call", n.range);
+        Nest d(depth_);
+        line("Identifier", n.callee.range);
+        for (const auto& a : n.args) expr(a);
+    }
+    void expression(const ast::Index& n) { line("Index", n.range); Nest d(depth_); expr(n.base); expr(n.index); }
+    void expression(const ast::SizeOf& n) {
+        line("SizeOf", n.range);
+        Nest d(depth_);
+        if (n.type) line("TypeName", n.type->range);
+        if (n.operand) expr(*n.operand);
+    }
+
+    const std::string& text_;
+    std::string out_;
+    int depth_ = 0;
+};
+
+}  // namespace
+
+TEST_CASE("golden: the source range of every node kind", "[grammar][range][golden]") {
+    fs::path input = fs::path(GLIM_SOURCE_DIR) / "tests" / "grammar" / "ranges" / "all_nodes.glim";
+    fs::path golden = fs::path(input).replace_extension(".expect");
+    std::string text = read_file(input);
+    DiagnosticSink sink;
+    SourceFile file("all_nodes.glim", text);
+    auto program = parse_program(file, sink);
+    REQUIRE(program);
+    std::string dumped = RangeDumper(text).program(*program);
+    if (std::getenv("GLIM_UPDATE_GOLDENS") != nullptr) std::ofstream(golden, std::ios::binary) << dumped;
+    CHECK(dumped == read_file(golden));
+}
