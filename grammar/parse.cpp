@@ -2,6 +2,7 @@
 // failures turned into diagnostics.
 #include "grammar/parse.hpp"
 
+#include <algorithm>
 #include <new>
 
 #include "grammar/config.hpp"
@@ -46,12 +47,38 @@ const grammar::Token* unknown_type_name(std::uint32_t where, const TokenTable& t
     return word;
 }
 
+// The preprocessor line containing offset, if any (a #define value is parsed inside one).
+const grammar::Token* directive_containing(std::uint32_t offset, const TokenTable& tokens) {
+    auto it = std::upper_bound(tokens.tokens.begin(), tokens.tokens.end(), offset,
+                               [](std::uint32_t off, const grammar::Token& t) { return off < t.range.begin; });
+    if (it == tokens.tokens.begin()) return nullptr;
+    const grammar::Token& t = *std::prev(it);
+    return t.kind == grammar::TokenKind::directive && offset > t.range.begin && offset <= t.range.end ? &t : nullptr;
+}
+
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
+
 // "expected X": for a missing ';' the caret goes just after the previous token, as clang does;
 // otherwise it underlines the token where X was expected (or marks the end of the input).
 PendingError expectation_error(std::uint32_t where, const std::string& which, const TokenTable& tokens,
                                std::string_view text) {
     PendingError pending;
     std::string message = "expected " + which;
+    if (const grammar::Token* line = directive_containing(where, tokens)) {
+        // Inside a #define value: the lexer's tokens do not go inside the line, so point at the
+        // character, or just after the last one at the end of the line.
+        std::uint32_t p = where;
+        while (p < line->range.end && is_blank(text[p])) ++p;
+        if (p >= line->range.end) {
+            std::uint32_t q = line->range.end;
+            while (q > line->range.begin && is_blank(text[q - 1])) --q;
+            pending.diagnostics.push_back({Severity::error, {q, q}, message + " at end of the #define line", ""});
+        } else {
+            pending.diagnostics.push_back({Severity::error, {p, p + 1}, std::move(message), ""});
+        }
+        pending.at = p;
+        return pending;
+    }
     if (which.starts_with("';' after expression") || which.starts_with("';' in 'for'")) {
         if (const grammar::Token* word = unknown_type_name(where, tokens, text)) {
             pending.diagnostics.push_back(
