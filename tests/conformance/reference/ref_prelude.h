@@ -79,6 +79,8 @@ void glim_ref_vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
 int glim_ref_normal_group_open(void);
 /* Reports `call` as unsupported if it changes state inside an open group. */
 void glim_ref_state_change(const char *call);
+/* Names something the reference cannot reproduce (the run exits with 77). */
+void glim_ref_unsupported(const char *what);
 
 /* glim extensions (documented in glim's README). */
 void glimVertexNormals(GLenum weighting);
@@ -109,7 +111,8 @@ static inline void glim_ref_vertex3iv(const GLint *v)
 
 /* GLU and GLUT draw through their own GL calls, which a normal group cannot
  * record: inside one they are reported as unsupported. */
-#define GLIM_REF_GEOMETRY(call) (glim_ref_normal_group_open() ? glim_ref_state_change(#call " in a glimVertexNormals group") : (void)0, call)
+#define GLIM_REF_GEOMETRY(call) \
+    (glim_ref_normal_group_open() ? glim_ref_unsupported(#call " in a glimVertexNormals group") : (void)0, call)
 
 #ifndef GLIM_REF_NO_WRAP
 #define glShadeModel(mode) glim_ref_shade_model(mode)
