@@ -3,7 +3,8 @@
 //
 // Every expression and statement node carries `range`, the bytes of the source it came from,
 // so later phases can put a caret under a call, an operand or an operator. Operator nodes also
-// carry `op_range`. Recursive alternatives are wrapped in x3::forward_ast; use ast::visit()
+// carry `op_range`. A parenthesized expression is its inner node (the range excludes the
+// parentheses); a statement's range includes its ';'. Recursive alternatives are wrapped in x3::forward_ast; use ast::visit()
 // below, which unwraps them, instead of boost::apply_visitor directly.
 //
 // Name resolution: Identifier, Call, Declarator and Param have a `slot` field that the parser

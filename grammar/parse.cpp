@@ -109,6 +109,15 @@ PendingError expectation_error(std::uint32_t where, const std::string& which, co
     } else {
         std::string hint;
         if (token->kind == grammar::TokenKind::directive) hint = "a preprocessor line cannot appear inside a declaration, statement or expression";
+        if (which == "variable name" && spelling(*token, text) == "(" && token != tokens.tokens.data() &&
+            grammar::is_type_word(spelling(*(token - 1), text))) {
+            hint = "C has no function-style casts: write (" + std::string(spelling(*(token - 1), text)) + ")x";
+        }
+        const grammar::Token* after = token + 1 < tokens.tokens.data() + tokens.tokens.size() ? token + 1 : nullptr;
+        if (which == "expression" && token->kind == grammar::TokenKind::word &&
+            grammar::is_type_word(spelling(*token, text)) && after != nullptr && spelling(*after, text) == "(") {
+            hint = "C has no function-style casts: write (" + std::string(spelling(*token, text)) + ")x";
+        }
         pending.diagnostics.push_back({Severity::error, token->range, std::move(message), std::move(hint)});
         pending.at = token->range.begin;
     }
