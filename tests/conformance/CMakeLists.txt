@@ -9,6 +9,8 @@
 #   ctest  conformance_reference.<name>   Mesa only, when it does not
 #   ctest  conformance_phong.<name>   glim --shading phong vs the GLSL Phong
 #          reference (scenes that do not use GL_PHONG_WIN themselves)
+#   ctest  conformance_mesa_deviation.<name>   for "reference glsl" scenes:
+#          the self-check must fail (the Mesa bug is still there)
 #   ctest  conformance_selfcheck.<name>   the harness's GLSL lighting vs Mesa's
 #          fixed function (scenes without GL_PHONG_WIN / GLIM_REFLECTION)
 # Images go to ${CMAKE_CURRENT_BINARY_DIR}/images/<name>.{mesa,glim,diff}.png.
@@ -118,6 +120,17 @@ function(glim_conformance_scene file name)
               --reference $<TARGET_FILE:${target}> --out ${GLIM_CONF_IMAGES} --glim $<TARGET_FILE:glim>
               --shading phong)
     set_tests_properties(conformance_phong.${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS conformance_phong)
+  endif()
+
+  # For scenes marked "reference glsl", the self-check is expected to fail:
+  # it shows the Mesa deviation is still there (and that the comparison
+  # catches a lighting difference of a few units). If Mesa is fixed, this
+  # test fails and the marker can go.
+  if(reference_glsl)
+    add_test(NAME conformance_mesa_deviation.${name}
+      COMMAND glim_conformance_compare --name ${name} --scene ${file} --size ${size}
+              --reference $<TARGET_FILE:${target}> --out ${GLIM_CONF_IMAGES} --self-check)
+    set_tests_properties(conformance_mesa_deviation.${name} PROPERTIES WILL_FAIL TRUE LABELS conformance_selfcheck)
   endif()
 
   # The harness's GLSL lighting against Mesa's fixed function, on scenes
