@@ -468,10 +468,12 @@ GlStatus GlContext::vertex(float x, float y, float z, float w) {
             if (k >= 2) emit_triangle(f, cur - 1, cur);
             break;
         case GL_QUADS:
-            // Quad (v0 v1 v2 v3) -> (v0 v1 v3) (v1 v2 v3), both ending in the provoking v3.
+            // Quad (v0 v1 v2 v3) -> (v0 v1 v2) (v0 v2 v3), the diagonal llvmpipe
+            // interpolates along; both are provoked by v3 (Scene::provoking).
             if (k % 4 == 3) {
-                emit_triangle(cur - 3, cur - 2, cur);
-                emit_triangle(cur - 2, cur - 1, cur);
+                emit_triangle(cur - 3, cur - 2, cur - 1);
+                scene_.provoking.back() = cur;
+                emit_triangle(cur - 3, cur - 1, cur);
             }
             break;
         case GL_QUAD_STRIP:
@@ -494,6 +496,7 @@ void GlContext::emit_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c)
     scene_.indices.push_back(a);
     scene_.indices.push_back(b);
     scene_.indices.push_back(c);
+    scene_.provoking.push_back(c);
     scene_.batches[batch_index_].index_count += 3;
 }
 
@@ -542,8 +545,34 @@ GlStatus GlContext::begin(GLenum mode) {
 
 GlStatus GlContext::end() {
     if (primitive_mode_ == no_primitive) return fail(GlError::invalid_operation, "glEnd without glBegin");
+    if (primitive_mode_ == GL_QUADS) resplit_clipped_quads();
     primitive_mode_ = no_primitive;
     return gl_ok;
+}
+
+// llvmpipe splits quads along v0-v2 when it can rasterize the draw directly,
+// but when any vertex of the glBegin/glEnd lies outside the near or far plane
+// the whole draw goes through Mesa's clipping pipeline, which splits along
+// v1-v3: (v0 v1 v3) (v1 v2 v3). Match that (renderer engineer, for the
+// conformance scenes prim_smooth, lighting_mix and clip_near).
+void GlContext::resplit_clipped_quads() {
+    const std::uint32_t quads = primitive_count_ / 4;
+    if (quads == 0) return;
+    const glm::mat4& clip_from_eye = state_.clip_from_eye;
+    bool clipped = false;
+    for (std::uint32_t v = primitive_first_; v < primitive_first_ + quads * 4 && !clipped; ++v) {
+        const glm::vec4 c = clip_from_eye * scene_.vertices.position_eye[v];
+        clipped = !(c.z >= -c.w && c.z <= c.w);
+    }
+    if (!clipped) return;
+    std::uint32_t* tri = scene_.indices.data() + scene_.indices.size() - 6 * static_cast<std::size_t>(quads);
+    for (std::uint32_t q = 0; q < quads; ++q, tri += 6) {
+        const std::uint32_t v0 = tri[0], v1 = tri[1], v2 = tri[2], v3 = tri[5];
+        tri[0] = v0; tri[1] = v1; tri[2] = v3;
+        tri[3] = v1; tri[4] = v2; tri[5] = v3;
+    }
+    for (std::size_t t = scene_.provoking.size() - 2 * static_cast<std::size_t>(quads); t < scene_.provoking.size(); ++t)
+        scene_.provoking[t] = scene_.indices[3 * t + 2];
 }
 
 // ---------------------------------------------------------------- matrices

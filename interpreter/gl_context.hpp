@@ -155,6 +155,7 @@ class GlContext {
     void state_changed() { state_dirty_ = true; }
     std::uint32_t current_state_index();
     void emit_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
+    void resplit_clipped_quads();
     void apply_color_material();
     const glm::mat3& normal_from_object();
 

@@ -239,10 +239,17 @@ TEST_CASE("primitive assembly puts the provoking vertex last and keeps the windi
         draw(f.gl, GL_TRIANGLE_FAN, 5);
         CHECK(triangles(f.scene) == std::vector<Tri>{{0, 1, 2}, {0, 2, 3}, {0, 3, 4}});
     }
-    SECTION("quads split along v1-v3 and keep v3 last") {
+    SECTION("quads split as llvmpipe does: v0-v2, or v1-v3 when the draw needs clipping; v3 provokes") {
         Fixture f;
         draw(f.gl, GL_QUADS, 8);
-        CHECK(triangles(f.scene) == std::vector<Tri>{{0, 1, 3}, {1, 2, 3}, {4, 5, 7}, {5, 6, 7}});
+        CHECK(triangles(f.scene) == std::vector<Tri>{{0, 1, 2}, {0, 2, 3}, {4, 5, 6}, {4, 6, 7}});
+        CHECK(f.scene.provoking == std::vector<std::uint32_t>{3, 3, 7, 7});
+        Fixture g;  // one vertex beyond the near plane (clip z < -w): Mesa's clipping path
+        REQUIRE(g.gl.begin(GL_QUADS));
+        for (int i = 0; i < 4; ++i) REQUIRE(g.gl.vertex(float(i), float(i * i % 7), i == 2 ? -5.0f : 0.0f, 1));
+        REQUIRE(g.gl.end());
+        CHECK(triangles(g.scene) == std::vector<Tri>{{0, 1, 3}, {1, 2, 3}});
+        CHECK(g.scene.provoking == std::vector<std::uint32_t>{3, 3});
     }
     SECTION("quad strip") {
         Fixture f;
