@@ -13,7 +13,8 @@
 #          the self-check must fail (the Mesa bug is still there)
 #   ctest  conformance_selfcheck.<name>   the harness's GLSL lighting vs Mesa's
 #          fixed function (scenes without GL_PHONG_WIN / GLIM_REFLECTION)
-# Images go to ${CMAKE_CURRENT_BINARY_DIR}/images/<name>.{mesa,glim,diff}.png.
+# Images go to ${CMAKE_CURRENT_BINARY_DIR}/images/<name>.{mesa,glim,diff}.png
+# (<name>.phong.* and <name>.selfcheck.{mesa,glsl,diff}.png for the variants).
 
 # Cached (internal) so glim_mesa_reference works from any directory.
 set(GLIM_REF_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/reference CACHE INTERNAL "")
@@ -128,7 +129,7 @@ function(glim_conformance_scene file name)
   # test fails and the marker can go.
   if(reference_glsl)
     add_test(NAME conformance_mesa_deviation.${name}
-      COMMAND glim_conformance_compare --name ${name} --scene ${file} --size ${size}
+      COMMAND glim_conformance_compare --name ${name}.selfcheck --scene ${file} --size ${size}
               --reference $<TARGET_FILE:${target}> --out ${GLIM_CONF_IMAGES} --self-check)
     set_tests_properties(conformance_mesa_deviation.${name} PROPERTIES WILL_FAIL TRUE LABELS conformance_selfcheck)
   endif()
@@ -137,7 +138,7 @@ function(glim_conformance_scene file name)
   # where fixed function is the reference (not Phong, not glim's R.V).
   if(NOT text MATCHES "GL_PHONG_WIN|GLIM_REFLECTION" AND NOT reference_glsl)
     add_test(NAME conformance_selfcheck.${name}
-      COMMAND glim_conformance_compare --name ${name} --scene ${file} --size ${size}
+      COMMAND glim_conformance_compare --name ${name}.selfcheck --scene ${file} --size ${size}
               --reference $<TARGET_FILE:${target}> --out ${GLIM_CONF_IMAGES} --self-check)
     set_tests_properties(conformance_selfcheck.${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS conformance_selfcheck)
   endif()
