@@ -62,6 +62,7 @@ GlStatus GlContext::end_normal_group() {
     std::vector<bool> assigned(vertex_count, false);
     for (std::size_t c = 0; c < local.size(); ++c) {
         const std::uint32_t v = local[c];
+        if (v >= vertex_count) continue;  // cannot happen: groups never start inside glBegin
         if (!assigned[v]) {
             va.normal_eye[v0 + v] = corner[c];
             assigned[v] = true;

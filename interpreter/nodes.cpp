@@ -298,6 +298,19 @@ Ptr AddressOfElement::region(Machine& m) const {
     return {b.addr + static_cast<std::uint32_t>(i), b.len - static_cast<std::uint32_t>(i)};
 }
 
+Ptr PointerOffset::region(Machine& m) const {
+    Ptr b = base->region(m);
+    std::int64_t k = offset->eval(m).l;
+    if (subtract) k = k == INT64_MIN ? INT64_MAX : -k;
+    const std::uint64_t rows = b.len / stride;
+    if (k < 0 || static_cast<std::uint64_t>(k) > rows)
+        throw_error(range, "pointer offset " + std::to_string(k) + " is outside the " + std::to_string(rows) +
+                               (rows == 1 ? " element" : " elements") + " the pointer reaches",
+                    k < 0 ? "glim pointers cannot move before the start of the array they were taken from" : "");
+    const std::uint32_t cells = static_cast<std::uint32_t>(k) * stride;
+    return {b.addr + cells, b.len - cells};
+}
+
 Value CompoundAssign::eval(Machine& m) const {
     std::uint32_t a = target->address(m);
     Value rhs = value->eval(m);  // may call functions and move memory: read the target after

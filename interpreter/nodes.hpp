@@ -166,6 +166,16 @@ struct AddressOfElement final : Region {
     Ptr region(Machine& m) const override;
 };
 
+/// p + k, p - k: a pointer k elements (or rows) further into the same array. Only
+/// forward of the array's start: a pointer never points outside its object.
+struct PointerOffset final : Region {
+    const Region* base = nullptr;
+    const Expr* offset = nullptr;  // i64
+    std::uint32_t stride = 1;
+    bool subtract = false;
+    Ptr region(Machine& m) const override;
+};
+
 [[noreturn]] void index_out_of_bounds(SourceRange where, std::int64_t index, std::uint64_t count);
 
 // ---------------------------------------------------------------------------------------------

@@ -1086,10 +1086,30 @@ RExpr Resolver::cast(const ast::Cast& c) {
 
 RExpr Resolver::arith(ArithOp op, const RExpr& l, const RExpr& r, SourceRange where, SourceRange op_range,
                       const char* spelling) {
+    // Pointer arithmetic: array/pointer +- integer, integer + array/pointer.
+    auto is_int = [](const RExpr& e) { return e.type.is_scalar() && is_integer(e.type.elem); };
+    const bool ptr_left = l.type.is_indexable() && is_int(r) && (op == ArithOp::add || op == ArithOp::sub);
+    const bool ptr_right = r.type.is_indexable() && is_int(l) && op == ArithOp::add;
+    if (ptr_left || ptr_right) {
+        const RExpr& p = ptr_left ? l : r;
+        const RExpr& k = ptr_left ? r : l;
+        const std::uint32_t row = p.type.is_array() ? (p.type.rank == 2 ? p.type.dims[1] : 0) : p.type.row;
+        auto* n = make<PointerOffset>(where);
+        n->base = as_region(p);
+        n->offset = convert(k, ScalarKind::i64);
+        n->stride = row ? row : 1;
+        n->subtract = op == ArithOp::sub;
+        RExpr out;
+        out.node = n;
+        out.cat = Cat::region;
+        out.type = Type::pointer(p.type.elem, row, p.type.is_const);
+        out.range = where;
+        return out;
+    }
     if (!l.type.is_scalar() || !r.type.is_scalar()) {
         std::string hint;
-        if ((l.type.is_indexable() || r.type.is_indexable()) && (op == ArithOp::add || op == ArithOp::sub))
-            hint = "pointer arithmetic is not supported; index the array instead";
+        if (l.type.is_indexable() && r.type.is_indexable() && op == ArithOp::sub)
+            hint = "glim does not subtract pointers; keep the index instead";
         throw_error(op_range, "invalid operands to binary expression ('" + type_name(l.type) + "' and '" +
                                   type_name(r.type) + "')",
                     hint);

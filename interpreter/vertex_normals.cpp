@@ -105,9 +105,8 @@ glm::vec3 normalized_or(const glm::dvec3& sum, const glm::dvec3& fallback) {
 
 std::vector<std::uint32_t> weld_positions(std::span<const glm::vec3> positions, float tolerance) {
     std::vector<std::uint32_t> group(positions.size(), none);
-    std::vector<std::uint32_t> rep_of_group;  // the position that founded each group
-    std::vector<std::uint32_t> next_rep;      // chains the founders sharing a cell
-    next_rep.assign(positions.size(), none);
+    std::uint32_t group_count = 0;
+    std::vector<std::uint32_t> next_rep(positions.size(), none);  // chains the founders sharing a cell
     std::unordered_map<CellKey, std::uint32_t, CellHash> cells;  // cell -> first founder in it
     std::unordered_map<CellKey, std::uint32_t, CellHash> exact_cells;  // bit pattern -> its founder
     cells.reserve(positions.size());
@@ -125,12 +124,8 @@ std::vector<std::uint32_t> weld_positions(std::span<const glm::vec3> positions, 
         return std::fabs(p.x) < lim && std::fabs(p.y) < lim && std::fabs(p.z) < lim;
     };
 
-    auto found = [&](std::uint32_t i, std::uint32_t rep) {
-        group[i] = group[rep];
-    };
     auto new_group = [&](std::uint32_t i, const CellKey& key) {
-        group[i] = static_cast<std::uint32_t>(rep_of_group.size());
-        rep_of_group.push_back(i);
+        group[i] = group_count++;
         auto [it, inserted] = cells.try_emplace(key, i);
         if (!inserted) {
             next_rep[i] = it->second;
@@ -141,18 +136,12 @@ std::vector<std::uint32_t> weld_positions(std::span<const glm::vec3> positions, 
     for (std::uint32_t i = 0; i < positions.size(); ++i) {
         const glm::vec3& p = positions[i];
         if (!finite(p)) {
-            group[i] = static_cast<std::uint32_t>(rep_of_group.size());
-            rep_of_group.push_back(i);
+            group[i] = group_count++;
             continue;
         }
         if (exact || !cell_ok(p)) {
             auto [it, inserted] = exact_cells.try_emplace(exact_key(p), i);
-            if (inserted) {
-                group[i] = static_cast<std::uint32_t>(rep_of_group.size());
-                rep_of_group.push_back(i);
-            } else {
-                found(i, it->second);
-            }
+            group[i] = inserted ? group_count++ : group[it->second];
             continue;
         }
         // A founder within `tol` lies in this cell or one of its 26 neighbours.
@@ -171,7 +160,7 @@ std::vector<std::uint32_t> weld_positions(std::span<const glm::vec3> positions, 
                         }
                     }
                 }
-        if (match != none) found(i, match);
+        if (match != none) group[i] = group[match];
         else new_group(i, c);
     }
     return group;
