@@ -253,17 +253,18 @@ std::vector<std::uint32_t> unroll(int mode, const std::vector<std::uint32_t>& or
 // ------------------------------------------------------------------ meshes
 
 Primitive convert_primitive(const tinygltf::Model& m, const tinygltf::Primitive& p, const std::string& where,
-                            std::size_t& vertex_budget) {
+                            std::size_t& vertex_budget, const LoadLimits& limits) {
+    const std::size_t max_count = limits.max_vertices;
     Primitive out;
     auto pos = p.attributes.find("POSITION");
     if (pos == p.attributes.end()) invalid(where + " has no POSITION attribute");
     const ElementView pv = checked_view(m, pos->second, (where + " POSITION").c_str(), TINYGLTF_TYPE_VEC3,
-                                        {TINYGLTF_COMPONENT_TYPE_FLOAT}, vertex_budget);
+                                        {TINYGLTF_COMPONENT_TYPE_FLOAT}, max_count);
     out.positions = read_vec3(pv, where + " POSITION");
 
     if (auto nor = p.attributes.find("NORMAL"); nor != p.attributes.end()) {
         const ElementView nv = checked_view(m, nor->second, (where + " NORMAL").c_str(), TINYGLTF_TYPE_VEC3,
-                                            {TINYGLTF_COMPONENT_TYPE_FLOAT}, vertex_budget);
+                                            {TINYGLTF_COMPONENT_TYPE_FLOAT}, max_count);
         if (nv.count != pv.count)
             invalid(where + " has " + std::to_string(nv.count) + " normals for " + std::to_string(pv.count) +
                     " positions");
@@ -275,14 +276,16 @@ Primitive convert_primitive(const tinygltf::Model& m, const tinygltf::Primitive&
         const ElementView iv = checked_view(m, p.indices, (where + " indices").c_str(), TINYGLTF_TYPE_SCALAR,
                                             {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
                                              TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
-                                            vertex_budget);
+                                            max_count);
         order = read_indices(iv, out.positions.size(), where + " indices");
     } else {
         order.resize(out.positions.size());
         for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
     }
     const std::size_t used = std::max(order.size(), out.positions.size());
-    vertex_budget -= std::min(vertex_budget, used);
+    if (used > vertex_budget)
+        invalid("the meshes have more than glim's limit of " + std::to_string(limits.max_vertices) + " vertices");
+    vertex_budget -= used;
     out.triangles = unroll(p.mode, order);
 
     if (p.material >= 0 && static_cast<std::size_t>(p.material) >= m.materials.size())
@@ -306,11 +309,9 @@ void convert_meshes(const tinygltf::Model& m, Model& out, const LoadLimits& limi
                 continue;
             }
             if (mode > TINYGLTF_MODE_TRIANGLE_FAN) invalid(where + " has the unknown mode " + std::to_string(p.mode));
-            if (budget == 0)
-                invalid("the meshes have more than glim's limit of " + std::to_string(limits.max_vertices) + " vertices");
             tinygltf::Primitive copy = p;
             copy.mode = mode;
-            mesh.primitives.push_back(convert_primitive(m, copy, where, budget));
+            mesh.primitives.push_back(convert_primitive(m, copy, where, budget, limits));
         }
         out.meshes.push_back(std::move(mesh));
     }
@@ -470,11 +471,18 @@ void convert_scene(const tinygltf::Model& m, Model& out, const LoadLimits& limit
     for (int r : roots) w.visit(r, glm::mat4(1.0f), 0);
 }
 
-/// The first line of tinygltf's message, trimmed.
+/// The first line of tinygltf's message, trimmed, said in glim's words where
+/// tinygltf's are cryptic.
 std::string first_line(const std::string& s) {
     std::string line = s.substr(0, s.find('\n'));
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
-    return line.empty() ? "not a valid glTF file" : line;
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '.')) line.pop_back();
+    if (line.empty()) return "not a valid glTF file";
+    if (line.rfind("[json.exception", 0) == 0) {
+        const std::size_t close = line.find("] ");
+        return "invalid JSON: " + (close == std::string::npos ? line : line.substr(close + 2));
+    }
+    if (line.rfind("Invalid glTF binary", 0) == 0) return "not a valid .glb (a truncated or corrupt binary glTF)";
+    return line;
 }
 
 }  // namespace

@@ -72,4 +72,7 @@ if(TARGET glim_conformance_images)
   find_package(TinyGLTF CONFIG REQUIRED)
   glim_add_test(gltf_roundtrip_test SOURCES gltf_roundtrip_test.cpp
     LIBS glim_interp glim_render glim_gltf glim_conformance_images TinyGLTF::TinyGLTF)
+  if(TARGET glim)
+    add_dependencies(gltf_roundtrip_test glim)  # it also runs `glim export`
+  endif()
 endif()

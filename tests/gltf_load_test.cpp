@@ -272,7 +272,7 @@ TEST_CASE("bad files: missing, empty, truncated, not JSON") {
     CHECK(contains(error, "is a directory"));
 
     CHECK_ERROR("empty.gltf", "", "the file is empty");
-    CHECK_FAILS("not_json.gltf", "{ this is not json");
+    CHECK_ERROR("not_json.gltf", "{ this is not json", "invalid JSON: parse error at line 1, column 4");
     CHECK_FAILS("array.gltf", "[1, 2, 3]");
     CHECK_FAILS("no_asset.gltf", R"({"meshes": []})");
 
@@ -285,6 +285,7 @@ TEST_CASE("bad files: missing, empty, truncated, not JSON") {
     std::size_t failures = 0;
     for (std::size_t n = 0; n < glb.size(); ++n) failures += !load_error("cut.glb", glb.substr(0, n)).empty();
     CHECK(failures == glb.size());
+    CHECK_ERROR("cut.glb", glb.substr(0, 200), "not a valid .glb (a truncated or corrupt binary glTF)");
 }
 
 TEST_CASE("bad files: accessor types, component types and counts") {
@@ -467,4 +468,30 @@ TEST_CASE("draw_model: instances under the modelview, computed normals, state re
     // Inside glBegin: GL_INVALID_OPERATION and nothing drawn.
     REQUIRE(gl.begin(gl::GL_TRIANGLES));
     CHECK(draw_model(gl, cube, false).error == GlError::invalid_operation);
+}
+
+TEST_CASE("bad files: glim's limits on size, vertices, instances and depth") {
+    const std::string path = models + "hierarchy.gltf";
+    std::string error;
+    LoadLimits small_file;
+    small_file.max_file_bytes = 100;
+    CHECK_FALSE(load_gltf(path, error, small_file));
+    CHECK(contains(error, "more than glim's limit of 100"));
+    LoadLimits few_vertices;
+    few_vertices.max_vertices = 60;  // the three meshes use 36 indices each
+    CHECK_FALSE(load_gltf(path, error, few_vertices));
+    CHECK(contains(error, "the meshes have more than glim's limit of 60 vertices"));
+    LoadLimits few_instances;
+    few_instances.max_instances = 3;
+    CHECK_FALSE(load_gltf(path, error, few_instances));
+    CHECK(contains(error, "places more than glim's limit of 3 meshes"));
+    LoadLimits shallow;
+    shallow.max_node_depth = 1;
+    CHECK_FALSE(load_gltf(path, error, shallow));
+    CHECK(contains(error, "deeper than glim's limit of 1"));
+    LoadLimits enough;
+    enough.max_vertices = 108;
+    enough.max_instances = 4;
+    enough.max_node_depth = 2;
+    CHECK(load_gltf(path, error, enough));
 }

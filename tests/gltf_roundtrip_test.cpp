@@ -6,6 +6,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <sys/wait.h>
 #include <filesystem>
 #include <fstream>
 
@@ -297,4 +300,40 @@ TEST_CASE("glimVertexNormals and glimCreaseAngle validate like GL calls") {
     test::run_script(file, r);
     REQUIRE(r.status == interp::RunStatus::ok);
     for (const glm::vec3& n : r.scene.vertices.normal_eye) CHECK(n == glm::vec3(0, 0, 1));
+}
+
+TEST_CASE("examples/gltf/lit_model.glim draws its three models") {
+    const std::string path = std::string(GLIM_SOURCE_DIR) + "/examples/gltf/lit_model.glim";
+    const render::Scene scene = run(path, test::read_text(path));
+    // hierarchy: 4 cubes; icosphere: 320; cube_shared: 12 triangles.
+    CHECK(scene.triangle_count() == 4 * 12 + 320 + 12);
+    const conformance::Image img = image_of(scene);
+    const conformance::Rgba8 bg = background_of(scene);
+    std::size_t drawn = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) drawn += std::memcmp(img.pixel(x, y), bg.data(), 4) != 0;
+    CHECK(drawn > 20000);
+}
+
+TEST_CASE("glim export on the command line") {
+    const std::filesystem::path glim = std::filesystem::path(GLIM_BINARY_DIR) / "glim";
+    if (!std::filesystem::exists(glim)) {
+        WARN("no glim binary in " << GLIM_BINARY_DIR << ": skipped");
+        return;
+    }
+    const std::string scene = std::string(GLIM_SOURCE_DIR) + "/tests/gltf/roundtrip_lit.glim";
+    const std::string out = (scratch_dir() / "cli_export.glb").string();
+    std::filesystem::remove(out);
+    const std::string cmd = "'" + glim.string() + "' export '" + scene + "' -o '" + out + "' 2>/dev/null";
+    CHECK(std::system(cmd.c_str()) == 0);
+    gltf::ExportResult read_back;
+    const std::string bytes = test::read_text(out);
+    read_back.bytes.assign(bytes.begin(), bytes.end());
+    const tinygltf::Model m = parse_export(read_back);
+    CHECK(m.meshes.size() == 3);
+    CHECK(m.lights.size() == 3);
+    // A usage error (exit status 2) for an output that is neither .gltf nor .glb.
+    const std::string bad = "'" + glim.string() + "' export '" + scene + "' -o x.obj 2>/dev/null";
+    const int status = std::system(bad.c_str());
+    CHECK(WEXITSTATUS(status) == 2);
 }
