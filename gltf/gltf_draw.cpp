@@ -1,5 +1,7 @@
 #include "gltf/gltf_draw.hpp"
 
+#include <glm/matrix.hpp>
+
 #include "gltf/gltf_materials.hpp"
 #include "interpreter/gl_constants.hpp"
 #include "interpreter/vertex_normals.hpp"
@@ -51,11 +53,16 @@ GlStatus set_material(GlContext& gl, const render::Material& m) {
     return gl.material(GL_FRONT_AND_BACK, GL_SHININESS, &m.shininess, 1);
 }
 
-GlStatus draw_primitive(GlContext& gl, const Primitive& p, const std::vector<glm::vec3>& corner_normals) {
+/// `mirrored`: the instance's transform has a negative determinant, so by glTF's
+/// rule its triangles wind clockwise and the normals computed from their
+/// winding point inwards; they are turned around. (The winding itself needs no
+/// change: the mirror makes it counter-clockwise on screen again.)
+GlStatus draw_primitive(GlContext& gl, const Primitive& p, const std::vector<glm::vec3>& corner_normals, bool mirrored) {
     if (GlStatus s = gl.begin(GL_TRIANGLES); !s) return s;
+    const float computed_sign = mirrored ? -1.0f : 1.0f;
     for (std::size_t c = 0; c < p.triangles.size(); ++c) {
         const std::uint32_t v = p.triangles[c];
-        const glm::vec3& n = p.normals.empty() ? corner_normals[c] : p.normals[v];
+        const glm::vec3 n = p.normals.empty() ? computed_sign * corner_normals[c] : p.normals[v];
         const glm::vec3& x = p.positions[v];
         if (GlStatus s = gl.normal(n.x, n.y, n.z); !s) return s;
         if (GlStatus s = gl.vertex(x.x, x.y, x.z, 1.0f); !s) {
@@ -81,13 +88,14 @@ GlStatus draw_instances(GlContext& gl, const Model& model, bool materials, const
     for (const Instance& inst : model.instances) {
         if (GlStatus s = gl.push_matrix(); !s) return s;
         GlStatus status = gl.mult_matrix(inst.scene_from_mesh);
+        const bool mirrored = glm::determinant(glm::mat3(inst.scene_from_mesh)) < 0;
         const Mesh& mesh = model.meshes[inst.mesh];
         for (std::size_t k = 0; status && k < mesh.primitives.size(); ++k) {
             const Primitive& p = mesh.primitives[k];
             if (materials)
                 status = p.material >= 0 ? set_material(gl, gl_material_from_gltf(model.materials[p.material]))
                                          : saved.restore_material(gl);
-            if (status) status = draw_primitive(gl, p, computed[inst.mesh][k]);
+            if (status) status = draw_primitive(gl, p, computed[inst.mesh][k], mirrored);
         }
         GlStatus popped = gl.pop_matrix();
         if (!status) return status;

@@ -495,3 +495,25 @@ TEST_CASE("bad files: glim's limits on size, vertices, instances and depth") {
     enough.max_node_depth = 2;
     CHECK(load_gltf(path, error, enough));
 }
+
+TEST_CASE("draw_model: a mirrored instance keeps computed normals outward") {
+    using namespace glim::interp;
+    render::Scene scene;
+    GlContext gl(scene);
+    Model cube = load_ok(models + "cube_shared.glb");
+    // glTF: under a negative determinant the file's triangles wind clockwise. Make
+    // such a file from the cube by reversing every triangle, placed by a mirror.
+    for (std::size_t t = 0; t < 12; ++t)
+        std::swap(cube.meshes[0].primitives[0].triangles[3 * t + 1], cube.meshes[0].primitives[0].triangles[3 * t + 2]);
+    cube.instances[0].scene_from_mesh = glm::scale(glm::mat4(1), {-1, 1, 1});
+    REQUIRE(gl.set_crease_angle(45));
+    REQUIRE(draw_model(gl, cube, false));
+    REQUIRE(scene.triangle_count() == 12);
+    for (std::size_t t = 0; t < 12; ++t) {
+        auto p = [&](int k) { return glm::vec3(scene.vertices.position_eye[scene.indices[3 * t + k]]); };
+        const glm::vec3 centre = (p(0) + p(1) + p(2)) / 3.0f;
+        // Counter-clockwise on screen again, and the normal points out of the cube.
+        CHECK(glm::dot(glm::cross(p(1) - p(0), p(2) - p(0)), centre) > 0);
+        CHECK(glm::dot(scene.vertices.normal_eye[scene.indices[3 * t]], centre) > 0);
+    }
+}
