@@ -54,6 +54,11 @@ void Machine::glu_failed(std::string message, SourceRange where) {
     throw_error(where, std::move(message));
 }
 
+void Machine::native_stack_exhausted(SourceRange where) {
+    throw_error(where, "recursion too deep for the interpreter's stack (" + std::to_string(depth) + " nested calls)",
+                "unbounded recursion? each call here nests deeply inside an expression");
+}
+
 void Machine::step_budget_exhausted(SourceRange where) {
     throw_error(where, "step budget of " + std::to_string(max_steps) + " steps exhausted",
                 "an endless loop? raise the budget with --max-steps");

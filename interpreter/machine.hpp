@@ -106,6 +106,15 @@ class Machine {
     bool in_main_loop = false;
     SourceRange last_begin;  // the latest glBegin call, cited if the script never closes it
 
+    /// The native stack: deep recursion through deeply nested expressions must stop
+    /// with an error before it exhausts the thread's stack.
+    const char* stack_base = nullptr;
+    std::size_t stack_budget = 4u << 20;
+    void check_native_stack(SourceRange where) {
+        char probe;
+        if (stack_base && static_cast<std::size_t>(stack_base - &probe) > stack_budget) native_stack_exhausted(where);
+    }
+
     /// Counts one step (a statement or loop iteration) against the budget.
     void tick(SourceRange where) {
         if (++steps > max_steps) step_budget_exhausted(where);
@@ -126,6 +135,7 @@ class Machine {
 
   private:
     [[noreturn]] void step_budget_exhausted(SourceRange where);
+    [[noreturn]] void native_stack_exhausted(SourceRange where);
 };
 
 }  // namespace glim::interp

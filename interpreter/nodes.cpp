@@ -323,6 +323,7 @@ Value CompoundAssign::eval(Machine& m) const {
 }
 
 Value call_function(Machine& m, const Function& f, const Value* args, std::size_t count, SourceRange where) {
+    m.check_native_stack(where);
     if (m.depth >= m.max_depth)
         throw_error(where, "call depth limit of " + std::to_string(m.max_depth) + " exceeded in call to '" + f.name + "'",
                     "unbounded recursion? the limit is RunOptions::max_call_depth");
@@ -349,6 +350,7 @@ Value call_function(Machine& m, const Function& f, const Value* args, std::size_
 
 Value UserCall::eval(Machine& m) const {
     const Function& f = *function;
+    m.check_native_stack(range);
     if (m.depth >= m.max_depth)
         throw_error(range, "call depth limit of " + std::to_string(m.max_depth) + " exceeded in call to '" + f.name + "'",
                     "unbounded recursion? the limit is RunOptions::max_call_depth");

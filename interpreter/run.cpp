@@ -52,6 +52,8 @@ RunStatus run_program(const ast::Program& program, const SourceFile& file, GlCon
                 break;
             }
     }
+    char stack_marker;
+    m.stack_base = &stack_marker;
     bool stopped = false;
     try {
         run_entry(m, rp);
