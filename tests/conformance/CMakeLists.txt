@@ -11,6 +11,7 @@
 #          reference (scenes that do not use GL_PHONG_WIN themselves)
 #   ctest  conformance_mesa_deviation.<name>   for "reference glsl" scenes:
 #          the self-check must fail (the Mesa bug is still there)
+#   ctest  conformance_flat.<name>    the same with --shading flat
 #   ctest  conformance_selfcheck.<name>   the harness's GLSL lighting vs Mesa's
 #          fixed function (scenes without GL_PHONG_WIN / GLIM_REFLECTION)
 # Images go to ${CMAKE_CURRENT_BINARY_DIR}/images/<name>.{mesa,glim,diff}.png
@@ -121,6 +122,15 @@ function(glim_conformance_scene file name)
               --reference $<TARGET_FILE:${target}> --out ${GLIM_CONF_IMAGES} --glim $<TARGET_FILE:glim>
               --shading phong)
     set_tests_properties(conformance_phong.${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS conformance_phong)
+  endif()
+
+  # And with --shading flat: every scene's lighting at the provoking vertex.
+  if(TARGET glim)
+    add_test(NAME conformance_flat.${name}
+      COMMAND glim_conformance_compare --name ${name}.flat --scene ${file} --size ${size}
+              --reference $<TARGET_FILE:${target}> --out ${GLIM_CONF_IMAGES} --glim $<TARGET_FILE:glim>
+              --shading flat ${reference_glsl})
+    set_tests_properties(conformance_flat.${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS conformance_flat)
   endif()
 
   # For scenes marked "reference glsl", the self-check is expected to fail:
