@@ -16,7 +16,6 @@ typedef struct GlimRefWindow {
     int created;                           /* the OSMesa context exists and is current */
     void (*display)(void);                 /* glutDisplayFunc */
     void (*reshape)(int, int);             /* glutReshapeFunc */
-    int main_loop_entered;
 } GlimRefWindow;
 
 extern GlimRefWindow glim_ref_window;

@@ -222,7 +222,6 @@ void glim_ref_glut_keyboard_func(void (*callback)(unsigned char, int, int)) { (v
  * image and exits, as closing the window would. */
 void glim_ref_glut_main_loop(void)
 {
-    glim_ref_window.main_loop_entered = 1;
     glim_ref_run_display();
     exit(glim_ref_finish());
 }
