@@ -26,6 +26,14 @@ void append(std::string& out, const char* spec, auto value) {
     out.append(big.data(), static_cast<std::size_t>(n));
 }
 
+void emit(Machine& m, const BuiltinCall& call, const std::string& text) {
+    m.output_bytes += text.size();
+    if (m.output_bytes > m.options.max_output_bytes)
+        throw_error(call.range, "output limit of " + std::to_string(m.options.max_output_bytes) + " bytes exceeded",
+                    "the limit is RunOptions::max_output_bytes");
+    if (m.options.output) m.options.output->write(text.data(), static_cast<std::streamsize>(text.size()));
+}
+
 Value printf_builtin(Machine& m, const Value* args, const BuiltinCall& call) {
     const std::string& fmt = *call.texts[0];
     std::string out;
@@ -59,12 +67,12 @@ Value printf_builtin(Machine& m, const Value* args, const BuiltinCall& call) {
             }
         }
     }
-    if (m.options.output) m.options.output->write(out.data(), static_cast<std::streamsize>(out.size()));
+    emit(m, call, out);
     return make_int(static_cast<std::int32_t>(out.size()));
 }
 
 Value puts_builtin(Machine& m, const Value*, const BuiltinCall& call) {
-    if (m.options.output) *m.options.output << *call.texts[0] << '\n';
+    emit(m, call, *call.texts[0] + "\n");
     return make_int(static_cast<std::int32_t>(call.texts[0]->size() + 1));
 }
 

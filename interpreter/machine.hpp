@@ -119,6 +119,13 @@ class Machine {
     void tick(SourceRange where) {
         if (++steps > max_steps) step_budget_exhausted(where);
     }
+    /// Counts work proportional to `cells` (clearing or filling an array, a call's
+    /// frame) against the step budget, one step per 16 cells.
+    void charge(std::uint64_t cells, SourceRange where) {
+        steps += cells >> 4;
+        if (steps > max_steps) step_budget_exhausted(where);
+    }
+    std::uint64_t output_bytes = 0;
     /// Makes sure cells [0, top) exist; may move `mem`.
     void reserve_cells(std::uint64_t top, SourceRange where);
 

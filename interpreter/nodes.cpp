@@ -329,6 +329,7 @@ Value call_function(Machine& m, const Function& f, const Value* args, std::size_
                     "unbounded recursion? the limit is RunOptions::max_call_depth");
     const std::uint32_t base = m.sp;
     const std::uint64_t top = static_cast<std::uint64_t>(base) + f.frame_size;
+    m.charge(f.frame_size, where);
     m.reserve_cells(top, where);
     for (std::size_t i = 0; i < count; ++i) m.mem[base + i] = {args[i], true};
     for (std::uint32_t i = static_cast<std::uint32_t>(count); i < f.frame_size; ++i) m.mem[base + i].init = false;
@@ -357,6 +358,7 @@ Value UserCall::eval(Machine& m) const {
     // The frame is claimed before the arguments run, so calls inside them build above it.
     const std::uint32_t base = m.sp;
     const std::uint64_t top = static_cast<std::uint64_t>(base) + f.frame_size;
+    m.charge(f.frame_size, range);
     m.reserve_cells(top, range);
     m.sp = static_cast<std::uint32_t>(top);
     const std::size_t n = args.size();
@@ -411,6 +413,7 @@ Flow Loop::exec(Machine& m) const {
 }
 
 Flow InitObject::exec(Machine& m) const {
+    m.charge(len, range);
     const std::uint32_t b = local ? m.fp + base : base;
     for (std::uint32_t i = 0; i < len; ++i) m.mem[b + i] = {zero, true};
     for (std::size_t i = 0; i < values.size(); ++i) {

@@ -386,6 +386,7 @@ struct Return final : Stmt {
 struct ClearLocal final : Stmt {
     std::uint32_t slot = 0, len = 0;
     Flow exec(Machine& m) const override {
+        m.charge(len, range);
         for (std::uint32_t i = 0; i < len; ++i) m.mem[m.fp + slot + i].init = false;
         return Flow::normal;
     }

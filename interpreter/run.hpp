@@ -21,7 +21,8 @@ struct RunOptions {
     /// Where printf writes; null discards the output.
     std::ostream* output = nullptr;
     GlErrorMode gl_errors = GlErrorMode::error;
-    /// Statements plus loop iterations a run may execute.
+    /// Statements plus loop iterations a run may execute (clearing, filling or
+    /// allocating 16 cells of memory counts as one more).
     std::uint64_t max_steps = 200'000'000;
     /// Nested user-function calls; each frame costs at most one native frame of the
     /// evaluator per nesting level of the script's expressions, far below the native stack.
@@ -30,6 +31,8 @@ struct RunOptions {
     std::uint64_t max_array_elements = 16'000'000;
     /// Scalar cells of all globals and frames together (16 bytes each).
     std::uint64_t max_memory_cells = 32'000'000;
+    /// Bytes printf and puts may write in one run.
+    std::uint64_t max_output_bytes = 64u << 20;
     /// glutInitWindowSize is ignored when the caller fixes the size (`--size`).
     bool ignore_window_size = false;
 };
