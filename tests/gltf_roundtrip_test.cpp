@@ -18,6 +18,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "gltf/gltf_export.hpp"
+#include "interpreter/vertex_normals.hpp"
 #include "renderer/framebuffer.hpp"
 #include "renderer/render.hpp"
 #include "tests/conformance/compare/image_compare.hpp"
@@ -336,4 +337,44 @@ TEST_CASE("glim export on the command line") {
     const std::string bad = "'" + glim.string() + "' export '" + scene + "' -o x.obj 2>/dev/null";
     const int status = std::system(bad.c_str());
     CHECK(WEXITSTATUS(status) == 2);
+}
+
+TEST_CASE("vertex normals agree with examples/lecture/vertex_normals.glim's own C implementation") {
+    // That example computes the three weightings in plain C (uniform, area,
+    // angle; one viewport each) and passes them to glNormal: an independent
+    // reference for compute_corner_normals on the same eye-space triangles.
+    const std::string path = std::string(GLIM_SOURCE_DIR) + "/examples/lecture/vertex_normals.glim";
+    if (!std::filesystem::exists(path)) {
+        WARN("no " << path << ": skipped");
+        return;
+    }
+    const render::Scene scene = run(path, test::read_text(path));
+    REQUIRE(scene.batches.size() == 3);
+    const interp::NormalWeight weights[3] = {interp::NormalWeight::uniform, interp::NormalWeight::area,
+                                             interp::NormalWeight::angle};
+    float apex_x[3] = {};
+    for (int mode = 0; mode < 3; ++mode) {
+        const render::DrawBatch& b = scene.batches[mode];
+        std::vector<glm::vec3> positions;
+        std::vector<std::uint32_t> triangles;
+        for (std::uint32_t i = b.first_index; i < b.first_index + b.index_count; ++i) {
+            positions.push_back(glm::vec3(scene.vertices.position_eye[scene.indices[i]]));
+            triangles.push_back(static_cast<std::uint32_t>(triangles.size()));
+        }
+        interp::VertexNormalOptions options;
+        options.weight = weights[mode];
+        const std::vector<glm::vec3> ours = interp::compute_corner_normals(positions, triangles, options);
+        for (std::size_t c = 0; c < triangles.size(); ++c) {
+            const glm::vec3 theirs = scene.vertices.normal_eye[scene.indices[b.first_index + c]];
+            INFO("mode " << mode << " corner " << c);
+            CHECK(glm::length(ours[c] - theirs) < 2e-6f);
+        }
+        // The apex (corner 0 of every triangle): its x, the same in eye and object
+        // space under this gluLookAt, as a double-precision script computes it.
+        apex_x[mode] = ours[0].x;
+    }
+    // Eye space differs from object space by the gluLookAt rotation, whose x axis is object x.
+    CHECK(apex_x[0] == Approx(0.3685).margin(1e-4));
+    CHECK(apex_x[1] == Approx(0.0).margin(1e-5));
+    CHECK(apex_x[2] == Approx(-0.1998).margin(1e-4));
 }
