@@ -6,6 +6,11 @@ add_library(glim_render STATIC
   render.cpp
   stages.cpp
   thread_pool.cpp
+  # Teaching tools (glim explain, --terms, --wireframe, --compare): built on
+  # the pipeline's public headers, with the same floating-point flags.
+  explain.cpp
+  wireframe.cpp
+  compose.cpp
 )
 target_include_directories(glim_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(glim_render PUBLIC glim_deps Threads::Threads)

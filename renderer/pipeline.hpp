@@ -86,4 +86,11 @@ struct BatchPlan {
 /// Chooses the vertex stage and draw function instantiations for a plan.
 void select_stages(BatchPlan& plan);
 
+/// Prepares the plan of one batch exactly as render() does (scissor, clip
+/// planes, viewport transform, culling, lighting context, stages); false when
+/// the batch draws nothing. Public so that teaching tools (renderer/explain,
+/// renderer/wireframe) rebuild the very plan that drew a pixel.
+struct RenderOptions;
+bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions& options, BatchPlan& plan);
+
 }  // namespace glim::render

@@ -19,6 +19,8 @@ namespace {
 /// edge functions (|X| < 2^23 in 8-bit sub-pixel units).
 constexpr float guard_band_pixels = 4096.0f;
 
+}  // namespace
+
 bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions& options, BatchPlan& plan) {
     if (batch.state >= scene.states.size()) return false;
     if (batch.first_index > scene.indices.size() || batch.index_count > scene.indices.size() - batch.first_index)
@@ -93,15 +95,21 @@ bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions&
     return true;
 }
 
-void clear(Framebuffer& fb, const ClearOp& op) {
-    if (op.color) {
-        const RGBA8 c{unorm8_from_float(op.clear_color.r), unorm8_from_float(op.clear_color.g),
-                      unorm8_from_float(op.clear_color.b), unorm8_from_float(op.clear_color.a)};
-        std::fill(fb.color.begin(), fb.color.end(), c);
-    }
-    if (op.depth) {
-        const float d = op.clear_depth > 0.0f ? std::min(op.clear_depth, 1.0f) : 0.0f;
-        std::fill(fb.depth.begin(), fb.depth.end(), d);
+namespace {
+
+/// glClear on the rows `bands` owns (the whole framebuffer: glClear ignores
+/// the viewport). Each worker clears the rows it rasterizes.
+void clear_rows(Framebuffer& fb, const ClearOp& op, const BandSet& bands) {
+    const RGBA8 c{unorm8_from_float(op.clear_color.r), unorm8_from_float(op.clear_color.g),
+                  unorm8_from_float(op.clear_color.b), unorm8_from_float(op.clear_color.a)};
+    const float d = op.clear_depth > 0.0f ? std::min(op.clear_depth, 1.0f) : 0.0f;
+    for (int row = bands.next_owned_row(0); row < fb.height; row = bands.next_owned_row(row)) {
+        const int end = std::min(fb.height, bands.run_end(row));
+        const std::size_t first = static_cast<std::size_t>(row) * fb.width;
+        const std::size_t last = static_cast<std::size_t>(end) * fb.width;
+        if (op.color) std::fill(fb.color.begin() + first, fb.color.begin() + last, c);
+        if (op.depth) std::fill(fb.depth.begin() + first, fb.depth.begin() + last, d);
+        row = end;
     }
 }
 
@@ -259,7 +267,7 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
             } else {
                 resolve();
             }
-            clear(fb, op);
+            pool.run([&](int w) { clear_rows(fb, op, contexts[static_cast<std::size_t>(w)].bands); });
             ++local.clears;
             continue;
         }

@@ -398,6 +398,17 @@ TEST_CASE("output is bit-identical for any thread count", "[renderer][threads]")
                                glm::vec4(1), glm::normalize(glm::vec3(u(rng), u(rng), 1.5f)));
             add_triangle(s, id[0], id[1], id[2]);
         }
+        // A depth-only clear mid-frame (deferred Phong pixels must be shaded
+        // before it) and the same triangles again, unlit, over half the image.
+        add_clear(s, glm::vec4(0), 1.0f, false, true);
+        RenderState half = s.states[0];
+        half.lighting = false;
+        half.viewport = Viewport{0, 0, 101, 151};
+        s.states.push_back(half);
+        const DrawBatch again = s.batches[0];
+        s.batches.push_back(again);
+        s.batches.back().state = 1;
+        s.commands.push_back(Command{Command::Kind::draw, 1});
         RenderOptions one;
         one.threads = 1;
         const Framebuffer ref = render(s, one);

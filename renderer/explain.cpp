@@ -1,0 +1,563 @@
+#include "renderer/explain.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "renderer/clip.hpp"
+#include "renderer/lighting.hpp"
+#include "renderer/pipeline.hpp"
+#include "renderer/raster.hpp"
+#include "renderer/setup.hpp"
+#include "renderer/shaders.hpp"
+
+namespace glim::render {
+
+namespace {
+
+void zero_rgb(glm::vec4& c) { c.r = c.g = c.b = 0.0f; }
+
+}  // namespace
+
+Scene scene_with_terms(const Scene& scene, unsigned keep) {
+    Scene s = scene;
+    for (RenderState& st : s.states) {
+        if (!st.lighting) {
+            if (keep & term_emission) continue;
+            // Lighting with nothing to light it: every term is zero, so the
+            // geometry still covers (and hides) what it covers, in black.
+            st.lighting = true;
+            for (Light& l : st.lights) l.enabled = false;
+            zero_rgb(st.light_model.ambient);
+            zero_rgb(st.front.emission);
+            zero_rgb(st.back.emission);
+            st.color_material = false;
+            continue;
+        }
+        if (!(keep & term_ambient)) {
+            zero_rgb(st.light_model.ambient);
+            for (Light& l : st.lights) zero_rgb(l.ambient);
+        }
+        for (Light& l : st.lights) {
+            if (!(keep & term_diffuse)) zero_rgb(l.diffuse);
+            if (!(keep & term_specular)) zero_rgb(l.specular);
+        }
+        if (!(keep & term_emission)) {
+            zero_rgb(st.front.emission);
+            zero_rgb(st.back.emission);
+            // Colour material in GL_EMISSION mode only replaces e_cm.
+            if (st.color_material && st.color_material_mode == ColorMaterialMode::emission) st.color_material = false;
+        }
+    }
+    return s;
+}
+
+// ---- the ID pass ------------------------------------------------------------
+
+namespace {
+
+/// A byte b as the float that unorm8_from_float maps back to b exactly.
+float byte_float(std::uint32_t b) { return static_cast<float>(b & 0xffu) / 255.0f; }
+
+}  // namespace
+
+PixelSource PixelSources::at(int x, int y) const {
+    PixelSource src;
+    if (x < 0 || y < 0 || x >= width || y >= height) return src;
+    const std::uint32_t id = ids[static_cast<std::size_t>(y) * width + x];
+    if (id == no_triangle_id) return src;
+    auto it = std::upper_bound(ranges.begin(), ranges.end(), id,
+                               [](std::uint32_t v, const Range& r) { return v < r.first_id; });
+    if (it == ranges.begin()) return src;
+    --it;
+    src.drawn = true;
+    src.command = it->command;
+    src.batch = it->batch;
+    src.triangle = id - it->first_id;
+    return src;
+}
+
+PixelSources find_pixel_sources(const Scene& scene, const RenderOptions& options) {
+    PixelSources out;
+    Scene ids;
+    ids.width = scene.width;
+    ids.height = scene.height;
+    ids.states = scene.states;
+    for (RenderState& st : ids.states) {
+        st.lighting = false;
+        st.shade_model = ShadeModel::flat;
+    }
+    ids.clears = scene.clears;
+    for (ClearOp& c : ids.clears) c.clear_color = glm::vec4(1.0f);  // all bytes 255: no_triangle_id
+
+    // Every triangle gets three vertices of its own whose colour spells its
+    // number in RGBA bytes; flat shading writes exactly that colour.
+    const std::size_t vcount = scene.vertices.size();
+    std::uint32_t next_id = 0;
+    for (std::uint32_t ci = 0; ci < scene.commands.size(); ++ci) {
+        const Command& cmd = scene.commands[ci];
+        if (cmd.kind == Command::Kind::clear) {
+            ids.commands.push_back(cmd);
+            continue;
+        }
+        if (cmd.index >= scene.batches.size()) continue;
+        const DrawBatch& b = scene.batches[cmd.index];
+        if (b.first_index > scene.indices.size() || b.index_count > scene.indices.size() - b.first_index) continue;
+        const std::uint32_t tris = b.index_count / 3;
+        if (static_cast<std::uint64_t>(next_id) + tris >= no_triangle_id) break;
+        out.ranges.push_back({next_id, ci, cmd.index});
+        DrawBatch nb = b;
+        nb.first_index = static_cast<std::uint32_t>(ids.indices.size());
+        nb.index_count = tris * 3;
+        for (std::uint32_t t = 0; t < tris; ++t, ++next_id) {
+            const glm::vec4 color(byte_float(next_id), byte_float(next_id >> 8), byte_float(next_id >> 16),
+                                  byte_float(next_id >> 24));
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t v = scene.indices[b.first_index + 3 * t + k];
+                // Indices past the arrays make the renderer skip the
+                // triangle; a w = 0 vertex is dropped the same way.
+                ids.indices.push_back(static_cast<std::uint32_t>(ids.vertices.size()));
+                ids.vertices.position_eye.push_back(v < vcount ? scene.vertices.position_eye[v] : glm::vec4(0.0f));
+                ids.vertices.normal_eye.push_back(glm::vec3(0, 0, 1));
+                ids.vertices.color.push_back(color);
+            }
+        }
+        ids.batches.push_back(nb);
+        ids.commands.push_back({Command::Kind::draw, static_cast<std::uint32_t>(ids.batches.size() - 1)});
+    }
+
+    RenderOptions id_options = options;
+    id_options.shading_override = ShadeModel::flat;
+    const Framebuffer fb = render(ids, id_options);
+    out.width = fb.width;
+    out.height = fb.height;
+    out.ids.resize(fb.color.size());
+    for (std::size_t i = 0; i < fb.color.size(); ++i) {
+        const RGBA8 c = fb.color[i];
+        const std::uint32_t id = static_cast<std::uint32_t>(c.r) | static_cast<std::uint32_t>(c.g) << 8 |
+                                 static_cast<std::uint32_t>(c.b) << 16 | static_cast<std::uint32_t>(c.a) << 24;
+        out.ids[i] = id < next_id ? id : no_triangle_id;
+    }
+    return out;
+}
+
+// ---- the equation, term by term -------------------------------------------
+
+namespace {
+
+/// The material of `face` after colour material, as light_face takes it.
+void material_for(const LightingContext& lc, int face, const glm::vec4& vertex_color, LightingExplanation& e) {
+    const FaceMaterial& m = lc.face[face];
+    e.ambient_cm = m.ambient;
+    e.diffuse_cm = m.diffuse;
+    e.specular_cm = m.specular;
+    e.emission_cm = m.emission;
+    e.shininess = m.shininess;
+    if (lc.color_material && lc.color_material_face[face]) {
+        switch (lc.color_material_mode) {
+            case ColorMaterialMode::ambient: e.ambient_cm = vertex_color; break;
+            case ColorMaterialMode::diffuse: e.diffuse_cm = vertex_color; break;
+            case ColorMaterialMode::specular: e.specular_cm = vertex_color; break;
+            case ColorMaterialMode::emission: e.emission_cm = vertex_color; break;
+            case ColorMaterialMode::ambient_and_diffuse: e.ambient_cm = e.diffuse_cm = vertex_color; break;
+        }
+    }
+}
+
+/// Every term of the equation at eye point p with normal n (already negated
+/// for a two-sided back face), following light_face() step by step; `color`
+/// is light_face's own result, the value the renderer uses.
+LightingExplanation explain_lighting(const RenderState& st, const LightingContext& lc, int face, glm::vec3 p,
+                                     glm::vec3 n, const glm::vec4& vertex_color) {
+    LightingExplanation e;
+    e.lit = true;
+    e.face = face;
+    e.position_eye = p;
+    e.normal_eye = n;
+    e.input_color = vertex_color;
+    material_for(lc, face, vertex_color, e);
+    e.global_ambient_light = lc.global_ambient;
+    e.global_ambient = glm::vec3(e.ambient_cm) * lc.global_ambient;
+    e.reflection_model = lc.reflection_model;
+    e.separate_specular = lc.separate_specular;
+    e.local_viewer = lc.local_viewer;
+    const glm::vec3 to_eye = lc.local_viewer ? safe_normalize(-p) : glm::vec3(0, 0, 1);
+
+    glm::vec3 sum = glm::vec3(e.emission_cm) + e.global_ambient;
+    int prepared = 0;
+    for (int i = 0; i < max_lights; ++i) {
+        const Light& src = st.lights[i];
+        if (!src.enabled) continue;
+        LightExplanation le;
+        le.gl_light = i;
+        le.positional = src.position_eye.w != 0.0f;
+        le.spot = src.spot_cutoff != 180.0f;
+        if (le.spot) le.spot_cos_cutoff = std::max(0.0f, std::cos(glm::radians(src.spot_cutoff)));
+        if (!le.positional && le.spot) {
+            // prepare_lighting() folds a directional spot into the colours,
+            // or drops the light outside the cone.
+            le.to_light = safe_normalize(glm::vec3(src.position_eye));
+            le.spot_cos = -glm::dot(le.to_light, safe_normalize(src.spot_direction_eye));
+            if (!(le.spot_cos >= le.spot_cos_cutoff)) {
+                le.outside_cone = true;
+                le.spot_factor = 0;
+                e.lights.push_back(le);
+                continue;
+            }
+            le.spot_factor = src.spot_exponent != 0.0f ? fast_pow(le.spot_cos, src.spot_exponent) : 1.0f;
+        }
+        if (prepared >= lc.light_count) break;
+        const PreparedLight& light = lc.lights[prepared++];
+
+        glm::vec3 to_light = light.position;
+        float att = 1.0f;
+        if (light.positional) {
+            const glm::vec3 d = light.position - p;
+            const float dist2 = glm::dot(d, d);
+            const float dist = std::sqrt(dist2);
+            le.distance = dist;
+            to_light = dist > 1e-30f ? d * (1.0f / dist) : glm::vec3(0);
+            if (light.attenuated) {
+                const float denom = light.kc + dist * (light.kl + dist * light.kq);
+                att = 1.0f / std::max(denom, 1e-30f);
+            }
+            le.attenuation = att;
+            if (light.spot) {
+                le.spot_cos = -glm::dot(to_light, light.spot_direction);
+                if (!(le.spot_cos >= light.cos_cutoff)) {
+                    le.to_light = to_light;
+                    le.outside_cone = true;
+                    le.spot_factor = 0;
+                    e.lights.push_back(le);
+                    continue;
+                }
+                if (light.spot_exponent != 0.0f) {
+                    le.spot_factor = fast_pow(le.spot_cos, light.spot_exponent);
+                    att *= le.spot_factor;
+                }
+            }
+        }
+        le.to_light = to_light;
+        le.ambient = glm::vec3(e.ambient_cm) * (att * light.ambient);
+        const float n_dot_l = glm::dot(n, to_light);
+        le.n_dot_l = std::max(n_dot_l, 0.0f);
+        if (lc.reflection_model) {
+            le.half_or_reflect = (2.0f * n_dot_l) * n - to_light;
+        } else {
+            le.half_or_reflect = (light.positional || lc.local_viewer) ? safe_normalize(to_light + to_eye)
+                                                                       : light.half_infinite;
+        }
+        const float s = lc.reflection_model ? glm::dot(le.half_or_reflect, to_eye) : glm::dot(n, le.half_or_reflect);
+        le.n_dot_h = std::max(s, 0.0f);
+        if (n_dot_l > 0.0f) {
+            le.diffuse = glm::vec3(e.diffuse_cm) * ((att * n_dot_l) * light.diffuse);
+            if (light.has_specular) {
+                le.specular_factor = specular_power(s, e.shininess);
+                le.specular = glm::vec3(e.specular_cm) * ((att * le.specular_factor) * light.specular);
+            }
+        }
+        sum += le.ambient + le.diffuse + le.specular;
+        e.lights.push_back(le);
+    }
+    e.sum = sum;
+    e.color = light_face<lf_all>(lc, face, p, n, vertex_color);
+    return e;
+}
+
+LightingExplanation explain_unlit(const glm::vec4& vertex_color) {
+    LightingExplanation e;
+    e.lit = false;
+    e.input_color = vertex_color;
+    e.sum = glm::vec3(vertex_color);
+    e.color = unlit_color(vertex_color);
+    return e;
+}
+
+// ---- one triangle at one pixel, as draw_batch() rasterizes it ---------------
+
+/// Wraps a shader and records what it computes at the single pixel the
+/// one-pixel scissor lets through.
+template <class Shader>
+struct Probe {
+    static constexpr int varyings = Shader::varyings;
+    static constexpr bool deferred = false;
+    const Shader* inner;
+    mutable bool hit = false;
+    mutable float values[varyings > 0 ? varyings : 1] = {};
+    mutable RGBA8 color;
+
+    RGBA8 shade(const float* v) const {
+        hit = true;
+        for (int k = 0; k < varyings; ++k) values[k] = v[k];
+        color = inner->shade(v);
+        return color;
+    }
+};
+
+/// Perspective-correct barycentric weights: three one-hot varyings.
+struct BarycentricShader {
+    static constexpr int varyings = 3;
+    static constexpr bool deferred = false;
+    std::uint32_t v[3];
+    void begin_triangle(std::uint32_t, int) {}
+    void load(std::uint32_t index, float* out) const {
+        for (int k = 0; k < 3; ++k) out[k] = index == v[k] ? 1.0f : 0.0f;
+    }
+    RGBA8 shade(const float*) const { return {}; }
+};
+
+template <int N>
+void make_setup_vertex(const PostVertex& pv, const float* var, SetupVertex<N>& sv) {
+    sv.x = pv.x;
+    sv.y = pv.y;
+    sv.z = pv.z;
+    sv.oow = pv.oow;
+    sv.X = pv.X;
+    sv.Y = pv.Y;
+    for (int k = 0; k < N; ++k) sv.var[k] = var[k] * pv.oow;
+}
+
+float homogeneous_det(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c) {
+    return a.x * (b.y * c.w - c.y * b.w) - b.x * (a.y * c.w - c.y * a.w) + c.x * (a.y * b.w - b.y * a.w);
+}
+
+struct ProbeTriangle {
+    std::uint32_t i[3];
+    std::uint32_t provoking;
+};
+
+struct ProbeFacts {
+    bool clipped = false, back = false;
+    float depth = 0;
+};
+
+/// The per-triangle part of draw_batch() for one triangle, restricted to
+/// pixel (x, y) by the scissor given to setup (the edge walk and the planes
+/// do not depend on the scissor). Returns whether the pixel was covered.
+template <class Shader>
+bool probe_triangle(const BatchPlan& plan, Shader& shader, const FrameArrays& arrays, const ProbeTriangle& tri, int x,
+                    int y, int width, std::vector<RGBA8>& scratch, Probe<Shader>& probe, ProbeFacts& facts) {
+    constexpr int N = Shader::varyings;
+    const PostVertex& A = arrays.post[tri.i[0]];
+    const PostVertex& B = arrays.post[tri.i[1]];
+    const PostVertex& C = arrays.post[tri.i[2]];
+    const Scissor pixel{x, y, x, y};
+    RasterTarget target;
+    target.color = scratch.data();
+    target.width = width;
+    BandSet bands;
+    RasterCounters counters;
+    auto raster = [&](const SetupVertex<N>& a, const SetupVertex<N>& b, const SetupVertex<N>& c, std::int64_t area) {
+        TriSetup<N> t;
+        if (!setup_triangle(a, b, c, area, pixel, t)) return;
+        const bool before = probe.hit;
+        probe.hit = false;
+        raster_triangle<Probe<Shader>, false>(t, probe, target, bands, counters);
+        if (probe.hit) {
+            const float yr = static_cast<float>(y) - t.y0, xr = static_cast<float>(x) - t.x0;
+            const float z = (t.z.base + t.z.dy * yr) + t.z.dx * xr;
+            facts.depth = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
+        }
+        probe.hit = probe.hit || before;
+    };
+
+    if ((A.outcode | B.outcode | C.outcode) == 0) {
+        const float det = (B.x - A.x) * (C.y - A.y) - (C.x - A.x) * (B.y - A.y);
+        if (!(det != 0.0f)) return false;
+        const bool ccw = det > 0.0f;
+        facts.back = ccw != plan.front_is_ccw;
+        const std::int64_t area = static_cast<std::int64_t>(B.X - A.X) * (C.Y - A.Y) -
+                                  static_cast<std::int64_t>(C.X - A.X) * (B.Y - A.Y);
+        if (area == 0 || (area > 0) != ccw) return false;
+        shader.begin_triangle(tri.provoking, facts.back ? 1 : 0);
+        SetupVertex<N> sa, sb, sc;
+        float var[N > 0 ? N : 1];
+        shader.load(tri.i[0], var);
+        make_setup_vertex(A, var, sa);
+        shader.load(tri.i[1], var);
+        make_setup_vertex(B, var, sb);
+        shader.load(tri.i[2], var);
+        make_setup_vertex(C, var, sc);
+        raster(sa, sb, sc, area);
+        return probe.hit;
+    }
+
+    facts.clipped = true;
+    const float hdet = homogeneous_det(A.clip, B.clip, C.clip);
+    if (!(hdet != 0.0f)) return false;
+    const bool ccw = hdet > 0.0f;
+    facts.back = ccw != plan.front_is_ccw;
+    shader.begin_triangle(tri.provoking, facts.back ? 1 : 0);
+    ClipVertex<N> buf_a[max_clipped_vertices + 1], buf_b[max_clipped_vertices + 1];
+    buf_a[0].clip = A.clip;
+    buf_a[1].clip = B.clip;
+    buf_a[2].clip = C.clip;
+    shader.load(tri.i[0], buf_a[0].var);
+    shader.load(tri.i[1], buf_a[1].var);
+    shader.load(tri.i[2], buf_a[2].var);
+    ClipVertex<N>* poly = nullptr;
+    const int n = clip_polygon(plan.planes, A.outcode | B.outcode | C.outcode, buf_a, buf_b, 3, poly);
+    if (n < 3) return false;
+    SetupVertex<N> sv[max_clipped_vertices];
+    for (int k = 0; k < n; ++k) {
+        PostVertex pv;
+        if (!to_window(poly[k].clip, plan.viewport, pv.x, pv.y, pv.z, pv.oow)) return false;
+        pv.X = static_cast<std::int32_t>(std::lrintf(pv.x * static_cast<float>(subpixel_one)));
+        pv.Y = static_cast<std::int32_t>(std::lrintf(pv.y * static_cast<float>(subpixel_one)));
+        make_setup_vertex(pv, poly[k].var, sv[k]);
+    }
+    for (int k = 1; k + 1 < n; ++k) {
+        const std::int64_t area = fixed_area(sv[0], sv[k], sv[k + 1]);
+        if (area == 0 || (area > 0) != ccw) continue;
+        raster(sv[0], sv[k], sv[k + 1], area);
+    }
+    return probe.hit;
+}
+
+/// Runs Shader over the triangle at the pixel; the recorded varyings and colour land in `probe`.
+template <class Shader>
+bool run_probe(const BatchPlan& plan, const Scene& scene, const FrameArrays& arrays, const ProbeTriangle& tri, int x,
+               int y, std::vector<RGBA8>& scratch, Probe<Shader>& probe, Shader& shader, ProbeFacts& facts) {
+    probe.inner = &shader;
+    return probe_triangle(plan, shader, arrays, tri, x, y, scene.width, scratch, probe, facts);
+}
+
+}  // namespace
+
+std::optional<PixelExplanation> explain_pixel(const Scene& scene, const RenderOptions& options, int x, int y) {
+    if (x < 0 || y < 0 || x >= scene.width || y >= scene.height) return std::nullopt;
+    return explain_pixel(scene, options, find_pixel_sources(scene, options), render(scene, options), x, y);
+}
+
+PixelExplanation explain_pixel(const Scene& scene, const RenderOptions& options, const PixelSources& sources,
+                               const Framebuffer& rendered, int x, int y) {
+    PixelExplanation e;
+    e.x = x;
+    e.y = y;
+    e.source = sources.at(x, y);
+    if (x >= 0 && y >= 0 && x < rendered.width && y < rendered.height) e.rendered = rendered.at(x, y);
+
+    if (!e.source.drawn) {
+        for (const Command& c : scene.commands) {
+            if (c.kind != Command::Kind::clear || c.index >= scene.clears.size()) continue;
+            if (!scene.clears[c.index].color) continue;
+            e.cleared = true;
+            e.clear_color = scene.clears[c.index].clear_color;
+        }
+        e.final_color = clamp01(e.clear_color);
+        e.rgba8 = to_rgba8(e.final_color);
+        return e;
+    }
+
+    const DrawBatch& batch = scene.batches[e.source.batch];
+    BatchPlan plan;
+    if (!plan_batch(scene, batch, options, plan)) return e;  // cannot happen for a drawn pixel
+    const RenderState& st = *plan.state;
+
+    const std::uint32_t base = batch.first_index + 3 * e.source.triangle;
+    ProbeTriangle tri{{scene.indices[base], scene.indices[base + 1], scene.indices[base + 2]}, scene.indices[base + 2]};
+    e.provoking = 2;
+    // Explicit provoking vertices (see Scene::provoking), as draw_batch() takes them.
+    if (!scene.provoking.empty() && scene.provoking.size() * 3 >= scene.indices.size() && batch.first_index % 3 == 0) {
+        const std::uint32_t pv = scene.provoking[batch.first_index / 3 + e.source.triangle];
+        if (pv < scene.vertices.size()) tri.provoking = pv;
+        e.provoking = -1;
+        for (int k = 0; k < 3; ++k)
+            if (tri.i[k] == tri.provoking) e.provoking = k;
+    }
+    e.provoking_index = tri.provoking;
+
+    // The renderer's own vertex stage for the vertices involved.
+    FrameArrays arrays;
+    arrays.post.resize(scene.vertices.size());
+    arrays.lit[0].resize(scene.vertices.size());
+    arrays.lit[1].resize(scene.vertices.size());
+    for (std::uint32_t v : {tri.i[0], tri.i[1], tri.i[2], tri.provoking}) plan.vertex_stage(plan, scene, arrays, v, v + 1);
+
+    const bool phong = plan.shading == ShadeModel::phong && plan.lighting;
+    e.shading = phong ? ShadeModel::phong : (plan.shading == ShadeModel::flat ? ShadeModel::flat : ShadeModel::smooth);
+    std::vector<RGBA8> scratch(static_cast<std::size_t>(scene.width) * scene.height);
+    ProbeFacts facts;
+
+    // Barycentric weights of the pixel (also for the flat and Phong reports).
+    {
+        BarycentricShader bary{{tri.i[0], tri.i[1], tri.i[2]}};
+        Probe<BarycentricShader> probe;
+        if (run_probe(plan, scene, arrays, tri, x, y, scratch, probe, bary, facts))
+            e.barycentric = glm::vec3(probe.values[0], probe.values[1], probe.values[2]);
+    }
+    e.clipped = facts.clipped;
+    e.back_facing = facts.back;
+    e.depth = facts.depth;
+
+    const LightingContext& lc = plan.lighting_context;
+    const int face = plan.lighting && lc.two_side && facts.back ? 1 : 0;
+    for (int k = 0; k < 3; ++k) {
+        VertexExplanation& ve = e.vertices[k];
+        const std::uint32_t v = tri.i[k];
+        const PostVertex& pv = arrays.post[v];
+        ve.index = v;
+        ve.position_eye = scene.vertices.position_eye[v];
+        ve.window = glm::vec3(pv.x + 0.5f, pv.y + 0.5f, pv.z);
+        if (!plan.lighting) {
+            ve.lighting = explain_unlit(scene.vertices.color[v]);
+        } else {
+            const glm::vec3 n = scene.vertices.normal_eye[v] * (face == 1 ? -1.0f : 1.0f);
+            ve.lighting = explain_lighting(st, lc, face, eye_point(ve.position_eye), n, scene.vertices.color[v]);
+            if (!phong) ve.lighting.color = arrays.lit[face][v];  // what the vertex stage stored
+        }
+    }
+
+    if (phong) {
+        auto shade_phong = [&](auto& shader) {
+            using S = std::decay_t<decltype(shader)>;
+            Probe<S> probe;
+            ProbeFacts f;
+            if (!run_probe(plan, scene, arrays, tri, x, y, scratch, probe, shader, f)) return;
+            const float* v = probe.values;
+            const glm::vec3 p(v[0], v[1], v[2]);
+            const glm::vec3 n = safe_normalize(glm::vec3(v[3], v[4], v[5])) * (shader.face == 1 ? -1.0f : 1.0f);
+            glm::vec4 c(1.0f);
+            if constexpr (S::varyings > 6) c = glm::vec4(v[6], v[7], v[8], v[9]);
+            e.fragment = explain_lighting(st, lc, shader.face, p, n, c);
+            e.final_color = e.fragment.color;
+            e.rgba8 = probe.color;
+        };
+        if (lc.color_material) {
+            PhongShader<lf_all, true> shader(plan, scene, arrays);
+            shade_phong(shader);
+        } else {
+            PhongShader<lf_all, false> shader(plan, scene, arrays);
+            shade_phong(shader);
+        }
+    } else if (e.shading == ShadeModel::flat) {
+        FlatShader shader(plan, scene, arrays);
+        Probe<FlatShader> probe;
+        ProbeFacts f;
+        run_probe(plan, scene, arrays, tri, x, y, scratch, probe, shader, f);
+        e.final_color = arrays.lit[f.back && plan.lighting && lc.two_side ? 1 : 0][tri.provoking];
+        e.rgba8 = probe.color;
+        if (e.provoking < 0) {
+            // A provoking vertex outside the triangle (a split quad): explain it too.
+            const std::uint32_t v = tri.provoking;
+            e.fragment = plan.lighting ? explain_lighting(st, lc, face, eye_point(scene.vertices.position_eye[v]),
+                                                          scene.vertices.normal_eye[v] * (face == 1 ? -1.0f : 1.0f),
+                                                          scene.vertices.color[v])
+                                       : explain_unlit(scene.vertices.color[v]);
+            e.fragment.color = e.final_color;
+        }
+    } else {
+        GouraudShader shader(plan, scene, arrays);
+        Probe<GouraudShader> probe;
+        ProbeFacts f;
+        run_probe(plan, scene, arrays, tri, x, y, scratch, probe, shader, f);
+        e.interpolated = glm::vec4(probe.values[0], probe.values[1], probe.values[2], probe.values[3]);
+        e.final_color = clamp01(e.interpolated);
+        e.rgba8 = probe.color;
+    }
+    return e;
+}
+
+}  // namespace glim::render

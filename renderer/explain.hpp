@@ -1,0 +1,152 @@
+// Teaching analysis of a render: which triangle drew a pixel and how the
+// lighting equation produced its colour (glim explain), and the scene with
+// only some lighting terms left (glim render --terms).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "renderer/framebuffer.hpp"
+#include "renderer/render.hpp"
+#include "renderer/scene.hpp"
+
+namespace glim::render {
+
+// ---- lighting terms -------------------------------------------------------
+
+/// The terms of GL's lighting equation, as bits.
+enum Term : unsigned {
+    term_emission = 1u << 0,  // e_cm
+    term_ambient = 1u << 1,   // a_cm * a_cs + sum att spot a_cm * a_cl (global and light ambients)
+    term_diffuse = 1u << 2,   // sum att spot (n.L) d_cm * d_cl
+    term_specular = 1u << 3,  // sum att spot f (n.h)^s s_cm * s_cl
+    term_all = (1u << 4) - 1,
+};
+
+/// "ambient", "diffuse", "specular", "emission" (nullptr for anything else).
+inline const char* term_name(Term t) {
+    switch (t) {
+        case term_emission: return "emission";
+        case term_ambient: return "ambient";
+        case term_diffuse: return "diffuse";
+        case term_specular: return "specular";
+        default: return nullptr;
+    }
+}
+
+/// The scene with every lighting term outside `keep` zeroed: light and
+/// global ambient colours for ambient, light diffuse and specular colours,
+/// material emission (and colour material in GL_EMISSION mode). Unlit
+/// geometry (GL_LIGHTING off) shows its colour in the emission image only:
+/// it emits it, no light reflects. Geometry, clears and depth are unchanged,
+/// so every pixel is covered by the same fragments; before the final clamp
+/// the terms of a pixel add up to its colour (up to float rounding).
+Scene scene_with_terms(const Scene& scene, unsigned keep);
+
+// ---- which triangle drew a pixel ------------------------------------------
+
+struct PixelSource {
+    bool drawn = false;            // false: the pixel shows a clear (or GL's initial 0)
+    std::uint32_t command = 0;     // index into Scene::commands of the draw
+    std::uint32_t batch = 0;       // index into Scene::batches
+    std::uint32_t triangle = 0;    // within the batch
+};
+
+/// Which triangle each pixel shows, for a whole frame.
+struct PixelSources {
+    int width = 0, height = 0;
+    std::vector<std::uint32_t> ids;  // per pixel, row 0 at the bottom; no_triangle_id for none
+    struct Range {
+        std::uint32_t first_id, command, batch;
+    };
+    std::vector<Range> ranges;  // one per draw command, by first id
+    PixelSource at(int x, int y) const;
+};
+inline constexpr std::uint32_t no_triangle_id = 0xffffffffu;
+
+/// Finds the fragment that is visible at every pixel by rendering the
+/// scene's geometry with each triangle's number as its flat colour: same
+/// positions, states, depth and culling, so the same fragments win the depth
+/// test. One render, whatever the scene's shading.
+PixelSources find_pixel_sources(const Scene& scene, const RenderOptions& options);
+
+// ---- the lighting equation, term by term ----------------------------------
+
+struct LightExplanation {
+    int gl_light = 0;            // GL_LIGHT0 + gl_light
+    bool positional = false;
+    bool spot = false;
+    bool outside_cone = false;   // the spot cone removes this light entirely
+    glm::vec3 to_light{0};       // L: unit vector to the light
+    glm::vec3 half_or_reflect{0};// H (Blinn) or R (Phong's reflection model)
+    float n_dot_l = 0;           // clamped dot products as GL uses them
+    float n_dot_h = 0;           // n.H, or R.V in the reflection model
+    float distance = 0;
+    float attenuation = 1;       // 1 / (kc + kl d + kq d^2), 1 for directional lights
+    float spot_cos = 0;          // -L.s (cos of the angle to the spot axis)
+    float spot_cos_cutoff = -1;
+    float spot_factor = 1;       // (-L.s)^exponent inside the cone
+    float specular_factor = 0;   // (n.H)^shininess, 0 where n.L <= 0
+    glm::vec3 ambient{0}, diffuse{0}, specular{0};  // this light's contributions
+};
+
+struct LightingExplanation {
+    bool lit = true;                // GL_LIGHTING on
+    int face = 0;                   // 0 front, 1 back (two-sided lighting)
+    glm::vec3 position_eye{0};
+    glm::vec3 normal_eye{0};        // the (renormalized, for Phong) normal used
+    glm::vec4 input_color{1};       // the vertex colour (colour material, unlit colour)
+    glm::vec4 ambient_cm{0}, diffuse_cm{0}, specular_cm{0}, emission_cm{0};  // after colour material
+    float shininess = 0;
+    glm::vec3 global_ambient_light{0};  // a_cs
+    glm::vec3 global_ambient{0};        // a_cm * a_cs
+    bool reflection_model = false;
+    bool separate_specular = false;
+    bool local_viewer = false;
+    std::vector<LightExplanation> lights;
+    glm::vec3 sum{0};               // e + a_cm a_cs + sum of the lights, before clamping
+    glm::vec4 color{0};             // the renderer's result of the equation (clamped)
+};
+
+struct VertexExplanation {
+    std::uint32_t index = 0;        // into Scene::vertices
+    glm::vec4 position_eye{0};
+    glm::vec3 window{0};            // window position (x, y, depth)
+    LightingExplanation lighting;   // its lit colour (flat and Gouraud)
+};
+
+struct PixelExplanation {
+    int x = 0, y = 0;               // window coordinates, row 0 at the bottom
+    PixelSource source;
+    ShadeModel shading = ShadeModel::smooth;
+    bool clipped = false;           // the triangle was clipped (pieces rasterized)
+    bool back_facing = false;
+    VertexExplanation vertices[3];
+    int provoking = 2;              // which of the three flat shading takes
+    std::uint32_t provoking_index = 0;
+    glm::vec3 barycentric{0};       // perspective-correct weights of the three vertices
+    float depth = 0;                // the fragment's window depth
+    LightingExplanation fragment;   // Phong: the equation at the pixel
+    glm::vec4 interpolated{0};      // Gouraud: the interpolated colour
+    glm::vec4 final_color{0};       // the colour the fragment writes, in [0,1]
+    RGBA8 rgba8;                    // ... as 8 bits: the explanation's answer
+    RGBA8 rendered;                 // the pixel as render() draws it
+    glm::vec4 clear_color{0};       // when not drawn: the last clear (or GL's 0)
+    bool cleared = false;
+};
+
+/// Explains window pixel (x, y) (row 0 at the bottom); nullopt when (x, y)
+/// is outside the image. Renders the scene twice (sources and the image).
+std::optional<PixelExplanation> explain_pixel(const Scene& scene, const RenderOptions& options, int x, int y);
+
+/// The same with the frame's sources and render already at hand (for many
+/// pixels of one frame); (x, y) must be inside the image.
+PixelExplanation explain_pixel(const Scene& scene, const RenderOptions& options, const PixelSources& sources,
+                               const Framebuffer& rendered, int x, int y);
+
+}  // namespace glim::render

@@ -1,0 +1,110 @@
+#include "renderer/wireframe.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "renderer/pipeline.hpp"
+
+namespace glim::render {
+
+namespace {
+
+/// Window-space depth tolerance: a line at exactly a triangle's own depth
+/// must pass, and rounding along an edge varies in the last bits.
+constexpr float depth_tolerance = 1e-3f;
+
+/// Clips segment a-b against the plan's clip planes (Liang-Barsky in
+/// homogeneous coordinates); false when nothing is left.
+bool clip_segment(const ClipPlanes& planes, glm::vec4& a, glm::vec4& b) {
+    float t0 = 0.0f, t1 = 1.0f;
+    for (const glm::vec4& p : planes.plane) {
+        const float da = glm::dot(p, a), db = glm::dot(p, b);
+        if (da < 0.0f && db < 0.0f) return false;
+        if (da >= 0.0f && db >= 0.0f) continue;
+        const float t = da / (da - db);  // da and db differ in sign: no division by 0
+        if (da < 0.0f) t0 = std::max(t0, t);
+        else t1 = std::min(t1, t);
+        if (t0 > t1) return false;
+    }
+    const glm::vec4 a0 = a;
+    a = a0 + t0 * (b - a0);
+    b = a0 + t1 * (b - a0);
+    return true;
+}
+
+struct WindowPoint {
+    float x, y, z;
+};
+
+bool window_point(const glm::vec4& clip, const ViewportTransform& xf, WindowPoint& w) {
+    if (!(clip.w > 0.0f)) return false;
+    const float oow = 1.0f / clip.w;
+    w.x = clip.x * oow * xf.sx + xf.tx;
+    w.y = clip.y * oow * xf.sy + xf.ty;
+    w.z = clip.z * oow * xf.sz + xf.tz;
+    return std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z);
+}
+
+/// One-pixel line from a to b (window coordinates), one step per pixel
+/// along the major axis, inside the scissor; depth interpolated linearly in
+/// window space (exact for the plane of a triangle).
+void draw_line(Framebuffer& fb, const Scissor& sc, const WindowPoint& a, const WindowPoint& b, bool depth_test,
+               const RGBA8& color) {
+    const float dx = b.x - a.x, dy = b.y - a.y;
+    const float len = std::max(std::fabs(dx), std::fabs(dy));
+    const int steps = static_cast<int>(std::min(std::ceil(len), 65536.0f));
+    for (int i = 0; i <= steps; ++i) {
+        const float t = steps > 0 ? static_cast<float>(i) / static_cast<float>(steps) : 0.0f;
+        const int x = static_cast<int>(std::floor(a.x + t * dx));
+        const int y = static_cast<int>(std::floor(a.y + t * dy));
+        if (x < sc.x0 || x > sc.x1 || y < sc.y0 || y > sc.y1) continue;
+        if (depth_test) {
+            const float z = std::clamp(a.z + t * (b.z - a.z), 0.0f, 1.0f);
+            if (z > fb.depth_at(x, y) + depth_tolerance) continue;
+        }
+        fb.at(x, y) = color;
+    }
+}
+
+float homogeneous_det(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c) {
+    return a.x * (b.y * c.w - c.y * b.w) - b.x * (a.y * c.w - c.y * a.w) + c.x * (a.y * b.w - b.y * a.w);
+}
+
+}  // namespace
+
+void draw_wireframe(const Scene& scene, const RenderOptions& options, Framebuffer& fb, const WireframeOptions& wire) {
+    if (fb.width != scene.width || fb.height != scene.height) return;
+    const std::size_t vcount = scene.vertices.size();
+    if (scene.vertices.normal_eye.size() != vcount || scene.vertices.color.size() != vcount) return;
+    for (const Command& cmd : scene.commands) {
+        if (cmd.kind != Command::Kind::draw || cmd.index >= scene.batches.size()) continue;
+        const DrawBatch& batch = scene.batches[cmd.index];
+        BatchPlan plan;
+        if (!plan_batch(scene, batch, options, plan)) continue;
+        const RenderState& st = *plan.state;
+        const bool depth_test = wire.honour_depth && plan.depth_test;
+        const std::uint32_t* idx = scene.indices.data() + batch.first_index;
+        for (std::uint32_t t = 0; t < batch.index_count / 3; ++t, idx += 3) {
+            if (idx[0] >= vcount || idx[1] >= vcount || idx[2] >= vcount) continue;
+            glm::vec4 clip[3];
+            for (int k = 0; k < 3; ++k) clip[k] = st.clip_from_eye * scene.vertices.position_eye[idx[k]];
+            // Culling by the homogeneous orientation, which has the sign of
+            // the window area wherever the triangle is visible.
+            const float det = homogeneous_det(clip[0], clip[1], clip[2]);
+            if (!(det != 0.0f)) continue;
+            const bool back = (det > 0.0f) != plan.front_is_ccw;
+            if (back ? plan.cull_back : plan.cull_front) continue;
+            for (int k = 0; k < 3; ++k) {
+                glm::vec4 a = clip[k], b = clip[(k + 1) % 3];
+                if (!clip_segment(plan.planes, a, b)) continue;
+                WindowPoint wa, wb;
+                if (!window_point(a, plan.viewport, wa) || !window_point(b, plan.viewport, wb)) continue;
+                draw_line(fb, plan.scissor, wa, wb, depth_test, wire.color);
+            }
+        }
+    }
+}
+
+}  // namespace glim::render
