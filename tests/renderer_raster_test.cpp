@@ -455,3 +455,27 @@ TEST_CASE("floor_div is exact near every integer boundary", "[renderer][raster]"
         REQUIRE(floor_div(want * d, d) == want);
     }
 }
+
+TEST_CASE("huge and one-pixel viewports, triangles far larger than the screen", "[renderer][clip]") {
+    // A viewport 100000 pixels wide centred on a 16x16 framebuffer: the guard
+    // band keeps window coordinates small, and the full-screen quad still
+    // covers every pixel exactly once.
+    Scene s = window_scene(16, 16);
+    s.states[0].viewport = Viewport{-50000, -50000, 100000, 100000};
+    s.states[0].clip_from_eye = ortho(-1, 1, -1, 1, -1, 1);
+    add_window_triangle(s, {-1e6f, -1e6f}, {1e6f, -1e6f}, {1e6f, 1e6f});
+    add_window_triangle(s, {-1e6f, -1e6f}, {1e6f, 1e6f}, {-1e6f, 1e6f});
+    RenderStats st;
+    Framebuffer fb = render(s, single_thread(), &st);
+    CHECK(covered(fb) == 256);
+    CHECK(st.fragments == 256u);
+
+    // One-pixel viewport: only that pixel is touched.
+    Scene t = window_scene(8, 8);
+    t.states[0].viewport = Viewport{3, 4, 1, 1};
+    t.states[0].clip_from_eye = ortho(-1, 1, -1, 1, -1, 1);
+    add_window_triangle(t, {-5, -5}, {5, -5}, {0, 5});
+    fb = render(t, single_thread());
+    CHECK(covered(fb) == 1);
+    CHECK(fb.at(3, 4).a == 255);
+}
