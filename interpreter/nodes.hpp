@@ -188,17 +188,6 @@ struct ConvertNode final : Expr {
     Value eval(Machine& m) const override { return fn(operand->eval(m), m, range); }
 };
 
-struct BinaryNode final : Expr {
-    const Expr* lhs = nullptr;
-    const Expr* rhs = nullptr;
-    BinaryFn fn = nullptr;
-    Value eval(Machine& m) const override {
-        Value a = lhs->eval(m);
-        Value b = rhs->eval(m);
-        return fn(a, b, m, range);
-    }
-};
-
 /// The node for `lhs op rhs` on operands already converted to `rep`, with the
 /// arithmetic inlined into its eval (one node type per operation and rep).
 const Expr* make_binary(NodeArena& arena, ArithOp op, Rep rep, const Expr* lhs, const Expr* rhs, SourceRange r);

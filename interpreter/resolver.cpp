@@ -171,7 +171,6 @@ class Resolver {
 
     // --- expressions ----------------------------------------------------------------
     RExpr expr(const ast::Expression& e);
-    RExpr scalar_expr(const ast::Expression& e, const char* what);
     RExpr identifier(const ast::Identifier& id);
     RExpr unary(const ast::Unary& u);
     RExpr cast(const ast::Cast& c);
@@ -759,13 +758,6 @@ const Stmt* Resolver::substatement(const ast::Statement& s) {
 RExpr Resolver::scalar_or_void(const ast::Expression& e) {
     RExpr r = expr(e);
     if (r.cat == Cat::string || r.cat == Cat::function) throw_error(r.range, "expression result unused");
-    return r;
-}
-
-RExpr Resolver::scalar_expr(const ast::Expression& e, const char* what) {
-    RExpr r = expr(e);
-    if (!r.type.is_scalar())
-        throw_error(r.range, std::string(what) + " must be a number, not '" + type_name(r.type) + "'");
     return r;
 }
 

@@ -114,13 +114,13 @@ std::vector<std::uint32_t> weld_positions(std::span<const glm::vec3> positions, 
     const bool exact = !(tolerance > 0) || !std::isfinite(tolerance);
     const double tol = exact ? 0.0 : tolerance;
     const double tol2 = tol * tol;
-    auto cell_of = [&](const glm::vec3& p) -> CellKey {
-        return {static_cast<std::int64_t>(std::floor(p.x / tol)), static_cast<std::int64_t>(std::floor(p.y / tol)),
-                static_cast<std::int64_t>(std::floor(p.z / tol))};
-    };
-    // Cells of side `tol` beyond 2^52 of them would lose integer precision.
+    // Cells of side 2 tol: the points within tol of p lie in the cube
+    // [p - tol, p + tol], which meets at most two cells along each axis.
+    const double cell = 2.0 * tol;
+    auto cell_index = [&](double v) { return static_cast<std::int64_t>(std::floor(v / cell)); };
+    // Beyond 2^52 cells the indices would lose integer precision.
     auto cell_ok = [&](const glm::vec3& p) {
-        const double lim = 4.0e15 * tol;
+        const double lim = 4.0e15 * cell;
         return std::fabs(p.x) < lim && std::fabs(p.y) < lim && std::fabs(p.z) < lim;
     };
 
@@ -144,13 +144,13 @@ std::vector<std::uint32_t> weld_positions(std::span<const glm::vec3> positions, 
             group[i] = inserted ? group_count++ : group[it->second];
             continue;
         }
-        // A founder within `tol` lies in this cell or one of its 26 neighbours.
-        const CellKey c = cell_of(p);
+        const CellKey lo{cell_index(p.x - tol), cell_index(p.y - tol), cell_index(p.z - tol)};
+        const CellKey hi{cell_index(p.x + tol), cell_index(p.y + tol), cell_index(p.z + tol)};
         std::uint32_t match = none;
-        for (int dx = -1; dx <= 1 && match == none; ++dx)
-            for (int dy = -1; dy <= 1 && match == none; ++dy)
-                for (int dz = -1; dz <= 1 && match == none; ++dz) {
-                    auto it = cells.find({c.x + dx, c.y + dy, c.z + dz});
+        for (std::int64_t x = lo.x; x <= hi.x && match == none; ++x)
+            for (std::int64_t y = lo.y; y <= hi.y && match == none; ++y)
+                for (std::int64_t z = lo.z; z <= hi.z && match == none; ++z) {
+                    auto it = cells.find({x, y, z});
                     if (it == cells.end()) continue;
                     for (std::uint32_t r = it->second; r != none; r = next_rep[r]) {
                         const glm::dvec3 d = glm::dvec3(positions[r]) - glm::dvec3(p);
@@ -161,7 +161,7 @@ std::vector<std::uint32_t> weld_positions(std::span<const glm::vec3> positions, 
                     }
                 }
         if (match != none) group[i] = group[match];
-        else new_group(i, c);
+        else new_group(i, {cell_index(p.x), cell_index(p.y), cell_index(p.z)});
     }
     return group;
 }
