@@ -76,3 +76,30 @@ if(TARGET glim_conformance_images)
     add_dependencies(gltf_roundtrip_test glim)  # it also runs `glim export`
   endif()
 endif()
+
+# Robustness (robustness engineer): the numerical stress suite, watertight
+# meshes, limits and I/O failure behaviour (with the real binary), and the
+# fuzzers' found inputs replayed through the fuzz entry points
+# (fuzz/regressions/, fuzz/fuzz_entry.cpp; the libFuzzer targets themselves
+# need GLIM_FUZZ=ON and clang). tests/stress/*.glim also run end to end
+# against Mesa through the conformance harness as conformance.stress.<name>.
+foreach(t stress_numeric_test stress_watertight_test)
+  glim_add_test(${t} SOURCES ${t}.cpp LIBS glim_interp glim_render ${OSMESA_LINK_LIBRARIES})
+  target_include_directories(${t} SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
+endforeach()
+glim_add_test(stress_limits_test SOURCES stress_limits_test.cpp LIBS glim_interp glim_render)
+if(TARGET glim)
+  add_dependencies(stress_limits_test glim)  # it runs the binary
+endif()
+glim_add_test(stress_fuzz_regressions_test SOURCES stress_fuzz_regressions_test.cpp
+  ${PROJECT_SOURCE_DIR}/fuzz/fuzz_entry.cpp LIBS glim_interp glim_render glim_gltf)
+if(COMMAND glim_conformance_scene)
+  set(GLIM_CONF_IMAGES ${CMAKE_CURRENT_BINARY_DIR}/conformance/images)
+  file(GLOB GLIM_STRESS_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/stress/*.glim)
+  foreach(file ${GLIM_STRESS_SCENES})
+    get_filename_component(stem ${file} NAME_WE)
+    glim_conformance_scene(${file} stress.${stem})
+  endforeach()
+  get_property(GLIM_STRESS_REFERENCES GLOBAL PROPERTY GLIM_CONF_REFERENCE_TARGETS)
+  add_dependencies(conformance_references ${GLIM_STRESS_REFERENCES})
+endif()

@@ -1,0 +1,145 @@
+#include "fuzz/fuzz_entry.hpp"
+
+#include <cmath>
+#include <optional>
+
+#include "grammar/diagnostics.hpp"
+#include "grammar/parse.hpp"
+#include "gltf/gltf_load.hpp"
+#include "interpreter/gl_context.hpp"
+#include "interpreter/run.hpp"
+#include "renderer/render.hpp"
+
+namespace glim::fuzz {
+
+namespace {
+
+// Small enough that one input runs in milliseconds, large enough that every
+// feature (loops, recursion, quadrics, several batches) is reachable.
+constexpr int image_side = 32;
+constexpr std::uint64_t max_steps = 200'000;
+constexpr std::size_t max_vertices = 20'000;
+
+std::string check_diagnostics(const DiagnosticSink& sink, const SourceFile& file) {
+    for (const Diagnostic& d : sink.diagnostics())
+        if (d.message.empty()) return "a diagnostic without a message";
+    // The formatter walks the source at every reported range: it must cope
+    // with whatever range the parser or interpreter produced.
+    std::string text = format_diagnostics(sink, file);
+    if (sink.error_count() > 0 && text.empty()) return "errors reported but nothing formatted";
+    return {};
+}
+
+std::string check_framebuffer(const render::Framebuffer& fb) {
+    if (fb.width != image_side || fb.height != image_side) return "framebuffer size differs from the locked window size";
+    if (fb.color.size() != fb.depth.size()) return "colour and depth planes differ in size";
+    for (float z : fb.depth)
+        if (!(z >= 0.0f && z <= 1.0f)) return "depth outside [0, 1] or NaN";
+    return {};
+}
+
+}  // namespace
+
+Outcome run_script_input(const std::uint8_t* data, std::size_t size) {
+    Outcome out;
+    SourceFile file("fuzz.glim", std::string(reinterpret_cast<const char*>(data), size));
+    DiagnosticSink sink;
+    std::optional<ast::Program> program = parse_program(file, sink);
+    out.parsed = program.has_value();
+    if (!program) {
+        if (sink.error_count() == 0) out.violation = "parse failed without an error";
+        else out.violation = check_diagnostics(sink, file);
+        return out;
+    }
+
+    render::Scene scene;
+    interp::GlLimits limits;
+    limits.max_vertices = max_vertices;
+    limits.max_image_dimension = 4096;
+    interp::GlContext gl(scene, limits);
+    gl.set_window_size(image_side, image_side);
+    gl.lock_window_size();
+    interp::RunOptions options;
+    options.max_steps = max_steps;
+    options.max_call_depth = 64;
+    options.max_array_elements = 100'000;
+    options.max_memory_cells = 200'000;
+    options.max_output_bytes = 4096;
+    options.ignore_window_size = true;
+    options.gl_errors = size % 2 ? interp::GlErrorMode::warn : interp::GlErrorMode::error;
+    interp::RunStatus status = interp::run_program(*program, file, gl, options, sink);
+    out.ran = status == interp::RunStatus::ok;
+    if (std::string v = check_diagnostics(sink, file); !v.empty()) {
+        out.violation = v;
+        return out;
+    }
+    if (!out.ran) {
+        if (sink.error_count() == 0) out.violation = "run failed without an error";
+        return out;
+    }
+    if (scene.vertices.size() > max_vertices) {
+        out.violation = "the Scene holds more vertices than the limit";
+        return out;
+    }
+    for (std::uint32_t i : scene.indices)
+        if (i >= scene.vertices.size()) {
+            out.violation = "a Scene index is out of range";
+            return out;
+        }
+
+    render::RenderOptions ro;
+    ro.threads = 1;
+    render::Framebuffer fb = render::render(scene, ro);
+    out.rendered = true;
+    out.violation = check_framebuffer(fb);
+    return out;
+}
+
+Outcome run_gltf_input(const std::uint8_t* data, std::size_t size) {
+    Outcome out;
+    gltf::LoadLimits limits;
+    limits.max_file_bytes = 1 << 20;
+    limits.max_vertices = 100'000;
+    limits.max_instances = 10'000;
+    limits.max_node_depth = 64;
+    std::string error;
+    // A base directory that does not exist: external buffers fail to load
+    // instead of reading whatever files the fuzzer names.
+    std::optional<gltf::Model> model = gltf::load_gltf_bytes(
+        "fuzz.gltf", std::string(reinterpret_cast<const char*>(data), size), "/nonexistent-glim-fuzz", error, limits);
+    out.parsed = model.has_value();
+    if (!model) {
+        if (error.empty()) out.violation = "load failed without an error message";
+        return out;
+    }
+    out.ran = true;
+    std::size_t vertices = 0;
+    for (const gltf::Mesh& mesh : model->meshes)
+        for (const gltf::Primitive& p : mesh.primitives) {
+            vertices += p.positions.size();
+            if (!p.normals.empty() && p.normals.size() != p.positions.size()) {
+                out.violation = "normal count differs from the position count";
+                return out;
+            }
+            if (p.triangles.size() % 3 != 0) {
+                out.violation = "a triangle list whose length is not a multiple of 3";
+                return out;
+            }
+            for (std::uint32_t i : p.triangles)
+                if (i >= p.positions.size()) {
+                    out.violation = "a triangle index out of range";
+                    return out;
+                }
+            if (p.material >= static_cast<int>(model->materials.size())) {
+                out.violation = "a material index out of range";
+                return out;
+            }
+        }
+    if (vertices > limits.max_vertices) out.violation = "more vertices than the limit";
+    for (const gltf::Instance& inst : model->instances)
+        if (inst.mesh >= model->meshes.size()) out.violation = "an instance names a missing mesh";
+    if (model->instances.size() > limits.max_instances) out.violation = "more instances than the limit";
+    return out;
+}
+
+}  // namespace glim::fuzz
