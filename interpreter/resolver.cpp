@@ -206,8 +206,16 @@ class Resolver {
 // Helpers
 
 const Expr* Resolver::fold(const Expr* node) {
+    // A constant expression that fails (1 / 0) is an error only if it runs, as in C
+    // outside constant contexts: keep it unfolded.
+    Value v;
+    try {
+        v = node->eval(m_);
+    } catch (const RuntimeError&) {
+        return node;
+    }
     auto* c = make<Constant>(node->range);
-    c->value = node->eval(m_);
+    c->value = v;
     return c;
 }
 
@@ -323,7 +331,8 @@ std::uint32_t Resolver::array_dimension(const ast::Expression& e) {
     RExpr r = expr(e);
     if (!r.type.is_scalar() || !is_integer(r.type.elem) || !r.constant)
         throw_error(r.range, "array size must be an integer constant expression");
-    Value v = static_cast<const Constant*>(convert(r, ScalarKind::i64))->value;
+    // Array sizes are a constant context: a failing constant is an error here.
+    Value v = convert(r, ScalarKind::i64)->eval(m_);
     if (v.l <= 0) throw_error(r.range, "array size must be positive, got " + std::to_string(v.l));
     if (static_cast<std::uint64_t>(v.l) > options_.max_array_elements)
         throw_error(r.range, "array size " + std::to_string(v.l) + " exceeds the limit of " +
@@ -1008,9 +1017,9 @@ RExpr Resolver::element(const RExpr& base, const RExpr& idx, SourceRange where) 
     const Expr* i = convert(idx, ScalarKind::i64);
     const Region* b = as_region(base);
     const bool rows = base.type.is_array() ? base.type.rank == 2 : base.type.row != 0;
-    if (idx.constant && base.type.is_array()) {
+    if (const auto* c = dynamic_cast<const Constant*>(i); c && base.type.is_array()) {
         // Out of bounds with a constant index: caught before running.
-        const std::int64_t k = static_cast<const Constant*>(i)->value.l;
+        const std::int64_t k = c->value.l;
         if (k < 0 || static_cast<std::uint64_t>(k) >= base.type.dims[0]) index_out_of_bounds(idx.range, k, base.type.dims[0]);
     }
     RExpr r;

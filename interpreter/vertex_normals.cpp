@@ -4,7 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
+#include <utility>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -30,6 +30,47 @@ struct CellHash {
         h ^= static_cast<std::uint64_t>(k.z) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
         return static_cast<std::size_t>(h);
     }
+};
+
+/// Cell -> first founder in it: open addressing with linear probing in one
+/// flat array (std::unordered_map allocates a node per cell, which dominated
+/// the welding time). Never holds more than `capacity` keys.
+class CellMap {
+  public:
+    explicit CellMap(std::size_t capacity) {
+        std::size_t size = 16;
+        while (size < 2 * capacity) size *= 2;  // load factor at most 1/2
+        slots_.resize(size);
+        mask_ = size - 1;
+    }
+    /// The founder stored for `key`, or `none`.
+    std::uint32_t find(const CellKey& key) const {
+        for (std::size_t i = CellHash{}(key) & mask_;; i = (i + 1) & mask_) {
+            const Slot& s = slots_[i];
+            if (s.value == none) return none;
+            if (s.key == key) return s.value;
+        }
+    }
+    /// Stores `value` for `key` and returns none if the key is new; otherwise
+    /// replaces the stored value and returns the previous one.
+    std::uint32_t exchange(const CellKey& key, std::uint32_t value) {
+        for (std::size_t i = CellHash{}(key) & mask_;; i = (i + 1) & mask_) {
+            Slot& s = slots_[i];
+            if (s.value == none) {
+                s = {key, value};
+                return none;
+            }
+            if (s.key == key) return std::exchange(s.value, value);
+        }
+    }
+
+  private:
+    struct Slot {
+        CellKey key{0, 0, 0};
+        std::uint32_t value = none;
+    };
+    std::vector<Slot> slots_;
+    std::size_t mask_ = 0;
 };
 
 // Exact welding: the key is the coordinates' bit patterns, with -0 read as +0.
@@ -107,9 +148,8 @@ std::vector<std::uint32_t> weld_positions(std::span<const glm::vec3> positions, 
     std::vector<std::uint32_t> group(positions.size(), none);
     std::uint32_t group_count = 0;
     std::vector<std::uint32_t> next_rep(positions.size(), none);  // chains the founders sharing a cell
-    std::unordered_map<CellKey, std::uint32_t, CellHash> cells;  // cell -> first founder in it
-    std::unordered_map<CellKey, std::uint32_t, CellHash> exact_cells;  // bit pattern -> its founder
-    cells.reserve(positions.size());
+    CellMap cells(positions.size());        // cell -> the founders in it, chained by next_rep
+    CellMap exact_cells(positions.size());  // bit pattern -> its founder
 
     const bool exact = !(tolerance > 0) || !std::isfinite(tolerance);
     const double tol = exact ? 0.0 : tolerance;
@@ -126,11 +166,7 @@ std::vector<std::uint32_t> weld_positions(std::span<const glm::vec3> positions, 
 
     auto new_group = [&](std::uint32_t i, const CellKey& key) {
         group[i] = group_count++;
-        auto [it, inserted] = cells.try_emplace(key, i);
-        if (!inserted) {
-            next_rep[i] = it->second;
-            it->second = i;
-        }
+        next_rep[i] = cells.exchange(key, i);
     };
 
     for (std::uint32_t i = 0; i < positions.size(); ++i) {
@@ -140,8 +176,14 @@ std::vector<std::uint32_t> weld_positions(std::span<const glm::vec3> positions, 
             continue;
         }
         if (exact || !cell_ok(p)) {
-            auto [it, inserted] = exact_cells.try_emplace(exact_key(p), i);
-            group[i] = inserted ? group_count++ : group[it->second];
+            const CellKey key = exact_key(p);
+            const std::uint32_t founder = exact_cells.find(key);
+            if (founder != none) {
+                group[i] = group[founder];
+            } else {
+                exact_cells.exchange(key, i);
+                group[i] = group_count++;
+            }
             continue;
         }
         const CellKey lo{cell_index(p.x - tol), cell_index(p.y - tol), cell_index(p.z - tol)};
@@ -150,9 +192,7 @@ std::vector<std::uint32_t> weld_positions(std::span<const glm::vec3> positions, 
         for (std::int64_t x = lo.x; x <= hi.x && match == none; ++x)
             for (std::int64_t y = lo.y; y <= hi.y && match == none; ++y)
                 for (std::int64_t z = lo.z; z <= hi.z && match == none; ++z) {
-                    auto it = cells.find({x, y, z});
-                    if (it == cells.end()) continue;
-                    for (std::uint32_t r = it->second; r != none; r = next_rep[r]) {
+                    for (std::uint32_t r = cells.find({x, y, z}); r != none; r = next_rep[r]) {
                         const glm::dvec3 d = glm::dvec3(positions[r]) - glm::dvec3(p);
                         if (glm::dot(d, d) <= tol2) {
                             match = r;
