@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "cli/file_io.hpp"
+#include "cli/teach_outputs.hpp"
 #include "grammar/diagnostics.hpp"
 #include "grammar/parse.hpp"
 #include "interpreter/gl_context.hpp"
@@ -24,16 +25,13 @@ double ms_since(Clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-struct Timings {
-    double parse_ms = 0, interpret_ms = 0, render_ms = 0, write_ms = 0;
-};
-
 void print_diagnostics(const DiagnosticSink& sink, const SourceFile& file) {
     std::string text = format_diagnostics(sink, file);
     std::fwrite(text.data(), 1, text.size(), stderr);
 }
 
-// Reads, parses and runs the script into `scene`. Returns an exit status.
+}  // namespace
+
 int build_scene(const Options& o, render::Scene& scene, Timings& t) {
     std::string error;
     std::optional<std::string> text = read_text(o.scene_path, error);
@@ -69,8 +67,6 @@ int build_scene(const Options& o, render::Scene& scene, Timings& t) {
     return status == interp::RunStatus::ok ? exit_ok : exit_script_error;
 }
 
-}  // namespace
-
 int run_check(const Options& o) {
     render::Scene scene;
     Timings t;
@@ -96,6 +92,9 @@ int run_render(const Options& o) {
     }
     std::sort(times.begin(), times.end());
     t.render_ms = times[times.size() / 2];
+
+    // --compare, --wireframe and --terms (cli/teach_outputs.cpp).
+    if (int status = apply_teaching_outputs(o, scene, ro, fb); status != exit_ok) return status;
 
     auto t0 = Clock::now();
     std::vector<unsigned char> png = render::encode_png(fb);

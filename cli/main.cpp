@@ -6,6 +6,8 @@
 #include "cli/commands.hpp"
 #include "cli/export_command.hpp"
 #include "cli/options.hpp"
+#include "cli/teach_explain.hpp"
+#include "cli/teach_watch.hpp"
 
 #ifndef GLIM_VERSION
 #define GLIM_VERSION "unknown"
@@ -24,7 +26,8 @@ int main(int argc, char** argv) {
         case Command::help: std::fputs(usage_text(), stdout); return exit_ok;
         case Command::version: std::printf("glim %s\n", GLIM_VERSION); return exit_ok;
         case Command::check: return run_check(o);
-        case Command::render: return run_render(o);
+        case Command::render: return o.watch ? run_watch(o) : run_render(o);
+        case Command::explain: return run_explain(o);
         case Command::export_gltf: return run_export(o);
     }
     return exit_usage;

@@ -2,6 +2,8 @@
 
 #include <charconv>
 
+#include "cli/teach_options.hpp"
+
 namespace glim::cli {
 
 namespace {
@@ -27,9 +29,10 @@ bool parse_size(const std::string& text, int& w, int& h) {
 }  // namespace
 
 const char* usage_text() {
-    return "usage: glim render SCENE -o OUT.png [options]   render a scene script to a PNG\n"
+    static const std::string text = std::string("usage: glim render SCENE -o OUT.png [options]   render a scene script to a PNG\n"
            "       glim check SCENE                        report the script's errors only\n"
            "       glim export SCENE -o OUT.gltf|OUT.glb   write what the script draws as glTF 2.0\n"
+           "       glim explain SCENE X Y [options]        how pixel (X, Y) got its colour\n"
            "       glim --help | --version\n"
            "\n"
            "SCENE is a scene script (.glim or .c), or - for standard input.\n"
@@ -41,12 +44,14 @@ const char* usage_text() {
            "  --threads N             render threads (default: all cores; output is identical)\n"
            "  --repeat N              render N times and report the median render time\n"
            "  --stats                 print timings and counts as JSON on standard error\n"
+           ) + teach_usage_text() + std::string(
            "export options: -o FILE (.gltf, or .glb for binary glTF), --size WxH\n"
-           "options of render, check and export:\n"
+           "options of render, check, export and explain:\n"
            "  --gl-errors=stop|warn   stop at the first GL error (default) or report and go on\n"
            "  --max-steps N           the interpreter's step budget\n"
            "\n"
-           "exit status: 0 success, 1 script error, 2 usage error, 3 I/O error\n";
+           "exit status: 0 success, 1 script error, 2 usage error, 3 I/O error\n");
+    return text.c_str();
 }
 
 ParseResult parse_options(const std::vector<std::string>& args) {
@@ -65,7 +70,8 @@ ParseResult parse_options(const std::vector<std::string>& args) {
     if (cmd == "render") o.command = Command::render;
     else if (cmd == "check") o.command = Command::check;
     else if (cmd == "export") o.command = Command::export_gltf;
-    else return usage("unknown command '" + cmd + "' (expected render, check or export)");
+    else if (cmd == "explain") o.command = Command::explain;
+    else return usage("unknown command '" + cmd + "' (expected render, check, export or explain)");
 
     for (std::size_t i = 1; i < args.size(); ++i) {
         const std::string& a = args[i];
@@ -134,6 +140,12 @@ ParseResult parse_options(const std::vector<std::string>& args) {
             if (!take_value(v)) return missing();
             if (!parse_int(v, 1, 1'000'000'000'000LL, n)) return usage("--max-steps takes a positive number");
             o.max_steps = static_cast<unsigned long long>(n);
+        } else if (TeachOption r = parse_teach_option(name, has_inline, take_value, o, v); r != TeachOption::not_mine) {
+            if (r == TeachOption::error) return usage(v);
+            continue;
+        } else if (o.command == Command::explain && !o.scene_path.empty() && !a.empty() && a[0] != '-') {
+            if (!parse_explain_coordinate(a, o, v)) return usage(v);
+            continue;
         } else if (a == "-" || a.empty() || a[0] != '-') {
             if (!o.scene_path.empty()) return usage("more than one scene given ('" + o.scene_path + "' and '" + a + "')");
             o.scene_path = a;
@@ -142,11 +154,14 @@ ParseResult parse_options(const std::vector<std::string>& args) {
             return usage("unknown option '" + a + "'");
         }
         const bool export_option = name == "-o" || name == "--output" || name == "--size";
-        if (render_only && o.command != Command::render && !(o.command == Command::export_gltf && export_option))
+        const bool explain_option = name == "--size" || name == "--shading" || name == "--threads";
+        if (render_only && o.command != Command::render && !(o.command == Command::export_gltf && export_option) &&
+            !(o.command == Command::explain && explain_option))
             return usage("option " + name + " is for glim render only");
     }
     if (o.scene_path.empty()) return usage("no scene given");
     if (o.command == Command::render && o.output_path.empty()) return usage("glim render needs -o OUT.png");
+    if (std::string error; !validate_teach_options(o, error)) return usage(error);
     if (o.command == Command::export_gltf) {
         auto ends_with = [&](const char* ext) {
             const std::string e(ext);

@@ -10,7 +10,7 @@
 
 namespace glim::cli {
 
-enum class Command { help, version, render, check, export_gltf };
+enum class Command { help, version, render, check, export_gltf, explain };
 enum class GlErrorMode { stop, warn };
 
 struct Options {
@@ -24,6 +24,16 @@ struct Options {
     int threads = 0;  // 0: all cores
     GlErrorMode gl_errors = GlErrorMode::stop;
     unsigned long long max_steps = 0;  // 0: the interpreter's default
+
+    // Teaching outputs of render and the explain command (cli/teach_options.cpp).
+    unsigned terms = 0;                       // --terms: render::Term bits
+    std::vector<render::ShadeModel> compare;  // --compare
+    bool wireframe = false;                   // --wireframe
+    bool wireframe_all = false;               // --wireframe=all: ignore depth
+    bool watch = false;                       // --watch
+    int watch_iterations = 0;                 // --watch-iterations N (hidden, for tests): stop after N renders
+    std::optional<int> explain_x, explain_y;  // glim explain SCENE X Y
+    bool y_down = false;                      // --y-down: Y counts image rows from the top
 };
 
 struct ParseResult {

@@ -474,7 +474,22 @@ PixelExplanation explain_pixel(const Scene& scene, const RenderOptions& options,
     arrays.post.resize(scene.vertices.size());
     arrays.lit[0].resize(scene.vertices.size());
     arrays.lit[1].resize(scene.vertices.size());
-    for (std::uint32_t v : {tri.i[0], tri.i[1], tri.i[2], tri.provoking}) plan.vertex_stage(plan, scene, arrays, v, v + 1);
+    // Positions from the renderer's vertex stage; the vertex colours with the
+    // same equation the lighting stage evaluates (light_face), for just
+    // these vertices.
+    const LightingContext& lc = plan.lighting_context;
+    for (std::uint32_t v : {tri.i[0], tri.i[1], tri.i[2], tri.provoking}) {
+        plan.vertex_stage(plan, scene, arrays, v, v + 1);
+        const glm::vec4& c = scene.vertices.color[v];
+        if (plan.lighting) {
+            const glm::vec3 p = eye_point(scene.vertices.position_eye[v]);
+            const glm::vec3 n = scene.vertices.normal_eye[v];
+            arrays.lit[0][v] = light_face<lf_all>(lc, 0, p, n, c);
+            arrays.lit[1][v] = lc.two_side ? light_face<lf_all>(lc, 1, p, -n, c) : arrays.lit[0][v];
+        } else {
+            arrays.lit[0][v] = arrays.lit[1][v] = unlit_color(c);
+        }
+    }
 
     const bool phong = plan.shading == ShadeModel::phong && plan.lighting;
     e.shading = phong ? ShadeModel::phong : (plan.shading == ShadeModel::flat ? ShadeModel::flat : ShadeModel::smooth);
@@ -492,7 +507,6 @@ PixelExplanation explain_pixel(const Scene& scene, const RenderOptions& options,
     e.back_facing = facts.back;
     e.depth = facts.depth;
 
-    const LightingContext& lc = plan.lighting_context;
     const int face = plan.lighting && lc.two_side && facts.back ? 1 : 0;
     for (int k = 0; k < 3; ++k) {
         VertexExplanation& ve = e.vertices[k];

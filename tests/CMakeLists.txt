@@ -77,6 +77,16 @@ if(TARGET glim_conformance_images)
   endif()
 endif()
 
+# Teaching tools (teaching engineer): glim explain against the render on every
+# scene and shading mode, the lighting terms adding up to the render, and the
+# CLI options (--compare, --wireframe, --terms, explain, --watch) end to end.
+glim_add_test(explain_test SOURCES explain_test.cpp LIBS glim_interp glim_render)
+glim_add_test(teaching_terms_test SOURCES teaching_terms_test.cpp LIBS glim_interp glim_render)
+if(TARGET glim)
+  glim_add_test(teaching_cli_test SOURCES teaching_cli_test.cpp LIBS glim_cli_support glim_sphere_reference)
+  add_dependencies(teaching_cli_test glim)
+endif()
+
 # Robustness (robustness engineer): the numerical stress suite, watertight
 # meshes, limits and I/O failure behaviour (with the real binary), and the
 # fuzzers' found inputs replayed through the fuzz entry points

@@ -1,0 +1,188 @@
+#include "cli/teach_explain.hpp"
+
+#include <cstdarg>
+#include <cstdio>
+#include <optional>
+#include <string_view>
+
+#include "cli/commands.hpp"
+#include "cli/file_io.hpp"
+
+namespace glim::cli {
+
+namespace {
+
+std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+std::string format(const char* fmt, ...) {
+    char buf[512];
+    va_list args;
+    va_start(args, fmt);
+    std::vsnprintf(buf, sizeof buf, fmt, args);
+    va_end(args);
+    return buf;
+}
+
+std::string v3(const glm::vec3& v) { return format("(%.6g, %.6g, %.6g)", v.x, v.y, v.z); }
+std::string v4(const glm::vec4& v) { return format("(%.6g, %.6g, %.6g, %.6g)", v.x, v.y, v.z, v.w); }
+std::string rgba(const render::RGBA8& c) { return format("(%d, %d, %d, %d)", c.r, c.g, c.b, c.a); }
+
+/// Line `line` (1-based) of `text`, without its terminator.
+std::string_view line_of(std::string_view text, std::uint32_t line) {
+    std::size_t start = 0;
+    for (std::uint32_t l = 1; l < line; ++l) {
+        const std::size_t nl = text.find('\n', start);
+        if (nl == std::string_view::npos) return {};
+        start = nl + 1;
+    }
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    if (end > start && text[end - 1] == '\r') --end;
+    return text.substr(start, end - start);
+}
+
+const char* shading_name(render::ShadeModel m) {
+    switch (m) {
+        case render::ShadeModel::flat: return "flat (GL_FLAT): the provoking vertex's colour";
+        case render::ShadeModel::smooth: return "Gouraud (GL_SMOOTH): vertex colours interpolated";
+        case render::ShadeModel::phong: return "Phong (GL_PHONG_WIN): the equation evaluated at the pixel";
+    }
+    return "";
+}
+
+void append_lighting(std::string& out, const render::LightingExplanation& l, const char* indent) {
+    if (!l.lit) {
+        out += format("%slighting off: the vertex colour %s, clamped to %s\n", indent, v4(l.input_color).c_str(),
+                      v4(l.color).c_str());
+        return;
+    }
+    out += format("%seye position %s, normal N = %s (%s face)\n", indent, v3(l.position_eye).c_str(),
+                  v3(l.normal_eye).c_str(), l.face == 0 ? "front" : "back");
+    out += format("%smaterial: ambient %s, diffuse %s, specular %s, emission %s, shininess %g\n", indent,
+                  v3(glm::vec3(l.ambient_cm)).c_str(), v3(glm::vec3(l.diffuse_cm)).c_str(),
+                  v3(glm::vec3(l.specular_cm)).c_str(), v3(glm::vec3(l.emission_cm)).c_str(), l.shininess);
+    out += format("%semission e_cm                 = %s\n", indent, v3(glm::vec3(l.emission_cm)).c_str());
+    out += format("%sglobal ambient a_cm * a_cs    = %s * %s = %s\n", indent, v3(glm::vec3(l.ambient_cm)).c_str(),
+                  v3(l.global_ambient_light).c_str(), v3(l.global_ambient).c_str());
+    const char* spec_name = l.reflection_model ? "R" : "H";
+    const char* spec_dot = l.reflection_model ? "R.V" : "N.H";
+    for (const render::LightExplanation& le : l.lights) {
+        out += format("%sGL_LIGHT%d (%s%s):", indent, le.gl_light, le.positional ? "point" : "directional",
+                      le.spot ? ", spot" : "");
+        if (le.positional) out += format(" distance %.6g,", le.distance);
+        out += format(" L = %s\n", v3(le.to_light).c_str());
+        if (le.outside_cone) {
+            out += format("%s    outside the spot cone (cos %.6g < cos cutoff %.6g): contributes nothing, ambient "
+                          "included\n",
+                          indent, le.spot_cos, le.spot_cos_cutoff);
+            continue;
+        }
+        out += format("%s    %s = %s, N.L = %.6g, %s = %.6g, attenuation %.6g", indent, spec_name,
+                      v3(le.half_or_reflect).c_str(), le.n_dot_l, spec_dot, le.n_dot_h, le.attenuation);
+        if (le.spot)
+            out += format(", spot cos %.6g (cutoff cos %.6g), spot factor %.6g", le.spot_cos, le.spot_cos_cutoff,
+                          le.spot_factor);
+        out += "\n";
+        out += format("%s    ambient  att*spot * a_cm*a_cl                 = %s\n", indent, v3(le.ambient).c_str());
+        if (le.n_dot_l > 0.0f) {
+            out += format("%s    diffuse  att*spot * (N.L) d_cm*d_cl           = %s\n", indent, v3(le.diffuse).c_str());
+            out += format("%s    specular att*spot * (%s)^%g = %.6g * s_cm*s_cl = %s\n", indent, spec_dot, l.shininess,
+                          le.specular_factor, v3(le.specular).c_str());
+        } else {
+            out += format("%s    N.L <= 0: the light is behind the surface, no diffuse or specular\n", indent);
+        }
+    }
+    out += format("%ssum before clamping           = %s\n", indent, v3(l.sum).c_str());
+    out += format("%sclamped to [0, 1]%s       = %s (alpha: the diffuse alpha)\n", indent,
+                  l.separate_specular ? " (specular apart)" : "", v4(l.color).c_str());
+}
+
+}  // namespace
+
+std::string format_explanation(const render::Scene& scene, const render::PixelExplanation& e,
+                               const std::string& scene_name, const std::string& source, bool y_down) {
+    std::string out;
+    out += format("pixel (%d, %d) in GL window coordinates (row 0 at the bottom); image row %d from the top%s\n", e.x,
+                  e.y, scene.height - 1 - e.y, y_down ? " (as given with --y-down)" : "");
+    if (!e.source.drawn) {
+        if (e.cleared)
+            out += format("no triangle: the pixel shows glClearColor %s\n", v4(e.clear_color).c_str());
+        else
+            out += "no triangle and no colour glClear: GL's initial colour (0, 0, 0, 0)\n";
+        out += format("8-bit value: %s; rendered pixel: %s%s\n", rgba(e.rgba8).c_str(), rgba(e.rendered).c_str(),
+                      e.rgba8 == e.rendered ? " (match)" : " (MISMATCH)");
+        return out;
+    }
+    const render::DrawBatch& b = scene.batches[e.source.batch];
+    out += format("drawn by batch %u (%u triangles), triangle %u, made by the call at %s:%u:%u:\n", e.source.batch,
+                  b.index_count / 3, e.source.triangle, scene_name.c_str(), b.source_line, b.source_column);
+    out += format("    %.*s\n", static_cast<int>(line_of(source, b.source_line).size()),
+                  line_of(source, b.source_line).data());
+    out += format("shading: %s; %s-facing%s; depth %.7g\n", shading_name(e.shading), e.back_facing ? "back" : "front",
+                  e.clipped ? ", clipped" : "", e.depth);
+    out += "vertices (eye space -> window x, y, depth) and the pixel's perspective-correct weights:\n";
+    for (int k = 0; k < 3; ++k) {
+        const render::VertexExplanation& v = e.vertices[k];
+        out += format("  v%d #%u eye %s -> window %s, weight %.6g%s\n", k, v.index, v4(v.position_eye).c_str(),
+                      v3(v.window).c_str(), e.barycentric[k], e.provoking == k ? "  (provoking vertex)" : "");
+    }
+
+    switch (e.shading) {
+        case render::ShadeModel::phong:
+            out += "the lighting equation at the pixel (interpolated position, renormalized normal):\n";
+            append_lighting(out, e.fragment, "  ");
+            break;
+        case render::ShadeModel::flat:
+            if (e.provoking >= 0) {
+                out += format("flat shading takes v%d's lit colour for the whole triangle:\n", e.provoking);
+                append_lighting(out, e.vertices[e.provoking].lighting, "  ");
+            } else {
+                out += format("flat shading takes vertex #%u's colour (the quad's provoking vertex):\n",
+                              e.provoking_index);
+                append_lighting(out, e.fragment, "  ");
+            }
+            break;
+        case render::ShadeModel::smooth: {
+            glm::vec4 mix(0.0f);
+            for (int k = 0; k < 3; ++k) {
+                out += format("v%d's lit colour (weight %.6g):\n", k, e.barycentric[k]);
+                append_lighting(out, e.vertices[k].lighting, "  ");
+                mix += e.barycentric[k] * e.vertices[k].lighting.color;
+            }
+            out += format("interpolated: w0 c0 + w1 c1 + w2 c2 = %s (the rasterizer's planes give %s)\n",
+                          v4(mix).c_str(), v4(e.interpolated).c_str());
+            break;
+        }
+    }
+    out += format("fragment colour %s -> 8 bits (x 255, rounded to nearest even) %s\n", v4(e.final_color).c_str(),
+                  rgba(e.rgba8).c_str());
+    out += format("rendered pixel: %s%s\n", rgba(e.rendered).c_str(), e.rgba8 == e.rendered ? " (match)" : " (MISMATCH)");
+    return out;
+}
+
+int run_explain(const Options& o) {
+    render::Scene scene;
+    Timings t;
+    if (int status = build_scene(o, scene, t); status != exit_ok) return status;
+    std::string error;
+    std::optional<std::string> source = read_text(o.scene_path, error);
+    if (!source) {
+        std::fprintf(stderr, "glim: error: %s\n", error.c_str());
+        return exit_io;
+    }
+    const int x = *o.explain_x;
+    const int y = o.y_down ? scene.height - 1 - *o.explain_y : *o.explain_y;
+    render::RenderOptions ro;
+    ro.threads = o.threads;
+    ro.shading_override = o.shading;
+    std::optional<render::PixelExplanation> e = render::explain_pixel(scene, ro, x, y);
+    if (!e) {
+        std::fprintf(stderr, "glim: error: pixel (%d, %d) is outside the %dx%d image\n", *o.explain_x, *o.explain_y,
+                     scene.width, scene.height);
+        return exit_usage;
+    }
+    const std::string report = format_explanation(scene, *e, o.scene_path, *source, o.y_down);
+    std::fwrite(report.data(), 1, report.size(), stdout);
+    return exit_ok;
+}
+
+}  // namespace glim::cli

@@ -1,0 +1,193 @@
+#include "cli/teach_options.hpp"
+
+#include <charconv>
+
+#include "renderer/explain.hpp"
+
+namespace glim::cli {
+
+namespace {
+
+bool parse_count(const std::string& text, long long lo, long long hi, long long& out) {
+    const char* first = text.data();
+    const char* last = first + text.size();
+    auto [end, ec] = std::from_chars(first, last, out);
+    return ec == std::errc() && end == last && out >= lo && out <= hi;
+}
+
+/// Splits "a,b,c"; empty items are kept (and rejected by the callers).
+std::vector<std::string> split_list(const std::string& text) {
+    std::vector<std::string> items;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t comma = text.find(',', start);
+        items.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    return items;
+}
+
+bool parse_terms(const std::string& text, unsigned& terms, std::string& error) {
+    terms = 0;
+    for (const std::string& item : split_list(text)) {
+        unsigned bit = 0;
+        for (render::Term t : {render::term_ambient, render::term_diffuse, render::term_specular,
+                               render::term_emission})
+            if (item == render::term_name(t)) bit = t;
+        if (bit == 0) {
+            error = "--terms takes a comma-separated list of ambient, diffuse, specular and emission ('" + item +
+                    "' is none of them)";
+            return false;
+        }
+        if (terms & bit) {
+            error = "--terms lists '" + item + "' twice";
+            return false;
+        }
+        terms |= bit;
+    }
+    return true;
+}
+
+bool parse_shadings(const std::string& text, std::vector<render::ShadeModel>& out, std::string& error) {
+    out.clear();
+    for (const std::string& item : split_list(text)) {
+        if (item == "flat") out.push_back(render::ShadeModel::flat);
+        else if (item == "smooth" || item == "gouraud") out.push_back(render::ShadeModel::smooth);
+        else if (item == "phong") out.push_back(render::ShadeModel::phong);
+        else {
+            error = "--compare takes a comma-separated list of flat, smooth (or gouraud) and phong ('" + item +
+                    "' is none of them)";
+            return false;
+        }
+    }
+    if (out.size() > 8) {
+        error = "--compare takes at most 8 shading modes";
+        return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+TeachOption parse_teach_option(const std::string& name, bool has_inline_value,
+                               const std::function<bool(std::string&)>& take_value, Options& o, std::string& error) {
+    auto render_only = [&] {
+        if (o.command == Command::render) return true;
+        error = "option " + name + " is for glim render only";
+        return false;
+    };
+    auto value = [&](std::string& v) {
+        if (take_value(v)) return true;
+        error = "option " + name + " needs a value";
+        return false;
+    };
+    std::string v;
+    if (name == "--terms") {
+        if (!render_only() || !value(v) || !parse_terms(v, o.terms, error)) return TeachOption::error;
+        return TeachOption::ok;
+    }
+    if (name == "--compare") {
+        if (!render_only() || !value(v) || !parse_shadings(v, o.compare, error)) return TeachOption::error;
+        return TeachOption::ok;
+    }
+    if (name == "--wireframe") {
+        if (!render_only()) return TeachOption::error;
+        o.wireframe = true;
+        // Only the inline form takes a value, so that a scene may follow.
+        if (has_inline_value) {
+            if (!take_value(v)) return TeachOption::error;
+            if (v == "all") o.wireframe_all = true;
+            else if (v != "depth") {
+                error = "--wireframe takes no value, or =depth (hidden edges hidden, the default) or =all";
+                return TeachOption::error;
+            }
+        }
+        return TeachOption::ok;
+    }
+    if (name == "--watch") {
+        if (!render_only()) return TeachOption::error;
+        o.watch = true;
+        return TeachOption::ok;
+    }
+    if (name == "--watch-iterations") {
+        long long n;
+        if (!render_only() || !value(v)) return TeachOption::error;
+        if (!parse_count(v, 1, 1000000, n)) {
+            error = "--watch-iterations takes a number from 1 to 1000000";
+            return TeachOption::error;
+        }
+        o.watch_iterations = static_cast<int>(n);
+        return TeachOption::ok;
+    }
+    if (name == "--y-down") {
+        if (o.command != Command::explain) {
+            error = "option --y-down is for glim explain only";
+            return TeachOption::error;
+        }
+        o.y_down = true;
+        return TeachOption::ok;
+    }
+    return TeachOption::not_mine;
+}
+
+bool parse_explain_coordinate(const std::string& arg, Options& o, std::string& error) {
+    long long n;
+    if (!parse_count(arg, 0, 16383, n)) {
+        error = "glim explain takes the pixel as two numbers X Y from 0 to 16383 ('" + arg + "' is not one)";
+        return false;
+    }
+    if (!o.explain_x) o.explain_x = static_cast<int>(n);
+    else if (!o.explain_y) o.explain_y = static_cast<int>(n);
+    else {
+        error = "glim explain takes one pixel, X Y ('" + arg + "' is one number too many)";
+        return false;
+    }
+    return true;
+}
+
+bool validate_teach_options(const Options& o, std::string& error) {
+    if (o.command == Command::explain) {
+        if (!o.explain_y) {
+            error = "glim explain needs a scene and a pixel: glim explain SCENE X Y";
+            return false;
+        }
+        if (o.scene_path == "-") {
+            error = "glim explain needs a scene file (it quotes its lines), not standard input";
+            return false;
+        }
+    }
+    if (o.watch && o.scene_path == "-") {
+        error = "--watch needs a scene file to watch, not standard input";
+        return false;
+    }
+    if (o.watch_iterations > 0 && !o.watch) {
+        error = "--watch-iterations needs --watch";
+        return false;
+    }
+    if (!o.compare.empty() && o.shading) {
+        error = "--compare chooses the shading of each panel; it cannot be combined with --shading";
+        return false;
+    }
+    if (o.watch && o.repeat > 1) {
+        error = "--watch cannot be combined with --repeat";
+        return false;
+    }
+    return true;
+}
+
+const char* teach_usage_text() {
+    return "teaching options of render:\n"
+           "  --terms LIST            also write OUT-<term>.png for each of ambient, diffuse,\n"
+           "                          specular, emission: that lighting term alone\n"
+           "  --compare LIST          one image with a labelled panel per shading mode in LIST\n"
+           "                          (flat, smooth, phong), e.g. --compare flat,smooth,phong\n"
+           "  --wireframe[=all]       draw the edges of the drawn triangles over the image;\n"
+           "                          hidden edges stay hidden unless =all\n"
+           "  --watch                 render again whenever SCENE changes (Ctrl-C ends)\n"
+           "explain options: --size WxH, --shading MODE, --threads N, --gl-errors, --max-steps,\n"
+           "  --y-down                Y counts rows from the image's top (default: GL's window\n"
+           "                          coordinates, row 0 at the bottom)\n";
+}
+
+}  // namespace glim::cli

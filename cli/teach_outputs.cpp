@@ -1,0 +1,73 @@
+#include "cli/teach_outputs.hpp"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "cli/file_io.hpp"
+#include "renderer/compose.hpp"
+#include "renderer/explain.hpp"
+#include "renderer/wireframe.hpp"
+
+namespace glim::cli {
+
+namespace {
+
+const char* shading_label(render::ShadeModel m) {
+    switch (m) {
+        case render::ShadeModel::flat: return "flat (GL_FLAT)";
+        case render::ShadeModel::smooth: return "Gouraud (GL_SMOOTH)";
+        case render::ShadeModel::phong: return "Phong (GL_PHONG_WIN)";
+    }
+    return "";
+}
+
+void overlay(const Options& o, const render::Scene& scene, const render::RenderOptions& ro, render::Framebuffer& fb) {
+    if (!o.wireframe) return;
+    render::WireframeOptions wire;
+    wire.honour_depth = !o.wireframe_all;
+    render::draw_wireframe(scene, ro, fb, wire);
+}
+
+}  // namespace
+
+std::string term_output_path(const std::string& output, const char* term) {
+    const std::string ext = ".png";
+    if (output.size() > ext.size() && output.compare(output.size() - ext.size(), ext.size(), ext) == 0)
+        return output.substr(0, output.size() - ext.size()) + "-" + term + ext;
+    return output + "-" + term + ext;
+}
+
+int apply_teaching_outputs(const Options& o, const render::Scene& scene, const render::RenderOptions& ro,
+                           render::Framebuffer& fb) {
+    for (render::Term t : {render::term_ambient, render::term_diffuse, render::term_specular, render::term_emission}) {
+        if (!(o.terms & t)) continue;
+        render::Framebuffer term_fb = render::render(render::scene_with_terms(scene, t), ro);
+        const std::string path = term_output_path(o.output_path, render::term_name(t));
+        std::vector<unsigned char> png = render::encode_png(term_fb);
+        std::string error;
+        if (png.empty() || !write_atomically(path, png, o.scene_path, error)) {
+            std::fprintf(stderr, "glim: error: %s\n", png.empty() ? "cannot encode the PNG" : error.c_str());
+            return exit_io;
+        }
+    }
+
+    if (!o.compare.empty()) {
+        std::vector<render::Framebuffer> panels;
+        std::vector<std::string> labels;
+        for (render::ShadeModel m : o.compare) {
+            render::RenderOptions panel_options = ro;
+            panel_options.shading_override = m;
+            panels.push_back(render::render(scene, panel_options));
+            overlay(o, scene, panel_options, panels.back());
+            labels.push_back(shading_label(m));
+        }
+        fb = render::compose_side_by_side(panels, labels);
+        return exit_ok;
+    }
+    overlay(o, scene, ro, fb);
+    return exit_ok;
+}
+
+}  // namespace glim::cli
