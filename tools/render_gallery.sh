@@ -17,13 +17,12 @@ for scene in "$here"/examples/lecture/*.glim; do
     "$glim" render "$scene" -o "$out/$name.png"
     echo "$out/$name.png"
 done
-# Teaching outputs on the lecture's sphere (available when glim has them).
-if "$glim" --help | grep -q -- '--terms'; then
-    "$glim" render "$here/examples/lecture/lecture_sphere.glim" --size 256x256 \
-        -o "$out/terms.png" --terms ambient,diffuse,specular,emission
-    "$glim" render "$here/examples/lecture/flat_gouraud_phong.glim" --size 192x192 \
-        -o "$out/compare.png" --compare flat,smooth,phong
-    "$glim" render "$here/examples/lecture/flat_gouraud_phong.glim" \
-        -o "$out/wireframe.png" --wireframe
-    echo "$out/terms-*.png $out/compare.png $out/wireframe.png"
-fi
+# Teaching outputs: the lecture sphere's lighting terms, the teapot under the
+# three shading models, the low-poly spheres with their triangle edges.
+"$glim" render "$here/examples/lecture/lecture_sphere.glim" --size 192x192 \
+    -o "$out/terms.png" --terms ambient,diffuse,specular,emission
+"$glim" render "$here/examples/lecture/directional_333.glim" --size 256x256 \
+    -o "$out/compare.png" --compare flat,smooth,phong
+"$glim" render "$here/examples/lecture/flat_gouraud_phong.glim" \
+    -o "$out/wireframe.png" --wireframe
+echo "$out/terms*.png $out/compare.png $out/wireframe.png"
