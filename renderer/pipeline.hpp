@@ -2,7 +2,9 @@
 // loop: what render.cpp prepares once per batch.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -47,6 +49,10 @@ struct BatchPlan;
 /// Scratch buffers of the frame, indexed by scene vertex index.
 struct FrameArrays {
     std::vector<PostVertex> post;
+    // Per vertex: 1 when a triangle that can draw uses it (set concurrently,
+    // hence atomic; relaxed stores are plain byte stores).
+    std::unique_ptr<std::atomic<std::uint8_t>[]> needed;
+    std::size_t needed_size = 0;
     std::vector<glm::vec4> lit[2];  // Gouraud/flat colours of the front and back face
     std::vector<std::uint32_t> deferred_ids;                // per pixel, for deferred Phong
     std::vector<std::vector<DeferredTriangle>> deferred;    // per worker
@@ -62,6 +68,7 @@ struct DrawContext {
     std::uint64_t clipped = 0;
 };
 
+/// Stage over a range of vertices (vertex, lighting) or of the batch's triangles (mark).
 using VertexStageFn = void (*)(const BatchPlan&, const Scene&, FrameArrays&, std::uint32_t begin, std::uint32_t end);
 using DrawFn = void (*)(const BatchPlan&, DrawContext&);
 
@@ -79,7 +86,9 @@ struct BatchPlan {
     bool front_is_ccw = true;
     bool needs_back_colors = false;
     std::uint32_t vertex_begin = 0, vertex_end = 0;  // vertices the batch uses
-    VertexStageFn vertex_stage = nullptr;
+    VertexStageFn vertex_stage = nullptr;    // positions (and unlit colours)
+    VertexStageFn mark_stage = nullptr;      // lit Gouraud/flat: which vertices can be seen
+    VertexStageFn lighting_stage = nullptr;  // lit Gouraud/flat: colours of those vertices
     DrawFn draw = nullptr;
 };
 

@@ -187,6 +187,10 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
     arrays.post.resize(scene.vertices.size());
     arrays.lit[0].resize(scene.vertices.size());
     arrays.lit[1].resize(scene.vertices.size());
+    if (arrays.needed_size < scene.vertices.size()) {
+        arrays.needed = std::make_unique<std::atomic<std::uint8_t>[]>(scene.vertices.size());
+        arrays.needed_size = scene.vertices.size();
+    }
 
     // Deferred Phong needs a per-pixel index plane, only if some batch shades per pixel.
     bool uses_deferred = false;
@@ -243,6 +247,33 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
                 plan.vertex_stage(plan, scene, arrays, begin, end);
             }
         });
+        const bool any_lit = std::any_of(run.begin(), run.end(), [](const BatchPlan* p) { return p->lighting_stage; });
+        if (any_lit) {
+            pool.run([&](int w) {
+                for (const BatchPlan* p : run) {
+                    if (!p->mark_stage) continue;
+                    const std::uint64_t tris = p->batch->index_count / 3;
+                    p->mark_stage(*p, scene, arrays, static_cast<std::uint32_t>(tris * w / workers),
+                                  static_cast<std::uint32_t>(tris * (w + 1) / workers));
+                }
+            });
+            pool.run([&](int w) {
+                for (const BatchPlan* p : run) {
+                    if (!p->lighting_stage) continue;
+                    const std::uint32_t len = p->vertex_end - p->vertex_begin;
+                    p->lighting_stage(*p, scene, arrays,
+                                      p->vertex_begin + static_cast<std::uint32_t>(static_cast<std::uint64_t>(len) * w / workers),
+                                      p->vertex_begin + static_cast<std::uint32_t>(static_cast<std::uint64_t>(len) * (w + 1) / workers));
+                }
+            });
+            if (stats) {
+                for (const BatchPlan* p : run) {
+                    if (!p->lighting_stage) continue;
+                    for (std::uint32_t v = p->vertex_begin; v < p->vertex_end; ++v)
+                        local.lit_vertices += arrays.needed[v].load(std::memory_order_relaxed);
+                }
+            }
+        }
         pool.run([&](int w) {
             DrawContext& ctx = contexts[static_cast<std::size_t>(w)];
             for (const BatchPlan* p : run) {

@@ -20,6 +20,7 @@ struct RenderStats {
     std::uint64_t fragments = 0;         // covered pixels (before the depth test)
     std::uint64_t shaded_fragments = 0;  // fragments that passed the depth test and were written
     std::uint64_t phong_evaluations = 0; // per-pixel lighting runs (deferred: once per visible pixel)
+    std::uint64_t lit_vertices = 0;      // Gouraud/flat vertex lighting runs (only vertices of drawable triangles)
     std::uint64_t clipped_triangles = 0; // triangles that needed clipping
     std::uint64_t batches = 0, clears = 0;
     int threads = 1;

@@ -102,11 +102,12 @@ inline Plane make_plane(float f0, float f1, float f2, float e1x, float e1y, floa
 inline std::int64_t floor_subpixel(std::int64_t n) { return n >> subpixel_bits; }
 inline std::int64_t ceil_subpixel(std::int64_t n) { return -((-n) >> subpixel_bits); }
 
-/// Whether a pixel-centre column lies within the snapped x extent [x_a..x_c];
-/// triangles between two columns cover nothing.
-inline bool has_column(std::int32_t x_a, std::int32_t x_b, std::int32_t x_c) {
+/// Whether a pixel-centre column of [col_lo, col_hi] lies within the snapped
+/// x extent of a triangle: those between two columns, or beside the scissor
+/// rectangle, cover nothing.
+inline bool has_column(std::int32_t x_a, std::int32_t x_b, std::int32_t x_c, int col_lo, int col_hi) {
     const std::int64_t x_min = std::min({x_a, x_b, x_c}), x_max = std::max({x_a, x_b, x_c});
-    return ceil_subpixel(x_min) <= floor_subpixel(x_max);
+    return std::max<std::int64_t>(ceil_subpixel(x_min), col_lo) <= std::min<std::int64_t>(floor_subpixel(x_max), col_hi);
 }
 
 /// Row range of a triangle from its snapped y extent (no scissor), used to

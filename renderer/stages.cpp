@@ -1,6 +1,7 @@
 // The vertex stage and the triangle loop, instantiated per shading model and
 // lighting feature set; select_stages() picks the instances for a batch.
 #include <array>
+#include <atomic>
 #include <utility>
 
 #include "renderer/pipeline.hpp"
@@ -10,11 +11,11 @@ namespace glim::render {
 
 namespace {
 
-/// Clip position, outcode and window position of every vertex; with
-/// `Lit` the vertex colours of both faces (Gouraud and flat shading).
-template <unsigned F, bool Lit, bool Colors>
-void vertex_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, std::uint32_t begin,
-                  std::uint32_t end) {
+/// Clip position, outcode and window position of every vertex in range;
+/// with `UnlitColors` also the clamped vertex colours (lighting off).
+template <bool UnlitColors>
+void position_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, std::uint32_t begin,
+                    std::uint32_t end) {
     const RenderState& state = *plan.state;
     const VertexArrays& va = scene.vertices;
     for (std::uint32_t v = begin; v < end; ++v) {
@@ -29,17 +30,25 @@ void vertex_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays
                 pv.outcode = 1u << 6;  // w == 0: only the clipper may use it (and drops it)
             }
         }
-        if constexpr (Colors) {
-            if constexpr (Lit) {
-                const LightingContext& lc = plan.lighting_context;
-                const glm::vec3 p = eye_point(va.position_eye[v]);
-                const glm::vec3 n = va.normal_eye[v];
-                arrays.lit[0][v] = light_face<F>(lc, 0, p, n, va.color[v]);
-                arrays.lit[1][v] = lc.two_side ? light_face<F>(lc, 1, p, -n, va.color[v]) : arrays.lit[0][v];
-            } else {
-                arrays.lit[0][v] = arrays.lit[1][v] = unlit_color(va.color[v]);
-            }
-        }
+        if constexpr (UnlitColors) arrays.lit[0][v] = arrays.lit[1][v] = unlit_color(va.color[v]);
+        if (arrays.needed) arrays.needed[v].store(0, std::memory_order_relaxed);
+    }
+}
+
+/// Gouraud/flat vertex lighting of both faces, only for the vertices of
+/// triangles that can produce a fragment (mark_stage): culled, clipped-away
+/// and sub-pixel geometry costs only its rejection.
+template <unsigned F>
+void lighting_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, std::uint32_t begin,
+                    std::uint32_t end) {
+    const VertexArrays& va = scene.vertices;
+    const LightingContext& lc = plan.lighting_context;
+    for (std::uint32_t v = begin; v < end; ++v) {
+        if (arrays.needed[v].load(std::memory_order_relaxed) == 0) continue;
+        const glm::vec3 p = eye_point(va.position_eye[v]);
+        const glm::vec3 n = va.normal_eye[v];
+        arrays.lit[0][v] = light_face<F>(lc, 0, p, n, va.color[v]);
+        arrays.lit[1][v] = lc.two_side ? light_face<F>(lc, 1, p, -n, va.color[v]) : arrays.lit[0][v];
     }
 }
 
@@ -70,6 +79,71 @@ inline float homogeneous_det(const glm::vec4& a, const glm::vec4& b, const glm::
     return a.x * (b.y * c.w - c.y * b.w) - b.x * (a.y * c.w - c.y * a.w) + c.x * (a.y * b.w - b.y * a.w);
 }
 
+/// Facing and culling of a triangle that needs no clipping, as llvmpipe
+/// decides them: from the float window area, and dropped when snapping
+/// collapses or flips it. Returns false when it cannot draw.
+inline bool direct_triangle(const BatchPlan& plan, const PostVertex& A, const PostVertex& B, const PostVertex& C,
+                            bool& back, std::int64_t& area) {
+    if (!has_column(A.X, B.X, C.X, plan.scissor.x0, plan.scissor.x1)) return false;
+    const float det = (B.x - A.x) * (C.y - A.y) - (C.x - A.x) * (B.y - A.y);
+    if (!(det != 0.0f)) return false;
+    const bool ccw = det > 0.0f;
+    back = ccw != plan.front_is_ccw;
+    if (back ? plan.cull_back : plan.cull_front) return false;
+    area = static_cast<std::int64_t>(B.X - A.X) * (C.Y - A.Y) - static_cast<std::int64_t>(C.X - A.X) * (B.Y - A.Y);
+    return area != 0 && (area > 0) == ccw;
+}
+
+/// Facing and culling of a triangle that needs clipping.
+inline bool clipped_triangle(const BatchPlan& plan, const PostVertex& A, const PostVertex& B, const PostVertex& C,
+                             bool& ccw, bool& back) {
+    const float hdet = homogeneous_det(A.clip, B.clip, C.clip);
+    if (!(hdet != 0.0f)) return false;
+    ccw = hdet > 0.0f;
+    back = ccw != plan.front_is_ccw;
+    return !(back ? plan.cull_back : plan.cull_front);
+}
+
+/// The provoking vertex array of a batch, or null (then the third vertex provokes).
+inline const std::uint32_t* batch_provoking(const Scene& scene, const DrawBatch& batch) {
+    if (scene.provoking.empty() || scene.provoking.size() * 3 < scene.indices.size() || batch.first_index % 3 != 0)
+        return nullptr;
+    return scene.provoking.data() + batch.first_index / 3;
+}
+
+/// Marks the vertices of triangles [begin, end) of the batch that can draw
+/// (the same tests draw_batch applies, without the band).
+void mark_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, std::uint32_t begin,
+                std::uint32_t end) {
+    const std::uint32_t* idx = scene.indices.data() + plan.batch->first_index;
+    const std::uint32_t* provoking = batch_provoking(scene, *plan.batch);
+    const std::uint32_t vcount = static_cast<std::uint32_t>(scene.vertices.size());
+    const PostVertex* post = arrays.post.data();
+    const Scissor& sc = plan.scissor;
+    for (std::uint32_t t = begin; t < end; ++t) {
+        const std::uint32_t i0 = idx[3 * t], i1 = idx[3 * t + 1], i2 = idx[3 * t + 2];
+        if (i0 >= vcount || i1 >= vcount || i2 >= vcount) continue;
+        const PostVertex& A = post[i0];
+        const PostVertex& B = post[i1];
+        const PostVertex& C = post[i2];
+        if ((A.outcode & B.outcode & C.outcode) != 0) continue;
+        bool back = false, ccw = false;
+        if ((A.outcode | B.outcode | C.outcode) == 0) {
+            int lo, hi;
+            snapped_row_range(A.Y, B.Y, C.Y, lo, hi);
+            if (std::max(lo, sc.y0) > std::min(hi, sc.y1)) continue;
+            std::int64_t area;
+            if (!direct_triangle(plan, A, B, C, back, area)) continue;
+        } else if (!clipped_triangle(plan, A, B, C, ccw, back)) {
+            continue;
+        }
+        arrays.needed[i0].store(1, std::memory_order_relaxed);
+        arrays.needed[i1].store(1, std::memory_order_relaxed);
+        arrays.needed[i2].store(1, std::memory_order_relaxed);
+        if (provoking != nullptr && provoking[t] < vcount) arrays.needed[provoking[t]].store(1, std::memory_order_relaxed);
+    }
+}
+
 template <class Shader, bool DepthTest>
 void draw_batch(const BatchPlan& plan, DrawContext& ctx) {
     constexpr int N = Shader::varyings;
@@ -78,12 +152,7 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx) {
     Shader shader(plan, scene, arrays);
     const std::uint32_t* idx = scene.indices.data() + plan.batch->first_index;
     const std::uint32_t tri_count = plan.batch->index_count / 3;
-    // Explicit provoking vertices, if the scene has them for every triangle.
-    const std::uint32_t first_triangle = plan.batch->first_index / 3;
-    const std::uint32_t* provoking =
-        scene.provoking.size() * 3 >= scene.indices.size() && !scene.provoking.empty() && plan.batch->first_index % 3 == 0
-            ? scene.provoking.data() + first_triangle
-            : nullptr;
+    const std::uint32_t* provoking = batch_provoking(scene, *plan.batch);
     const std::uint32_t vcount = static_cast<std::uint32_t>(scene.vertices.size());
     const PostVertex* post = arrays.post.data();
     const Scissor& sc = plan.scissor;
@@ -91,8 +160,8 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx) {
     for (std::uint32_t t = 0; t < tri_count; ++t, idx += 3) {
         const std::uint32_t i0 = idx[0], i1 = idx[1], i2 = idx[2];
         if (i0 >= vcount || i1 >= vcount || i2 >= vcount) continue;
-        std::uint32_t pv = i2;
-        if (provoking != nullptr && provoking[t] < vcount) pv = provoking[t];
+        std::uint32_t provoking_vertex = i2;
+        if (provoking != nullptr && provoking[t] < vcount) provoking_vertex = provoking[t];
         const PostVertex& A = post[i0];
         const PostVertex& B = post[i1];
         const PostVertex& C = post[i2];
@@ -102,18 +171,10 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx) {
             int lo, hi;
             snapped_row_range(A.Y, B.Y, C.Y, lo, hi);
             if (!ctx.bands.touches(std::max(lo, sc.y0), std::min(hi, sc.y1))) continue;
-            if (!has_column(A.X, B.X, C.X)) continue;
-            // Facing from the float window area, as llvmpipe decides culling.
-            const float det = (B.x - A.x) * (C.y - A.y) - (C.x - A.x) * (B.y - A.y);
-            if (!(det != 0.0f)) continue;
-            const bool ccw = det > 0.0f;
-            const bool back = ccw != plan.front_is_ccw;
-            if (back ? plan.cull_back : plan.cull_front) continue;
-            const std::int64_t area = static_cast<std::int64_t>(B.X - A.X) * (C.Y - A.Y) -
-                                      static_cast<std::int64_t>(C.X - A.X) * (B.Y - A.Y);
-            // Snapping can collapse or flip a sliver; llvmpipe drops those.
-            if (area == 0 || (area > 0) != ccw) continue;
-            shader.begin_triangle(pv, back ? 1 : 0);
+            bool back;
+            std::int64_t area;
+            if (!direct_triangle(plan, A, B, C, back, area)) continue;
+            shader.begin_triangle(provoking_vertex, back ? 1 : 0);
             SetupVertex<N> sa, sb, scv;
             float var[N > 0 ? N : 1];
             shader.load(i0, var);
@@ -128,12 +189,9 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx) {
 
         // Needs clipping: every worker clips (rare), each rasterizes its rows.
         if (ctx.bands.worker == 0) ++ctx.clipped;
-        const float hdet = homogeneous_det(A.clip, B.clip, C.clip);
-        if (!(hdet != 0.0f)) continue;
-        const bool ccw = hdet > 0.0f;
-        const bool back = ccw != plan.front_is_ccw;
-        if (back ? plan.cull_back : plan.cull_front) continue;
-        shader.begin_triangle(pv, back ? 1 : 0);
+        bool ccw, back;
+        if (!clipped_triangle(plan, A, B, C, ccw, back)) continue;
+        shader.begin_triangle(provoking_vertex, back ? 1 : 0);
 
         ClipVertex<N> buf_a[max_clipped_vertices + 1], buf_b[max_clipped_vertices + 1];
         buf_a[0].clip = A.clip;
@@ -174,8 +232,8 @@ DrawFn pick_draw(bool depth_test) {
 
 // Tables over the specialised feature bits (lf_all).
 template <unsigned... Fs>
-constexpr std::array<VertexStageFn, sizeof...(Fs)> lit_vertex_table(std::integer_sequence<unsigned, Fs...>) {
-    return {&vertex_stage<Fs, true, true>...};
+constexpr std::array<VertexStageFn, sizeof...(Fs)> lighting_table(std::integer_sequence<unsigned, Fs...>) {
+    return {&lighting_stage<Fs>...};
 }
 template <bool HasColor, unsigned... Fs>
 constexpr std::array<DrawFn, sizeof...(Fs)> phong_table(std::integer_sequence<unsigned, Fs...>, bool depth) {
@@ -188,15 +246,23 @@ void select_stages(BatchPlan& plan) {
     const unsigned f = plan.lighting ? (plan.lighting_context.features & lf_all) : 0;
     constexpr auto features = std::make_integer_sequence<unsigned, lf_all + 1>{};
     const bool phong = plan.shading == ShadeModel::phong && plan.lighting;
+    plan.lighting_stage = nullptr;
+    plan.mark_stage = nullptr;
     if (phong) {
-        plan.vertex_stage = &vertex_stage<0, false, false>;
+        plan.vertex_stage = &position_stage<false>;
         const bool has_color = plan.lighting_context.color_material;
         plan.draw = has_color ? phong_table<true>(features, plan.depth_test)[f]
                               : phong_table<false>(features, plan.depth_test)[f];
         return;
     }
-    static constexpr auto lit_stages = lit_vertex_table(features);
-    plan.vertex_stage = plan.lighting ? lit_stages[f] : &vertex_stage<0, false, true>;
+    static constexpr auto lighting_stages = lighting_table(features);
+    if (plan.lighting) {
+        plan.vertex_stage = &position_stage<false>;
+        plan.mark_stage = &mark_stage;
+        plan.lighting_stage = lighting_stages[f];
+    } else {
+        plan.vertex_stage = &position_stage<true>;
+    }
     plan.draw = plan.shading == ShadeModel::flat ? pick_draw<FlatShader>(plan.depth_test)
                                                  : pick_draw<GouraudShader>(plan.depth_test);
 }

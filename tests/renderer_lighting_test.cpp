@@ -400,3 +400,31 @@ TEST_CASE("a directional spotlight: constant spot factor, or nothing outside the
     l.spot_direction_eye = glm::vec3(std::sin(b), 0, -std::cos(b));
     check_rgb(shade(st, {4, 2, -7}, {0, 0, 1}), glm::vec3(0.0f));
 }
+
+TEST_CASE("vertex lighting skips culled, off-screen and sub-pixel geometry", "[renderer][lighting]") {
+    // Three lit triangles: one back-facing under GL_CULL_FACE, one entirely
+    // off screen, one smaller than a pixel between pixel centres; only a
+    // fourth, visible one needs its vertices lit.
+    Scene s = window_scene(16, 16);
+    RenderState& st = s.states[0];
+    st.lighting = true;
+    st.lights[0].enabled = true;
+    st.lights[0].diffuse = glm::vec4(1);
+    st.cull = true;
+    begin_batch(s, 0);
+    auto tri = [&](glm::vec2 a, glm::vec2 b, glm::vec2 c) {
+        add_triangle(s, add_vertex(s, {a, 0, 1}), add_vertex(s, {b, 0, 1}), add_vertex(s, {c, 0, 1}));
+    };
+    tri({1, 1}, {1, 12}, {12, 1});              // clockwise: back, culled
+    tri({40, 40}, {50, 40}, {40, 50});          // off screen (inside the guard band)
+    tri({3.6f, 3.6f}, {3.9f, 3.6f}, {3.6f, 3.9f});  // covers no pixel centre
+    tri({1, 1}, {12, 1}, {1, 12});              // visible
+    RenderStats stats;
+    const Framebuffer fb = render(s, single_thread(), &stats);
+    CHECK(stats.lit_vertices == 3);
+    CHECK(fb.at(2, 2).a == 255);
+    // Without culling the back face is lit too.
+    s.states[0].cull = false;
+    render(s, single_thread(), &stats);
+    CHECK(stats.lit_vertices == 6);
+}
