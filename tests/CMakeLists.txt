@@ -78,10 +78,12 @@ if(TARGET glim_conformance_images)
 endif()
 
 # Teaching tools (teaching engineer): glim explain against the render on every
-# scene and shading mode, the lighting terms adding up to the render, and the
-# CLI options (--compare, --wireframe, --terms, explain, --watch) end to end.
+# scene and shading mode, the lighting terms adding up to the render, what the
+# lecture examples show, and the CLI options (--compare, --wireframe, --terms,
+# explain, --watch) end to end.
 glim_add_test(explain_test SOURCES explain_test.cpp LIBS glim_interp glim_render)
 glim_add_test(teaching_terms_test SOURCES teaching_terms_test.cpp LIBS glim_interp glim_render)
+glim_add_test(teaching_examples_test SOURCES teaching_examples_test.cpp LIBS glim_interp glim_render)
 if(TARGET glim)
   glim_add_test(teaching_cli_test SOURCES teaching_cli_test.cpp LIBS glim_cli_support glim_sphere_reference)
   add_dependencies(teaching_cli_test glim)
@@ -113,4 +115,3 @@ if(COMMAND glim_conformance_scene)
   get_property(GLIM_STRESS_REFERENCES GLOBAL PROPERTY GLIM_CONF_REFERENCE_TARGETS)
   add_dependencies(conformance_references ${GLIM_STRESS_REFERENCES})
 endif()
-glim_add_test(teaching_examples_test SOURCES teaching_examples_test.cpp LIBS glim_interp glim_render)
