@@ -1,5 +1,5 @@
 // glim explain: the explanation's 8-bit answer must be the rendered pixel,
-// exactly, for every scene of examples/ and tests/scenes/ under flat,
+// exactly, for every scene of examples/, tests/scenes/ and tests/stress/ under flat,
 // Gouraud and Phong shading, on a grid of pixels; its term-by-term sum must
 // add up to the equation's result where nothing is clamped.
 #include <catch2/catch.hpp>

@@ -1,5 +1,5 @@
-// Scenes for the teaching tests: every script of examples/ and tests/scenes/
-// interpreted at a fixed size, as glim render --size does.
+// Scenes for the teaching tests: every script of examples/, tests/scenes/ and
+// tests/stress/, interpreted at a fixed size as glim render --size does.
 #pragma once
 
 #include <algorithm>
@@ -18,10 +18,10 @@
 
 namespace glim::test {
 
-/// Every .glim file under examples/ and tests/scenes/, sorted.
+/// Every .glim file under examples/, tests/scenes/ and tests/stress/, sorted.
 inline std::vector<std::string> teaching_scene_paths() {
     std::vector<std::string> paths;
-    for (const char* dir : {"examples", "tests/scenes"}) {
+    for (const char* dir : {"examples", "tests/scenes", "tests/stress"}) {
         const std::filesystem::path root = std::filesystem::path(GLIM_SOURCE_DIR) / dir;
         for (const auto& entry : std::filesystem::recursive_directory_iterator(root))
             if (entry.is_regular_file() && entry.path().extension() == ".glim") paths.push_back(entry.path().string());

@@ -1,7 +1,7 @@
 // glim render --terms: emission, ambient, diffuse and specular images add up
 // to the render: per 8-bit channel |sum of the four terms - render| <= 4 (one
 // rounding per term) wherever nothing is clamped, in every scene of
-// examples/ and tests/scenes/ and under each shading mode. "Clamped" is the
+// examples/, tests/scenes/ and tests/stress/ under each shading mode. "Clamped" is the
 // pixel for flat and Phong shading; Gouraud clamps each vertex colour before
 // interpolating, so there a pixel counts only if no vertex of its triangle
 // was clamped (glim explain tells).
