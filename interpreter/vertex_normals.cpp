@@ -24,26 +24,26 @@ struct CellKey {
 
 struct CellHash {
     std::size_t operator()(const CellKey& k) const {
-        // Large odd multipliers spread neighbouring cells over the buckets.
+        // Combine, then mix every bit into the low ones (MurmurHash3's
+        // finalizer): CellMap indexes by the low bits.
         std::uint64_t h = static_cast<std::uint64_t>(k.x) * 0x9E3779B97F4A7C15ull;
-        h ^= static_cast<std::uint64_t>(k.y) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
-        h ^= static_cast<std::uint64_t>(k.z) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
+        h ^= static_cast<std::uint64_t>(k.y) * 0xC2B2AE3D27D4EB4Full;
+        h ^= static_cast<std::uint64_t>(k.z) * 0x165667B19E3779F9ull;
+        h ^= h >> 33;
+        h *= 0xFF51AFD7ED558CCDull;
+        h ^= h >> 33;
+        h *= 0xC4CEB9FE1A85EC53ull;
+        h ^= h >> 33;
         return static_cast<std::size_t>(h);
     }
 };
 
-/// Cell -> first founder in it: open addressing with linear probing in one
-/// flat array (std::unordered_map allocates a node per cell, which dominated
-/// the welding time). Never holds more than `capacity` keys.
+/// Cell -> a founder in it: open addressing with linear probing in one flat
+/// array that doubles when half full (std::unordered_map allocates a node per
+/// cell, which dominated the welding time).
 class CellMap {
   public:
-    explicit CellMap(std::size_t capacity) {
-        std::size_t size = 16;
-        while (size < 2 * capacity) size *= 2;  // load factor at most 1/2
-        slots_.resize(size);
-        mask_ = size - 1;
-    }
-    /// The founder stored for `key`, or `none`.
+    CellMap() : slots_(64), mask_(63) {}
     std::uint32_t find(const CellKey& key) const {
         for (std::size_t i = CellHash{}(key) & mask_;; i = (i + 1) & mask_) {
             const Slot& s = slots_[i];
@@ -51,17 +51,14 @@ class CellMap {
             if (s.key == key) return s.value;
         }
     }
-    /// Stores `value` for `key` and returns none if the key is new; otherwise
-    /// replaces the stored value and returns the previous one.
     std::uint32_t exchange(const CellKey& key, std::uint32_t value) {
-        for (std::size_t i = CellHash{}(key) & mask_;; i = (i + 1) & mask_) {
-            Slot& s = slots_[i];
-            if (s.value == none) {
-                s = {key, value};
-                return none;
-            }
-            if (s.key == key) return std::exchange(s.value, value);
+        if (2 * (count_ + 1) > slots_.size()) grow();
+        Slot& s = slot_for(key);
+        if (s.value == none) {
+            s.key = key;
+            ++count_;
         }
+        return std::exchange(s.value, value);
     }
 
   private:
@@ -69,8 +66,20 @@ class CellMap {
         CellKey key{0, 0, 0};
         std::uint32_t value = none;
     };
+    Slot& slot_for(const CellKey& key) {
+        for (std::size_t i = CellHash{}(key) & mask_;; i = (i + 1) & mask_)
+            if (slots_[i].value == none || slots_[i].key == key) return slots_[i];
+    }
+    void grow() {
+        std::vector<Slot> old(2 * slots_.size());
+        old.swap(slots_);
+        mask_ = slots_.size() - 1;
+        for (const Slot& s : old)
+            if (s.value != none) slot_for(s.key) = s;
+    }
     std::vector<Slot> slots_;
-    std::size_t mask_ = 0;
+    std::size_t mask_;
+    std::size_t count_ = 0;
 };
 
 // Exact welding: the key is the coordinates' bit patterns, with -0 read as +0.
@@ -148,8 +157,8 @@ std::vector<std::uint32_t> weld_positions(std::span<const glm::vec3> positions, 
     std::vector<std::uint32_t> group(positions.size(), none);
     std::uint32_t group_count = 0;
     std::vector<std::uint32_t> next_rep(positions.size(), none);  // chains the founders sharing a cell
-    CellMap cells(positions.size());        // cell -> the founders in it, chained by next_rep
-    CellMap exact_cells(positions.size());  // bit pattern -> its founder
+    CellMap cells;
+    CellMap exact_cells;
 
     const bool exact = !(tolerance > 0) || !std::isfinite(tolerance);
     const double tol = exact ? 0.0 : tolerance;

@@ -35,7 +35,7 @@ struct VertexNormalOptions {
 /// The weld group of every position: equal numbers mean one welded vertex.
 /// Groups are numbered 0, 1, ... in order of first appearance. Positions with a
 /// non-finite coordinate are never welded. A spatial hash on cells of the
-/// absolute tolerance `tolerance` makes this O(n) for meshes of bounded density.
+/// side twice the tolerance makes this O(n) for meshes of bounded density.
 std::vector<std::uint32_t> weld_positions(std::span<const glm::vec3> positions, float tolerance);
 
 /// One unit normal per triangle corner: result[3 t + k] belongs to corner k of

@@ -172,6 +172,14 @@ TEST_CASE("weld_positions agrees with the brute-force pairing") {
         CHECK(g <= max_seen + 1);
         max_seen = std::max(max_seen, g);
     }
+    // Founders closer than a cell (2 tol) but farther than tol share a cell and
+    // stay apart; a point within tol of the second one joins it, not the first.
+    std::vector<vec3> line;
+    for (int i = 0; i < 1000; ++i) line.push_back(vec3(1.5e-3f * i, 0, 0));
+    line.push_back(vec3(1.5e-3f * 7 + 0.9e-3f, 0, 0));  // 0.9 tol from founder 7, 0.6 tol from 8
+    auto g_line = weld_positions(line, 1e-3f);
+    for (int i = 0; i < 1000; ++i) REQUIRE(g_line[i] == static_cast<std::uint32_t>(i));
+    CHECK((g_line[1000] == 7 || g_line[1000] == 8));
     // Non-finite positions stay alone.
     std::vector<vec3> bad{{0, 0, 0}, {NAN, 0, 0}, {NAN, 0, 0}, {0, 0, 0}};
     auto g2 = weld_positions(bad, 1e-3f);
