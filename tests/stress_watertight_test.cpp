@@ -39,6 +39,7 @@ Scene grid_scene(int w, int h, const Grid& g, bool perspective = false) {
     std::bernoulli_distribution flip(0.5);
     const int n = g.cells;
     std::vector<std::uint32_t> id((n + 1) * (n + 1));
+    std::vector<glm::vec2> win(id.size());  // window positions before the optional tilt
     begin_batch(s, 0);
     const float cw = (g.x1 - g.x0) / n, ch = (g.y1 - g.y0) / n;
     for (int j = 0; j <= n; ++j)
@@ -48,6 +49,7 @@ Scene grid_scene(int w, int h, const Grid& g, bool perspective = false) {
             if (j > 0 && j < n) y += u(rng) * ch;
             if (g.snap && i > 0 && i < n) x = std::floor(x) + 0.5f;
             if (g.snap && j > 0 && j < n) y = std::floor(y) + 0.5f;
+            win[j * (n + 1) + i] = {x, y};
             glm::vec4 p{x, y, 0, 1};
             if (perspective) {
                 // Map the window rectangle onto a plane at z from -2 to -6.
@@ -61,7 +63,19 @@ Scene grid_scene(int w, int h, const Grid& g, bool perspective = false) {
         for (int i = 0; i < n; ++i) {
             const std::uint32_t a = id[j * (n + 1) + i], b = id[j * (n + 1) + i + 1], c = id[(j + 1) * (n + 1) + i + 1],
                                 d = id[(j + 1) * (n + 1) + i];
-            if (flip(rng)) {
+            // A random diagonal, unless it would fold the mesh: a jittered
+            // quad may be non-convex, and then only one diagonal keeps both
+            // halves counter-clockwise (a fold would overlap by construction).
+            // (The tilt preserves orientation: window x depends on x alone,
+            // window y grows with y.)
+            auto ccw = [&](std::uint32_t p, std::uint32_t q, std::uint32_t r) {
+                const glm::vec2 &P = win[p - id[0]], &Q = win[q - id[0]], &R = win[r - id[0]];
+                return (Q.x - P.x) * (R.y - P.y) - (R.x - P.x) * (Q.y - P.y) > 0.0f;
+            };
+            const bool ac_ok = ccw(a, b, c) && ccw(a, c, d), bd_ok = ccw(a, b, d) && ccw(b, c, d);
+            REQUIRE((ac_ok || bd_ok));
+            const bool use_ac = ac_ok && (flip(rng) || !bd_ok);
+            if (use_ac) {
                 add_triangle(s, a, b, c);
                 add_triangle(s, a, c, d);
             } else {
