@@ -113,11 +113,11 @@ TEST_CASE("the step budget stops an endless loop at the loop", "[stress][limits]
 }
 
 TEST_CASE("recursion depth is limited, also without a base case", "[stress][limits]") {
-    expect_error("int f(int n) {\n    return f(n + 1) + 1;\n}\nf(0);\n", 2, "recursion");
+    expect_error("int f(int n) {\n    return f(n + 1) + 1;\n}\nf(0);\n", 2, "depth limit");
     // Mutual recursion through a deep expression in each frame.
     expect_error("int g(int n);\nint h(int n) { return ((((((g(n) + 1) + 1) + 1) + 1) + 1) + 1); }\n"
                  "int g(int n) {\n    return h(n) * 2;\n}\nh(1);\n",
-                 2, "recursion");
+                 4, "depth limit");
 }
 
 TEST_CASE("array sizes and total memory are limited", "[stress][limits]") {
@@ -125,7 +125,7 @@ TEST_CASE("array sizes and total memory are limited", "[stress][limits]") {
     expect_error("int n = 5;\nfloat b[1000][1000][1000];\n", 2, "");
     glim::interp::RunOptions o;
     o.max_memory_cells = 100000;
-    expect_error("void f(int d) {\n    float a[60000];\n    a[0] = 1.0f;\n    if (d < 10) f(d + 1);\n}\nf(0);\n", 2,
+    expect_error("void f(int d) {\n    float a[60000];\n    a[0] = 1.0f;\n    if (d < 10) f(d + 1);\n}\nf(0);\n", 4,
                  "memory", o);
 }
 
@@ -139,7 +139,7 @@ TEST_CASE("vertices in total and per batch are limited", "[stress][limits]") {
                  "vertex limit", {}, l);
     expect_error("GLUquadric* q = gluNewQuadric();\ngluSphere(q, 1.0, 100, 100);\n", 2, "", {}, l);
     // glutSolidSphere's own size check (slices * stacks).
-    expect_error("glutSolidSphere(1.0, 100000, 100000);\n", 1, "GL_INVALID_VALUE");
+    expect_error("glutSolidSphere(1.0, 100000, 100000);\n", 1, "glutSolidSphere");
 }
 
 TEST_CASE("matrix stacks overflow and underflow as GL errors", "[stress][limits]") {
@@ -192,7 +192,7 @@ TEST_CASE("no script reaches outside the interpreter's memory", "[stress][memory
         {"float m[2][3];\nint i = 3;\nm[1][i] = 0.0f;\n", 3, "out of bounds"},
         {"float m[2][3];\nint i = 2;\nm[i][0] = 0.0f;\n", 3, "out of bounds"},
         {"void f(float* p) {\n    p[3] = 1.0f;\n}\nfloat a[3];\nf(a);\n", 2, "out of bounds"},
-        {"void f(float* p) {\n    p[0] = 1.0f;\n}\nfloat m[2][2];\nf(m[1]);\nf(m[2]);\n", 5, ""},
+        {"void f(float* p) {\n    p[0] = 1.0f;\n}\nfloat m[2][2];\nf(m[1]);\nf(m[2]);\n", 6, "out of bounds"},
         {"void f(float* p) {\n    float* q = p + 5;\n    q[0] = 1.0f;\n}\nfloat a[3];\nf(a);\n", 2, ""},
         {"void f(float* p) {\n    p[-1] = 1.0f;\n}\nfloat a[3];\nf(a);\n", 2, "out of bounds"},
         {"GLfloat v[2] = {1, 2};\nglLightfv(GL_LIGHT0, GL_POSITION, v);\n", 2, ""},
@@ -205,15 +205,15 @@ TEST_CASE("no script reaches outside the interpreter's memory", "[stress][memory
         {"glVertex3f(\"abc\", 2.0f, 3.0f);\n", 1, ""},
         {"float x = 1.0f;\nglLightfv(GL_LIGHT0, GL_POSITION, x);\n", 2, ""},
         {"int f(int a, int b) { return a + b; }\nint x = f(1);\n", 2, ""},
-        {"int x;\nint y = x + 1;\n", 2, ""},
-        {"int a[3];\nint y = a[1] + 1;\n", 2, ""},
+        {"void f(void) {\n    int x;\n    int y = x + 1;\n}\nf();\n", 3, ""},
+        {"void f(void) {\n    int a[3];\n    int y = a[1] + 1;\n}\nf();\n", 3, ""},
         {"int z = 0;\nint y = 5 / z;\n", 2, "division by zero"},
         {"int z = 0;\nint y = 5 % z;\n", 2, ""},
         {"int m = -2147483647 - 1;\nint y = m / -1;\n", 2, ""},
         {"int big = 2147483647;\nint y = big + 1;\n", 2, ""},
         {"int s = 40;\nint y = 1 << s;\n", 2, ""},
         {"GLUquadric* q = gluNewQuadric();\ngluDeleteQuadric(q);\ngluSphere(q, 1.0, 8, 8);\n", 3, ""},
-        {"int f(void) { }\nint y = f() + 1;\n", 2, ""},
+        {"int f(void) { }\nint y = f() + 1;\n", 1, "without a return"},
     };
     for (const Attempt& a : attempts) {
         DYNAMIC_SECTION(a.script) { expect_error(a.script, a.line, a.what); }
@@ -313,8 +313,8 @@ TEST_CASE("a full disk is a clear I/O error and leaves nothing behind", "[stress
     fs::create_directories(mnt);
     // Noise does not compress: a 256x256 PNG of it is ~200 KB, the tmpfs 16 KB.
     write_file(dir / "noise.glim",
-               "int s = 1;\nglBegin(GL_TRIANGLES);\nfor (int y = 0; y < 256; ++y) for (int x = 0; x < 256; ++x) {\n"
-               "    s = (s * 1103515245 + 12345) & 2147483647;\n"
+               "unsigned s = 1;\nglBegin(GL_TRIANGLES);\nfor (int y = 0; y < 256; ++y) for (int x = 0; x < 256; ++x) {\n"
+               "    s = s * 1103515245u + 12345u;\n"
                "    glColor3f((s & 255) / 255.0f, ((s >> 8) & 255) / 255.0f, ((s >> 16) & 255) / 255.0f);\n"
                "    float fx = x / 128.0f - 1.0f, fy = y / 128.0f - 1.0f, d = 1.0f / 128.0f;\n"
                "    glVertex2f(fx, fy); glVertex2f(fx + d, fy); glVertex2f(fx + d, fy + d);\n"
@@ -328,8 +328,8 @@ TEST_CASE("a full disk is a clear I/O error and leaves nothing behind", "[stress
     }
     Exec e = shell("unshare -rm sh -c \"mount -t tmpfs -o size=16k tmpfs '" + mnt.string() + "' && echo old > '" +
                        (mnt / "out.png").string() + "' && '" + glim_bin + "' render '" + (dir / "noise.glim").string() +
-                       "' -o '" + (mnt / "out.png").string() + "' --size 256x256; s=$?; cat '" +
-                       (mnt / "out.png").string() + "' >&2; ls -a '" + mnt.string() + "' >&2; exit $s\"",
+                       "' -o '" + (mnt / "out.png").string() + "' --size 256x256; s=\\$?; cat '" +
+                       (mnt / "out.png").string() + "' >&2; ls -a '" + mnt.string() + "' >&2; exit \\$s\"",
                    dir);
     INFO(e.err);
     CHECK(e.status == 3);
