@@ -215,7 +215,9 @@ class SolidScope {
 };
 
 void check_glut(Machine& m, Call c, GlutStatus s) {
-    if (s != GlutStatus::ok) m.glu_failed(std::string("invalid value in ") + c.name + ": counts must be positive", c.range);
+    if (s != GlutStatus::ok) m.glu_failed(std::string("invalid value in ") + c.name +
+                                               ": counts must be positive and the shape at most 4194304 vertices",
+                                           c.range);
 }
 
 Value solid_sphere(Machine& m, Args a, Call c) {
