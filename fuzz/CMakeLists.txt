@@ -3,7 +3,7 @@
 #   cmake --build build-fuzz --target glim_fuzz_script glim_fuzz_gltf
 #   tools/run_fuzzers.sh build-fuzz 600
 # Every glim library is instrumented for coverage and built with ASan and
-# UBSan; the entry points (fuzz_entry.cpp) are the same ones the gcc build's
+# UBSan; the entry points (fuzz_entry_*.cpp) are the same ones the gcc build's
 # stress_fuzz_regressions test replays fuzz/regressions/* through.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "GLIM_FUZZ=ON needs clang (libFuzzer), e.g. CC=clang-14 CXX=clang++-14; "
@@ -18,14 +18,18 @@ foreach(lib glim_grammar glim_interp glim_glcontext glim_vertex_normals glim_geo
   endif()
 endforeach()
 
-add_library(glim_fuzz_entry STATIC fuzz_entry.cpp)
-target_include_directories(glim_fuzz_entry PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(glim_fuzz_entry PUBLIC glim_grammar glim_interp glim_render glim_gltf)
-target_compile_options(glim_fuzz_entry PRIVATE ${GLIM_WARNINGS} ${GLIM_FUZZ_FLAGS})
+# One entry library per target, so the glTF fuzzer builds without the
+# script pipeline.
+add_library(glim_fuzz_entry_script STATIC fuzz_entry_script.cpp)
+target_link_libraries(glim_fuzz_entry_script PUBLIC glim_grammar glim_interp glim_render)
+add_library(glim_fuzz_entry_gltf STATIC fuzz_entry_gltf.cpp)
+target_link_libraries(glim_fuzz_entry_gltf PUBLIC glim_gltf)
 
 foreach(name script gltf)
+  target_include_directories(glim_fuzz_entry_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_compile_options(glim_fuzz_entry_${name} PRIVATE ${GLIM_WARNINGS} ${GLIM_FUZZ_FLAGS})
   add_executable(glim_fuzz_${name} fuzz_${name}.cpp)
-  target_link_libraries(glim_fuzz_${name} PRIVATE glim_fuzz_entry)
+  target_link_libraries(glim_fuzz_${name} PRIVATE glim_fuzz_entry_${name})
   target_compile_options(glim_fuzz_${name} PRIVATE ${GLIM_WARNINGS} ${GLIM_FUZZ_FLAGS})
   target_link_options(glim_fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   set_target_properties(glim_fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)

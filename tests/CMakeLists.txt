@@ -92,7 +92,7 @@ endif()
 # Robustness (robustness engineer): the numerical stress suite, watertight
 # meshes, limits and I/O failure behaviour (with the real binary), and the
 # fuzzers' found inputs replayed through the fuzz entry points
-# (fuzz/regressions/, fuzz/fuzz_entry.cpp; the libFuzzer targets themselves
+# (fuzz/regressions/, fuzz/fuzz_entry_*.cpp; the libFuzzer targets themselves
 # need GLIM_FUZZ=ON and clang). tests/stress/*.glim also run end to end
 # against Mesa through the conformance harness as conformance.stress.<name>.
 foreach(t stress_numeric_test stress_watertight_test)
@@ -104,7 +104,7 @@ if(TARGET glim)
   add_dependencies(stress_limits_test glim)  # it runs the binary
 endif()
 glim_add_test(stress_fuzz_regressions_test SOURCES stress_fuzz_regressions_test.cpp
-  ${PROJECT_SOURCE_DIR}/fuzz/fuzz_entry.cpp LIBS glim_interp glim_render glim_gltf)
+  ${PROJECT_SOURCE_DIR}/fuzz/fuzz_entry_script.cpp ${PROJECT_SOURCE_DIR}/fuzz/fuzz_entry_gltf.cpp LIBS glim_interp glim_render glim_gltf)
 if(COMMAND glim_conformance_scene)
   set(GLIM_CONF_IMAGES ${CMAKE_CURRENT_BINARY_DIR}/conformance/images)
   file(GLOB GLIM_STRESS_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/stress/*.glim)

@@ -1,5 +1,5 @@
 // Replays every input the fuzzers found (fuzz/regressions/<target>/*) through
-// the same entry points as the libFuzzer targets (fuzz/fuzz_entry.cpp), in the
+// the same entry points as the libFuzzer targets (fuzz/fuzz_entry_*.cpp), in the
 // ordinary build: each must run without breaking an invariant (and, under
 // GLIM_SANITIZE, without a sanitizer report). The seed scenes go through the
 // same path, so the entry points' invariants are checked on real scenes too.
