@@ -87,7 +87,7 @@ int run_render(const Options& o) {
     for (int i = 0; i < o.repeat; ++i) {
         stats = {};
         auto t0 = Clock::now();
-        fb = render::render(scene, ro, &stats);
+        render::render_into(scene, fb, ro, &stats);  // repeats reuse the framebuffer: steady-state frames
         times.push_back(ms_since(t0));
     }
     std::sort(times.begin(), times.end());

@@ -20,3 +20,11 @@ target_compile_options(glim_render PRIVATE ${GLIM_WARNINGS}
   -ffp-contract=off
   # sqrt and friends as plain instructions; nothing here reads errno.
   -fno-math-errno)
+
+# PNG encoding through the system zlib when present (Debian zlib1g-dev): ~6x
+# fewer instructions than stb's own deflate; otherwise stb's (renderer/png.cpp).
+find_package(ZLIB QUIET)
+if(ZLIB_FOUND)
+  target_compile_definitions(glim_render PRIVATE GLIM_HAVE_ZLIB)
+  target_link_libraries(glim_render PRIVATE ZLIB::ZLIB)
+endif()

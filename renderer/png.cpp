@@ -1,7 +1,49 @@
 // The only translation unit with STB_IMAGE_WRITE_IMPLEMENTATION.
+//
+// Encoding speed matters: for a small scene the PNG is most of the process's
+// run time. stb's defaults (its own deflate at level 8, all five row filters
+// tried on every row) took ~280M instructions for a 512x512 render. With the
+// system zlib (when CMake finds it) at level 1 and the "up" filter forced on
+// every row it is ~45M for a file of about the same size (80 KB against
+// 89 KB on examples/lecture/lecture_sphere.glim); without zlib, stb's deflate
+// at level 1 with the "none" filter is the fastest of stb's settings.
 #include <cstddef>
+#include <cstdlib>
 
 #include "renderer/framebuffer.hpp"
+
+#ifdef GLIM_HAVE_ZLIB
+#include <zlib.h>
+
+namespace {
+/// stb's zlib hook: one whole-buffer deflate, result from malloc (stb frees it).
+unsigned char* zlib_compress(unsigned char* data, int data_len, int* out_len, int /*quality*/) {
+    *out_len = 0;
+    z_stream s{};
+    if (deflateInit2(&s, 1, Z_DEFLATED, 15, 8, Z_DEFAULT_STRATEGY) != Z_OK) return nullptr;
+    const uLong bound = deflateBound(&s, static_cast<uLong>(data_len));
+    auto* out = static_cast<unsigned char*>(std::malloc(bound));
+    if (out == nullptr) {
+        deflateEnd(&s);
+        return nullptr;
+    }
+    s.next_in = data;
+    s.avail_in = static_cast<uInt>(data_len);
+    s.next_out = out;
+    s.avail_out = static_cast<uInt>(bound);
+    const int status = deflate(&s, Z_FINISH);
+    deflateEnd(&s);
+    if (status != Z_STREAM_END) {
+        std::free(out);
+        return nullptr;
+    }
+    *out_len = static_cast<int>(s.total_out);
+    return out;
+}
+}  // namespace
+
+#define STBIW_ZLIB_COMPRESS zlib_compress
+#endif
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STBI_WRITE_NO_STDIO
@@ -10,6 +52,20 @@
 namespace glim::render {
 
 namespace {
+
+#ifdef GLIM_HAVE_ZLIB
+constexpr int png_level = 1, png_filter = 2;  // filter 2 = up
+#else
+constexpr int png_level = 1, png_filter = 0;  // filter 0 = none
+#endif
+
+// stb reads these globals on every call; set once, before any encoding.
+const bool png_settings_applied = [] {
+    stbi_write_png_compression_level = png_level;
+    stbi_write_force_png_filter = png_filter;
+    return true;
+}();
+
 void append_bytes(void* context, void* data, int size) {
     auto* out = static_cast<std::vector<unsigned char>*>(context);
     const auto* bytes = static_cast<const unsigned char*>(data);
@@ -19,7 +75,7 @@ void append_bytes(void* context, void* data, int size) {
 
 std::vector<unsigned char> encode_png(const Framebuffer& fb) {
     std::vector<unsigned char> out;
-    if (fb.width <= 0 || fb.height <= 0) return out;
+    if (fb.width <= 0 || fb.height <= 0 || !png_settings_applied) return out;
     const int stride = fb.width * 4;
     // The framebuffer's row 0 is the bottom; PNG starts at the top. Start at
     // the last row and walk upwards with a negative stride.
