@@ -127,6 +127,8 @@ class Resolver {
     std::unordered_map<std::string, RExpr> define_constants_;
     std::uint64_t define_expansions_ = 0;
     std::unordered_map<std::string, int> function_index_;
+    // The definition whose body each function runs: the first one whose signature matched.
+    std::unordered_map<const Function*, const ast::FunctionDef*> definitions_;
 
     // The function (or the top-level script) whose body is being resolved.
     Function* function_ = nullptr;
@@ -463,6 +465,7 @@ void Resolver::declare_functions(const ast::Program& program) {
             auto it = function_index_.find(f->name);
             if (it == function_index_.end()) {
                 f->defined = def.body.has_value();
+                if (f->defined) definitions_[f.get()] = &def;
                 function_index_[f->name] = static_cast<int>(out_.functions.size());
                 out_.functions.push_back(std::move(f));
                 continue;
@@ -474,6 +477,7 @@ void Resolver::declare_functions(const ast::Program& program) {
             if (def.body) {
                 if (prev.defined) throw_error(def.name.range, "redefinition of '" + f->name + "'");
                 prev.defined = true;
+                definitions_[&prev] = &def;
                 prev.range = f->range;
                 prev.end_range = f->end_range;
                 prev.params = f->params;  // the definition's parameter names and qualifiers win
@@ -1517,7 +1521,8 @@ void Resolver::check_printf(const BuiltinCall& call, const ast::Call& c, const s
 
 void Resolver::resolve_function(const ast::FunctionDef& def) {
     Function& f = *out_.functions[function_index_.at(def.name.name)];
-    if (f.body) return;  // reported as a redefinition
+    // Only the accepted definition: a redefinition or a conflicting one was reported.
+    if (auto it = definitions_.find(&f); it == definitions_.end() || it->second != &def) return;
     function_ = &f;
     std::uint32_t frame = 0;
     frame_ = &frame;
