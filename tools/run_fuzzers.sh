@@ -52,11 +52,12 @@ for t in $targets; do
     dict=
     [ -f "$src/fuzz/$t.dict" ] && dict=-dict=$src/fuzz/$t.dict
     echo "== $t: $(ls "$corpus" | wc -l) corpus inputs, $seconds s" >&2
-    # -timeout: one input may take 10 s at most (the limits keep real inputs
-    # far below); -rss_limit_mb catches runaway allocation; leaks are reported.
+    # -timeout: one input may take 30 s at most (the limits keep real inputs
+    # below 0.2 s; at nice 19 on a loaded machine 10 s gave false timeouts);
+    # -rss_limit_mb catches runaway allocation; leaks are reported.
     log=$build/fuzz/$t.log
     if ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
-        nice -n 19 "$bin" "$corpus" $dict -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+        nice -n 19 "$bin" "$corpus" $dict -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 \
             -max_len=16384 -print_final_stats=1 -artifact_prefix="$artifacts/" > "$log" 2>&1; then
         echo "== $t: no findings" >&2
     else
