@@ -97,7 +97,10 @@ inline float fast_log2(float x) {
 /// |f| <= 1/2, by its Taylor series to degree 7 (error < 1e-8).
 inline float fast_exp2(float z) {
     if (!(z > -126.0f)) return 0.0f;
-    const float n = std::nearbyint(z);
+    // round-to-nearest-even of z without a libm call (nearbyint is one on
+    // baseline x86-64): adding 1.5 * 2^23 leaves no fraction bits, and the
+    // default rounding mode rounds exactly as nearbyint; exact for |z| < 2^22.
+    const float n = (z + 12582912.0f) - 12582912.0f;
     const float u = (z - n) * 0.693147181f;
     const float poly =
         1.0f +

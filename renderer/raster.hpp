@@ -183,15 +183,25 @@ void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, 
             RGBA8* color = target.color + row_offset;
             float* depth = target.depth + row_offset;
             std::uint32_t* ids = target.deferred_ids ? target.deferred_ids + row_offset : nullptr;
+            // The span loop works on locals only: colour stores are byte
+            // stores, which may alias anything, so every value read through
+            // a reference would otherwise be reloaded per pixel.
+            const DepthFunc depth_func = target.depth_func;
+            const bool depth_write = target.depth_write;
+            const float z_dx = t.z.dx, x0 = t.x0;
+            const float oow_dx = N > 0 ? t.oow.dx : 0.0f;
+            float var_dx[N > 0 ? N : 1];
+            for (int k = 0; k < N; ++k) var_dx[k] = t.var[k].dx;
+            std::uint64_t shaded = 0;
             for (int x = x_lo; x <= x_hi; ++x) {
-                const float xr = static_cast<float>(x) - t.x0;
+                const float xr = static_cast<float>(x) - x0;
                 if constexpr (DepthTest) {
-                    float z = z_row + t.z.dx * xr;
+                    float z = z_row + z_dx * xr;
                     z = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
-                    if (!depth_passes(target.depth_func, z, depth[x])) continue;
-                    if (target.depth_write) depth[x] = z;
+                    if (!depth_passes(depth_func, z, depth[x])) continue;
+                    if (depth_write) depth[x] = z;
                 }
-                ++counters.shaded;
+                ++shaded;
                 if constexpr (Shader::deferred) {
                     if (deferred_index == no_deferred) {
                         deferred_index = static_cast<std::uint32_t>(target.deferred->size());
@@ -207,13 +217,14 @@ void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, 
                 } else {
                     // Perspective-correct: interpolate var/w and 1/w linearly
                     // in window space, then divide.
-                    const float oow = oow_row + t.oow.dx * xr;
+                    const float oow = oow_row + oow_dx * xr;
                     const float w = oow > 0.0f ? 1.0f / oow : 0.0f;
                     float v[N];
-                    for (int k = 0; k < N; ++k) v[k] = (var_row[k] + t.var[k].dx * xr) * w;
+                    for (int k = 0; k < N; ++k) v[k] = (var_row[k] + var_dx[k] * xr) * w;
                     color[x] = shader.shade(v);
                 }
             }
+            counters.shaded += shaded;
         }
         row = bands.next_owned_row(row);
     }
