@@ -96,8 +96,8 @@ GlStatus GlContext::enable(GLenum cap, bool on) {
         case GL_LIGHTING: state_.lighting = on; break;
         case GL_DEPTH_TEST: state_.depth_test = on; break;
         case GL_CULL_FACE: state_.cull = on; break;
-        case GL_NORMALIZE: normalize_ = on; return gl_ok;
-        case GL_RESCALE_NORMAL: rescale_normal_ = on; return gl_ok;
+        case GL_NORMALIZE: normalize_ = on; n_eye_valid_ = false; return gl_ok;
+        case GL_RESCALE_NORMAL: rescale_normal_ = on; n_eye_valid_ = false; return gl_ok;
         case GL_COLOR_MATERIAL:
             state_.color_material = on;
             // Mesa applies the current colour as soon as tracking starts.
@@ -405,6 +405,7 @@ GlStatus GlContext::normal(float x, float y, float z) {
     float v[3] = {x, y, z};
     if (!all_finite(v, 3)) return fail(GlError::invalid_value, non_finite_reason);
     current_normal_ = {x, y, z};
+    n_eye_valid_ = false;
     return gl_ok;
 }
 
@@ -437,15 +438,21 @@ GlStatus GlContext::vertex(float x, float y, float z, float w) {
     if (va.size() >= limits_.max_vertices)
         return fail(GlError::out_of_memory, "the scene exceeds glim's vertex limit (--max-vertices)");
 
-    glm::vec3 n_eye = normal_from_object() * current_normal_;
-    if (normalize_) {
-        float len2 = n_eye.x * n_eye.x + n_eye.y * n_eye.y + n_eye.z * n_eye.z;
-        if (len2 > 0) n_eye *= 1.0f / std::sqrt(len2);
-    } else if (rescale_normal_) {
-        n_eye *= rescale_factor_;
+    // Scripts set one normal for many vertices (and the lecture's flat
+    // triangles one per face), so the eye normal is kept until the normal,
+    // the modelview or the normalization mode changes.
+    if (!n_eye_valid_) {
+        n_eye_ = normal_from_object() * current_normal_;
+        if (normalize_) {
+            float len2 = n_eye_.x * n_eye_.x + n_eye_.y * n_eye_.y + n_eye_.z * n_eye_.z;
+            if (len2 > 0) n_eye_ *= 1.0f / std::sqrt(len2);
+        } else if (rescale_normal_) {
+            n_eye_ *= rescale_factor_;
+        }
+        n_eye_valid_ = true;
     }
     va.position_eye.push_back(eye_from_object() * glm::vec4(x, y, z, w));
-    va.normal_eye.push_back(n_eye);
+    va.normal_eye.push_back(n_eye_);
     va.color.push_back(current_color_);
 
     // Assemble triangles as the vertices arrive; the provoking vertex is put
@@ -537,10 +544,27 @@ GlStatus GlContext::begin(GLenum mode) {
         scene_.commands.push_back({render::Command::Kind::draw, static_cast<std::uint32_t>(scene_.batches.size() - 1)});
     }
     batch_index_ = scene_.commands.back().index;
+    reserve_vertex_storage();
     primitive_mode_ = mode;
     primitive_first_ = static_cast<std::uint32_t>(scene_.vertices.size());
     primitive_count_ = 0;
     return gl_ok;
+}
+
+// The first draw reserves room for a million vertices. Reserving only maps
+// address space (pages are touched when written), so small scenes pay nothing,
+// while large ones skip the copies and double page faults of growing vectors
+// from empty; beyond that the vectors grow as usual.
+void GlContext::reserve_vertex_storage() {
+    constexpr std::size_t initial = std::size_t(1) << 20;
+    render::VertexArrays& va = scene_.vertices;
+    if (va.position_eye.capacity() >= initial) return;
+    std::size_t n = std::min(initial, limits_.max_vertices);
+    va.position_eye.reserve(n);
+    va.normal_eye.reserve(n);
+    va.color.reserve(n);
+    scene_.indices.reserve(3 * n);
+    scene_.provoking.reserve(n);
 }
 
 GlStatus GlContext::end() {
@@ -590,7 +614,10 @@ int GlContext::current_stack_limit() const {
 }
 
 void GlContext::matrix_changed() {
-    if (matrix_mode_ == GL_MODELVIEW) normal_matrix_dirty_ = true;
+    if (matrix_mode_ == GL_MODELVIEW) {
+        normal_matrix_dirty_ = true;
+        n_eye_valid_ = false;
+    }
     else if (matrix_mode_ == GL_PROJECTION) {
         state_.clip_from_eye = projection_.back();
         state_changed();

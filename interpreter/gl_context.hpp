@@ -158,6 +158,7 @@ class GlContext {
     void resplit_clipped_quads();
     void apply_color_material();
     const glm::mat3& normal_from_object();
+    void reserve_vertex_storage();
 
     render::Scene& scene_;
     GlLimits limits_;
@@ -172,6 +173,8 @@ class GlContext {
 
     glm::vec4 current_color_{1, 1, 1, 1};
     glm::vec3 current_normal_{0, 0, 1};
+    glm::vec3 n_eye_{0, 0, 1};  // current_normal_ in eye space, while n_eye_valid_
+    bool n_eye_valid_ = false;
 
     // The snapshot the next batch uses; pushed to scene_.states when dirty.
     render::RenderState state_;
