@@ -51,35 +51,51 @@ Value is_enabled(Machine& m, Args a, Call c) {
 }
 Value shade_model(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.shade_model(a[0].u)); return {}; }
 
-Value light_f(Machine& m, Args a, Call c) {
+// glLight and glMaterial have one shape: (which light or face, parameter,
+// values); only the setter, the value count and which parameters are colours
+// (integers map to [-1, 1]) differ.
+using ParamSetter = GlStatus (GlContext::*)(GLenum, GLenum, const float*, int);
+
+template <ParamSetter set>
+Value param_f(Machine& m, Args a, Call c) {
     at(m, c);
-    check(m, c, m.gl.light(a[0].u, a[1].u, &a[2].f, 1));
+    check(m, c, (m.gl.*set)(a[0].u, a[1].u, &a[2].f, 1));
     return {};
 }
-Value light_i(Machine& m, Args a, Call c) {
+template <ParamSetter set>
+Value param_i(Machine& m, Args a, Call c) {
     at(m, c);
     const float v = static_cast<float>(a[2].i);
-    check(m, c, m.gl.light(a[0].u, a[1].u, &v, 1));
+    check(m, c, (m.gl.*set)(a[0].u, a[1].u, &v, 1));
     return {};
 }
-Value light_fv(Machine& m, Args a, Call c) {
+template <ParamSetter set, int (*value_count)(GLenum)>
+Value param_fv(Machine& m, Args a, Call c) {
     at(m, c);
-    const int n = vector_count(GlContext::light_value_count(a[1].u));
+    const int n = vector_count(value_count(a[1].u));
     float v[4];
     read_floats(m, c, 2, a[2].p, n, v);
-    check(m, c, m.gl.light(a[0].u, a[1].u, v, n));
+    check(m, c, (m.gl.*set)(a[0].u, a[1].u, v, n));
     return {};
 }
-Value light_iv(Machine& m, Args a, Call c) {
+template <ParamSetter set, int (*value_count)(GLenum), bool (*is_color)(GLenum)>
+Value param_iv(Machine& m, Args a, Call c) {
     at(m, c);
-    const int n = vector_count(GlContext::light_value_count(a[1].u));
+    const int n = vector_count(value_count(a[1].u));
     std::int32_t iv[4];
     read_ints(m, c, 2, a[2].p, n, iv);
     float v[4];
-    const bool color = is_light_color(a[1].u);
+    const bool color = is_color(a[1].u);
     for (int i = 0; i < n; ++i) v[i] = color ? int_to_float(iv[i]) : static_cast<float>(iv[i]);
-    check(m, c, m.gl.light(a[0].u, a[1].u, v, n));
+    check(m, c, (m.gl.*set)(a[0].u, a[1].u, v, n));
     return {};
+}
+
+Value light_f(Machine& m, Args a, Call c) { return param_f<&GlContext::light>(m, a, c); }
+Value light_i(Machine& m, Args a, Call c) { return param_i<&GlContext::light>(m, a, c); }
+Value light_fv(Machine& m, Args a, Call c) { return param_fv<&GlContext::light, GlContext::light_value_count>(m, a, c); }
+Value light_iv(Machine& m, Args a, Call c) {
+    return param_iv<&GlContext::light, GlContext::light_value_count, is_light_color>(m, a, c);
 }
 
 Value light_model_f(Machine& m, Args a, Call c) {
@@ -113,35 +129,13 @@ Value light_model_iv(Machine& m, Args a, Call c) {
     return {};
 }
 
-Value material_f(Machine& m, Args a, Call c) {
-    at(m, c);
-    check(m, c, m.gl.material(a[0].u, a[1].u, &a[2].f, 1));
-    return {};
-}
-Value material_i(Machine& m, Args a, Call c) {
-    at(m, c);
-    const float v = static_cast<float>(a[2].i);
-    check(m, c, m.gl.material(a[0].u, a[1].u, &v, 1));
-    return {};
-}
+Value material_f(Machine& m, Args a, Call c) { return param_f<&GlContext::material>(m, a, c); }
+Value material_i(Machine& m, Args a, Call c) { return param_i<&GlContext::material>(m, a, c); }
 Value material_fv(Machine& m, Args a, Call c) {
-    at(m, c);
-    const int n = vector_count(GlContext::material_value_count(a[1].u));
-    float v[4];
-    read_floats(m, c, 2, a[2].p, n, v);
-    check(m, c, m.gl.material(a[0].u, a[1].u, v, n));
-    return {};
+    return param_fv<&GlContext::material, GlContext::material_value_count>(m, a, c);
 }
 Value material_iv(Machine& m, Args a, Call c) {
-    at(m, c);
-    const int n = vector_count(GlContext::material_value_count(a[1].u));
-    std::int32_t iv[4];
-    read_ints(m, c, 2, a[2].p, n, iv);
-    float v[4];
-    const bool color = is_material_color(a[1].u);
-    for (int i = 0; i < n; ++i) v[i] = color ? int_to_float(iv[i]) : static_cast<float>(iv[i]);
-    check(m, c, m.gl.material(a[0].u, a[1].u, v, n));
-    return {};
+    return param_iv<&GlContext::material, GlContext::material_value_count, is_material_color>(m, a, c);
 }
 Value color_material(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.color_material(a[0].u, a[1].u)); return {}; }
 
