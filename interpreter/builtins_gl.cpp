@@ -380,7 +380,9 @@ bool is_normalized_query(GLenum pname) {
     return pname == gl::GL_CURRENT_COLOR || pname == gl::GL_COLOR_CLEAR_VALUE || pname == gl::GL_LIGHT_MODEL_AMBIENT ||
            pname == gl::GL_DEPTH_RANGE || pname == gl::GL_DEPTH_CLEAR_VALUE;
 }
-Value get_floatv(Machine& m, Args a, Call c) {
+// glGetFloatv and glGetDoublev differ only in how each float is stored.
+template <typename Store>
+Value get_values(Machine& m, Args a, Call c, Store store) {
     at(m, c);
     float v[16];
     int n = 0;
@@ -392,27 +394,16 @@ Value get_floatv(Machine& m, Args a, Call c) {
     check_room(c, 1, a[1].p, n);
     for (int i = 0; i < n; ++i) {
         Value x{};
-        x.f = v[i];
+        store(x, v[i]);
         m.mem[a[1].p.addr + i] = {x, true};
     }
     return {};
 }
+Value get_floatv(Machine& m, Args a, Call c) {
+    return get_values(m, a, c, [](Value& x, float f) { x.f = f; });
+}
 Value get_doublev(Machine& m, Args a, Call c) {
-    at(m, c);
-    float v[16];
-    int n = 0;
-    GlStatus s = m.gl.get_floats(a[0].u, v, n);
-    if (!s) {
-        check(m, c, s);
-        return {};
-    }
-    check_room(c, 1, a[1].p, n);
-    for (int i = 0; i < n; ++i) {
-        Value x{};
-        x.d = v[i];
-        m.mem[a[1].p.addr + i] = {x, true};
-    }
-    return {};
+    return get_values(m, a, c, [](Value& x, float f) { x.d = f; });
 }
 std::int32_t float_to_int_query(float f, bool normalized) {
     double x = normalized ? 2147483647.0 * f : std::nearbyint(static_cast<double>(f));
