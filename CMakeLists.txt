@@ -26,7 +26,7 @@ endif()
 include(cmake/Dependencies.cmake)
 
 # Warnings for our own code only (third-party headers are included as SYSTEM).
-set(GLIM_WARNINGS -Wall -Wextra -Wshadow=local -Wno-unused-parameter)
+set(GLIM_WARNINGS -Wall -Wextra -Wshadow=local -Wno-unused-parameter -Wno-psabi)
 
 add_subdirectory(grammar)
 add_subdirectory(interpreter)

@@ -435,8 +435,10 @@ GlStatus GlContext::vertex(float x, float y, float z, float w) {
     if (primitive_mode_ == no_primitive)
         return fail(GlError::unsupported, "glVertex outside glBegin/glEnd has no effect in GL; glim reports it as a mistake");
     render::VertexArrays& va = scene_.vertices;
-    if (va.size() >= limits_.max_vertices)
-        return fail(GlError::out_of_memory, "the scene exceeds glim's vertex limit (--max-vertices)");
+    // Counted as submitted: shared vertices still cost an index each.
+    if (submitted_vertices_ >= limits_.max_vertices)
+        return fail(GlError::out_of_memory, "the scene exceeds glim's vertex limit (glVertex calls per scene, 20 million by default)");
+    ++submitted_vertices_;
 
     // Scripts set one normal for many vertices (and the lecture's flat
     // triangles one per face), so the eye normal is kept until the normal,
@@ -451,48 +453,58 @@ GlStatus GlContext::vertex(float x, float y, float z, float w) {
         }
         n_eye_valid_ = true;
     }
-    va.position_eye.push_back(eye_from_object() * glm::vec4(x, y, z, w));
-    va.normal_eye.push_back(n_eye_);
-    va.color.push_back(current_color_);
+    const glm::vec4 position = eye_from_object() * glm::vec4(x, y, z, w);
+    std::uint32_t cur = normal_group_open_ ? VertexCache::none : vertex_cache_.find(va, position, n_eye_, current_color_);
+    if (cur == VertexCache::none) {
+        // Normal groups rewrite their vertices' normals afterwards, so they never share.
+        cur = static_cast<std::uint32_t>(va.size());
+        va.position_eye.push_back(position);
+        va.normal_eye.push_back(n_eye_);
+        va.color.push_back(current_color_);
+        if (!normal_group_open_) vertex_cache_.remember(cur);
+    }
 
     // Assemble triangles as the vertices arrive; the provoking vertex is put
-    // last in each triangle (rotations keep the winding).
-    std::uint32_t k = primitive_count_++;
-    std::uint32_t f = primitive_first_;
-    std::uint32_t cur = f + k;
+    // last in each triangle (rotations keep the winding). back(j) is the
+    // Scene index of the primitive's vertex k - j.
+    const std::uint32_t k = primitive_count_++;
+    recent_[k & 3u] = cur;
+    if (k == 0) primitive_first_ = cur;
+    const std::uint32_t f = primitive_first_;
+    auto back = [&](std::uint32_t j) { return recent_[(k - j) & 3u]; };
     switch (primitive_mode_) {
         case GL_TRIANGLES:
-            if (k % 3 == 2) emit_triangle(cur - 2, cur - 1, cur);
+            if (k % 3 == 2) emit_triangle(back(2), back(1), cur);
             break;
         case GL_TRIANGLE_STRIP:
             if (k >= 2) {
                 // Odd triangles swap their first two vertices to keep the winding.
-                if ((k - 2) % 2 == 0) emit_triangle(cur - 2, cur - 1, cur);
-                else emit_triangle(cur - 1, cur - 2, cur);
+                if ((k - 2) % 2 == 0) emit_triangle(back(2), back(1), cur);
+                else emit_triangle(back(1), back(2), cur);
             }
             break;
         case GL_TRIANGLE_FAN:
-            if (k >= 2) emit_triangle(f, cur - 1, cur);
+            if (k >= 2) emit_triangle(f, back(1), cur);
             break;
         case GL_QUADS:
             // Quad (v0 v1 v2 v3) -> (v0 v1 v2) (v0 v2 v3), the diagonal llvmpipe
             // interpolates along; both are provoked by v3 (Scene::provoking).
             if (k % 4 == 3) {
-                emit_triangle(cur - 3, cur - 2, cur - 1);
+                emit_triangle(back(3), back(2), back(1));
                 scene_.provoking.back() = cur;
-                emit_triangle(cur - 3, cur - 1, cur);
+                emit_triangle(back(3), back(1), cur);
             }
             break;
         case GL_QUAD_STRIP:
             // Quad i is (2i, 2i+1, 2i+3, 2i+2) in polygon order; provoking 2i+3.
             if (k >= 3 && k % 2 == 1) {
-                emit_triangle(cur - 3, cur - 2, cur);
-                emit_triangle(cur - 1, cur - 3, cur);
+                emit_triangle(back(3), back(2), cur);
+                emit_triangle(back(1), back(3), cur);
             }
             break;
         case GL_POLYGON:
             // Fan from v0; v0 provokes, so it goes last: (v_i, v_i+1, v0).
-            if (k >= 2) emit_triangle(cur - 1, cur, f);
+            if (k >= 2) emit_triangle(back(1), cur, f);
             break;
         default: break;  // points and lines draw nothing (no line rasterizer)
     }
@@ -542,11 +554,11 @@ GlStatus GlContext::begin(GLenum mode) {
         b.source_column = column_;
         scene_.batches.push_back(b);
         scene_.commands.push_back({render::Command::Kind::draw, static_cast<std::uint32_t>(scene_.batches.size() - 1)});
+        vertex_cache_.clear();
     }
     batch_index_ = scene_.commands.back().index;
     reserve_vertex_storage();
     primitive_mode_ = mode;
-    primitive_first_ = static_cast<std::uint32_t>(scene_.vertices.size());
     primitive_count_ = 0;
     return gl_ok;
 }
@@ -583,13 +595,14 @@ void GlContext::resplit_clipped_quads() {
     const std::uint32_t quads = primitive_count_ / 4;
     if (quads == 0) return;
     const glm::mat4& clip_from_eye = state_.clip_from_eye;
+    // The quads' triangles are the last 6 * quads indices: (v0 v1 v2) (v0 v2 v3).
+    std::uint32_t* tri = scene_.indices.data() + scene_.indices.size() - 6 * static_cast<std::size_t>(quads);
     bool clipped = false;
-    for (std::uint32_t v = primitive_first_; v < primitive_first_ + quads * 4 && !clipped; ++v) {
-        const glm::vec4 c = clip_from_eye * scene_.vertices.position_eye[v];
+    for (std::size_t i = 0; i < 6 * static_cast<std::size_t>(quads) && !clipped; ++i) {
+        const glm::vec4 c = clip_from_eye * scene_.vertices.position_eye[tri[i]];
         clipped = !(c.z >= -c.w && c.z <= c.w);
     }
     if (!clipped) return;
-    std::uint32_t* tri = scene_.indices.data() + scene_.indices.size() - 6 * static_cast<std::size_t>(quads);
     for (std::uint32_t q = 0; q < quads; ++q, tri += 6) {
         const std::uint32_t v0 = tri[0], v1 = tri[1], v2 = tri[2], v3 = tri[5];
         tri[0] = v0; tri[1] = v1; tri[2] = v3;

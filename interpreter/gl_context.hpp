@@ -13,6 +13,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "interpreter/vertex_cache.hpp"
 #include "interpreter/vertex_normals.hpp"
 #include "renderer/scene.hpp"
 
@@ -48,7 +49,7 @@ inline constexpr GlStatus gl_ok{};
 /// Limits a script cannot exceed (issue: robustness); exceeding one raises
 /// GL_OUT_OF_MEMORY with a reason.
 struct GlLimits {
-    std::size_t max_vertices = 20'000'000;
+    std::size_t max_vertices = 20'000'000;  // glVertex calls (and GLU/GLUT vertices) per scene
     int max_image_dimension = 16384;
 };
 
@@ -188,8 +189,11 @@ class GlContext {
 
     // The primitive being assembled between glBegin and glEnd.
     GLenum primitive_mode_ = no_primitive;
-    std::uint32_t primitive_first_ = 0;  // first vertex of this glBegin
+    std::uint32_t primitive_first_ = 0;  // Scene index of this glBegin's first vertex
     std::uint32_t primitive_count_ = 0;  // vertices so far
+    std::uint32_t recent_[4] = {};       // Scene indices of its last four vertices
+    VertexCache vertex_cache_;           // shares equal vertices within the batch
+    std::size_t submitted_vertices_ = 0; // glVertex calls so far, against GlLimits::max_vertices
     std::uint32_t batch_index_ = 0;      // the batch this glBegin appends to
 
     std::uint32_t line_ = 0, column_ = 0;

@@ -85,6 +85,7 @@ struct BatchPlan {
     bool cull_front = false, cull_back = false;
     bool front_is_ccw = true;
     bool needs_back_colors = false;
+    bool avx2 = false;  // the AVX2 instances of the stages (8 lanes), where the CPU has AVX2
     std::uint32_t vertex_begin = 0, vertex_end = 0;  // vertices the batch uses
     VertexStageFn vertex_stage = nullptr;    // positions (and unlit colours)
     VertexStageFn mark_stage = nullptr;      // lit Gouraud/flat: which vertices can be seen
@@ -94,6 +95,9 @@ struct BatchPlan {
 
 /// Chooses the vertex stage and draw function instantiations for a plan.
 void select_stages(BatchPlan& plan);
+
+/// Whether this CPU runs AVX2 (checked once).
+bool cpu_has_avx2();
 
 /// Prepares the plan of one batch exactly as render() does (scissor, clip
 /// planes, viewport transform, culling, lighting context, stages); false when

@@ -51,8 +51,11 @@ struct BandSet {
 inline constexpr int max_deferred_varyings = 10;
 inline constexpr std::uint32_t no_deferred = 0xffffffffu;
 
+/// Lights up to deferred_group pixels of one row at once; the triangles of
+/// a group share their shade function, lighting context and face.
+inline constexpr int deferred_group = 8;
 struct DeferredTriangle;
-using DeferredShadeFn = RGBA8 (*)(const DeferredTriangle&, int x, int y);
+using DeferredShadeFn = void (*)(const DeferredTriangle* const* tris, const int* xs, int count, int y, RGBA8* out);
 
 struct DeferredTriangle {
     float x0 = 0, y0 = 0;
@@ -89,23 +92,41 @@ inline void interpolate_varyings(float x0, float y0, const Plane& oow_plane, con
 }
 
 /// Shades this worker's deferred pixels and forgets them; returns how many.
+/// Consecutive pixels of a row whose triangles light alike go to the shade
+/// function together (a sphere's row is one run), so it lights them as lanes.
 inline std::uint64_t resolve_deferred(const RasterTarget& target, const BandSet& bands, int height) {
     if (target.deferred_ids == nullptr || target.deferred->empty()) return 0;
     std::uint64_t shaded = 0;
     const std::vector<DeferredTriangle>& tris = *target.deferred;
+    const DeferredTriangle* group[deferred_group];
+    int xs[deferred_group];
+    RGBA8 out[deferred_group];
     for (int row = bands.next_owned_row(0); row < height; row = bands.next_owned_row(row)) {
         const int run_end = std::min(height, bands.run_end(row));
         for (; row < run_end; ++row) {
             const std::size_t offset = static_cast<std::size_t>(row) * target.width;
             std::uint32_t* ids = target.deferred_ids + offset;
             RGBA8* color = target.color + offset;
+            int count = 0;
+            auto flush = [&] {
+                group[0]->shade(group, xs, count, row, out);
+                for (int k = 0; k < count; ++k) color[xs[k]] = out[k];
+                shaded += static_cast<std::uint64_t>(count);
+                count = 0;
+            };
             for (int x = 0; x < target.width; ++x) {
                 const std::uint32_t id = ids[x];
                 if (id == no_deferred) continue;
-                color[x] = tris[id].shade(tris[id], x, row);
                 ids[x] = no_deferred;
-                ++shaded;
+                const DeferredTriangle* t = &tris[id];
+                if (count > 0 && (t->shade != group[0]->shade || t->shader_data != group[0]->shader_data ||
+                                  t->face != group[0]->face))
+                    flush();
+                group[count] = t;
+                xs[count++] = x;
+                if (count == deferred_group) flush();
             }
+            if (count > 0) flush();
         }
     }
     target.deferred->clear();
@@ -144,6 +165,14 @@ void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, 
                      const BandSet& bands, RasterCounters& counters) {
     constexpr int N = Shader::varyings;
     std::uint32_t deferred_index = no_deferred;
+    // Setup leaves the DDA steps of small triangles to this walk (explanations
+    // probe small triangles here too).
+    std::int64_t step_q[3], step_r[3];
+    for (int k = 0; k < t.edge_count; ++k) {
+        const EdgeWalk& e = t.edges[k];
+        step_q[k] = t.small ? floor_div(e.b, e.d) : e.step_q;
+        step_r[k] = t.small ? e.b - step_q[k] * e.d : e.step_r;
+    }
     int row = bands.next_owned_row(t.row_begin);
     while (row < t.row_end) {
         const int run_end = std::min(t.row_end, bands.run_end(row));
@@ -161,8 +190,8 @@ void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, 
                 const EdgeWalk& e = t.edges[k];
                 if (e.left) lo = std::max(lo, -q[k]);
                 else hi = std::min(hi, q[k]);
-                q[k] += e.step_q;
-                r[k] += e.step_r;
+                q[k] += step_q[k];
+                r[k] += step_r[k];
                 if (r[k] >= e.d) {
                     r[k] -= e.d;
                     ++q[k];

@@ -30,6 +30,7 @@ bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions&
     plan.state = &st;
     plan.shading = options.shading_override.value_or(st.shade_model);
     plan.lighting = st.lighting;
+    plan.avx2 = !options.baseline_simd && cpu_has_avx2();
     if (plan.lighting) plan.lighting_context = prepare_lighting(st);
 
     const Viewport& vp = st.viewport;

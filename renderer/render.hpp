@@ -13,6 +13,9 @@ namespace glim::render {
 struct RenderOptions {
     int threads = 0;  // 0 = hardware concurrency
     std::optional<ShadeModel> shading_override;  // --shading: replaces every batch's glShadeModel
+    // The portable SSE2 kernels even where the CPU has AVX2; both give the
+    // same bits (tests compare them), AVX2 is faster.
+    bool baseline_simd = false;
 };
 
 struct RenderStats {

@@ -56,15 +56,22 @@ struct Plane {
 /// fill rule (see setup_triangle).
 struct EdgeWalk {
     std::int64_t b, c, d;
-    std::int64_t step_q, step_r;  // b = step_q * d + step_r, 0 <= step_r < d
+    std::int64_t step_q, step_r;  // b = step_q * d + step_r, 0 <= step_r < d (large triangles only)
     bool left;
 };
+
+/// Triangles whose snapped extent is at most this many pixels each way are
+/// rasterized by evaluating their edge functions over the bounding box in
+/// lanes (raster_small_triangle): there |E| < 2^28 fits 32-bit lanes.
+inline constexpr std::int32_t small_triangle_pixels = 32;
 
 /// Everything rasterization needs; plain data, no allocation.
 template <int N>
 struct TriSetup {
     int row_begin, row_end;  // rows [begin, end), already clipped to the scissor
     int x_min, x_max;        // scissor columns, inclusive
+    int col_lo, col_hi;      // columns of the bounding box within the scissor, inclusive
+    bool small;              // extent <= small_triangle_pixels: step_q and step_r are not set
     int edge_count;
     EdgeWalk edges[3];
     float x0, y0;  // plane reference (vertex 0, shifted)
@@ -138,6 +145,14 @@ bool setup_triangle(const SetupVertex<N>& v0, const SetupVertex<N>& v1, const Se
     row_lo = std::max(row_lo, scissor.y0);
     row_hi = std::min(row_hi, scissor.y1);
     if (row_lo > row_hi) return false;
+    const std::int32_t x_lo = std::min({v0.X, v1.X, v2.X}), x_hi = std::max({v0.X, v1.X, v2.X});
+    const std::int32_t y_lo = std::min({v0.Y, v1.Y, v2.Y}), y_hi = std::max({v0.Y, v1.Y, v2.Y});
+    t.col_lo = static_cast<int>(std::max<std::int64_t>(ceil_subpixel(x_lo), scissor.x0));
+    t.col_hi = static_cast<int>(std::min<std::int64_t>(floor_subpixel(x_hi), scissor.x1));
+    if (t.col_lo > t.col_hi) return false;
+    constexpr std::int64_t small_extent = small_triangle_pixels * subpixel_one;
+    t.small = static_cast<std::int64_t>(x_hi) - x_lo <= small_extent &&
+              static_cast<std::int64_t>(y_hi) - y_lo <= small_extent;
 
     t.edge_count = 0;
     for (int k = 0; k < 3; ++k) {
@@ -161,8 +176,10 @@ bool setup_triangle(const SetupVertex<N>& v0, const SetupVertex<N>& v1, const Se
         e.b = subpixel_one * dx;
         e.c = dy * a.X - dx * a.Y - tie;
         e.d = subpixel_one * (dy < 0 ? -dy : dy);
-        e.step_q = floor_div(e.b, e.d);
-        e.step_r = e.b - e.step_q * e.d;
+        if (!t.small) {
+            e.step_q = floor_div(e.b, e.d);
+            e.step_r = e.b - e.step_q * e.d;
+        }
     }
     if (row_lo > row_hi) return false;
     t.row_begin = row_lo;

@@ -3,6 +3,9 @@
 // the divide by w), shade() turns interpolated varyings into a pixel.
 #pragma once
 
+#include <algorithm>
+#include <cstring>
+
 #include <glm/geometric.hpp>
 
 #include "renderer/framebuffer.hpp"
@@ -13,6 +16,20 @@ namespace glim::render {
 
 inline RGBA8 to_rgba8(const glm::vec4& c) {
     return RGBA8{unorm8_from_float(c.r), unorm8_from_float(c.g), unorm8_from_float(c.b), unorm8_from_float(c.a)};
+}
+
+/// unorm8_from_float on lanes, each result in the low byte of its lane.
+template <int W>
+inline simd::U<W> unorm8_lanes(simd::F<W> v) {
+    const simd::F<W> shifted = v * 255.0f + 12582912.0f;
+    const simd::U<W> rounded = reinterpret_cast<simd::U<W>>(shifted) & 0xffu;
+    return simd::select<W>(v > 0.0f, simd::select<W>(v >= 1.0f, simd::U<W>{} + 255u, rounded), simd::U<W>{});
+}
+
+inline std::uint32_t packed_rgba(RGBA8 c) {
+    std::uint32_t u;
+    std::memcpy(&u, &c, sizeof u);
+    return u;
 }
 
 /// Eye position divided by w, as the lighting equation wants it.
@@ -32,6 +49,10 @@ struct FlatShader {
     void begin_triangle(std::uint32_t provoking, int face) { color = to_rgba8(lit[face][provoking]); }
     void load(std::uint32_t, float*) const {}
     RGBA8 shade(const float*) const { return color; }
+    template <int W>
+    simd::U<W> shade_lanes(const simd::F<W>*) const {
+        return simd::U<W>{} + packed_rgba(color);
+    }
 };
 
 /// GL_SMOOTH: per-vertex lit colours, interpolated perspective-correctly.
@@ -54,6 +75,11 @@ struct GouraudShader {
         return RGBA8{unorm8_from_float(v[0]), unorm8_from_float(v[1]), unorm8_from_float(v[2]),
                      unorm8_from_float(v[3])};
     }
+    template <int W>
+    simd::U<W> shade_lanes(const simd::F<W>* v) const {
+        return unorm8_lanes<W>(v[0]) | (unorm8_lanes<W>(v[1]) << 8) | (unorm8_lanes<W>(v[2]) << 16) |
+               (unorm8_lanes<W>(v[3]) << 24);
+    }
 };
 
 /// GL_PHONG_WIN: eye position and normal (and the vertex colour when colour
@@ -61,7 +87,10 @@ struct GouraudShader {
 /// renormalized and the same lighting equation runs per fragment. Shading is
 /// deferred to the end of the frame (or the next clear), so it runs once per
 /// visible pixel however much overdraw there is.
-template <unsigned F, bool HasColor>
+///
+/// W is the lane width of its lighting (4, or 8 with AVX2: then the resolve
+/// entry point is compiled for AVX2 and must only run where the CPU has it).
+template <unsigned F, bool HasColor, int W = 4>
 struct PhongShader {
     static constexpr int varyings = HasColor ? 10 : 6;
     static constexpr bool deferred = true;
@@ -99,14 +128,25 @@ struct PhongShader {
             out[9] = c.a;
         }
     }
-    static RGBA8 shade_face(const LightingContext& lc, int face, const float* v) {
-        const glm::vec3 p(v[0], v[1], v[2]);
-        const glm::vec3 n = safe_normalize(glm::vec3(v[3], v[4], v[5])) * (face == 1 ? -1.0f : 1.0f);
-        glm::vec4 c(1.0f);
-        if constexpr (HasColor) c = glm::vec4(v[6], v[7], v[8], v[9]);
-        return to_rgba8(light_face<F>(lc, face, p, n, c));
+    /// The packed RGBA8 colours of W points given as varying lanes.
+    static simd::U<W> shade_lanes(const LightingContext& lc, int face, const simd::F<W>* v) {
+        const simd::Vec3<W> p{v[0], v[1], v[2]};
+        const simd::Vec3<W> n =
+            safe_normalize<W>(simd::Vec3<W>{v[3], v[4], v[5]}) * simd::splat<W>(face == 1 ? -1.0f : 1.0f);
+        Color4<W> c{simd::splat3<W>(1.0f, 1.0f, 1.0f), simd::splat<W>(1.0f)};
+        if constexpr (HasColor) c = Color4<W>{{v[6], v[7], v[8]}, v[9]};
+        const Color4<W> lit = light_lanes<F, W>(lc, face, p, n, c);
+        return unorm8_lanes<W>(lit.rgb.x) | (unorm8_lanes<W>(lit.rgb.y) << 8) | (unorm8_lanes<W>(lit.rgb.z) << 16) |
+               (unorm8_lanes<W>(lit.a) << 24);
     }
-    RGBA8 shade(const float* v) const { return shade_face(*lc, face, v); }
+    RGBA8 shade(const float* v) const {
+        simd::F<W> lanes[varyings];
+        for (int k = 0; k < varyings; ++k) lanes[k] = simd::splat<W>(v[k]);
+        const std::uint32_t packed = shade_lanes(*lc, face, lanes)[0];
+        RGBA8 out;
+        std::memcpy(static_cast<void*>(&out), &packed, sizeof out);
+        return out;
+    }
 
     DeferredTriangle defer(const TriSetup<varyings>& t) const {
         DeferredTriangle d{};
@@ -116,13 +156,65 @@ struct PhongShader {
         for (int k = 0; k < varyings; ++k) d.var[k] = t.var[k];
         d.shader_data = lc;
         d.face = face;
-        d.shade = &resolve;
+        if constexpr (W == 8) d.shade = &resolve_avx2;
+        else d.shade = &resolve;
         return d;
     }
-    static RGBA8 resolve(const DeferredTriangle& d, int x, int y) {
-        float v[varyings];
-        interpolate_varyings<varyings>(d.x0, d.y0, d.oow, d.var, x, y, v);
-        return shade_face(*static_cast<const LightingContext*>(d.shader_data), d.face, v);
+    /// Interpolates and lights pixels (xs[i], y) of triangles tris[i], W at a
+    /// time. Interpolation runs once per distinct triangle of the W lanes,
+    /// with its planes broadcast, and keeps the lanes of that triangle: the
+    /// arithmetic of interpolate_varyings, lane by lane.
+    static void resolve_lanes(const DeferredTriangle* const* tris, const int* xs, int count, int y, RGBA8* out) {
+        using L = simd::F<W>;
+        using M = simd::I<W>;
+        const LightingContext& lc = *static_cast<const LightingContext*>(tris[0]->shader_data);
+        const int face = tris[0]->face;
+        for (int first = 0; first < count; first += W) {
+            const int n = std::min(W, count - first);
+            const DeferredTriangle* lane_tri[W];
+            simd::I<W> x{};
+            for (int lane = 0; lane < W; ++lane) {
+                const int src = first + (lane < n ? lane : 0);
+                lane_tri[lane] = tris[src];
+                x[lane] = xs[src];
+            }
+            L v[varyings];
+            for (int k = 0; k < varyings; ++k) v[k] = simd::splat<W>(0.0f);
+            unsigned done = 0;
+            for (int lane = 0; lane < W; ++lane) {
+                if (done & (1u << lane)) continue;
+                const DeferredTriangle& d = *lane_tri[lane];
+                M mine{};
+                for (int j = lane; j < W; ++j) {
+                    if (lane_tri[j] != &d) continue;
+                    mine[j] = -1;
+                    done |= 1u << j;
+                }
+                const float yr = static_cast<float>(y) - d.y0;
+                const L xr = simd::to_float<W>(x) - d.x0;
+                const L oow = (d.oow.base + d.oow.dy * yr) + d.oow.dx * xr;
+                const M positive = oow > 0.0f;
+                const L w = simd::select<W>(positive, 1.0f / simd::select<W>(positive, oow, simd::splat<W>(1.0f)),
+                                            simd::splat<W>(0.0f));
+                for (int k = 0; k < varyings; ++k)
+                    v[k] = simd::select<W>(mine, ((d.var[k].base + d.var[k].dy * yr) + d.var[k].dx * xr) * w, v[k]);
+            }
+            const simd::U<W> rgba = shade_lanes(lc, face, v);
+            for (int lane = 0; lane < n; ++lane) {
+                const std::uint32_t packed = rgba[lane];
+                std::memcpy(static_cast<void*>(out + first + lane), &packed, sizeof packed);
+            }
+        }
+    }
+    // The entry points resolve_deferred calls; flatten inlines the whole
+    // lighting equation, so with AVX2 all of it is compiled for AVX2.
+    [[gnu::flatten]] static void resolve(const DeferredTriangle* const* tris, const int* xs, int count, int y,
+                                         RGBA8* out) {
+        resolve_lanes(tris, xs, count, y, out);
+    }
+    [[gnu::target("avx2"), gnu::flatten]] static void resolve_avx2(const DeferredTriangle* const* tris, const int* xs,
+                                                                  int count, int y, RGBA8* out) {
+        resolve_lanes(tris, xs, count, y, out);
     }
 };
 

@@ -2,9 +2,11 @@
 // lighting feature set; select_stages() picks the instances for a batch.
 #include <array>
 #include <atomic>
+#include <cstring>
 #include <utility>
 
 #include "renderer/pipeline.hpp"
+#include "renderer/raster_small.hpp"
 #include "renderer/shaders.hpp"
 
 namespace glim::render {
@@ -35,21 +37,73 @@ void position_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arra
     }
 }
 
+/// Lights the vertices ids[0..count) (count <= W) as lanes; unused lanes
+/// repeat the first.
+template <unsigned F, int W>
+void light_vertex_lanes(const LightingContext& lc, const Scene& scene, FrameArrays& arrays, const std::uint32_t* ids,
+                        int count) {
+    const VertexArrays& va = scene.vertices;
+    float in[10][W];
+    for (int lane = 0; lane < W; ++lane) {
+        const std::uint32_t v = ids[lane < count ? lane : 0];
+        const glm::vec3 p = eye_point(va.position_eye[v]);
+        const glm::vec3& n = va.normal_eye[v];
+        const glm::vec4& c = va.color[v];
+        const float values[10] = {p.x, p.y, p.z, n.x, n.y, n.z, c.r, c.g, c.b, c.a};
+        for (int k = 0; k < 10; ++k) in[k][lane] = values[k];
+    }
+    auto load = [&](int k) {
+        simd::F<W> r;
+        std::memcpy(&r, in[k], sizeof r);
+        return r;
+    };
+    const simd::Vec3<W> p{load(0), load(1), load(2)};
+    const simd::Vec3<W> n{load(3), load(4), load(5)};
+    const Color4<W> c{{load(6), load(7), load(8)}, load(9)};
+    auto store = [&](const Color4<W>& lit, std::vector<glm::vec4>& out) {
+        for (int lane = 0; lane < count; ++lane)
+            out[ids[lane]] = glm::vec4(lit.rgb.x[lane], lit.rgb.y[lane], lit.rgb.z[lane], lit.a[lane]);
+    };
+    const Color4<W> front = light_lanes<F, W>(lc, 0, p, n, c);
+    store(front, arrays.lit[0]);
+    store(lc.two_side ? light_lanes<F, W>(lc, 1, p, -n, c) : front, arrays.lit[1]);
+}
+
 /// Gouraud/flat vertex lighting of both faces, only for the vertices of
 /// triangles that can produce a fragment (mark_stage): culled, clipped-away
-/// and sub-pixel geometry costs only its rejection.
-template <unsigned F>
+/// and sub-pixel geometry costs only its rejection. W vertices at a time.
+template <unsigned F, int W>
 void lighting_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, std::uint32_t begin,
                     std::uint32_t end) {
-    const VertexArrays& va = scene.vertices;
     const LightingContext& lc = plan.lighting_context;
+    std::uint32_t ids[W];
+    int count = 0;
     for (std::uint32_t v = begin; v < end; ++v) {
         if (arrays.needed[v].load(std::memory_order_relaxed) == 0) continue;
-        const glm::vec3 p = eye_point(va.position_eye[v]);
-        const glm::vec3 n = va.normal_eye[v];
-        arrays.lit[0][v] = light_face<F>(lc, 0, p, n, va.color[v]);
-        arrays.lit[1][v] = lc.two_side ? light_face<F>(lc, 1, p, -n, va.color[v]) : arrays.lit[0][v];
+        ids[count++] = v;
+        if (count == W) {
+            light_vertex_lanes<F, W>(lc, scene, arrays, ids, count);
+            count = 0;
+        }
     }
+    if (count > 0) light_vertex_lanes<F, W>(lc, scene, arrays, ids, count);
+}
+
+// The stages' entry points per instruction set. flatten inlines every call
+// (lighting, setup, rasterization), so an AVX2 entry point compiles all of
+// its code for AVX2 with 8 lanes, and no function shared with the baseline
+// entry points is ever compiled for AVX2. No FMA: products and sums stay
+// separately rounded, so both compute the same bits.
+template <unsigned F>
+[[gnu::flatten]] void lighting_stage_baseline(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays,
+                                              std::uint32_t begin, std::uint32_t end) {
+    lighting_stage<F, 4>(plan, scene, arrays, begin, end);
+}
+template <unsigned F>
+[[gnu::target("avx2"), gnu::flatten]] void lighting_stage_avx2(const BatchPlan& plan, const Scene& scene,
+                                                              FrameArrays& arrays, std::uint32_t begin,
+                                                              std::uint32_t end) {
+    lighting_stage<F, 8>(plan, scene, arrays, begin, end);
 }
 
 template <int N>
@@ -63,13 +117,14 @@ void make_setup_vertex(const PostVertex& pv, const float* var, SetupVertex<N>& s
     for (int k = 0; k < N; ++k) sv.var[k] = var[k] * pv.oow;
 }
 
-template <class Shader, bool DepthTest>
+template <class Shader, bool DepthTest, int W>
 void setup_and_raster(const SetupVertex<Shader::varyings>& a, const SetupVertex<Shader::varyings>& b,
                       const SetupVertex<Shader::varyings>& c, std::int64_t area, const BatchPlan& plan,
                       const Shader& shader, DrawContext& ctx) {
     TriSetup<Shader::varyings> t;
     if (!setup_triangle(a, b, c, area, plan.scissor, t)) return;
-    raster_triangle<Shader, DepthTest>(t, shader, ctx.target, ctx.bands, ctx.counters);
+    if (t.small) raster_small_triangle<Shader, DepthTest, W>(t, shader, ctx.target, ctx.bands, ctx.counters);
+    else raster_triangle<Shader, DepthTest>(t, shader, ctx.target, ctx.bands, ctx.counters);
 }
 
 /// Homogeneous orientation: det[x y w] of the clip positions has the sign of
@@ -144,7 +199,7 @@ void mark_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, 
     }
 }
 
-template <class Shader, bool DepthTest>
+template <class Shader, bool DepthTest, int W>
 void draw_batch(const BatchPlan& plan, DrawContext& ctx) {
     constexpr int N = Shader::varyings;
     const Scene& scene = *ctx.scene;
@@ -183,7 +238,7 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx) {
             make_setup_vertex(B, var, sb);
             shader.load(i2, var);
             make_setup_vertex(C, var, scv);
-            setup_and_raster<Shader, DepthTest>(sa, sb, scv, area, plan, shader, ctx);
+            setup_and_raster<Shader, DepthTest, W>(sa, sb, scv, area, plan, shader, ctx);
             continue;
         }
 
@@ -220,29 +275,57 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx) {
             int lo, hi;
             snapped_row_range(sv[0].Y, sv[k].Y, sv[k + 1].Y, lo, hi);
             if (!ctx.bands.touches(std::max(lo, sc.y0), std::min(hi, sc.y1))) continue;
-            setup_and_raster<Shader, DepthTest>(sv[0], sv[k], sv[k + 1], area, plan, shader, ctx);
+            setup_and_raster<Shader, DepthTest, W>(sv[0], sv[k], sv[k + 1], area, plan, shader, ctx);
         }
     }
 }
 
-template <class Shader>
-DrawFn pick_draw(bool depth_test) {
-    return depth_test ? &draw_batch<Shader, true> : &draw_batch<Shader, false>;
+template <class Shader, bool DepthTest>
+[[gnu::flatten]] void draw_batch_baseline(const BatchPlan& plan, DrawContext& ctx) {
+    draw_batch<Shader, DepthTest, 4>(plan, ctx);
 }
+template <class Shader, bool DepthTest>
+[[gnu::target("avx2"), gnu::flatten]] void draw_batch_avx2(const BatchPlan& plan, DrawContext& ctx) {
+    draw_batch<Shader, DepthTest, 8>(plan, ctx);
+}
+
+/// The draw function for a shader; Shader<4> and Shader<8> are its two widths.
+template <template <int> class Shader>
+DrawFn pick_draw(bool depth_test, bool avx2) {
+    if (avx2) return depth_test ? &draw_batch_avx2<Shader<8>, true> : &draw_batch_avx2<Shader<8>, false>;
+    return depth_test ? &draw_batch_baseline<Shader<4>, true> : &draw_batch_baseline<Shader<4>, false>;
+}
+template <int>
+using Flat = FlatShader;
+template <int>
+using Gouraud = GouraudShader;
+template <unsigned F, bool HasColor>
+struct Phong {
+    template <int W>
+    using Shader = PhongShader<F, HasColor, W>;
+};
 
 // Tables over the specialised feature bits (lf_all).
 template <unsigned... Fs>
-constexpr std::array<VertexStageFn, sizeof...(Fs)> lighting_table(std::integer_sequence<unsigned, Fs...>) {
-    return {&lighting_stage<Fs>...};
+constexpr std::array<VertexStageFn, sizeof...(Fs)> lighting_table(std::integer_sequence<unsigned, Fs...>, bool avx2) {
+    if (avx2) return {&lighting_stage_avx2<Fs>...};
+    return {&lighting_stage_baseline<Fs>...};
 }
 template <bool HasColor, unsigned... Fs>
-constexpr std::array<DrawFn, sizeof...(Fs)> phong_table(std::integer_sequence<unsigned, Fs...>, bool depth) {
-    return {pick_draw<PhongShader<Fs, HasColor>>(depth)...};
+constexpr std::array<DrawFn, sizeof...(Fs)> phong_table(std::integer_sequence<unsigned, Fs...>, bool depth,
+                                                        bool avx2) {
+    return {pick_draw<Phong<Fs, HasColor>::template Shader>(depth, avx2)...};
 }
 
 }  // namespace
 
+bool cpu_has_avx2() {
+    static const bool has = __builtin_cpu_supports("avx2");
+    return has;
+}
+
 void select_stages(BatchPlan& plan) {
+    const bool avx2 = plan.avx2;
     const unsigned f = plan.lighting ? (plan.lighting_context.features & lf_all) : 0;
     constexpr auto features = std::make_integer_sequence<unsigned, lf_all + 1>{};
     const bool phong = plan.shading == ShadeModel::phong && plan.lighting;
@@ -251,20 +334,19 @@ void select_stages(BatchPlan& plan) {
     if (phong) {
         plan.vertex_stage = &position_stage<false>;
         const bool has_color = plan.lighting_context.color_material;
-        plan.draw = has_color ? phong_table<true>(features, plan.depth_test)[f]
-                              : phong_table<false>(features, plan.depth_test)[f];
+        plan.draw = has_color ? phong_table<true>(features, plan.depth_test, avx2)[f]
+                              : phong_table<false>(features, plan.depth_test, avx2)[f];
         return;
     }
-    static constexpr auto lighting_stages = lighting_table(features);
     if (plan.lighting) {
         plan.vertex_stage = &position_stage<false>;
         plan.mark_stage = &mark_stage;
-        plan.lighting_stage = lighting_stages[f];
+        plan.lighting_stage = lighting_table(features, avx2)[f];
     } else {
         plan.vertex_stage = &position_stage<true>;
     }
-    plan.draw = plan.shading == ShadeModel::flat ? pick_draw<FlatShader>(plan.depth_test)
-                                                 : pick_draw<GouraudShader>(plan.depth_test);
+    plan.draw = plan.shading == ShadeModel::flat ? pick_draw<Flat>(plan.depth_test, avx2)
+                                                 : pick_draw<Gouraud>(plan.depth_test, avx2);
 }
 
 }  // namespace glim::render

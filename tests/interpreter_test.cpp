@@ -6,6 +6,8 @@
 //   // run: max-steps=N             run with a step budget of N
 // A script with no expectation at all is a test defect and fails.
 #include <algorithm>
+#include <array>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -108,14 +110,36 @@ namespace {
 
 /// Records the vertices and normals the geometry emits, for comparison with the Scene.
 struct RecordingSink final : interp::GlSink {
-    std::vector<float> vertices, normals;
+    struct Vertex {
+        float p[3], n[3];
+    };
+    std::vector<Vertex> vertices;
+    std::vector<std::array<Vertex, 3>> triangles;  // assembled as glim documents it (provoking vertex last)
+    interp::GLenum mode = 0;
+    std::size_t first = 0;
     float n[3] = {0, 0, 1};
-    void begin(interp::GLenum) override {}
+    void begin(interp::GLenum m) override {
+        mode = m;
+        first = vertices.size();
+    }
     void end() override {}
     void normal(float x, float y, float z) override { n[0] = x, n[1] = y, n[2] = z; }
     void vertex(float x, float y, float z) override {
-        vertices.insert(vertices.end(), {x, y, z});
-        normals.insert(normals.end(), {n[0], n[1], n[2]});
+        vertices.push_back({{x, y, z}, {n[0], n[1], n[2]}});
+        const std::size_t k = vertices.size() - 1 - first, cur = vertices.size() - 1;
+        auto tri = [&](std::size_t a, std::size_t b, std::size_t c) {
+            triangles.push_back({vertices[a], vertices[b], vertices[c]});
+        };
+        if (mode == interp::gl_triangles && k % 3 == 2) tri(cur - 2, cur - 1, cur);
+        if (mode == interp::gl_triangle_strip && k >= 2) {
+            if (k % 2 == 0) tri(cur - 2, cur - 1, cur);
+            else tri(cur - 1, cur - 2, cur);
+        }
+        if (mode == interp::gl_triangle_fan && k >= 2) tri(first, cur - 1, cur);
+        if (mode == interp::gl_quad_strip && k >= 3 && k % 2 == 1) {
+            tri(cur - 3, cur - 2, cur);
+            tri(cur - 1, cur - 3, cur);
+        }
     }
     void mult_matrix(const double*) override {}
     void mult_matrix_f(const float*) override {}
@@ -149,15 +173,40 @@ TEST_CASE("GLU and GLUT builtins put exactly the geometry's vertices into the Sc
             glGetFloatv(GL_CURRENT_NORMAL, n);
             printf("%g %g %g\n", n[0], n[1], n[2]);
         })");
+    // Every triangle, in order, has exactly the geometry's vertices (identity
+    // modelview: eye space is object space, bit for bit), and bit-identical
+    // vertices are stored once.
     const auto& va = r.scene.vertices;
-    REQUIRE(va.size() * 3 == want.vertices.size());
-    for (std::size_t i = 0; i < va.size(); ++i) {
-        // Identity modelview: eye space is object space, bit for bit.
-        CHECK(va.position_eye[i].x == want.vertices[3 * i]);
-        CHECK(va.position_eye[i].y == want.vertices[3 * i + 1]);
-        CHECK(va.position_eye[i].z == want.vertices[3 * i + 2]);
-        CHECK(va.normal_eye[i].z == want.normals[3 * i + 2]);
+    REQUIRE(r.scene.indices.size() == 3 * want.triangles.size());
+    for (std::size_t t = 0; t < want.triangles.size(); ++t) {
+        for (int c = 0; c < 3; ++c) {
+            const std::uint32_t i = r.scene.indices[3 * t + c];
+            const RecordingSink::Vertex& w = want.triangles[t][c];
+            const glm::vec4 p(w.p[0], w.p[1], w.p[2], 1.0f);
+            CHECK(std::memcmp(&va.position_eye[i], &p, sizeof p) == 0);
+            // The normal matrix product may turn -0 into +0: compare values.
+            CHECK(va.normal_eye[i] == glm::vec3(w.n[0], w.n[1], w.n[2]));
+        }
     }
+    // No two stored vertices of a batch have the same bits (the sphere and
+    // the torus are two batches).
+    for (const render::DrawBatch& b : r.scene.batches) {
+        std::vector<std::array<std::uint32_t, 11>> seen;
+        std::vector<std::uint32_t> used(r.scene.indices.begin() + b.first_index,
+                                        r.scene.indices.begin() + b.first_index + b.index_count);
+        std::sort(used.begin(), used.end());
+        used.erase(std::unique(used.begin(), used.end()), used.end());
+        for (std::uint32_t i : used) {
+            std::array<std::uint32_t, 11> bits;
+            std::memcpy(bits.data(), &va.position_eye[i], 16);
+            std::memcpy(bits.data() + 4, &va.normal_eye[i], 12);
+            std::memcpy(bits.data() + 7, &va.color[i], 16);
+            seen.push_back(bits);
+        }
+        std::sort(seen.begin(), seen.end());
+        CHECK(std::adjacent_find(seen.begin(), seen.end()) == seen.end());
+    }
+    CHECK(va.size() < want.vertices.size());
     // freeglut draws from arrays: the current normal is the script's, not the solid's last.
     CHECK(r.output == "0 1 0\n");
 }

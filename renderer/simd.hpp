@@ -1,0 +1,163 @@
+// Lanes of floats for code written once and run on 1, 4 or 8 values at a
+// time (GCC vector extensions: 4 lanes fill an SSE2 register of baseline
+// x86-64, 8 an AVX register inside functions compiled for AVX2; wider than
+// the target's registers, GCC would split comparisons into scalar code). Every operation is the IEEE operation of
+// the scalar code, lane by lane: + - * / and sqrt are correctly rounded and
+// nothing is fused or reordered, so 8 lanes give bit for bit what 1 lane
+// gives. A branch of scalar code becomes a select on a mask.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
+namespace glim::render::simd {
+
+template <int W>
+struct Lanes;
+
+template <>
+struct Lanes<1> {
+    typedef float F __attribute__((vector_size(4)));
+    typedef std::int32_t I __attribute__((vector_size(4)));
+    typedef std::uint32_t U __attribute__((vector_size(4)));
+};
+
+template <>
+struct Lanes<4> {
+    typedef float F __attribute__((vector_size(16)));
+    typedef std::int32_t I __attribute__((vector_size(16)));
+    typedef std::uint32_t U __attribute__((vector_size(16)));
+};
+
+template <>
+struct Lanes<8> {
+    typedef float F __attribute__((vector_size(32)));
+    typedef std::int32_t I __attribute__((vector_size(32)));
+    typedef std::uint32_t U __attribute__((vector_size(32)));
+};
+
+template <int W>
+using F = typename Lanes<W>::F;
+template <int W>
+using I = typename Lanes<W>::I;  // masks: all bits set (true) or clear (false)
+template <int W>
+using U = typename Lanes<W>::U;
+
+template <int W>
+inline F<W> splat(float v) {
+    return F<W>{} + v;
+}
+
+/// m ? a : b, lane by lane, on the bits.
+template <int W>
+inline F<W> select(I<W> m, F<W> a, F<W> b) {
+    return reinterpret_cast<F<W>>((reinterpret_cast<I<W>>(a) & m) | (reinterpret_cast<I<W>>(b) & ~m));
+}
+
+template <int W>
+inline U<W> select(I<W> m, U<W> a, U<W> b) {
+    const U<W> um = reinterpret_cast<U<W>>(m);
+    return (a & um) | (b & ~um);
+}
+
+/// 0, 1, ..., W - 1.
+template <int W>
+inline I<W> lane_index() {
+    I<W> r;
+    for (int k = 0; k < W; ++k) r[k] = k;
+    return r;
+}
+
+template <int W>
+inline int count(I<W> m) {
+    int n = 0;
+    for (int k = 0; k < W; ++k) n += m[k] != 0;
+    return n;
+}
+
+/// sqrtps on each group of 4 lanes: SSE2 is baseline x86-64, and inlined
+/// into an AVX2 function it still is the same correctly rounded sqrt.
+template <int W>
+inline F<W> sqrt(F<W> v) {
+    F<W> r;
+#if defined(__SSE2__)
+    if constexpr (W % 4 == 0) {
+        for (int k = 0; k < W; k += 4) {
+            __m128 q;
+            std::memcpy(&q, reinterpret_cast<const float*>(&v) + k, sizeof q);
+            q = _mm_sqrt_ps(q);
+            std::memcpy(reinterpret_cast<float*>(&r) + k, &q, sizeof q);
+        }
+        return r;
+    }
+#endif
+    for (int k = 0; k < W; ++k) r[k] = __builtin_sqrtf(v[k]);
+    return r;
+}
+
+/// Float to int, truncating toward zero (cvttps2dq).
+template <int W>
+inline I<W> to_int(F<W> v) {
+    return __builtin_convertvector(v, I<W>);
+}
+template <int W>
+inline F<W> to_float(I<W> v) {
+    return __builtin_convertvector(v, F<W>);
+}
+
+template <int W>
+inline bool any(I<W> m) {
+    for (int k = 0; k < W; ++k)
+        if (m[k] != 0) return true;
+    return false;
+}
+
+/// Three lanes-wide components (a point, a normal, an rgb colour).
+template <int W>
+struct Vec3 {
+    F<W> x, y, z;
+};
+
+template <int W>
+inline Vec3<W> splat3(float x, float y, float z) {
+    return {splat<W>(x), splat<W>(y), splat<W>(z)};
+}
+template <int W>
+inline Vec3<W> operator+(const Vec3<W>& a, const Vec3<W>& b) {
+    return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <int W>
+inline Vec3<W> operator-(const Vec3<W>& a, const Vec3<W>& b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <int W>
+inline Vec3<W> operator-(const Vec3<W>& a) {
+    return {-a.x, -a.y, -a.z};
+}
+template <int W>
+inline Vec3<W> operator*(const Vec3<W>& a, const Vec3<W>& b) {
+    return {a.x * b.x, a.y * b.y, a.z * b.z};
+}
+template <int W>
+inline Vec3<W> operator*(F<W> s, const Vec3<W>& a) {
+    return {s * a.x, s * a.y, s * a.z};
+}
+template <int W>
+inline Vec3<W> operator*(const Vec3<W>& a, F<W> s) {
+    return {a.x * s, a.y * s, a.z * s};
+}
+/// GLM's dot: (x + y) + z of the products.
+template <int W>
+inline F<W> dot(const Vec3<W>& a, const Vec3<W>& b) {
+    return (a.x * b.x + a.y * b.y) + a.z * b.z;
+}
+template <int W>
+inline Vec3<W> select(I<W> m, const Vec3<W>& a, const Vec3<W>& b) {
+    return {select<W>(m, a.x, b.x), select<W>(m, a.y, b.y), select<W>(m, a.z, b.z)};
+}
+
+}  // namespace glim::render::simd
