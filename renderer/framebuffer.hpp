@@ -6,6 +6,8 @@
 #include <cstring>
 #include <vector>
 
+#include "renderer/huge_pages.hpp"
+
 namespace glim::render {
 
 struct RGBA8 {
@@ -29,8 +31,8 @@ inline std::uint8_t unorm8_from_float(float v) {
 /// Colour and depth planes, row-major, row 0 at the bottom.
 struct Framebuffer {
     int width = 0, height = 0;
-    std::vector<RGBA8> color;
-    std::vector<float> depth;
+    HugeVector<RGBA8> color;
+    HugeVector<float> depth;
 
     Framebuffer() = default;
     /// GL's initial contents: colour (0,0,0,0), depth 1.

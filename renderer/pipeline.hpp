@@ -48,13 +48,13 @@ struct BatchPlan;
 
 /// Scratch buffers of the frame, indexed by scene vertex index.
 struct FrameArrays {
-    std::vector<PostVertex> post;
+    HugeVector<PostVertex> post;
     // Per vertex: 1 when a triangle that can draw uses it (set concurrently,
     // hence atomic; relaxed stores are plain byte stores).
     std::unique_ptr<std::atomic<std::uint8_t>[]> needed;
     std::size_t needed_size = 0;
-    std::vector<glm::vec4> lit[2];  // Gouraud/flat colours of the front and back face
-    std::vector<std::uint32_t> deferred_ids;                // per pixel, for deferred Phong
+    HugeVector<glm::vec4> lit[2];  // Gouraud/flat colours of the front and back face
+    HugeVector<std::uint32_t> deferred_ids;                // per pixel, for deferred Phong
     std::vector<std::vector<DeferredTriangle>> deferred;    // per worker
 };
 

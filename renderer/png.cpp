@@ -7,22 +7,44 @@
 // every row it is ~45M for a file of about the same size (80 KB against
 // 89 KB on examples/lecture/lecture_sphere.glim); without zlib, stb's deflate
 // at level 1 with the "none" filter is the fastest of stb's settings.
+#include <algorithm>
 #include <cstddef>
 #include <cstdlib>
+#include <cstring>
 
 #include "renderer/framebuffer.hpp"
+#include "renderer/huge_pages.hpp"
+
+// stb's and zlib's working buffers (the filtered image, the deflate window
+// and output) in huge pages when large: for a 512x512 image their first
+// touches were a third of the encoding time (see huge_pages.hpp).
+namespace {
+[[maybe_unused]] void* png_realloc(void* p, std::size_t old_size, std::size_t new_size) {
+    void* q = glim::render::allocate_block(new_size);
+    if (q != nullptr && p != nullptr) std::memcpy(q, p, std::min(old_size, new_size));
+    std::free(p);
+    return q;
+}
+}  // namespace
+#define STBIW_MALLOC(size) glim::render::allocate_block(size)
+#define STBIW_REALLOC_SIZED(p, old_size, new_size) png_realloc(p, old_size, new_size)
+#define STBIW_FREE(p) std::free(p)
 
 #ifdef GLIM_HAVE_ZLIB
 #include <zlib.h>
 
 namespace {
-/// stb's zlib hook: one whole-buffer deflate, result from malloc (stb frees it).
+/// stb's zlib hook: one whole-buffer deflate, result from STBIW_MALLOC (stb frees it).
 unsigned char* zlib_compress(unsigned char* data, int data_len, int* out_len, int /*quality*/) {
     *out_len = 0;
     z_stream s{};
+    s.zalloc = [](voidpf, uInt items, uInt size) -> voidpf {
+        return glim::render::allocate_block(static_cast<std::size_t>(items) * size);
+    };
+    s.zfree = [](voidpf, voidpf p) { std::free(p); };
     if (deflateInit2(&s, 1, Z_DEFLATED, 15, 8, Z_DEFAULT_STRATEGY) != Z_OK) return nullptr;
     const uLong bound = deflateBound(&s, static_cast<uLong>(data_len));
-    auto* out = static_cast<unsigned char*>(std::malloc(bound));
+    auto* out = static_cast<unsigned char*>(glim::render::allocate_block(bound));
     if (out == nullptr) {
         deflateEnd(&s);
         return nullptr;

@@ -9,6 +9,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "renderer/huge_pages.hpp"
+
 namespace glim::render {
 
 inline constexpr int max_lights = 8;
@@ -83,9 +85,9 @@ struct RenderState {
 /// normals: the builder has applied the inverse transpose and GL_NORMALIZE or
 /// GL_RESCALE_NORMAL. Colours are the current colour at glVertex time, not clamped.
 struct VertexArrays {
-    std::vector<glm::vec4> position_eye;
-    std::vector<glm::vec3> normal_eye;
-    std::vector<glm::vec4> color;
+    HugeVector<glm::vec4> position_eye;
+    HugeVector<glm::vec3> normal_eye;
+    HugeVector<glm::vec4> color;
 
     std::size_t size() const { return position_eye.size(); }
 };
@@ -117,13 +119,13 @@ struct Scene {
     int width = 512, height = 512;
     std::vector<RenderState> states;
     VertexArrays vertices;
-    std::vector<std::uint32_t> indices;
+    HugeVector<std::uint32_t> indices;
     /// Optional, one entry per triangle (indices.size() / 3): the vertex whose
     /// colour flat shading takes when it is not the triangle's third. llvmpipe
     /// splits a quad (v0 v1 v2 v3) into (v0 v1 v2) (v0 v2 v3), both provoked
     /// by v3; this keeps that split exact under smooth shading. Empty: the
     /// provoking vertex is always the third.
-    std::vector<std::uint32_t> provoking;
+    HugeVector<std::uint32_t> provoking;
     std::vector<DrawBatch> batches;
     std::vector<ClearOp> clears;
     std::vector<Command> commands;

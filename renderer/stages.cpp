@@ -60,7 +60,7 @@ void light_vertex_lanes(const LightingContext& lc, const Scene& scene, FrameArra
     const simd::Vec3<W> p{load(0), load(1), load(2)};
     const simd::Vec3<W> n{load(3), load(4), load(5)};
     const Color4<W> c{{load(6), load(7), load(8)}, load(9)};
-    auto store = [&](const Color4<W>& lit, std::vector<glm::vec4>& out) {
+    auto store = [&](const Color4<W>& lit, HugeVector<glm::vec4>& out) {
         for (int lane = 0; lane < count; ++lane)
             out[ids[lane]] = glm::vec4(lit.rgb.x[lane], lit.rgb.y[lane], lit.rgb.z[lane], lit.a[lane]);
     };

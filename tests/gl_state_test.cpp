@@ -243,13 +243,13 @@ TEST_CASE("primitive assembly puts the provoking vertex last and keeps the windi
         Fixture f;
         draw(f.gl, GL_QUADS, 8);
         CHECK(triangles(f.scene) == std::vector<Tri>{{0, 1, 2}, {0, 2, 3}, {4, 5, 6}, {4, 6, 7}});
-        CHECK(f.scene.provoking == std::vector<std::uint32_t>{3, 3, 7, 7});
+        CHECK(std::vector<std::uint32_t>(f.scene.provoking.begin(), f.scene.provoking.end()) == std::vector<std::uint32_t>{3, 3, 7, 7});
         Fixture g;  // one vertex beyond the near plane (clip z < -w): Mesa's clipping path
         REQUIRE(g.gl.begin(GL_QUADS));
         for (int i = 0; i < 4; ++i) REQUIRE(g.gl.vertex(float(i), float(i * i % 7), i == 2 ? -5.0f : 0.0f, 1));
         REQUIRE(g.gl.end());
         CHECK(triangles(g.scene) == std::vector<Tri>{{0, 1, 3}, {1, 2, 3}});
-        CHECK(g.scene.provoking == std::vector<std::uint32_t>{3, 3});
+        CHECK(std::vector<std::uint32_t>(g.scene.provoking.begin(), g.scene.provoking.end()) == std::vector<std::uint32_t>{3, 3});
     }
     SECTION("quad strip") {
         Fixture f;
