@@ -46,6 +46,23 @@ inline bool to_window(const glm::vec4& clip, const ViewportTransform& xf, float&
 
 struct BatchPlan;
 
+/// A triangle of a batch that can draw, as the bin stage classified it: the
+/// raster stage of each worker walks only the triangles binned to it.
+struct BinnedTriangle {
+    enum Flags : std::uint32_t { back = 1, clipped = 2, ccw = 4 };
+    std::uint32_t triangle;  // within the batch
+    std::uint32_t flags;
+    std::int64_t area;  // fixed_area, for direct (unclipped) triangles
+};
+
+/// The triangles one worker classified for one destination worker, for
+/// every batch of the run in order; plan_begin[p] .. plan_begin[p + 1] are
+/// the run's p-th batch.
+struct Bin {
+    std::vector<BinnedTriangle> triangles;
+    std::vector<std::uint32_t> plan_begin;
+};
+
 /// Scratch buffers of the frame, indexed by scene vertex index.
 struct FrameArrays {
     HugeVector<PostVertex> post;
@@ -55,7 +72,9 @@ struct FrameArrays {
     std::size_t needed_size = 0;
     HugeVector<glm::vec4> lit[2];  // Gouraud/flat colours of the front and back face
     HugeVector<std::uint32_t> deferred_ids;                // per pixel, for deferred Phong
+    bool deferred_ids_clean = false;  // every entry is no_deferred (true after a complete frame)
     std::vector<std::vector<DeferredTriangle>> deferred;    // per worker
+    std::vector<Bin> bins;  // [source worker * workers + destination worker]
 };
 
 /// What one worker needs to draw a batch.
@@ -68,9 +87,17 @@ struct DrawContext {
     std::uint64_t clipped = 0;
 };
 
-/// Stage over a range of vertices (vertex, lighting) or of the batch's triangles (mark).
+/// Stage over a range of vertices (vertex, lighting).
 using VertexStageFn = void (*)(const BatchPlan&, const Scene&, FrameArrays&, std::uint32_t begin, std::uint32_t end);
-using DrawFn = void (*)(const BatchPlan&, DrawContext&);
+/// Sets up and rasterizes binned triangles of the plan's batch, in order.
+using DrawFn = void (*)(const BatchPlan&, DrawContext&, const BinnedTriangle* triangles, std::size_t count);
+
+/// Classifies triangles [begin, end) of the plan's batch once (rejected,
+/// direct or clipped; facing; culling) and appends those that can draw to
+/// the bins of source worker `source` for every worker whose rows they touch;
+/// with `mark`, flags their vertices as needed for lighting.
+void bin_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, int source, int workers,
+               std::uint32_t begin, std::uint32_t end, bool mark, std::uint64_t& clipped);
 
 struct BatchPlan {
     const DrawBatch* batch = nullptr;
@@ -88,8 +115,7 @@ struct BatchPlan {
     bool avx2 = false;  // the AVX2 instances of the stages (8 lanes), where the CPU has AVX2
     std::uint32_t vertex_begin = 0, vertex_end = 0;  // vertices the batch uses
     VertexStageFn vertex_stage = nullptr;    // positions (and unlit colours)
-    VertexStageFn mark_stage = nullptr;      // lit Gouraud/flat: which vertices can be seen
-    VertexStageFn lighting_stage = nullptr;  // lit Gouraud/flat: colours of those vertices
+    VertexStageFn lighting_stage = nullptr;  // lit Gouraud/flat: colours of the vertices bin_stage marked
     DrawFn draw = nullptr;
 };
 

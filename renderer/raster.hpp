@@ -58,13 +58,28 @@ struct DeferredTriangle;
 using DeferredShadeFn = void (*)(const DeferredTriangle* const* tris, const int* xs, int count, int y, RGBA8* out);
 
 struct DeferredTriangle {
+    struct Unset {};
+    DeferredTriangle() = default;
+    explicit DeferredTriangle(Unset) {}  // the planes stay unset: push_deferred fills them
+
     float x0 = 0, y0 = 0;
     Plane oow;
-    Plane var[max_deferred_varyings];
+    Plane var[max_deferred_varyings];  // the shader's varyings; the rest unset
     const void* shader_data = nullptr;  // the batch's lighting context
     int face = 0;
     DeferredShadeFn shade = nullptr;
 };
+
+/// Appends the deferred record of triangle `t` (Shader::defer fills it in
+/// place: most triangles of a frame get one, and building a zeroed temporary
+/// first, then copying it, was a tenth of Phong's rasterization time).
+template <class Shader, class Setup>
+inline std::uint32_t push_deferred(std::vector<DeferredTriangle>& list, const Shader& shader, const Setup& t) {
+    const auto index = static_cast<std::uint32_t>(list.size());
+    list.emplace_back(DeferredTriangle::Unset{});
+    shader.defer(t, list.back());
+    return index;
+}
 
 /// Depth state of a batch and the framebuffer planes.
 struct RasterTarget {
@@ -158,7 +173,7 @@ inline bool depth_passes(DepthFunc f, float z, float stored) {
 ///   static constexpr int varyings;
 ///   static constexpr bool deferred;
 ///   RGBA8 shade(const float* varyings) const;   // perspective-corrected values
-///   DeferredTriangle defer(const TriSetup&) const;  // when deferred
+///   void defer(const TriSetup&, DeferredTriangle&) const;  // when deferred
 /// DepthTest false means GL_DEPTH_TEST disabled: no test, no depth write.
 template <class Shader, bool DepthTest>
 void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, const RasterTarget& target,
@@ -233,8 +248,7 @@ void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, 
                 ++shaded;
                 if constexpr (Shader::deferred) {
                     if (deferred_index == no_deferred) {
-                        deferred_index = static_cast<std::uint32_t>(target.deferred->size());
-                        target.deferred->push_back(shader.defer(t));
+                        deferred_index = push_deferred(*target.deferred, shader, t);
                     }
                     ids[x] = deferred_index;
                     continue;

@@ -110,6 +110,12 @@ void raster_small_triangle(const TriSetup<Shader::varyings>& t, const Shader& sh
             RGBA8* color = target.color + row_offset;
             float* depth = target.depth + row_offset;
             std::uint32_t* ids = target.deferred_ids ? target.deferred_ids + row_offset : nullptr;
+            // The next row's buffers are a framebuffer row away (another
+            // page): ask for them while this row is shaded.
+            if (row + 1 < run_end) {
+                __builtin_prefetch(depth + target.width + t.col_lo, 1);
+                __builtin_prefetch(color + target.width + t.col_lo, 1);
+            }
 
             for (int gx = t.col_lo; gx <= t.col_hi; gx += W) {
                 const I x = lane + gx;
@@ -132,8 +138,7 @@ void raster_small_triangle(const TriSetup<Shader::varyings>& t, const Shader& sh
                 shaded += static_cast<std::uint64_t>(simd::count<W>(pass));
                 if constexpr (Shader::deferred) {
                     if (deferred_index == no_deferred) {
-                        deferred_index = static_cast<std::uint32_t>(target.deferred->size());
-                        target.deferred->push_back(shader.defer(t));
+                        deferred_index = push_deferred(*target.deferred, shader, t);
                     }
                     const U old = load_lanes<U>(ids + gx, fits, pass);
                     store_lanes<U>(ids + gx, simd::select<W>(pass, U{} + deferred_index, old), fits, pass);

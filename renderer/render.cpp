@@ -200,7 +200,11 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
         const RenderState& st = scene.states[b.state];
         if (st.lighting && options.shading_override.value_or(st.shade_model) == ShadeModel::phong) uses_deferred = true;
     }
-    if (uses_deferred) arrays.deferred_ids.assign(fb.color.size(), no_deferred);
+    // A frame ends with every id reset (resolve forgets what it shades), so
+    // a cached plane of the right size needs no 4-bytes-per-pixel fill.
+    const bool ids_were_clean = arrays.deferred_ids_clean && arrays.deferred_ids.size() == fb.color.size();
+    arrays.deferred_ids_clean = false;
+    if (uses_deferred && !ids_were_clean) arrays.deferred_ids.assign(fb.color.size(), no_deferred);
     arrays.deferred.resize(static_cast<std::size_t>(workers));
 
     std::vector<DrawContext> contexts(static_cast<std::size_t>(workers));
@@ -248,16 +252,29 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
                 plan.vertex_stage(plan, scene, arrays, begin, end);
             }
         });
+        // Classify every triangle once, each worker a share of each batch,
+        // into per-destination bins (and mark the vertices to light).
+        const std::size_t bin_count = static_cast<std::size_t>(workers) * workers;
+        if (arrays.bins.size() != bin_count) arrays.bins.assign(bin_count, Bin{});
+        pool.run([&](int w) {
+            Bin* bins = arrays.bins.data() + static_cast<std::size_t>(w) * workers;
+            for (int d = 0; d < workers; ++d) {
+                bins[d].triangles.clear();
+                bins[d].plan_begin.clear();
+            }
+            for (const BatchPlan* p : run) {
+                for (int d = 0; d < workers; ++d)
+                    bins[d].plan_begin.push_back(static_cast<std::uint32_t>(bins[d].triangles.size()));
+                const std::uint64_t tris = p->batch->index_count / 3;
+                bin_stage(*p, scene, arrays, w, workers, static_cast<std::uint32_t>(tris * w / workers),
+                          static_cast<std::uint32_t>(tris * (w + 1) / workers), p->lighting_stage != nullptr,
+                          contexts[static_cast<std::size_t>(w)].clipped);
+            }
+            for (int d = 0; d < workers; ++d)
+                bins[d].plan_begin.push_back(static_cast<std::uint32_t>(bins[d].triangles.size()));
+        });
         const bool any_lit = std::any_of(run.begin(), run.end(), [](const BatchPlan* p) { return p->lighting_stage; });
         if (any_lit) {
-            pool.run([&](int w) {
-                for (const BatchPlan* p : run) {
-                    if (!p->mark_stage) continue;
-                    const std::uint64_t tris = p->batch->index_count / 3;
-                    p->mark_stage(*p, scene, arrays, static_cast<std::uint32_t>(tris * w / workers),
-                                  static_cast<std::uint32_t>(tris * (w + 1) / workers));
-                }
-            });
             pool.run([&](int w) {
                 for (const BatchPlan* p : run) {
                     if (!p->lighting_stage) continue;
@@ -275,13 +292,19 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
                 }
             }
         }
+        // Each worker draws the batches in order, and within a batch the
+        // triangles the workers binned for it in source order: triangle order.
         pool.run([&](int w) {
             DrawContext& ctx = contexts[static_cast<std::size_t>(w)];
-            for (const BatchPlan* p : run) {
-                const BatchPlan& plan = *p;
+            for (std::size_t k = 0; k < run.size(); ++k) {
+                const BatchPlan& plan = *run[k];
                 ctx.target.depth_func = plan.state->depth_func;
                 ctx.target.depth_write = plan.state->depth_write;
-                plan.draw(plan, ctx);
+                for (int src = 0; src < workers; ++src) {
+                    const Bin& bin = arrays.bins[static_cast<std::size_t>(src) * workers + w];
+                    const std::uint32_t first = bin.plan_begin[k], last = bin.plan_begin[k + 1];
+                    if (first < last) plan.draw(plan, ctx, bin.triangles.data() + first, last - first);
+                }
             }
         });
         run.clear();
@@ -322,6 +345,7 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
     }
     flush_run();
     resolve();
+    arrays.deferred_ids_clean = uses_deferred || ids_were_clean;
 
     for (const DrawContext& c : contexts) {
         local.fragments += c.counters.fragments;

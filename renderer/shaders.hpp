@@ -148,8 +148,7 @@ struct PhongShader {
         return out;
     }
 
-    DeferredTriangle defer(const TriSetup<varyings>& t) const {
-        DeferredTriangle d{};
+    void defer(const TriSetup<varyings>& t, DeferredTriangle& d) const {
         d.x0 = t.x0;
         d.y0 = t.y0;
         d.oow = t.oow;
@@ -158,7 +157,6 @@ struct PhongShader {
         d.face = face;
         if constexpr (W == 8) d.shade = &resolve_avx2;
         else d.shade = &resolve;
-        return d;
     }
     /// Interpolates and lights pixels (xs[i], y) of triangles tris[i], W at a
     /// time. Interpolation runs once per distinct triangle of the W lanes,

@@ -72,11 +72,34 @@ inline I<W> lane_index() {
     return r;
 }
 
+/// Sign bits of the lanes (movmskps per 4 lanes), bit k for lane k.
+template <int W>
+inline unsigned sign_bits(I<W> m) {
+#if defined(__SSE2__)
+    if constexpr (W % 4 == 0) {
+        unsigned bits = 0;
+        for (int k = 0; k < W; k += 4) {
+            __m128 q;
+            std::memcpy(&q, reinterpret_cast<const std::int32_t*>(&m) + k, sizeof q);
+            bits |= static_cast<unsigned>(_mm_movemask_ps(q)) << k;
+        }
+        return bits;
+    }
+#endif
+    unsigned bits = 0;
+    for (int k = 0; k < W; ++k) bits |= (m[k] < 0 ? 1u : 0u) << k;
+    return bits;
+}
+
+template <int W>
+inline bool any(I<W> m) {
+    return sign_bits<W>(m) != 0;
+}
+
+/// Lanes set in a mask.
 template <int W>
 inline int count(I<W> m) {
-    int n = 0;
-    for (int k = 0; k < W; ++k) n += m[k] != 0;
-    return n;
+    return __builtin_popcount(sign_bits<W>(m));
 }
 
 /// sqrtps on each group of 4 lanes: SSE2 is baseline x86-64, and inlined
@@ -109,12 +132,6 @@ inline F<W> to_float(I<W> v) {
     return __builtin_convertvector(v, F<W>);
 }
 
-template <int W>
-inline bool any(I<W> m) {
-    for (int k = 0; k < W; ++k)
-        if (m[k] != 0) return true;
-    return false;
-}
 
 /// Three lanes-wide components (a point, a normal, an rgb colour).
 template <int W>

@@ -70,7 +70,7 @@ void light_vertex_lanes(const LightingContext& lc, const Scene& scene, FrameArra
 }
 
 /// Gouraud/flat vertex lighting of both faces, only for the vertices of
-/// triangles that can produce a fragment (mark_stage): culled, clipped-away
+/// triangles that can produce a fragment (bin_stage marks them): culled, clipped-away
 /// and sub-pixel geometry costs only its rejection. W vertices at a time.
 template <unsigned F, int W>
 void lighting_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, std::uint32_t begin,
@@ -166,69 +166,31 @@ inline const std::uint32_t* batch_provoking(const Scene& scene, const DrawBatch&
     return scene.provoking.data() + batch.first_index / 3;
 }
 
-/// Marks the vertices of triangles [begin, end) of the batch that can draw
-/// (the same tests draw_batch applies, without the band).
-void mark_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, std::uint32_t begin,
-                std::uint32_t end) {
-    const std::uint32_t* idx = scene.indices.data() + plan.batch->first_index;
-    const std::uint32_t* provoking = batch_provoking(scene, *plan.batch);
-    const std::uint32_t vcount = static_cast<std::uint32_t>(scene.vertices.size());
-    const PostVertex* post = arrays.post.data();
-    const Scissor& sc = plan.scissor;
-    for (std::uint32_t t = begin; t < end; ++t) {
-        const std::uint32_t i0 = idx[3 * t], i1 = idx[3 * t + 1], i2 = idx[3 * t + 2];
-        if (i0 >= vcount || i1 >= vcount || i2 >= vcount) continue;
-        const PostVertex& A = post[i0];
-        const PostVertex& B = post[i1];
-        const PostVertex& C = post[i2];
-        if ((A.outcode & B.outcode & C.outcode) != 0) continue;
-        bool back = false, ccw = false;
-        if ((A.outcode | B.outcode | C.outcode) == 0) {
-            int lo, hi;
-            snapped_row_range(A.Y, B.Y, C.Y, lo, hi);
-            if (std::max(lo, sc.y0) > std::min(hi, sc.y1)) continue;
-            std::int64_t area;
-            if (!direct_triangle(plan, A, B, C, back, area)) continue;
-        } else if (!clipped_triangle(plan, A, B, C, ccw, back)) {
-            continue;
-        }
-        arrays.needed[i0].store(1, std::memory_order_relaxed);
-        arrays.needed[i1].store(1, std::memory_order_relaxed);
-        arrays.needed[i2].store(1, std::memory_order_relaxed);
-        if (provoking != nullptr && provoking[t] < vcount) arrays.needed[provoking[t]].store(1, std::memory_order_relaxed);
-    }
-}
-
 template <class Shader, bool DepthTest, int W>
-void draw_batch(const BatchPlan& plan, DrawContext& ctx) {
+void draw_batch(const BatchPlan& plan, DrawContext& ctx, const BinnedTriangle* binned, std::size_t count) {
     constexpr int N = Shader::varyings;
     const Scene& scene = *ctx.scene;
     const FrameArrays& arrays = *ctx.arrays;
     Shader shader(plan, scene, arrays);
-    const std::uint32_t* idx = scene.indices.data() + plan.batch->first_index;
-    const std::uint32_t tri_count = plan.batch->index_count / 3;
+    const std::uint32_t* indices = scene.indices.data() + plan.batch->first_index;
     const std::uint32_t* provoking = batch_provoking(scene, *plan.batch);
     const std::uint32_t vcount = static_cast<std::uint32_t>(scene.vertices.size());
     const PostVertex* post = arrays.post.data();
     const Scissor& sc = plan.scissor;
 
-    for (std::uint32_t t = 0; t < tri_count; ++t, idx += 3) {
+    for (std::size_t entry = 0; entry < count; ++entry) {
+        const BinnedTriangle& bt = binned[entry];
+        const std::uint32_t t = bt.triangle;
+        const std::uint32_t* idx = indices + 3 * static_cast<std::size_t>(t);
         const std::uint32_t i0 = idx[0], i1 = idx[1], i2 = idx[2];
-        if (i0 >= vcount || i1 >= vcount || i2 >= vcount) continue;
         std::uint32_t provoking_vertex = i2;
         if (provoking != nullptr && provoking[t] < vcount) provoking_vertex = provoking[t];
         const PostVertex& A = post[i0];
         const PostVertex& B = post[i1];
         const PostVertex& C = post[i2];
-        if ((A.outcode & B.outcode & C.outcode) != 0) continue;  // entirely outside one plane
+        const bool back = (bt.flags & BinnedTriangle::back) != 0;
 
-        if ((A.outcode | B.outcode | C.outcode) == 0) {
-            int lo, hi;
-            snapped_row_range(A.Y, B.Y, C.Y, lo, hi);
-            if (!ctx.bands.touches(std::max(lo, sc.y0), std::min(hi, sc.y1))) continue;
-            bool back;
-            std::int64_t area;
-            if (!direct_triangle(plan, A, B, C, back, area)) continue;
+        if ((bt.flags & BinnedTriangle::clipped) == 0) {
             shader.begin_triangle(provoking_vertex, back ? 1 : 0);
             SetupVertex<N> sa, sb, scv;
             float var[N > 0 ? N : 1];
@@ -238,14 +200,12 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx) {
             make_setup_vertex(B, var, sb);
             shader.load(i2, var);
             make_setup_vertex(C, var, scv);
-            setup_and_raster<Shader, DepthTest, W>(sa, sb, scv, area, plan, shader, ctx);
+            setup_and_raster<Shader, DepthTest, W>(sa, sb, scv, bt.area, plan, shader, ctx);
             continue;
         }
 
         // Needs clipping: every worker clips (rare), each rasterizes its rows.
-        if (ctx.bands.worker == 0) ++ctx.clipped;
-        bool ccw, back;
-        if (!clipped_triangle(plan, A, B, C, ccw, back)) continue;
+        const bool ccw = (bt.flags & BinnedTriangle::ccw) != 0;
         shader.begin_triangle(provoking_vertex, back ? 1 : 0);
 
         ClipVertex<N> buf_a[max_clipped_vertices + 1], buf_b[max_clipped_vertices + 1];
@@ -281,12 +241,14 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx) {
 }
 
 template <class Shader, bool DepthTest>
-[[gnu::flatten]] void draw_batch_baseline(const BatchPlan& plan, DrawContext& ctx) {
-    draw_batch<Shader, DepthTest, 4>(plan, ctx);
+[[gnu::flatten]] void draw_batch_baseline(const BatchPlan& plan, DrawContext& ctx, const BinnedTriangle* binned,
+                                          std::size_t count) {
+    draw_batch<Shader, DepthTest, 4>(plan, ctx, binned, count);
 }
 template <class Shader, bool DepthTest>
-[[gnu::target("avx2"), gnu::flatten]] void draw_batch_avx2(const BatchPlan& plan, DrawContext& ctx) {
-    draw_batch<Shader, DepthTest, 8>(plan, ctx);
+[[gnu::target("avx2"), gnu::flatten]] void draw_batch_avx2(const BatchPlan& plan, DrawContext& ctx,
+                                                          const BinnedTriangle* binned, std::size_t count) {
+    draw_batch<Shader, DepthTest, 8>(plan, ctx, binned, count);
 }
 
 /// The draw function for a shader; Shader<4> and Shader<8> are its two widths.
@@ -319,6 +281,61 @@ constexpr std::array<DrawFn, sizeof...(Fs)> phong_table(std::integer_sequence<un
 
 }  // namespace
 
+void bin_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, int source, int workers,
+               std::uint32_t begin, std::uint32_t end, bool mark, std::uint64_t& clipped) {
+    const std::uint32_t* idx = scene.indices.data() + plan.batch->first_index;
+    const std::uint32_t* provoking = batch_provoking(scene, *plan.batch);
+    const std::uint32_t vcount = static_cast<std::uint32_t>(scene.vertices.size());
+    const PostVertex* post = arrays.post.data();
+    const Scissor& sc = plan.scissor;
+    Bin* bins = arrays.bins.data() + static_cast<std::size_t>(source) * workers;
+    for (std::uint32_t t = begin; t < end; ++t) {
+        const std::uint32_t i0 = idx[3 * t], i1 = idx[3 * t + 1], i2 = idx[3 * t + 2];
+        if (i0 >= vcount || i1 >= vcount || i2 >= vcount) continue;
+        const PostVertex& A = post[i0];
+        const PostVertex& B = post[i1];
+        const PostVertex& C = post[i2];
+        if ((A.outcode & B.outcode & C.outcode) != 0) continue;  // entirely outside one plane
+        BinnedTriangle bt{t, 0, 0};
+        bool back = false;
+        int lo = 0, hi = -1;
+        if ((A.outcode | B.outcode | C.outcode) == 0) {
+            snapped_row_range(A.Y, B.Y, C.Y, lo, hi);
+            lo = std::max(lo, sc.y0);
+            hi = std::min(hi, sc.y1);
+            if (lo > hi) continue;
+            if (!direct_triangle(plan, A, B, C, back, bt.area)) continue;
+        } else {
+            ++clipped;
+            bool ccw;
+            if (!clipped_triangle(plan, A, B, C, ccw, back)) continue;
+            bt.flags |= BinnedTriangle::clipped | (ccw ? BinnedTriangle::ccw : 0u);
+        }
+        if (back) bt.flags |= BinnedTriangle::back;
+        if (mark) {
+            arrays.needed[i0].store(1, std::memory_order_relaxed);
+            arrays.needed[i1].store(1, std::memory_order_relaxed);
+            arrays.needed[i2].store(1, std::memory_order_relaxed);
+            if (provoking != nullptr && provoking[t] < vcount)
+                arrays.needed[provoking[t]].store(1, std::memory_order_relaxed);
+        }
+        if (workers == 1) {
+            bins[0].triangles.push_back(bt);
+            continue;
+        }
+        // Clipped triangles go to every worker (their rows are known only
+        // after clipping); direct ones to the owners of their bands.
+        const bool everyone = (bt.flags & BinnedTriangle::clipped) != 0 ||
+                              (hi >> BandSet::band_shift) - (lo >> BandSet::band_shift) + 1 >= workers;
+        if (everyone) {
+            for (int w = 0; w < workers; ++w) bins[w].triangles.push_back(bt);
+            continue;
+        }
+        for (int band = lo >> BandSet::band_shift; band <= (hi >> BandSet::band_shift); ++band)
+            bins[band % workers].triangles.push_back(bt);
+    }
+}
+
 bool cpu_has_avx2() {
     static const bool has = __builtin_cpu_supports("avx2");
     return has;
@@ -330,7 +347,6 @@ void select_stages(BatchPlan& plan) {
     constexpr auto features = std::make_integer_sequence<unsigned, lf_all + 1>{};
     const bool phong = plan.shading == ShadeModel::phong && plan.lighting;
     plan.lighting_stage = nullptr;
-    plan.mark_stage = nullptr;
     if (phong) {
         plan.vertex_stage = &position_stage<false>;
         const bool has_color = plan.lighting_context.color_material;
@@ -340,7 +356,6 @@ void select_stages(BatchPlan& plan) {
     }
     if (plan.lighting) {
         plan.vertex_stage = &position_stage<false>;
-        plan.mark_stage = &mark_stage;
         plan.lighting_stage = lighting_table(features, avx2)[f];
     } else {
         plan.vertex_stage = &position_stage<true>;

@@ -1,0 +1,70 @@
+// The renderer's kernels exist twice: 4-lane SSE2 (baseline x86-64) and
+// 8-lane AVX2, picked at run time (renderer/stages.cpp). Both must give the
+// same bits, and so must any thread count: every scene of examples/,
+// tests/scenes/, tests/stress/ and the benchmark, under flat, Gouraud and
+// Phong shading, rendered both ways and compared pixel for pixel (colour and
+// depth).
+#include <cstdio>
+#include <cstring>
+
+#include <catch2/catch.hpp>
+
+#include "renderer/pipeline.hpp"
+#include "renderer/render.hpp"
+#include "tests/teaching_scenes.hpp"
+
+using namespace glim;
+
+namespace {
+
+bool same_frame(const render::Framebuffer& a, const render::Framebuffer& b) {
+    return a.width == b.width && a.height == b.height && a.color == b.color &&
+           std::memcmp(a.depth.data(), b.depth.data(), a.depth.size() * sizeof(float)) == 0;
+}
+
+std::size_t differing_pixels(const render::Framebuffer& a, const render::Framebuffer& b) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < a.color.size() && i < b.color.size(); ++i) n += !(a.color[i] == b.color[i]);
+    return n;
+}
+
+}  // namespace
+
+TEST_CASE("the SSE2 and AVX2 kernels and every thread count render the same bits", "[renderer][simd]") {
+    std::vector<std::string> paths = test::teaching_scene_paths();
+    paths.push_back(std::string(GLIM_SOURCE_DIR) + "/bench/scenes/heavy_grid.glim");
+    const bool avx2 = render::cpu_has_avx2();
+    if (!avx2) WARN("this CPU has no AVX2: only the baseline kernels and thread counts are compared");
+    int scenes = 0, frames = 0;
+    for (const std::string& path : paths) {
+        const std::optional<render::Scene> scene = test::load_scene(path, 160, 120);
+        if (!scene) continue;
+        ++scenes;
+        for (render::ShadeModel shading : {render::ShadeModel::flat, render::ShadeModel::smooth, render::ShadeModel::phong}) {
+            INFO(test::short_name(path) << " shading " << static_cast<int>(shading));
+            render::RenderOptions reference;
+            reference.threads = 1;
+            reference.baseline_simd = true;
+            reference.shading_override = shading;
+            const render::Framebuffer want = render::render(*scene, reference);
+            for (int threads : {1, 2, 3}) {
+                for (bool baseline : {true, false}) {
+                    if (threads == 1 && baseline) continue;  // the reference itself
+                    if (!baseline && !avx2) continue;
+                    render::RenderOptions o = reference;
+                    o.threads = threads;
+                    o.baseline_simd = baseline;
+                    const render::Framebuffer got = render::render(*scene, o);
+                    INFO("threads " << threads << (baseline ? " baseline" : " AVX2") << ": "
+                                    << differing_pixels(want, got) << " pixels differ");
+                    CHECK(same_frame(want, got));
+                    ++frames;
+                }
+            }
+        }
+    }
+    std::printf("renderer_simd_test: %d scenes x 3 shading modes, %d frames compared bit for bit with the 1-thread "
+                "SSE2 render (AVX2 %s)\n",
+                scenes, frames, avx2 ? "included" : "unavailable");
+    CHECK(scenes >= 70);
+}
