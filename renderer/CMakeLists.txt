@@ -28,3 +28,9 @@ if(ZLIB_FOUND)
   target_compile_definitions(glim_render PRIVATE GLIM_HAVE_ZLIB)
   target_link_libraries(glim_render PRIVATE ZLIB::ZLIB)
 endif()
+
+# Sanitizer builds do not force the kernels' inlining (see renderer/simd.hpp);
+# only renderer sources use the kernel entry points, so the definition stays private.
+if(GLIM_SANITIZE)
+  target_compile_definitions(glim_render PRIVATE GLIM_NO_FLATTEN)
+endif()

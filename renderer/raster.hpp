@@ -94,18 +94,6 @@ struct RasterTarget {
     std::vector<DeferredTriangle>* deferred = nullptr;  // this worker's triangles
 };
 
-/// Interpolates N perspective-corrected varyings of plane set (x0, y0, oow,
-/// var) at pixel (x, row): the one formula raster and resolve share.
-template <int N>
-inline void interpolate_varyings(float x0, float y0, const Plane& oow_plane, const Plane* planes, int x, int row,
-                                 float* out) {
-    const float yr = static_cast<float>(row) - y0;
-    const float xr = static_cast<float>(x) - x0;
-    const float oow = (oow_plane.base + oow_plane.dy * yr) + oow_plane.dx * xr;
-    const float w = oow > 0.0f ? 1.0f / oow : 0.0f;
-    for (int k = 0; k < N; ++k) out[k] = ((planes[k].base + planes[k].dy * yr) + planes[k].dx * xr) * w;
-}
-
 /// Shades this worker's deferred pixels and forgets them; returns how many.
 /// Consecutive pixels of a row whose triangles light alike go to the shade
 /// function together (a sphere's row is one run), so it lights them as lanes.

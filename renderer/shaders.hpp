@@ -160,8 +160,8 @@ struct PhongShader {
     }
     /// Interpolates and lights pixels (xs[i], y) of triangles tris[i], W at a
     /// time. Interpolation runs once per distinct triangle of the W lanes,
-    /// with its planes broadcast, and keeps the lanes of that triangle: the
-    /// arithmetic of interpolate_varyings, lane by lane.
+    /// with its planes broadcast, and keeps the lanes of that triangle: per
+    /// lane the arithmetic of raster_triangle's perspective-correct varyings.
     static void resolve_lanes(const DeferredTriangle* const* tris, const int* xs, int count, int y, RGBA8* out) {
         using L = simd::F<W>;
         using M = simd::I<W>;
@@ -206,11 +206,11 @@ struct PhongShader {
     }
     // The entry points resolve_deferred calls; flatten inlines the whole
     // lighting equation, so with AVX2 all of it is compiled for AVX2.
-    [[gnu::flatten]] static void resolve(const DeferredTriangle* const* tris, const int* xs, int count, int y,
+    [[GLIM_FLATTEN]] static void resolve(const DeferredTriangle* const* tris, const int* xs, int count, int y,
                                          RGBA8* out) {
         resolve_lanes(tris, xs, count, y, out);
     }
-    [[gnu::target("avx2"), gnu::flatten]] static void resolve_avx2(const DeferredTriangle* const* tris, const int* xs,
+    [[GLIM_TARGET_AVX2, GLIM_FLATTEN]] static void resolve_avx2(const DeferredTriangle* const* tris, const int* xs,
                                                                   int count, int y, RGBA8* out) {
         resolve_lanes(tris, xs, count, y, out);
     }

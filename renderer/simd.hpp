@@ -14,6 +14,21 @@
 #include <immintrin.h>
 #endif
 
+/// Kernel entry points inline their whole call tree (flatten), so that an
+/// AVX2 entry point compiles all of it for AVX2 with 8-lane registers and no
+/// vector crosses a call between AVX2 and baseline code (their ABIs differ).
+/// Sanitizer builds (GLIM_NO_FLATTEN) leave inlining to the compiler, since
+/// with both GCC spent over 25 minutes on renderer/stages.cpp, and so compile
+/// the 8-lane entry points for the baseline too: the same code and memory
+/// accesses, the same bits, only slower.
+#if defined(GLIM_NO_FLATTEN)
+#define GLIM_FLATTEN
+#define GLIM_TARGET_AVX2
+#else
+#define GLIM_FLATTEN gnu::flatten
+#define GLIM_TARGET_AVX2 gnu::target("avx2")
+#endif
+
 namespace glim::render::simd {
 
 template <int W>

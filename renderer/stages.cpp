@@ -95,12 +95,12 @@ void lighting_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arra
 // entry points is ever compiled for AVX2. No FMA: products and sums stay
 // separately rounded, so both compute the same bits.
 template <unsigned F>
-[[gnu::flatten]] void lighting_stage_baseline(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays,
+[[GLIM_FLATTEN]] void lighting_stage_baseline(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays,
                                               std::uint32_t begin, std::uint32_t end) {
     lighting_stage<F, 4>(plan, scene, arrays, begin, end);
 }
 template <unsigned F>
-[[gnu::target("avx2"), gnu::flatten]] void lighting_stage_avx2(const BatchPlan& plan, const Scene& scene,
+[[GLIM_TARGET_AVX2, GLIM_FLATTEN]] void lighting_stage_avx2(const BatchPlan& plan, const Scene& scene,
                                                               FrameArrays& arrays, std::uint32_t begin,
                                                               std::uint32_t end) {
     lighting_stage<F, 8>(plan, scene, arrays, begin, end);
@@ -241,12 +241,12 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx, const BinnedTriangle* b
 }
 
 template <class Shader, bool DepthTest>
-[[gnu::flatten]] void draw_batch_baseline(const BatchPlan& plan, DrawContext& ctx, const BinnedTriangle* binned,
+[[GLIM_FLATTEN]] void draw_batch_baseline(const BatchPlan& plan, DrawContext& ctx, const BinnedTriangle* binned,
                                           std::size_t count) {
     draw_batch<Shader, DepthTest, 4>(plan, ctx, binned, count);
 }
 template <class Shader, bool DepthTest>
-[[gnu::target("avx2"), gnu::flatten]] void draw_batch_avx2(const BatchPlan& plan, DrawContext& ctx,
+[[GLIM_TARGET_AVX2, GLIM_FLATTEN]] void draw_batch_avx2(const BatchPlan& plan, DrawContext& ctx,
                                                           const BinnedTriangle* binned, std::size_t count) {
     draw_batch<Shader, DepthTest, 8>(plan, ctx, binned, count);
 }
