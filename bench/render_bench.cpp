@@ -2,7 +2,7 @@
 // the same scenes, sizes and thread counts, side by side in one run; then the
 // "skip what a scene doesn't need" ratios; then run time against error for the
 // analytic sphere (CSV + SVG). Run by hand:
-//   build/bench/render_bench [--quick] [--threads N] [--out DIR]
+//   build/bench/render_bench [--quick] [--threads N] [--out DIR] [--only llvmpipe|skip|error]
 // Every time is the median of several frames; the machine is noisy, so the
 // ratios, measured in the same run, are what to read.
 #include <algorithm>
@@ -34,6 +34,7 @@ struct Config {
     int threads = 2;
     int frames = 7;
     fs::path out = "bench_results";
+    std::string only;  // one section (llvmpipe, skip, error), or all
     fs::path work;
 };
 
@@ -139,13 +140,26 @@ void skip_ratios(const Config& c) {
         fs::path base = c.work / (k.name + "_base.glim"), variant = c.work / (k.name + "_variant.glim");
         std::ofstream(base) << k.base;
         std::ofstream(variant) << k.variant;
-        auto b = time_glim(c, base, size), v = time_glim(c, variant, size);
-        if (!b || !v) {
+        // These frames are a few milliseconds: base and variant alternate
+        // three times (21 frames each) and the medians of the three are kept,
+        // so a burst of machine noise cannot land on one side only.
+        Config many = c;
+        many.frames = c.quick ? c.frames : 21;
+        std::vector<double> bs, vs;
+        for (int round = 0; round < 3; ++round) {
+            auto b = time_glim(many, base, size), v = time_glim(many, variant, size);
+            if (!b || !v) break;
+            bs.push_back(b->render_ms);
+            vs.push_back(v->render_ms);
+        }
+        if (bs.size() != 3) {
             std::printf("%-48s (failed)\n", k.what.c_str());
             continue;
         }
-        std::printf("%-48s %10.2f %10.2f %7.2fx   %s\n", k.what.c_str(), b->render_ms, v->render_ms,
-                    v->render_ms / std::max(b->render_ms, 1e-3), k.expectation.c_str());
+        std::sort(bs.begin(), bs.end());
+        std::sort(vs.begin(), vs.end());
+        std::printf("%-48s %10.2f %10.2f %7.2fx   %s\n", k.what.c_str(), bs[1], vs[1], vs[1] / std::max(bs[1], 1e-3),
+                    k.expectation.c_str());
     }
 }
 
@@ -251,8 +265,9 @@ int main(int argc, char** argv) {
         if (a == "--quick") c.quick = true;
         else if (a == "--threads" && i + 1 < argc) c.threads = std::atoi(argv[++i]);
         else if (a == "--out" && i + 1 < argc) c.out = argv[++i];
+        else if (a == "--only" && i + 1 < argc) c.only = argv[++i];
         else {
-            std::fprintf(stderr, "usage: render_bench [--quick] [--threads N] [--out DIR]\n");
+            std::fprintf(stderr, "usage: render_bench [--quick] [--threads N] [--out DIR] [--only llvmpipe|skip|error]\n");
             return 2;
         }
     }
@@ -260,9 +275,9 @@ int main(int argc, char** argv) {
     c.work = fs::temp_directory_path() / ("glim_bench_" + std::to_string(::getpid()));
     fs::create_directories(c.work);
     std::printf("glim render benchmark: %d threads, %s\n", c.threads, c.quick ? "quick" : "full");
-    versus_llvmpipe(c);
-    skip_ratios(c);
-    error_vs_time(c);
+    if (c.only.empty() || c.only == "llvmpipe") versus_llvmpipe(c);
+    if (c.only.empty() || c.only == "skip") skip_ratios(c);
+    if (c.only.empty() || c.only == "error") error_vs_time(c);
     fs::remove_all(c.work);
     return 0;
 }
