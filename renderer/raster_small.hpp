@@ -153,10 +153,7 @@ void raster_small_triangle(const TriSetup<Shader::varyings>& t, const Shader& sh
                     } else {
                         // Perspective-correct, as raster_triangle: var/w and 1/w
                         // linear in window space, then divided.
-                        const F oow = oow_row + oow_dx * xr;
-                        const I positive = oow > 0.0f;
-                        const F w = simd::select<W>(positive, 1.0f / simd::select<W>(positive, oow, simd::splat<W>(1.0f)),
-                                                    simd::splat<W>(0.0f));
+                        const F w = simd::reciprocal_or_zero<W>(oow_row + oow_dx * xr);
                         F v[N];
                         for (int k = 0; k < N; ++k) v[k] = (var_row[k] + var_dx[k] * xr) * w;
                         rgba = shader.template shade_lanes<W>(v);

@@ -26,6 +26,12 @@ inline simd::U<W> unorm8_lanes(simd::F<W> v) {
     return simd::select<W>(v > 0.0f, simd::select<W>(v >= 1.0f, simd::U<W>{} + 255u, rounded), simd::U<W>{});
 }
 
+/// Four channels' lanes packed as RGBA8 (r in the low byte, as RGBA8 lies in memory).
+template <int W>
+inline simd::U<W> pack_rgba_lanes(simd::F<W> r, simd::F<W> g, simd::F<W> b, simd::F<W> a) {
+    return unorm8_lanes<W>(r) | (unorm8_lanes<W>(g) << 8) | (unorm8_lanes<W>(b) << 16) | (unorm8_lanes<W>(a) << 24);
+}
+
 inline std::uint32_t packed_rgba(RGBA8 c) {
     std::uint32_t u;
     std::memcpy(&u, &c, sizeof u);
@@ -77,8 +83,7 @@ struct GouraudShader {
     }
     template <int W>
     simd::U<W> shade_lanes(const simd::F<W>* v) const {
-        return unorm8_lanes<W>(v[0]) | (unorm8_lanes<W>(v[1]) << 8) | (unorm8_lanes<W>(v[2]) << 16) |
-               (unorm8_lanes<W>(v[3]) << 24);
+        return pack_rgba_lanes<W>(v[0], v[1], v[2], v[3]);
     }
 };
 
@@ -136,8 +141,7 @@ struct PhongShader {
         Color4<W> c{simd::splat3<W>(1.0f, 1.0f, 1.0f), simd::splat<W>(1.0f)};
         if constexpr (HasColor) c = Color4<W>{{v[6], v[7], v[8]}, v[9]};
         const Color4<W> lit = light_lanes<F, W>(lc, face, p, n, c);
-        return unorm8_lanes<W>(lit.rgb.x) | (unorm8_lanes<W>(lit.rgb.y) << 8) | (unorm8_lanes<W>(lit.rgb.z) << 16) |
-               (unorm8_lanes<W>(lit.a) << 24);
+        return pack_rgba_lanes<W>(lit.rgb.x, lit.rgb.y, lit.rgb.z, lit.a);
     }
     RGBA8 shade(const float* v) const {
         simd::F<W> lanes[varyings];
@@ -190,10 +194,7 @@ struct PhongShader {
                 }
                 const float yr = static_cast<float>(y) - d.y0;
                 const L xr = simd::to_float<W>(x) - d.x0;
-                const L oow = (d.oow.base + d.oow.dy * yr) + d.oow.dx * xr;
-                const M positive = oow > 0.0f;
-                const L w = simd::select<W>(positive, 1.0f / simd::select<W>(positive, oow, simd::splat<W>(1.0f)),
-                                            simd::splat<W>(0.0f));
+                const L w = simd::reciprocal_or_zero<W>((d.oow.base + d.oow.dy * yr) + d.oow.dx * xr);
                 for (int k = 0; k < varyings; ++k)
                     v[k] = simd::select<W>(mine, ((d.var[k].base + d.var[k].dy * yr) + d.var[k].dx * xr) * w, v[k]);
             }

@@ -137,6 +137,14 @@ inline F<W> sqrt(F<W> v) {
     return r;
 }
 
+/// 1 / v where v > 0, else 0: perspective correction's w from 1/w, never inf
+/// or NaN (the division only sees positive lanes).
+template <int W>
+inline F<W> reciprocal_or_zero(F<W> v) {
+    const I<W> positive = v > 0.0f;
+    return select<W>(positive, 1.0f / select<W>(positive, v, splat<W>(1.0f)), splat<W>(0.0f));
+}
+
 /// Float to int, truncating toward zero (cvttps2dq).
 template <int W>
 inline I<W> to_int(F<W> v) {
