@@ -21,11 +21,16 @@
 /// with both GCC spent over 25 minutes on renderer/stages.cpp, and so compile
 /// the 8-lane entry points for the baseline too: the same code and memory
 /// accesses, the same bits, only slower.
+/// Off x86 there is no AVX2: the 8-lane entry points are baseline code that
+/// cpu_has_avx2() never selects.
 #if defined(GLIM_NO_FLATTEN)
 #define GLIM_FLATTEN
-#define GLIM_TARGET_AVX2
 #else
 #define GLIM_FLATTEN gnu::flatten
+#endif
+#if defined(GLIM_NO_FLATTEN) || !(defined(__x86_64__) || defined(__i386__))
+#define GLIM_TARGET_AVX2
+#else
 #define GLIM_TARGET_AVX2 gnu::target("avx2")
 #endif
 

@@ -337,8 +337,12 @@ void bin_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, i
 }
 
 bool cpu_has_avx2() {
+#if defined(__x86_64__) || defined(__i386__)
     static const bool has = __builtin_cpu_supports("avx2");
     return has;
+#else
+    return false;
+#endif
 }
 
 void select_stages(BatchPlan& plan) {
