@@ -73,6 +73,21 @@ LightingContext prepare_lighting(const RenderState& state);
 inline float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
 inline glm::vec4 clamp01(const glm::vec4& c) { return {clamp01(c.r), clamp01(c.g), clamp01(c.b), clamp01(c.a)}; }
 
+/// lo < v <= hi for 0 <= lo < hi finite, false for negative v and NaN, as a
+/// single unsigned comparison of the bits (non-negative floats order as
+/// their bits). Why not (v > lo) & (v <= hi): GCC lowers a template compiled
+/// outside the AVX-512 entry points before inlining it there, and then
+/// splits an AND of two 16-lane comparisons into 16 scalar ones (AVX-512
+/// compares into mask registers); one comparison feeding selects stays one
+/// instruction.
+template <int W>
+inline simd::I<W> in_bits_range(simd::F<W> v, float lo, float hi) {
+    std::uint32_t lo_bits, hi_bits;
+    std::memcpy(&lo_bits, &lo, sizeof lo_bits);
+    std::memcpy(&hi_bits, &hi, sizeof hi_bits);
+    return reinterpret_cast<simd::U<W>>(v) - (lo_bits + 1u) < hi_bits - lo_bits;
+}
+
 /// log2(x) for finite x > 0: exponent from the bits, mantissa through
 /// 2/ln2 atanh(t) with t = (m - 1) / (m + 1) on [sqrt(1/2), sqrt(2)); the
 /// series error (< 1e-9) is far below float rounding.
@@ -120,7 +135,7 @@ template <int W>
 inline simd::F<W> fast_pow(simd::F<W> x, float y) {
     using namespace simd;
     const I<W> positive = x > 0.0f, below_one = x < 1.0f;
-    const F<W> safe_x = select<W>(positive & below_one, x, splat<W>(0.5f));
+    const F<W> safe_x = select<W>(in_bits_range<W>(x, 0.0f, 0.99999994f), x, splat<W>(0.5f));
     const F<W> r = fast_exp2<W>(y * fast_log2<W>(safe_x));
     return select<W>(positive, select<W>(below_one, r, splat<W>(1.0f)), splat<W>(0.0f));
 }
@@ -145,7 +160,7 @@ template <int W>
 inline simd::Vec3<W> safe_normalize(const simd::Vec3<W>& v) {
     using namespace simd;
     const F<W> len2 = dot<W>(v, v);
-    const I<W> ok = (len2 > 1e-30f) & (len2 <= 3.40282347e38f);
+    const I<W> ok = in_bits_range<W>(len2, 1e-30f, 3.40282347e38f);
     const F<W> scale = 1.0f / sqrt<W>(select<W>(ok, len2, splat<W>(1.0f)));
     return select<W>(ok, v * scale, Vec3<W>{splat<W>(0.0f), splat<W>(0.0f), splat<W>(0.0f)});
 }
@@ -243,7 +258,9 @@ Color4<W> light_lanes(const LightingContext& lc, int face, const simd::Vec3<W>& 
         const Vec3<W> amb = splat3<W>(light.ambient.x, light.ambient.y, light.ambient.z);
         ambient_sum = select<W>(active, ambient_sum + att * amb, ambient_sum);
         const V n_dot_l = dot<W>(n, to_light);
-        const I<W> lit = active & (n_dot_l > 0.0f);  // else ambient only on this side
+        // active & (n_dot_l > 0), as one comparison (see in_bits_range); else
+        // ambient only on this side.
+        const I<W> lit = select<W>(active, n_dot_l, splat<W>(0.0f)) > 0.0f;
         if (!any<W>(lit)) continue;
         const Vec3<W> dif = splat3<W>(light.diffuse.x, light.diffuse.y, light.diffuse.z);
         diffuse_sum = select<W>(lit, diffuse_sum + (att * n_dot_l) * dif, diffuse_sum);

@@ -12,6 +12,7 @@
 #include "renderer/clip.hpp"
 #include "renderer/lighting.hpp"
 #include "renderer/raster.hpp"
+#include "renderer/render.hpp"
 #include "renderer/scene.hpp"
 #include "renderer/setup.hpp"
 
@@ -112,7 +113,7 @@ struct BatchPlan {
     bool cull_front = false, cull_back = false;
     bool front_is_ccw = true;
     bool needs_back_colors = false;
-    bool avx2 = false;  // the AVX2 instances of the stages (8 lanes), where the CPU has AVX2
+    SimdKernels kernels = SimdKernels::sse2;  // usable_kernels(): the instances of the stages to run
     std::uint32_t vertex_begin = 0, vertex_end = 0;  // vertices the batch uses
     VertexStageFn vertex_stage = nullptr;    // positions (and unlit colours)
     VertexStageFn lighting_stage = nullptr;  // lit Gouraud/flat: colours of the vertices bin_stage marked
@@ -122,8 +123,9 @@ struct BatchPlan {
 /// Chooses the vertex stage and draw function instantiations for a plan.
 void select_stages(BatchPlan& plan);
 
-/// Whether this CPU runs AVX2 (checked once).
+/// Whether this CPU (and its OS) runs AVX2, or AVX-512 F/DQ/BW/VL (checked once).
 bool cpu_has_avx2();
+bool cpu_has_avx512();
 
 /// Prepares the plan of one batch exactly as render() does (scissor, clip
 /// planes, viewport transform, culling, lighting context, stages); false when

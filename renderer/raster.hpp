@@ -3,12 +3,16 @@
 // parameter: no virtual call per pixel.
 #pragma once
 
+#include <algorithm>
+#include <bit>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "renderer/framebuffer.hpp"
 #include "renderer/scene.hpp"
 #include "renderer/setup.hpp"
+#include "renderer/simd.hpp"
 
 namespace glim::render {
 
@@ -51,11 +55,19 @@ struct BandSet {
 inline constexpr int max_deferred_varyings = 10;
 inline constexpr std::uint32_t no_deferred = 0xffffffffu;
 
-/// Lights up to deferred_group pixels of one row at once; the triangles of
-/// a group share their shade function, lighting context and face.
-inline constexpr int deferred_group = 8;
+/// Resolve walks each row in spans of deferred_group pixels (the widest
+/// lighting's lanes). A span's deferred ids are read straight from the id
+/// plane, so its lanes are consecutive pixels and need no gathering; the
+/// plane has deferred_group entries of padding, so a span at a row's end
+/// may read past it (those lanes are never shaded).
+inline constexpr int deferred_group = 16;
 struct DeferredTriangle;
-using DeferredShadeFn = void (*)(const DeferredTriangle* const* tris, const int* xs, int count, int y, RGBA8* out);
+/// Shades the span's pixels x + k (bit k of `lanes`, ids[k] their triangles)
+/// whose triangles light like the first one's: the same shade function,
+/// lighting context and face. Writes color[k] for them and returns the lanes
+/// left for another call.
+using DeferredShadeFn = unsigned (*)(const DeferredTriangle* tris, const std::uint32_t* ids, unsigned lanes, int x,
+                                     int y, RGBA8* color);
 
 struct DeferredTriangle {
     struct Unset {};
@@ -95,41 +107,36 @@ struct RasterTarget {
 };
 
 /// Shades this worker's deferred pixels and forgets them; returns how many.
-/// Consecutive pixels of a row whose triangles light alike go to the shade
-/// function together (a sphere's row is one run), so it lights them as lanes.
+/// The pixels of a span whose triangles light alike go to one shade call
+/// (a sphere's span is one call), which lights them as lanes.
 inline std::uint64_t resolve_deferred(const RasterTarget& target, const BandSet& bands, int height) {
     if (target.deferred_ids == nullptr || target.deferred->empty()) return 0;
     std::uint64_t shaded = 0;
-    const std::vector<DeferredTriangle>& tris = *target.deferred;
-    const DeferredTriangle* group[deferred_group];
-    int xs[deferred_group];
-    RGBA8 out[deferred_group];
+    const DeferredTriangle* tris = target.deferred->data();
+    const int width = target.width;
     for (int row = bands.next_owned_row(0); row < height; row = bands.next_owned_row(row)) {
         const int run_end = std::min(height, bands.run_end(row));
         for (; row < run_end; ++row) {
-            const std::size_t offset = static_cast<std::size_t>(row) * target.width;
+            const std::size_t offset = static_cast<std::size_t>(row) * width;
             std::uint32_t* ids = target.deferred_ids + offset;
             RGBA8* color = target.color + offset;
-            int count = 0;
-            auto flush = [&] {
-                group[0]->shade(group, xs, count, row, out);
-                for (int k = 0; k < count; ++k) color[xs[k]] = out[k];
-                shaded += static_cast<std::uint64_t>(count);
-                count = 0;
-            };
-            for (int x = 0; x < target.width; ++x) {
-                const std::uint32_t id = ids[x];
-                if (id == no_deferred) continue;
-                ids[x] = no_deferred;
-                const DeferredTriangle* t = &tris[id];
-                if (count > 0 && (t->shade != group[0]->shade || t->shader_data != group[0]->shader_data ||
-                                  t->face != group[0]->face))
-                    flush();
-                group[count] = t;
-                xs[count++] = x;
-                if (count == deferred_group) flush();
+            for (int x = 0; x < width; x += deferred_group) {
+                const int n = std::min(deferred_group, width - x);
+                unsigned lanes = 0;
+                for (int k = 0; k < deferred_group; k += 4) {
+                    simd::U<4> quad;
+                    std::memcpy(&quad, ids + x + k, sizeof quad);  // padding covers the row's end
+                    lanes |= simd::sign_bits<4>(quad != no_deferred) << k;
+                }
+                lanes &= n == deferred_group ? ~0u : (1u << n) - 1;
+                if (lanes == 0) continue;
+                shaded += static_cast<std::uint64_t>(std::popcount(lanes));
+                while (lanes != 0) {
+                    const DeferredTriangle& lead = tris[ids[x + std::countr_zero(lanes)]];
+                    lanes = lead.shade(tris, ids + x, lanes, x, row, color + x);
+                }
+                std::fill(ids + x, ids + x + n, no_deferred);
             }
-            if (count > 0) flush();
         }
     }
     target.deferred->clear();

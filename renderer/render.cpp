@@ -30,7 +30,7 @@ bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions&
     plan.state = &st;
     plan.shading = options.shading_override.value_or(st.shade_model);
     plan.lighting = st.lighting;
-    plan.avx2 = !options.baseline_simd && cpu_has_avx2();
+    plan.kernels = usable_kernels(options.kernels);
     if (plan.lighting) plan.lighting_context = prepare_lighting(st);
 
     const Viewport& vp = st.viewport;
@@ -202,9 +202,11 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
     }
     // A frame ends with every id reset (resolve forgets what it shades), so
     // a cached plane of the right size needs no 4-bytes-per-pixel fill.
-    const bool ids_were_clean = arrays.deferred_ids_clean && arrays.deferred_ids.size() == fb.color.size();
+    // (deferred_group entries of padding: resolve reads whole spans.)
+    const std::size_t id_count = fb.color.size() + deferred_group;
+    const bool ids_were_clean = arrays.deferred_ids_clean && arrays.deferred_ids.size() == id_count;
     arrays.deferred_ids_clean = false;
-    if (uses_deferred && !ids_were_clean) arrays.deferred_ids.assign(fb.color.size(), no_deferred);
+    if (uses_deferred && !ids_were_clean) arrays.deferred_ids.assign(id_count, no_deferred);
     arrays.deferred.resize(static_cast<std::size_t>(workers));
 
     std::vector<DrawContext> contexts(static_cast<std::size_t>(workers));

@@ -10,13 +10,20 @@
 
 namespace glim::render {
 
+/// The instruction sets of the renderer's kernel instances: SSE2 (baseline
+/// x86-64, 4 lanes), AVX2 (8 lanes) and AVX-512 (the lighting in 16 lanes,
+/// rasterization as AVX2). All give the same bits; tests compare them.
+enum class SimdKernels { sse2, avx2, avx512, best };
+
 struct RenderOptions {
     int threads = 0;  // 0 = hardware concurrency
     std::optional<ShadeModel> shading_override;  // --shading: replaces every batch's glShadeModel
-    // The portable SSE2 kernels even where the CPU has AVX2; both give the
-    // same bits (tests compare them), AVX2 is faster.
-    bool baseline_simd = false;
+    // The widest kernels to use, where the CPU runs them (best: the widest it runs).
+    SimdKernels kernels = SimdKernels::best;
 };
+
+/// The kernels a render with `requested` runs on this CPU (never best).
+SimdKernels usable_kernels(SimdKernels requested);
 
 struct RenderStats {
     std::uint64_t triangles = 0;         // submitted

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 
 #include <glm/geometric.hpp>
@@ -93,8 +94,10 @@ struct GouraudShader {
 /// deferred to the end of the frame (or the next clear), so it runs once per
 /// visible pixel however much overdraw there is.
 ///
-/// W is the lane width of its lighting (4, or 8 with AVX2: then the resolve
-/// entry point is compiled for AVX2 and must only run where the CPU has it).
+/// W is the lane width of its rasterization (4, or 8 with AVX2). Its
+/// resolve lights 4, 8 or, where the plan allows AVX-512, 16 lanes; each
+/// wide entry point is compiled for its instruction set and must only run
+/// where the CPU has it.
 template <unsigned F, bool HasColor, int W = 4>
 struct PhongShader {
     static constexpr int varyings = HasColor ? 10 : 6;
@@ -105,12 +108,14 @@ struct PhongShader {
     const glm::vec3* normal;
     const glm::vec4* color;
     int face = 0;
+    bool resolve_avx512_ok;
 
     PhongShader(const BatchPlan& plan, const Scene& scene, const FrameArrays&)
         : lc(&plan.lighting_context),
           position(scene.vertices.position_eye.data()),
           normal(scene.vertices.normal_eye.data()),
-          color(scene.vertices.color.data()) {}
+          color(scene.vertices.color.data()),
+          resolve_avx512_ok(plan.kernels == SimdKernels::avx512) {}
     void begin_triangle(std::uint32_t, int f) {
         // One-sided lighting lights back faces with the front material and
         // the normal as given; two-sided uses the back material and -n.
@@ -133,20 +138,21 @@ struct PhongShader {
             out[9] = c.a;
         }
     }
-    /// The packed RGBA8 colours of W points given as varying lanes.
-    static simd::U<W> shade_lanes(const LightingContext& lc, int face, const simd::F<W>* v) {
-        const simd::Vec3<W> p{v[0], v[1], v[2]};
-        const simd::Vec3<W> n =
-            safe_normalize<W>(simd::Vec3<W>{v[3], v[4], v[5]}) * simd::splat<W>(face == 1 ? -1.0f : 1.0f);
-        Color4<W> c{simd::splat3<W>(1.0f, 1.0f, 1.0f), simd::splat<W>(1.0f)};
-        if constexpr (HasColor) c = Color4<W>{{v[6], v[7], v[8]}, v[9]};
-        const Color4<W> lit = light_lanes<F, W>(lc, face, p, n, c);
-        return pack_rgba_lanes<W>(lit.rgb.x, lit.rgb.y, lit.rgb.z, lit.a);
+    /// The packed RGBA8 colours of L points given as varying lanes.
+    template <int L>
+    static simd::U<L> shade_lanes(const LightingContext& lc, int face, const simd::F<L>* v) {
+        const simd::Vec3<L> p{v[0], v[1], v[2]};
+        const simd::Vec3<L> n =
+            safe_normalize<L>(simd::Vec3<L>{v[3], v[4], v[5]}) * simd::splat<L>(face == 1 ? -1.0f : 1.0f);
+        Color4<L> c{simd::splat3<L>(1.0f, 1.0f, 1.0f), simd::splat<L>(1.0f)};
+        if constexpr (HasColor) c = Color4<L>{{v[6], v[7], v[8]}, v[9]};
+        const Color4<L> lit = light_lanes<F, L>(lc, face, p, n, c);
+        return pack_rgba_lanes<L>(lit.rgb.x, lit.rgb.y, lit.rgb.z, lit.a);
     }
     RGBA8 shade(const float* v) const {
         simd::F<W> lanes[varyings];
         for (int k = 0; k < varyings; ++k) lanes[k] = simd::splat<W>(v[k]);
-        const std::uint32_t packed = shade_lanes(*lc, face, lanes)[0];
+        const std::uint32_t packed = shade_lanes<W>(*lc, face, lanes)[0];
         RGBA8 out;
         std::memcpy(static_cast<void*>(&out), &packed, sizeof out);
         return out;
@@ -159,61 +165,81 @@ struct PhongShader {
         for (int k = 0; k < varyings; ++k) d.var[k] = t.var[k];
         d.shader_data = lc;
         d.face = face;
-        if constexpr (W == 8) d.shade = &resolve_avx2;
+        if constexpr (W == 8) d.shade = resolve_avx512_ok ? &resolve_avx512 : &resolve_avx2;
         else d.shade = &resolve;
     }
-    /// Interpolates and lights pixels (xs[i], y) of triangles tris[i], W at a
-    /// time. Interpolation runs once per distinct triangle of the W lanes,
+    /// Interpolates and lights the span's lanes (see DeferredShadeFn), N at a
+    /// time. Interpolation runs once per distinct triangle of the N lanes,
     /// with its planes broadcast, and keeps the lanes of that triangle: per
     /// lane the arithmetic of raster_triangle's perspective-correct varyings.
-    static void resolve_lanes(const DeferredTriangle* const* tris, const int* xs, int count, int y, RGBA8* out) {
-        using L = simd::F<W>;
-        using M = simd::I<W>;
-        const LightingContext& lc = *static_cast<const LightingContext*>(tris[0]->shader_data);
-        const int face = tris[0]->face;
-        for (int first = 0; first < count; first += W) {
-            const int n = std::min(W, count - first);
-            const DeferredTriangle* lane_tri[W];
-            simd::I<W> x{};
-            for (int lane = 0; lane < W; ++lane) {
-                const int src = first + (lane < n ? lane : 0);
-                lane_tri[lane] = tris[src];
-                x[lane] = xs[src];
-            }
+    template <int N>
+    static unsigned resolve_lanes(const DeferredTriangle* tris, const std::uint32_t* ids, unsigned lanes, int x,
+                                  int y, RGBA8* color) {
+        using L = simd::F<N>;  // N lanes of lighting (not the rasterizer's W)
+        using M = simd::I<N>;
+        using Packed = simd::U<N>;
+        static_assert(deferred_group % N == 0);
+        const DeferredTriangle& lead = tris[ids[std::countr_zero(lanes)]];
+        const LightingContext& lc = *static_cast<const LightingContext*>(lead.shader_data);
+        const int face = lead.face;
+        const float yf = static_cast<float>(y);
+        unsigned others = 0;
+        for (int first = 0; first < deferred_group; first += N) {
+            unsigned pending = (lanes >> first) & ((1u << N) - 1u);
+            if (pending == 0) continue;
+            Packed id;
+            std::memcpy(&id, ids + first, sizeof id);
+            const L xf = simd::to_float<N>(simd::lane_index<N>() + (x + first));
             L v[varyings];
-            for (int k = 0; k < varyings; ++k) v[k] = simd::splat<W>(0.0f);
-            unsigned done = 0;
-            for (int lane = 0; lane < W; ++lane) {
-                if (done & (1u << lane)) continue;
-                const DeferredTriangle& d = *lane_tri[lane];
-                M mine{};
-                for (int j = lane; j < W; ++j) {
-                    if (lane_tri[j] != &d) continue;
-                    mine[j] = -1;
-                    done |= 1u << j;
+            for (int k = 0; k < varyings; ++k) v[k] = simd::splat<N>(0.0f);
+            unsigned shaded = 0;
+            while (pending != 0) {
+                const std::uint32_t t = ids[first + std::countr_zero(pending)];
+                // The lanes of triangle t (a triangle's lanes are all pending or none).
+                const M mine = id == t;
+                const unsigned bits = simd::sign_bits<N>(mine) & pending;
+                pending &= ~bits;
+                const DeferredTriangle& d = tris[t];
+                if (d.shade != lead.shade || d.shader_data != lead.shader_data || d.face != lead.face) {
+                    others |= bits << first;
+                    continue;
                 }
-                const float yr = static_cast<float>(y) - d.y0;
-                const L xr = simd::to_float<W>(x) - d.x0;
-                const L w = simd::reciprocal_or_zero<W>((d.oow.base + d.oow.dy * yr) + d.oow.dx * xr);
+                shaded |= bits;
+                const float yr = yf - d.y0;
+                const L xr = xf - d.x0;
+                const L w = simd::reciprocal_or_zero<N>((d.oow.base + d.oow.dy * yr) + d.oow.dx * xr);
                 for (int k = 0; k < varyings; ++k)
-                    v[k] = simd::select<W>(mine, ((d.var[k].base + d.var[k].dy * yr) + d.var[k].dx * xr) * w, v[k]);
+                    v[k] = simd::select<N>(mine, ((d.var[k].base + d.var[k].dy * yr) + d.var[k].dx * xr) * w, v[k]);
             }
-            const simd::U<W> rgba = shade_lanes(lc, face, v);
-            for (int lane = 0; lane < n; ++lane) {
+            if (shaded == 0) continue;
+            const Packed rgba = shade_lanes<N>(lc, face, v);
+            if (shaded == (1u << N) - 1u) {
+                std::memcpy(static_cast<void*>(color + first), &rgba, sizeof rgba);
+                continue;
+            }
+            for (; shaded != 0; shaded &= shaded - 1) {
+                const int lane = std::countr_zero(shaded);
                 const std::uint32_t packed = rgba[lane];
-                std::memcpy(static_cast<void*>(out + first + lane), &packed, sizeof packed);
+                std::memcpy(static_cast<void*>(color + first + lane), &packed, sizeof packed);
             }
         }
+        return others;
     }
     // The entry points resolve_deferred calls; flatten inlines the whole
-    // lighting equation, so with AVX2 all of it is compiled for AVX2.
-    [[GLIM_FLATTEN]] static void resolve(const DeferredTriangle* const* tris, const int* xs, int count, int y,
-                                         RGBA8* out) {
-        resolve_lanes(tris, xs, count, y, out);
+    // lighting equation, so with AVX2 (AVX-512) all of it is compiled for it.
+    [[GLIM_FLATTEN]] static unsigned resolve(const DeferredTriangle* tris, const std::uint32_t* ids, unsigned lanes,
+                                             int x, int y, RGBA8* color) {
+        return resolve_lanes<4>(tris, ids, lanes, x, y, color);
     }
-    [[GLIM_TARGET_AVX2, GLIM_FLATTEN]] static void resolve_avx2(const DeferredTriangle* const* tris, const int* xs,
-                                                                  int count, int y, RGBA8* out) {
-        resolve_lanes(tris, xs, count, y, out);
+    [[GLIM_TARGET_AVX2, GLIM_FLATTEN]] static unsigned resolve_avx2(const DeferredTriangle* tris,
+                                                                      const std::uint32_t* ids, unsigned lanes, int x,
+                                                                      int y, RGBA8* color) {
+        return resolve_lanes<8>(tris, ids, lanes, x, y, color);
+    }
+    [[GLIM_TARGET_AVX512, GLIM_FLATTEN]] static unsigned resolve_avx512(const DeferredTriangle* tris,
+                                                                          const std::uint32_t* ids, unsigned lanes,
+                                                                          int x, int y, RGBA8* color) {
+        return resolve_lanes<16>(tris, ids, lanes, x, y, color);
     }
 };
 

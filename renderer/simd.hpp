@@ -1,7 +1,8 @@
-// Lanes of floats for code written once and run on 1, 4 or 8 values at a
-// time (GCC vector extensions: 4 lanes fill an SSE2 register of baseline
-// x86-64, 8 an AVX register inside functions compiled for AVX2; wider than
-// the target's registers, GCC would split comparisons into scalar code). Every operation is the IEEE operation of
+// Lanes of floats for code written once and run on 1, 4, 8 or 16 values at
+// a time (GCC vector extensions: 4 lanes fill an SSE2 register of baseline
+// x86-64, 8 an AVX register inside functions compiled for AVX2, 16 a ZMM
+// register inside functions compiled for AVX-512; wider than the target's
+// registers, GCC would split comparisons into scalar code). Every operation is the IEEE operation of
 // the scalar code, lane by lane: + - * / and sqrt are correctly rounded and
 // nothing is fused or reordered, so 8 lanes give bit for bit what 1 lane
 // gives. A branch of scalar code becomes a select on a mask.
@@ -28,10 +29,14 @@
 #else
 #define GLIM_FLATTEN gnu::flatten
 #endif
+/// AVX-512 entry points run the latency-bound lighting with 16 lanes: a
+/// chain of square roots and divisions takes as long on 16 lanes as on 8.
 #if defined(GLIM_NO_FLATTEN) || !(defined(__x86_64__) || defined(__i386__))
 #define GLIM_TARGET_AVX2
+#define GLIM_TARGET_AVX512
 #else
 #define GLIM_TARGET_AVX2 gnu::target("avx2")
+#define GLIM_TARGET_AVX512 gnu::target("avx512f,avx512dq,avx512bw,avx512vl")
 #endif
 
 namespace glim::render::simd {
@@ -58,6 +63,13 @@ struct Lanes<8> {
     typedef float F __attribute__((vector_size(32)));
     typedef std::int32_t I __attribute__((vector_size(32)));
     typedef std::uint32_t U __attribute__((vector_size(32)));
+};
+
+template <>
+struct Lanes<16> {
+    typedef float F __attribute__((vector_size(64)));
+    typedef std::int32_t I __attribute__((vector_size(64)));
+    typedef std::uint32_t U __attribute__((vector_size(64)));
 };
 
 template <int W>
@@ -113,6 +125,12 @@ inline unsigned sign_bits(I<W> m) {
 
 template <int W>
 inline bool any(I<W> m) {
+    if constexpr (W == 16) {
+        // One movemask of the OR of the four quarters instead of four.
+        I<4> q[4];
+        std::memcpy(&q, &m, sizeof q);
+        return sign_bits<4>((q[0] | q[1]) | (q[2] | q[3])) != 0;
+    }
     return sign_bits<W>(m) != 0;
 }
 
@@ -123,12 +141,15 @@ inline int count(I<W> m) {
 }
 
 /// sqrtps on each group of 4 lanes: SSE2 is baseline x86-64, and inlined
-/// into an AVX2 function it still is the same correctly rounded sqrt.
+/// into an AVX2 function it still is the same correctly rounded sqrt. 16
+/// lanes are only compiled for AVX-512 (or for the baseline without
+/// flatten), where the per-lane loop below becomes one vsqrtps (the renderer
+/// builds with -fno-math-errno, so sqrtf has no side effect to keep).
 template <int W>
 inline F<W> sqrt(F<W> v) {
     F<W> r;
 #if defined(__SSE2__)
-    if constexpr (W % 4 == 0) {
+    if constexpr (W % 4 == 0 && W <= 8) {
         for (int k = 0; k < W; k += 4) {
             __m128 q;
             std::memcpy(&q, reinterpret_cast<const float*>(&v) + k, sizeof q);

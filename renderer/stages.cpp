@@ -1,5 +1,6 @@
 // The vertex stage and the triangle loop, instantiated per shading model and
 // lighting feature set; select_stages() picks the instances for a batch.
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cstring>
@@ -104,6 +105,12 @@ template <unsigned F>
                                                               FrameArrays& arrays, std::uint32_t begin,
                                                               std::uint32_t end) {
     lighting_stage<F, 8>(plan, scene, arrays, begin, end);
+}
+template <unsigned F>
+[[GLIM_TARGET_AVX512, GLIM_FLATTEN]] void lighting_stage_avx512(const BatchPlan& plan, const Scene& scene,
+                                                                  FrameArrays& arrays, std::uint32_t begin,
+                                                                  std::uint32_t end) {
+    lighting_stage<F, 16>(plan, scene, arrays, begin, end);
 }
 
 template <int N>
@@ -269,8 +276,10 @@ struct Phong {
 
 // Tables over the specialised feature bits (lf_all).
 template <unsigned... Fs>
-constexpr std::array<VertexStageFn, sizeof...(Fs)> lighting_table(std::integer_sequence<unsigned, Fs...>, bool avx2) {
-    if (avx2) return {&lighting_stage_avx2<Fs>...};
+constexpr std::array<VertexStageFn, sizeof...(Fs)> lighting_table(std::integer_sequence<unsigned, Fs...>,
+                                                                  SimdKernels kernels) {
+    if (kernels == SimdKernels::avx512) return {&lighting_stage_avx512<Fs>...};
+    if (kernels == SimdKernels::avx2) return {&lighting_stage_avx2<Fs>...};
     return {&lighting_stage_baseline<Fs>...};
 }
 template <bool HasColor, unsigned... Fs>
@@ -345,8 +354,26 @@ bool cpu_has_avx2() {
 #endif
 }
 
+bool cpu_has_avx512() {
+#if defined(__x86_64__) || defined(__i386__)
+    // libgcc's check includes the OS saving the ZMM state (XCR0).
+    static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+                            __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl");
+    return has;
+#else
+    return false;
+#endif
+}
+
+SimdKernels usable_kernels(SimdKernels requested) {
+    const SimdKernels widest =
+        cpu_has_avx512() ? SimdKernels::avx512 : cpu_has_avx2() ? SimdKernels::avx2 : SimdKernels::sse2;
+    return requested == SimdKernels::best ? widest : std::min(requested, widest);
+}
+
 void select_stages(BatchPlan& plan) {
-    const bool avx2 = plan.avx2;
+    // AVX-512 widens only the lighting; rasterization stays 8 lanes there.
+    const bool avx2 = plan.kernels != SimdKernels::sse2;
     const unsigned f = plan.lighting ? (plan.lighting_context.features & lf_all) : 0;
     constexpr auto features = std::make_integer_sequence<unsigned, lf_all + 1>{};
     const bool phong = plan.shading == ShadeModel::phong && plan.lighting;
@@ -360,7 +387,7 @@ void select_stages(BatchPlan& plan) {
     }
     if (plan.lighting) {
         plan.vertex_stage = &position_stage<false>;
-        plan.lighting_stage = lighting_table(features, avx2)[f];
+        plan.lighting_stage = lighting_table(features, plan.kernels)[f];
     } else {
         plan.vertex_stage = &position_stage<true>;
     }

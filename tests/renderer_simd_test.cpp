@@ -1,6 +1,6 @@
-// The renderer's kernels exist twice: 4-lane SSE2 (baseline x86-64) and
-// 8-lane AVX2, picked at run time (renderer/stages.cpp). Both must give the
-// same bits, and so must any thread count: every scene of examples/,
+// The renderer's kernels exist for 4-lane SSE2 (baseline x86-64), 8-lane
+// AVX2 and (the lighting) 16-lane AVX-512, picked at run time
+// (renderer/stages.cpp). All must give the same bits, and so must any thread count: every scene of examples/,
 // tests/scenes/, tests/stress/ and the benchmark, under flat, Gouraud and
 // Phong shading, rendered both ways and compared pixel for pixel (colour and
 // depth).
@@ -30,11 +30,15 @@ std::size_t differing_pixels(const render::Framebuffer& a, const render::Framebu
 
 }  // namespace
 
-TEST_CASE("the SSE2 and AVX2 kernels and every thread count render the same bits", "[renderer][simd]") {
+TEST_CASE("the SSE2, AVX2 and AVX-512 kernels and every thread count render the same bits", "[renderer][simd]") {
     std::vector<std::string> paths = test::teaching_scene_paths();
     paths.push_back(std::string(GLIM_SOURCE_DIR) + "/bench/scenes/heavy_grid.glim");
-    const bool avx2 = render::cpu_has_avx2();
-    if (!avx2) WARN("this CPU has no AVX2: only the baseline kernels and thread counts are compared");
+    using render::SimdKernels;
+    std::vector<SimdKernels> kernels{SimdKernels::sse2};
+    if (render::cpu_has_avx2()) kernels.push_back(SimdKernels::avx2);
+    if (render::cpu_has_avx512()) kernels.push_back(SimdKernels::avx512);
+    if (kernels.size() < 3) WARN("this CPU lacks AVX2 or AVX-512: only " << kernels.size() << " kernel sets are compared");
+    const char* names[] = {"SSE2", "AVX2", "AVX-512"};
     int scenes = 0, frames = 0;
     for (const std::string& path : paths) {
         const std::optional<render::Scene> scene = test::load_scene(path, 160, 120);
@@ -44,18 +48,18 @@ TEST_CASE("the SSE2 and AVX2 kernels and every thread count render the same bits
             INFO(test::short_name(path) << " shading " << static_cast<int>(shading));
             render::RenderOptions reference;
             reference.threads = 1;
-            reference.baseline_simd = true;
+            reference.kernels = SimdKernels::sse2;
             reference.shading_override = shading;
             const render::Framebuffer want = render::render(*scene, reference);
             for (int threads : {1, 2, 3}) {
-                for (bool baseline : {true, false}) {
-                    if (threads == 1 && baseline) continue;  // the reference itself
-                    if (!baseline && !avx2) continue;
+                for (SimdKernels k : kernels) {
+                    if (threads == 1 && k == SimdKernels::sse2) continue;  // the reference itself
                     render::RenderOptions o = reference;
                     o.threads = threads;
-                    o.baseline_simd = baseline;
+                    o.kernels = k;
+                    REQUIRE(render::usable_kernels(k) == k);
                     const render::Framebuffer got = render::render(*scene, o);
-                    INFO("threads " << threads << (baseline ? " baseline" : " AVX2") << ": "
+                    INFO("threads " << threads << " " << names[static_cast<int>(k)] << ": "
                                     << differing_pixels(want, got) << " pixels differ");
                     CHECK(same_frame(want, got));
                     ++frames;
@@ -64,7 +68,7 @@ TEST_CASE("the SSE2 and AVX2 kernels and every thread count render the same bits
         }
     }
     std::printf("renderer_simd_test: %d scenes x 3 shading modes, %d frames compared bit for bit with the 1-thread "
-                "SSE2 render (AVX2 %s)\n",
-                scenes, frames, avx2 ? "included" : "unavailable");
+                "SSE2 render (%zu kernel sets)\n",
+                scenes, frames, kernels.size());
     CHECK(scenes >= 70);
 }
