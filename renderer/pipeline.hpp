@@ -120,6 +120,13 @@ struct BatchPlan {
     DrawFn draw = nullptr;
 };
 
+/// Widens [lo, hi] to the values below `limit` among v[0..n); the AVX2
+/// version only where the CPU has AVX2.
+void index_range_baseline(const std::uint32_t* v, std::size_t n, std::uint32_t limit, std::uint32_t& lo,
+                          std::uint32_t& hi);
+void index_range_avx2(const std::uint32_t* v, std::size_t n, std::uint32_t limit, std::uint32_t& lo,
+                      std::uint32_t& hi);
+
 /// Chooses the vertex stage and draw function instantiations for a plan.
 void select_stages(BatchPlan& plan);
 

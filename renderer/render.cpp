@@ -72,23 +72,12 @@ bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions&
     // The vertex range the batch references (indices past the arrays are skipped later).
     const std::uint32_t vcount = static_cast<std::uint32_t>(scene.vertices.size());
     std::uint32_t lo = UINT32_MAX, hi = 0;
-    const std::uint32_t* idx = scene.indices.data() + batch.first_index;
+    const auto index_range = plan.kernels == SimdKernels::sse2 ? &index_range_baseline : &index_range_avx2;
     const std::uint32_t used = batch.index_count - batch.index_count % 3;
-    for (std::uint32_t i = 0; i < used; ++i) {
-        if (idx[i] >= vcount) continue;
-        lo = std::min(lo, idx[i]);
-        hi = std::max(hi, idx[i]);
-    }
+    index_range(scene.indices.data() + batch.first_index, used, vcount, lo, hi);
     // Explicit provoking vertices need their vertex-stage colours too.
-    if (!scene.provoking.empty() && scene.provoking.size() * 3 >= scene.indices.size() && batch.first_index % 3 == 0) {
-        const std::uint32_t first = batch.first_index / 3;
-        for (std::uint32_t t = 0; t < used / 3; ++t) {
-            const std::uint32_t v = scene.provoking[first + t];
-            if (v >= vcount) continue;
-            lo = std::min(lo, v);
-            hi = std::max(hi, v);
-        }
-    }
+    if (!scene.provoking.empty() && scene.provoking.size() * 3 >= scene.indices.size() && batch.first_index % 3 == 0)
+        index_range(scene.provoking.data() + batch.first_index / 3, used / 3, vcount, lo, hi);
     if (lo > hi) return false;
     plan.vertex_begin = lo;
     plan.vertex_end = hi + 1;

@@ -288,7 +288,42 @@ constexpr std::array<DrawFn, sizeof...(Fs)> phong_table(std::integer_sequence<un
     return {pick_draw<Phong<Fs, HasColor>::template Shader>(depth, avx2)...};
 }
 
+/// Smallest and largest of the values below `limit` in v[0..n), W at a time
+/// (the serial part of planning a batch: one pass over its indices).
+template <int W>
+void index_range(const std::uint32_t* v, std::size_t n, std::uint32_t limit, std::uint32_t& lo, std::uint32_t& hi) {
+    using U = simd::U<W>;
+    U lo_lanes = U{} + UINT32_MAX, hi_lanes = U{};
+    std::size_t i = 0;
+    for (; i + W <= n; i += W) {
+        U x;
+        std::memcpy(&x, v + i, sizeof x);
+        const simd::I<W> valid = x < limit;
+        lo_lanes = simd::select<W>(valid & (x < lo_lanes), x, lo_lanes);
+        hi_lanes = simd::select<W>(valid & (x > hi_lanes), x, hi_lanes);
+    }
+    for (int k = 0; k < W; ++k) {
+        lo = std::min(lo, lo_lanes[k]);
+        hi = std::max(hi, hi_lanes[k]);
+    }
+    for (; i < n; ++i) {
+        if (v[i] >= limit) continue;
+        lo = std::min(lo, v[i]);
+        hi = std::max(hi, v[i]);
+    }
+}
+
 }  // namespace
+
+[[GLIM_FLATTEN]] void index_range_baseline(const std::uint32_t* v, std::size_t n, std::uint32_t limit,
+                                           std::uint32_t& lo, std::uint32_t& hi) {
+    index_range<4>(v, n, limit, lo, hi);
+}
+[[GLIM_TARGET_AVX2, GLIM_FLATTEN]] void index_range_avx2(const std::uint32_t* v, std::size_t n,
+                                                           std::uint32_t limit, std::uint32_t& lo,
+                                                           std::uint32_t& hi) {
+    index_range<8>(v, n, limit, lo, hi);
+}
 
 void bin_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, int source, int workers,
                std::uint32_t begin, std::uint32_t end, bool mark, std::uint64_t& clipped) {
