@@ -57,9 +57,9 @@ inline constexpr std::uint32_t no_deferred = 0xffffffffu;
 
 /// Resolve walks each row in spans of deferred_group pixels (the widest
 /// lighting's lanes). A span's deferred ids are read straight from the id
-/// plane, so its lanes are consecutive pixels and need no gathering; the
-/// plane has deferred_group entries of padding, so a span at a row's end
-/// may read past it (those lanes are never shaded).
+/// plane, so its lanes are consecutive pixels and need no gathering (a
+/// partial span at a row's end is copied and padded with no_deferred, since
+/// the next row may belong to another worker).
 inline constexpr int deferred_group = 16;
 struct DeferredTriangle;
 /// Shades the span's pixels x + k (bit k of `lanes`, ids[k] their triangles)
@@ -122,18 +122,24 @@ inline std::uint64_t resolve_deferred(const RasterTarget& target, const BandSet&
             RGBA8* color = target.color + offset;
             for (int x = 0; x < width; x += deferred_group) {
                 const int n = std::min(deferred_group, width - x);
+                std::uint32_t tail[deferred_group];
+                const std::uint32_t* span = ids + x;
+                if (n < deferred_group) {
+                    std::fill(tail, tail + deferred_group, no_deferred);
+                    std::copy(ids + x, ids + x + n, tail);
+                    span = tail;
+                }
                 unsigned lanes = 0;
                 for (int k = 0; k < deferred_group; k += 4) {
                     simd::U<4> quad;
-                    std::memcpy(&quad, ids + x + k, sizeof quad);  // padding covers the row's end
+                    std::memcpy(&quad, span + k, sizeof quad);
                     lanes |= simd::sign_bits<4>(quad != no_deferred) << k;
                 }
-                lanes &= n == deferred_group ? ~0u : (1u << n) - 1;
                 if (lanes == 0) continue;
                 shaded += static_cast<std::uint64_t>(std::popcount(lanes));
                 while (lanes != 0) {
-                    const DeferredTriangle& lead = tris[ids[x + std::countr_zero(lanes)]];
-                    lanes = lead.shade(tris, ids + x, lanes, x, row, color + x);
+                    const DeferredTriangle& lead = tris[span[std::countr_zero(lanes)]];
+                    lanes = lead.shade(tris, span, lanes, x, row, color + x);
                 }
                 std::fill(ids + x, ids + x + n, no_deferred);
             }

@@ -191,11 +191,9 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
     }
     // A frame ends with every id reset (resolve forgets what it shades), so
     // a cached plane of the right size needs no 4-bytes-per-pixel fill.
-    // (deferred_group entries of padding: resolve reads whole spans.)
-    const std::size_t id_count = fb.color.size() + deferred_group;
-    const bool ids_were_clean = arrays.deferred_ids_clean && arrays.deferred_ids.size() == id_count;
+    const bool ids_were_clean = arrays.deferred_ids_clean && arrays.deferred_ids.size() == fb.color.size();
     arrays.deferred_ids_clean = false;
-    if (uses_deferred && !ids_were_clean) arrays.deferred_ids.assign(id_count, no_deferred);
+    if (uses_deferred && !ids_were_clean) arrays.deferred_ids.assign(fb.color.size(), no_deferred);
     arrays.deferred.resize(static_cast<std::size_t>(workers));
 
     std::vector<DrawContext> contexts(static_cast<std::size_t>(workers));

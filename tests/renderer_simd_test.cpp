@@ -2,8 +2,8 @@
 // AVX2 and (the lighting) 16-lane AVX-512, picked at run time
 // (renderer/stages.cpp). All must give the same bits, and so must any thread count: every scene of examples/,
 // tests/scenes/, tests/stress/ and the benchmark, under flat, Gouraud and
-// Phong shading, rendered both ways and compared pixel for pixel (colour and
-// depth).
+// Phong shading, rendered every way and compared pixel for pixel (colour and
+// depth), at 161x121 so that rows end mid-span.
 #include <cstdio>
 #include <cstring>
 
@@ -41,7 +41,7 @@ TEST_CASE("the SSE2, AVX2 and AVX-512 kernels and every thread count render the 
     const char* names[] = {"SSE2", "AVX2", "AVX-512"};
     int scenes = 0, frames = 0;
     for (const std::string& path : paths) {
-        const std::optional<render::Scene> scene = test::load_scene(path, 160, 120);
+        const std::optional<render::Scene> scene = test::load_scene(path, 161, 121);
         if (!scene) continue;
         ++scenes;
         for (render::ShadeModel shading : {render::ShadeModel::flat, render::ShadeModel::smooth, render::ShadeModel::phong}) {
