@@ -170,6 +170,31 @@ inline bool depth_passes(DepthFunc f, float z, float stored) {
     return false;
 }
 
+/// A row of a set-up triangle as both rasterizers start it: the planes at
+/// the row (z, oow, varyings; x still to add) and the row's buffers.
+template <int N>
+struct RowStart {
+    float z, oow;
+    float var[N > 0 ? N : 1];
+    RGBA8* color;
+    float* depth;
+    std::uint32_t* ids;  // null without deferred shading
+};
+template <int N>
+inline RowStart<N> start_row(const TriSetup<N>& t, const RasterTarget& target, int row) {
+    RowStart<N> rs;
+    const float yr = static_cast<float>(row) - t.y0;
+    rs.z = t.z.base + t.z.dy * yr;
+    rs.oow = 0.0f;
+    if constexpr (N > 0) rs.oow = t.oow.base + t.oow.dy * yr;
+    for (int k = 0; k < N; ++k) rs.var[k] = t.var[k].base + t.var[k].dy * yr;
+    const std::size_t row_offset = static_cast<std::size_t>(row) * target.width;
+    rs.color = target.color + row_offset;
+    rs.depth = target.depth + row_offset;
+    rs.ids = target.deferred_ids ? target.deferred_ids + row_offset : nullptr;
+    return rs;
+}
+
 /// Rasterizes the rows of `t` that `bands` owns. Shader provides
 ///   static constexpr int varyings;
 ///   static constexpr bool deferred;
@@ -217,17 +242,13 @@ void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, 
             const int x_lo = static_cast<int>(lo), x_hi = static_cast<int>(hi);
             counters.fragments += static_cast<std::uint64_t>(x_hi - x_lo + 1);
 
-            const float yr = static_cast<float>(row) - t.y0;
-            const float z_row = t.z.base + t.z.dy * yr;
-            float oow_row = 0.0f;
-            if constexpr (N > 0) oow_row = t.oow.base + t.oow.dy * yr;
-            float var_row[N > 0 ? N : 1];
-            for (int k = 0; k < N; ++k) var_row[k] = t.var[k].base + t.var[k].dy * yr;
-
-            const std::size_t row_offset = static_cast<std::size_t>(row) * target.width;
-            RGBA8* color = target.color + row_offset;
-            float* depth = target.depth + row_offset;
-            std::uint32_t* ids = target.deferred_ids ? target.deferred_ids + row_offset : nullptr;
+            const RowStart<N> rs = start_row(t, target, row);
+            const float z_row = rs.z;
+            const float oow_row = rs.oow;
+            const float* var_row = rs.var;
+            RGBA8* color = rs.color;
+            float* depth = rs.depth;
+            std::uint32_t* ids = rs.ids;
             // The span loop works on locals only: colour stores are byte
             // stores, which may alias anything, so every value read through
             // a reference would otherwise be reloaded per pixel.

@@ -99,17 +99,13 @@ void raster_small_triangle(const TriSetup<Shader::varyings>& t, const Shader& sh
             for (int k = 0; k < 3; ++k)
                 e_row[k] = static_cast<std::int32_t>(a[k] * t.col_lo + b[k] * row + c[k]);
 
-            const float yr = static_cast<float>(row) - t.y0;
-            const float z_row = t.z.base + t.z.dy * yr;
-            float oow_row = 0.0f;
-            if constexpr (N > 0) oow_row = t.oow.base + t.oow.dy * yr;
-            float var_row[N > 0 ? N : 1];
-            for (int k = 0; k < N; ++k) var_row[k] = t.var[k].base + t.var[k].dy * yr;
-
-            const std::size_t row_offset = static_cast<std::size_t>(row) * target.width;
-            RGBA8* color = target.color + row_offset;
-            float* depth = target.depth + row_offset;
-            std::uint32_t* ids = target.deferred_ids ? target.deferred_ids + row_offset : nullptr;
+            const RowStart<N> rs = start_row(t, target, row);
+            const float z_row = rs.z;
+            const float oow_row = rs.oow;
+            const float* var_row = rs.var;
+            RGBA8* color = rs.color;
+            float* depth = rs.depth;
+            std::uint32_t* ids = rs.ids;
             // The next row's buffers are a framebuffer row away (another
             // page): ask for them while this row is shaded.
             if (row + 1 < run_end) {

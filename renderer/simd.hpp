@@ -41,35 +41,12 @@
 
 namespace glim::render::simd {
 
+/// W lanes of 4-byte floats, signed and unsigned integers (W = 1, 4, 8, 16).
 template <int W>
-struct Lanes;
-
-template <>
-struct Lanes<1> {
-    typedef float F __attribute__((vector_size(4)));
-    typedef std::int32_t I __attribute__((vector_size(4)));
-    typedef std::uint32_t U __attribute__((vector_size(4)));
-};
-
-template <>
-struct Lanes<4> {
-    typedef float F __attribute__((vector_size(16)));
-    typedef std::int32_t I __attribute__((vector_size(16)));
-    typedef std::uint32_t U __attribute__((vector_size(16)));
-};
-
-template <>
-struct Lanes<8> {
-    typedef float F __attribute__((vector_size(32)));
-    typedef std::int32_t I __attribute__((vector_size(32)));
-    typedef std::uint32_t U __attribute__((vector_size(32)));
-};
-
-template <>
-struct Lanes<16> {
-    typedef float F __attribute__((vector_size(64)));
-    typedef std::int32_t I __attribute__((vector_size(64)));
-    typedef std::uint32_t U __attribute__((vector_size(64)));
+struct Lanes {
+    typedef float F __attribute__((vector_size(4 * W)));
+    typedef std::int32_t I __attribute__((vector_size(4 * W)));
+    typedef std::uint32_t U __attribute__((vector_size(4 * W)));
 };
 
 template <int W>
