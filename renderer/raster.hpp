@@ -243,12 +243,6 @@ void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, 
             counters.fragments += static_cast<std::uint64_t>(x_hi - x_lo + 1);
 
             const RowStart<N> rs = start_row(t, target, row);
-            const float z_row = rs.z;
-            const float oow_row = rs.oow;
-            const float* var_row = rs.var;
-            RGBA8* color = rs.color;
-            float* depth = rs.depth;
-            std::uint32_t* ids = rs.ids;
             // The span loop works on locals only: colour stores are byte
             // stores, which may alias anything, so every value read through
             // a reference would otherwise be reloaded per pixel.
@@ -262,31 +256,31 @@ void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, 
             for (int x = x_lo; x <= x_hi; ++x) {
                 const float xr = static_cast<float>(x) - x0;
                 if constexpr (DepthTest) {
-                    float z = z_row + z_dx * xr;
+                    float z = rs.z + z_dx * xr;
                     z = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
-                    if (!depth_passes(depth_func, z, depth[x])) continue;
-                    if (depth_write) depth[x] = z;
+                    if (!depth_passes(depth_func, z, rs.depth[x])) continue;
+                    if (depth_write) rs.depth[x] = z;
                 }
                 ++shaded;
                 if constexpr (Shader::deferred) {
                     if (deferred_index == no_deferred) {
                         deferred_index = push_deferred(*target.deferred, shader, t);
                     }
-                    ids[x] = deferred_index;
+                    rs.ids[x] = deferred_index;
                     continue;
                 } else {
-                    if (ids) ids[x] = no_deferred;
+                    if (rs.ids) rs.ids[x] = no_deferred;
                 }
                 if constexpr (N == 0) {
-                    color[x] = shader.shade(nullptr);
+                    rs.color[x] = shader.shade(nullptr);
                 } else {
                     // Perspective-correct: interpolate var/w and 1/w linearly
                     // in window space, then divide.
-                    const float oow = oow_row + oow_dx * xr;
+                    const float oow = rs.oow + oow_dx * xr;
                     const float w = oow > 0.0f ? 1.0f / oow : 0.0f;
                     float v[N];
-                    for (int k = 0; k < N; ++k) v[k] = (var_row[k] + var_dx[k] * xr) * w;
-                    color[x] = shader.shade(v);
+                    for (int k = 0; k < N; ++k) v[k] = (rs.var[k] + var_dx[k] * xr) * w;
+                    rs.color[x] = shader.shade(v);
                 }
             }
             counters.shaded += shaded;

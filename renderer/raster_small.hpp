@@ -100,17 +100,11 @@ void raster_small_triangle(const TriSetup<Shader::varyings>& t, const Shader& sh
                 e_row[k] = static_cast<std::int32_t>(a[k] * t.col_lo + b[k] * row + c[k]);
 
             const RowStart<N> rs = start_row(t, target, row);
-            const float z_row = rs.z;
-            const float oow_row = rs.oow;
-            const float* var_row = rs.var;
-            RGBA8* color = rs.color;
-            float* depth = rs.depth;
-            std::uint32_t* ids = rs.ids;
             // The next row's buffers are a framebuffer row away (another
             // page): ask for them while this row is shaded.
             if (row + 1 < run_end) {
-                __builtin_prefetch(depth + target.width + t.col_lo, 1);
-                __builtin_prefetch(color + target.width + t.col_lo, 1);
+                __builtin_prefetch(rs.depth + target.width + t.col_lo, 1);
+                __builtin_prefetch(rs.color + target.width + t.col_lo, 1);
             }
 
             for (int gx = t.col_lo; gx <= t.col_hi; gx += W) {
@@ -123,25 +117,25 @@ void raster_small_triangle(const TriSetup<Shader::varyings>& t, const Shader& sh
                 const bool fits = gx + W <= target.width;
                 const F xr = simd::to_float<W>(x) - x0;
                 if constexpr (DepthTest) {
-                    F z = z_row + z_dx * xr;
+                    F z = rs.z + z_dx * xr;
                     z = simd::select<W>(z > 0.0f, simd::select<W>(z < 1.0f, z, simd::splat<W>(1.0f)),
                                         simd::splat<W>(0.0f));
-                    const F stored = load_lanes<F>(depth + gx, fits, pass);
+                    const F stored = load_lanes<F>(rs.depth + gx, fits, pass);
                     pass &= depth_passes_lanes<W>(depth_func, z, stored);
                     if (!simd::any<W>(pass)) continue;
-                    if (depth_write) store_lanes<F>(depth + gx, simd::select<W>(pass, z, stored), fits, pass);
+                    if (depth_write) store_lanes<F>(rs.depth + gx, simd::select<W>(pass, z, stored), fits, pass);
                 }
                 shaded += static_cast<std::uint64_t>(simd::count<W>(pass));
                 if constexpr (Shader::deferred) {
                     if (deferred_index == no_deferred) {
                         deferred_index = push_deferred(*target.deferred, shader, t);
                     }
-                    const U old = load_lanes<U>(ids + gx, fits, pass);
-                    store_lanes<U>(ids + gx, simd::select<W>(pass, U{} + deferred_index, old), fits, pass);
+                    const U old = load_lanes<U>(rs.ids + gx, fits, pass);
+                    store_lanes<U>(rs.ids + gx, simd::select<W>(pass, U{} + deferred_index, old), fits, pass);
                 } else {
-                    if (ids) {
-                        const U old = load_lanes<U>(ids + gx, fits, pass);
-                        store_lanes<U>(ids + gx, simd::select<W>(pass, U{} + no_deferred, old), fits, pass);
+                    if (rs.ids) {
+                        const U old = load_lanes<U>(rs.ids + gx, fits, pass);
+                        store_lanes<U>(rs.ids + gx, simd::select<W>(pass, U{} + no_deferred, old), fits, pass);
                     }
                     U rgba;
                     if constexpr (N == 0) {
@@ -149,13 +143,13 @@ void raster_small_triangle(const TriSetup<Shader::varyings>& t, const Shader& sh
                     } else {
                         // Perspective-correct, as raster_triangle: var/w and 1/w
                         // linear in window space, then divided.
-                        const F w = simd::reciprocal_or_zero<W>(oow_row + oow_dx * xr);
+                        const F w = simd::reciprocal_or_zero<W>(rs.oow + oow_dx * xr);
                         F v[N];
-                        for (int k = 0; k < N; ++k) v[k] = (var_row[k] + var_dx[k] * xr) * w;
+                        for (int k = 0; k < N; ++k) v[k] = (rs.var[k] + var_dx[k] * xr) * w;
                         rgba = shader.template shade_lanes<W>(v);
                     }
-                    const U old = load_lanes<U>(color + gx, fits, pass);
-                    store_lanes<U>(color + gx, simd::select<W>(pass, rgba, old), fits, pass);
+                    const U old = load_lanes<U>(rs.color + gx, fits, pass);
+                    store_lanes<U>(rs.color + gx, simd::select<W>(pass, rgba, old), fits, pass);
                 }
             }
         }
