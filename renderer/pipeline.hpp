@@ -48,20 +48,20 @@ inline bool to_window(const glm::vec4& clip, const ViewportTransform& xf, float&
 struct BatchPlan;
 
 /// A triangle of a batch that can draw, as the bin stage classified it: the
-/// raster stage of each worker walks only the triangles binned to it.
+/// raster stage walks only the triangles binned to the band it draws.
 struct BinnedTriangle {
     enum Flags : std::uint32_t { back = 1, clipped = 2, ccw = 4 };
+    static constexpr std::uint32_t max_plans = 1u << 24;  // per run
     std::uint32_t triangle;  // within the batch
-    std::uint32_t flags;
-    std::int64_t area;  // fixed_area, for direct (unclipped) triangles
+    std::uint32_t flags : 8;
+    std::uint32_t plan : 24;  // the batch's position in its run
+    std::int64_t area;        // fixed_area, for direct (unclipped) triangles
 };
 
-/// The triangles one worker classified for one destination worker, for
-/// every batch of the run in order; plan_begin[p] .. plan_begin[p + 1] are
-/// the run's p-th batch.
+/// The triangles one worker classified for one band of rows, for every
+/// batch of the run in order (ascending `plan`).
 struct Bin {
     std::vector<BinnedTriangle> triangles;
-    std::vector<std::uint32_t> plan_begin;
 };
 
 /// Scratch buffers of the frame, indexed by scene vertex index.
@@ -75,7 +75,7 @@ struct FrameArrays {
     HugeVector<std::uint32_t> deferred_ids;                // per pixel, for deferred Phong
     bool deferred_ids_clean = false;  // every entry is no_deferred (true after a complete frame)
     std::vector<std::vector<DeferredTriangle>> deferred;    // per worker
-    std::vector<Bin> bins;  // [source worker * workers + destination worker]
+    std::vector<Bin> bins;  // [source worker * band count + band]
 };
 
 /// What one worker needs to draw a batch.
@@ -83,7 +83,7 @@ struct DrawContext {
     const Scene* scene = nullptr;
     FrameArrays* arrays = nullptr;
     RasterTarget target;
-    BandSet bands;
+    BandSet bands;  // the rows being drawn: one band at a time
     RasterCounters counters;
     std::uint64_t clipped = 0;
 };
@@ -94,11 +94,12 @@ using VertexStageFn = void (*)(const BatchPlan&, const Scene&, FrameArrays&, std
 using DrawFn = void (*)(const BatchPlan&, DrawContext&, const BinnedTriangle* triangles, std::size_t count);
 
 /// Classifies triangles [begin, end) of the plan's batch once (rejected,
-/// direct or clipped; facing; culling) and appends those that can draw to
-/// the bins of source worker `source` for every worker whose rows they touch;
-/// with `mark`, flags their vertices as needed for lighting.
-void bin_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, int source, int workers,
-               std::uint32_t begin, std::uint32_t end, bool mark, std::uint64_t& clipped);
+/// direct or clipped; facing; culling) and appends those that can draw, as
+/// the run's batch `run_index`, to the bins of source worker `source` for
+/// every band of rows they touch (of `band_count`); with `mark`, flags their
+/// vertices as needed for lighting.
+void bin_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, int source, int band_count,
+               std::uint32_t run_index, std::uint32_t begin, std::uint32_t end, bool mark, std::uint64_t& clipped);
 
 struct BatchPlan {
     const DrawBatch* batch = nullptr;

@@ -17,9 +17,10 @@
 namespace glim::render {
 
 /// Rows are grouped in bands of 2^band_shift scanlines; band k belongs to
-/// worker k % workers. Every worker walks every triangle in order but touches
-/// only its own rows, so each pixel sees the same operations in the same
-/// order for any worker count: the image is bit-identical.
+/// worker k % workers. A worker walks the triangles of its rows in order and
+/// touches only its own rows, so each pixel sees the same operations in the
+/// same order for any worker count: the image is bit-identical. The draw
+/// stage narrows the set to one band, BandSet{band, band count}.
 struct BandSet {
     int worker = 0, workers = 1;
     // 32-row bands: most small triangles fall in one band (set up once), and
@@ -195,19 +196,13 @@ inline RowStart<N> start_row(const TriSetup<N>& t, const RasterTarget& target, i
     return rs;
 }
 
-/// Rasterizes the rows of `t` that `bands` owns. Shader provides
-///   static constexpr int varyings;
-///   static constexpr bool deferred;
-///   RGBA8 shade(const float* varyings) const;   // perspective-corrected values
-///   void defer(const TriSetup&, DeferredTriangle&) const;  // when deferred
-/// DepthTest false means GL_DEPTH_TEST disabled: no test, no depth write.
-template <class Shader, bool DepthTest>
-void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, const RasterTarget& target,
-                     const BandSet& bands, RasterCounters& counters) {
-    constexpr int N = Shader::varyings;
-    std::uint32_t deferred_index = no_deferred;
-    // Setup leaves the DDA steps of small triangles to this walk (explanations
-    // probe small triangles here too).
+/// Calls span(row, x_lo, x_hi) for each row of `t` that `bands` owns and
+/// that has pixels: the exact covered columns, from a DDA of the edges
+/// (no division per row; each band's first row starts it from scratch, so a
+/// row's span does not depend on where the walk began).
+template <int N, class SpanFn>
+inline void for_each_span(const TriSetup<N>& t, const BandSet& bands, SpanFn&& span) {
+    // Setup leaves the DDA steps of small triangles to this walk.
     std::int64_t step_q[3], step_r[3];
     for (int k = 0; k < t.edge_count; ++k) {
         const EdgeWalk& e = t.edges[k];
@@ -238,55 +233,70 @@ void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, 
                     ++q[k];
                 }
             }
-            if (lo > hi) continue;
-            const int x_lo = static_cast<int>(lo), x_hi = static_cast<int>(hi);
-            counters.fragments += static_cast<std::uint64_t>(x_hi - x_lo + 1);
-
-            const RowStart<N> rs = start_row(t, target, row);
-            // The span loop works on locals only: colour stores are byte
-            // stores, which may alias anything, so every value read through
-            // a reference would otherwise be reloaded per pixel.
-            const DepthFunc depth_func = target.depth_func;
-            const bool depth_write = target.depth_write;
-            const float z_dx = t.z.dx, x0 = t.x0;
-            const float oow_dx = N > 0 ? t.oow.dx : 0.0f;
-            float var_dx[N > 0 ? N : 1];
-            for (int k = 0; k < N; ++k) var_dx[k] = t.var[k].dx;
-            std::uint64_t shaded = 0;
-            for (int x = x_lo; x <= x_hi; ++x) {
-                const float xr = static_cast<float>(x) - x0;
-                if constexpr (DepthTest) {
-                    float z = rs.z + z_dx * xr;
-                    z = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
-                    if (!depth_passes(depth_func, z, rs.depth[x])) continue;
-                    if (depth_write) rs.depth[x] = z;
-                }
-                ++shaded;
-                if constexpr (Shader::deferred) {
-                    if (deferred_index == no_deferred) {
-                        deferred_index = push_deferred(*target.deferred, shader, t);
-                    }
-                    rs.ids[x] = deferred_index;
-                    continue;
-                } else {
-                    if (rs.ids) rs.ids[x] = no_deferred;
-                }
-                if constexpr (N == 0) {
-                    rs.color[x] = shader.shade(nullptr);
-                } else {
-                    // Perspective-correct: interpolate var/w and 1/w linearly
-                    // in window space, then divide.
-                    const float oow = rs.oow + oow_dx * xr;
-                    const float w = oow > 0.0f ? 1.0f / oow : 0.0f;
-                    float v[N];
-                    for (int k = 0; k < N; ++k) v[k] = (rs.var[k] + var_dx[k] * xr) * w;
-                    rs.color[x] = shader.shade(v);
-                }
-            }
-            counters.shaded += shaded;
+            if (lo <= hi) span(row, static_cast<int>(lo), static_cast<int>(hi));
         }
         row = bands.next_owned_row(row);
     }
+}
+
+/// Rasterizes the rows of `t` that `bands` owns, one pixel at a time: the
+/// reference for the lane rasterizers (raster_lanes.hpp), and what
+/// explanations probe. Shader provides
+///   static constexpr int varyings;
+///   static constexpr bool deferred;
+///   RGBA8 shade(const float* varyings) const;   // perspective-corrected values
+///   void defer(const TriSetup&, DeferredTriangle&) const;  // when deferred
+/// DepthTest false means GL_DEPTH_TEST disabled: no test, no depth write.
+template <class Shader, bool DepthTest>
+void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, const RasterTarget& target,
+                     const BandSet& bands, RasterCounters& counters) {
+    constexpr int N = Shader::varyings;
+    std::uint32_t deferred_index = no_deferred;
+    for_each_span(t, bands, [&](int row, int x_lo, int x_hi) {
+        counters.fragments += static_cast<std::uint64_t>(x_hi - x_lo + 1);
+        const RowStart<N> rs = start_row(t, target, row);
+        // The span loop works on locals only: colour stores are byte
+        // stores, which may alias anything, so every value read through
+        // a reference would otherwise be reloaded per pixel.
+        const DepthFunc depth_func = target.depth_func;
+        const bool depth_write = target.depth_write;
+        const float z_dx = t.z.dx, x0 = t.x0;
+        const float oow_dx = N > 0 ? t.oow.dx : 0.0f;
+        float var_dx[N > 0 ? N : 1];
+        for (int k = 0; k < N; ++k) var_dx[k] = t.var[k].dx;
+        std::uint64_t shaded = 0;
+        for (int x = x_lo; x <= x_hi; ++x) {
+            const float xr = static_cast<float>(x) - x0;
+            if constexpr (DepthTest) {
+                float z = rs.z + z_dx * xr;
+                z = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
+                if (!depth_passes(depth_func, z, rs.depth[x])) continue;
+                if (depth_write) rs.depth[x] = z;
+            }
+            ++shaded;
+            if constexpr (Shader::deferred) {
+                if (deferred_index == no_deferred) {
+                    deferred_index = push_deferred(*target.deferred, shader, t);
+                }
+                rs.ids[x] = deferred_index;
+                continue;
+            } else {
+                if (rs.ids) rs.ids[x] = no_deferred;
+            }
+            if constexpr (N == 0) {
+                rs.color[x] = shader.shade(nullptr);
+            } else {
+                // Perspective-correct: interpolate var/w and 1/w linearly
+                // in window space, then divide.
+                const float oow = rs.oow + oow_dx * xr;
+                const float w = oow > 0.0f ? 1.0f / oow : 0.0f;
+                float v[N];
+                for (int k = 0; k < N; ++k) v[k] = (rs.var[k] + var_dx[k] * xr) * w;
+                rs.color[x] = shader.shade(v);
+            }
+        }
+        counters.shaded += shaded;
+    });
 }
 
 }  // namespace glim::render

@@ -168,6 +168,8 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
 
     ThreadPool pool(options.threads);
     const int workers = pool.size();
+    // Worker w owns bands w, w + workers, ... (clear, draw and resolve alike).
+    const int band_count = (fb.height + (1 << BandSet::band_shift) - 1) >> BandSet::band_shift;
     local.threads = workers;
 
     std::unique_ptr<FrameArrays> scratch = scratch_cache().take();
@@ -209,14 +211,12 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
             c.target.deferred = &arrays.deferred[static_cast<std::size_t>(w)];
             c.target.deferred->clear();
         }
-        c.bands.worker = w;
-        c.bands.workers = workers;
     }
     auto resolve = [&] {
         if (!uses_deferred) return;
         pool.run([&](int w) {
             DrawContext& ctx = contexts[static_cast<std::size_t>(w)];
-            ctx.counters.deferred_shaded += resolve_deferred(ctx.target, ctx.bands, fb.height);
+            ctx.counters.deferred_shaded += resolve_deferred(ctx.target, BandSet{w, workers}, fb.height);
         });
     };
 
@@ -242,25 +242,20 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
             }
         });
         // Classify every triangle once, each worker a share of each batch,
-        // into per-destination bins (and mark the vertices to light).
-        const std::size_t bin_count = static_cast<std::size_t>(workers) * workers;
+        // into per-band bins (and mark the vertices to light).
+        const std::size_t bin_count = static_cast<std::size_t>(workers) * band_count;
         if (arrays.bins.size() != bin_count) arrays.bins.assign(bin_count, Bin{});
         pool.run([&](int w) {
-            Bin* bins = arrays.bins.data() + static_cast<std::size_t>(w) * workers;
-            for (int d = 0; d < workers; ++d) {
-                bins[d].triangles.clear();
-                bins[d].plan_begin.clear();
-            }
-            for (const BatchPlan* p : run) {
-                for (int d = 0; d < workers; ++d)
-                    bins[d].plan_begin.push_back(static_cast<std::uint32_t>(bins[d].triangles.size()));
+            Bin* bins = arrays.bins.data() + static_cast<std::size_t>(w) * band_count;
+            for (int b = 0; b < band_count; ++b) bins[b].triangles.clear();
+            for (std::size_t k = 0; k < run.size(); ++k) {
+                const BatchPlan* p = run[k];
                 const std::uint64_t tris = p->batch->index_count / 3;
-                bin_stage(*p, scene, arrays, w, workers, static_cast<std::uint32_t>(tris * w / workers),
+                bin_stage(*p, scene, arrays, w, band_count, static_cast<std::uint32_t>(k),
+                          static_cast<std::uint32_t>(tris * w / workers),
                           static_cast<std::uint32_t>(tris * (w + 1) / workers), p->lighting_stage != nullptr,
                           contexts[static_cast<std::size_t>(w)].clipped);
             }
-            for (int d = 0; d < workers; ++d)
-                bins[d].plan_begin.push_back(static_cast<std::uint32_t>(bins[d].triangles.size()));
         });
         const bool any_lit = std::any_of(run.begin(), run.end(), [](const BatchPlan* p) { return p->lighting_stage; });
         if (any_lit) {
@@ -281,18 +276,37 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
                 }
             }
         }
-        // Each worker draws the batches in order, and within a batch the
-        // triangles the workers binned for it in source order: triangle order.
+        // Each worker draws its bands one at a time, so that a band's rows
+        // stay in cache through every batch (overdraw costs cache, not memory
+        // traffic). Within a band: the batches in order, and within a batch
+        // the triangles the workers binned for it in source order, which is
+        // triangle order.
         pool.run([&](int w) {
             DrawContext& ctx = contexts[static_cast<std::size_t>(w)];
-            for (std::size_t k = 0; k < run.size(); ++k) {
-                const BatchPlan& plan = *run[k];
-                ctx.target.depth_func = plan.state->depth_func;
-                ctx.target.depth_write = plan.state->depth_write;
-                for (int src = 0; src < workers; ++src) {
-                    const Bin& bin = arrays.bins[static_cast<std::size_t>(src) * workers + w];
-                    const std::uint32_t first = bin.plan_begin[k], last = bin.plan_begin[k + 1];
-                    if (first < last) plan.draw(plan, ctx, bin.triangles.data() + first, last - first);
+            std::vector<std::size_t> next(static_cast<std::size_t>(workers));
+            for (int band = w; band < band_count; band += workers) {
+                ctx.bands = BandSet{band, band_count};
+                std::fill(next.begin(), next.end(), 0);
+                auto bin_of = [&](int src) -> const std::vector<BinnedTriangle>& {
+                    return arrays.bins[static_cast<std::size_t>(src) * band_count + band].triangles;
+                };
+                for (;;) {
+                    std::uint32_t k = BinnedTriangle::max_plans;
+                    for (int src = 0; src < workers; ++src) {
+                        const auto& tris = bin_of(src);
+                        if (next[src] < tris.size()) k = std::min<std::uint32_t>(k, tris[next[src]].plan);
+                    }
+                    if (k == BinnedTriangle::max_plans) break;
+                    const BatchPlan& plan = *run[k];
+                    ctx.target.depth_func = plan.state->depth_func;
+                    ctx.target.depth_write = plan.state->depth_write;
+                    for (int src = 0; src < workers; ++src) {
+                        const auto& tris = bin_of(src);
+                        std::size_t last = next[src];
+                        while (last < tris.size() && tris[last].plan == k) ++last;
+                        if (last > next[src]) plan.draw(plan, ctx, tris.data() + next[src], last - next[src]);
+                        next[src] = last;
+                    }
                 }
             }
         });
@@ -311,7 +325,7 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
             } else {
                 resolve();
             }
-            pool.run([&](int w) { clear_rows(fb, op, contexts[static_cast<std::size_t>(w)].bands); });
+            pool.run([&](int w) { clear_rows(fb, op, BandSet{w, workers}); });
             ++local.clears;
             continue;
         }
@@ -330,6 +344,7 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
                 break;
             }
         }
+        if (run.size() == BinnedTriangle::max_plans) flush_run();
         run.push_back(&plan);
     }
     flush_run();

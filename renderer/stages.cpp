@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cmath>
 #include <cstring>
 #include <utility>
 
@@ -130,8 +131,10 @@ void setup_and_raster(const SetupVertex<Shader::varyings>& a, const SetupVertex<
                       const Shader& shader, DrawContext& ctx) {
     TriSetup<Shader::varyings> t;
     if (!setup_triangle(a, b, c, area, plan.scissor, t)) return;
-    if (t.small) raster_small_triangle<Shader, DepthTest, W>(t, shader, ctx.target, ctx.bands, ctx.counters);
-    else raster_triangle<Shader, DepthTest>(t, shader, ctx.target, ctx.bands, ctx.counters);
+    if (t.small && t.col_hi - t.col_lo < 2 * W)
+        raster_small_triangle<Shader, DepthTest, W>(t, shader, ctx.target, ctx.bands, ctx.counters);
+    else
+        raster_span_triangle<Shader, DepthTest, W>(t, shader, ctx.target, ctx.bands, ctx.counters);
 }
 
 /// Homogeneous orientation: det[x y w] of the clip positions has the sign of
@@ -325,14 +328,33 @@ void index_range(const std::uint32_t* v, std::size_t n, std::uint32_t limit, std
     index_range<8>(v, n, limit, lo, hi);
 }
 
-void bin_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, int source, int workers,
-               std::uint32_t begin, std::uint32_t end, bool mark, std::uint64_t& clipped) {
+/// Rows a triangle that needs clipping can cover, within the scissor. When
+/// every vertex is in front of the eye (w > 0 holds on the whole triangle),
+/// its clipped pieces lie inside its projection, so the vertices' window rows
+/// bound them (widened by a row for the rounding of clipped vertices);
+/// otherwise the projection is unbounded and every scissor row may be hit.
+inline void clipped_row_range(const BatchPlan& plan, const PostVertex& A, const PostVertex& B,
+                              const PostVertex& C, int& lo, int& hi) {
+    lo = plan.scissor.y0;
+    hi = plan.scissor.y1;
+    if (!(A.clip.w > 0.0f && B.clip.w > 0.0f && C.clip.w > 0.0f)) return;
+    const ViewportTransform& xf = plan.viewport;
+    auto row = [&](const PostVertex& v) { return v.clip.y / v.clip.w * xf.sy + xf.ty - 0.5f; };
+    const float ya = row(A), yb = row(B), yc = row(C);
+    const float y_min = std::min({ya, yb, yc}) - 1.0f, y_max = std::max({ya, yb, yc}) + 1.0f;
+    // Compared in float first: the rows of a far guard-band vertex exceed int.
+    if (y_min > static_cast<float>(lo)) lo = static_cast<int>(std::floor(y_min));
+    if (y_max < static_cast<float>(hi)) hi = static_cast<int>(std::ceil(y_max));
+}
+
+void bin_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, int source, int band_count,
+               std::uint32_t run_index, std::uint32_t begin, std::uint32_t end, bool mark, std::uint64_t& clipped) {
     const std::uint32_t* idx = scene.indices.data() + plan.batch->first_index;
     const std::uint32_t* provoking = batch_provoking(scene, *plan.batch);
     const std::uint32_t vcount = static_cast<std::uint32_t>(scene.vertices.size());
     const PostVertex* post = arrays.post.data();
     const Scissor& sc = plan.scissor;
-    Bin* bins = arrays.bins.data() + static_cast<std::size_t>(source) * workers;
+    Bin* bins = arrays.bins.data() + static_cast<std::size_t>(source) * band_count;
     for (std::uint32_t t = begin; t < end; ++t) {
         const std::uint32_t i0 = idx[3 * t], i1 = idx[3 * t + 1], i2 = idx[3 * t + 2];
         if (i0 >= vcount || i1 >= vcount || i2 >= vcount) continue;
@@ -340,7 +362,7 @@ void bin_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, i
         const PostVertex& B = post[i1];
         const PostVertex& C = post[i2];
         if ((A.outcode & B.outcode & C.outcode) != 0) continue;  // entirely outside one plane
-        BinnedTriangle bt{t, 0, 0};
+        BinnedTriangle bt{t, 0, run_index, 0};
         bool back = false;
         int lo = 0, hi = -1;
         if ((A.outcode | B.outcode | C.outcode) == 0) {
@@ -353,7 +375,9 @@ void bin_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, i
             ++clipped;
             bool ccw;
             if (!clipped_triangle(plan, A, B, C, ccw, back)) continue;
-            bt.flags |= BinnedTriangle::clipped | (ccw ? BinnedTriangle::ccw : 0u);
+            bt.flags = BinnedTriangle::clipped | (ccw ? BinnedTriangle::ccw : 0u);
+            clipped_row_range(plan, A, B, C, lo, hi);
+            if (lo > hi) continue;
         }
         if (back) bt.flags |= BinnedTriangle::back;
         if (mark) {
@@ -363,20 +387,9 @@ void bin_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, i
             if (provoking != nullptr && provoking[t] < vcount)
                 arrays.needed[provoking[t]].store(1, std::memory_order_relaxed);
         }
-        if (workers == 1) {
-            bins[0].triangles.push_back(bt);
-            continue;
-        }
-        // Clipped triangles go to every worker (their rows are known only
-        // after clipping); direct ones to the owners of their bands.
-        const bool everyone = (bt.flags & BinnedTriangle::clipped) != 0 ||
-                              (hi >> BandSet::band_shift) - (lo >> BandSet::band_shift) + 1 >= workers;
-        if (everyone) {
-            for (int w = 0; w < workers; ++w) bins[w].triangles.push_back(bt);
-            continue;
-        }
-        for (int band = lo >> BandSet::band_shift; band <= (hi >> BandSet::band_shift); ++band)
-            bins[band % workers].triangles.push_back(bt);
+        const int last_band = std::min(hi >> BandSet::band_shift, band_count - 1);
+        for (int band = std::max(lo, 0) >> BandSet::band_shift; band <= last_band; ++band)
+            bins[band].triangles.push_back(bt);
     }
 }
 

@@ -1,0 +1,148 @@
+// Shading W pixels of a row at once, for the two lane rasterizers: the
+// bounding-box one for small triangles (raster_small.hpp) and the span one
+// below for larger triangles. Each lane computes exactly what
+// raster_triangle computes for its pixel, so the image is the same.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+#include <cstring>
+
+#include "renderer/raster.hpp"
+#include "renderer/simd.hpp"
+
+namespace glim::render {
+
+template <int W>
+inline simd::I<W> depth_passes_lanes(DepthFunc f, simd::F<W> z, simd::F<W> stored) {
+    const simd::I<W> all = simd::splat<W>(0.0f) == 0.0f;
+    switch (f) {
+        case DepthFunc::never: return ~all;
+        case DepthFunc::less: return z < stored;
+        case DepthFunc::equal: return z == stored;
+        case DepthFunc::lequal: return z <= stored;
+        case DepthFunc::greater: return z > stored;
+        case DepthFunc::notequal: return z != stored;
+        case DepthFunc::gequal: return z >= stored;
+        case DepthFunc::always: return all;
+    }
+    return ~all;
+}
+
+/// W consecutive 4-byte values (floats, ids, RGBA8) of a row at `p`; `fits` says all W lie in the
+/// row, otherwise only lanes set in `mask` are read (the rest are 0) and
+/// written, so nothing outside the framebuffer row is touched.
+template <class V, class T>
+inline V load_lanes(const T* p, bool fits, decltype(V{} == V{}) mask) {
+    V v{};
+    if (fits) {
+        std::memcpy(&v, static_cast<const void*>(p), sizeof v);
+    } else {
+        for (int k = 0; k < static_cast<int>(sizeof(V) / 4); ++k)
+            if (mask[k]) std::memcpy(reinterpret_cast<char*>(&v) + 4 * k, static_cast<const void*>(p + k), 4);
+    }
+    return v;
+}
+template <class V, class T>
+inline void store_lanes(T* p, V v, bool fits, decltype(V{} == V{}) mask) {
+    if (fits) {
+        std::memcpy(static_cast<void*>(p), &v, sizeof v);
+    } else {
+        for (int k = 0; k < static_cast<int>(sizeof(V) / 4); ++k)
+            if (mask[k]) std::memcpy(static_cast<void*>(p + k), reinterpret_cast<const char*>(&v) + 4 * k, 4);
+    }
+}
+
+/// The per-triangle constants of lane shading and the group step: depth
+/// test, then the colour (or, deferred, the triangle's id) of W pixels.
+/// Shader provides, besides what raster_triangle needs,
+///   template <int W> simd::U<W> shade_lanes(const simd::F<W>* varyings) const;  // packed RGBA8
+template <class Shader, bool DepthTest, int W>
+class LaneShading {
+public:
+    static constexpr int N = Shader::varyings;
+    using F = simd::F<W>;
+    using I = simd::I<W>;
+    using U = simd::U<W>;
+
+    LaneShading(const TriSetup<N>& t, const Shader& shader, const RasterTarget& target)
+        : t_(t), shader_(shader), target_(target), depth_func_(target.depth_func),
+          depth_write_(target.depth_write), z_dx_(t.z.dx), x0_(t.x0), oow_dx_(N > 0 ? t.oow.dx : 0.0f) {
+        static_assert(sizeof(RGBA8) == 4 && std::endian::native == std::endian::little);  // packed as r | g << 8 | ...
+        for (int k = 0; k < N; ++k) var_dx_[k] = t.var[k].dx;
+    }
+
+    /// Pixels gx + k of the row for the lanes set in `pass` (covered).
+    void group(const RowStart<N>& rs, int gx, I pass) {
+        const I x = simd::lane_index<W>() + gx;
+        fragments += static_cast<std::uint64_t>(simd::count<W>(pass));
+        const bool fits = gx + W <= target_.width;
+        const F xr = simd::to_float<W>(x) - x0_;
+        if constexpr (DepthTest) {
+            F z = rs.z + z_dx_ * xr;
+            z = simd::select<W>(z > 0.0f, simd::select<W>(z < 1.0f, z, simd::splat<W>(1.0f)), simd::splat<W>(0.0f));
+            const F stored = load_lanes<F>(rs.depth + gx, fits, pass);
+            pass &= depth_passes_lanes<W>(depth_func_, z, stored);
+            if (!simd::any<W>(pass)) return;
+            if (depth_write_) store_lanes<F>(rs.depth + gx, simd::select<W>(pass, z, stored), fits, pass);
+        }
+        shaded += static_cast<std::uint64_t>(simd::count<W>(pass));
+        if constexpr (Shader::deferred) {
+            if (deferred_index_ == no_deferred) deferred_index_ = push_deferred(*target_.deferred, shader_, t_);
+            const U old = load_lanes<U>(rs.ids + gx, fits, pass);
+            store_lanes<U>(rs.ids + gx, simd::select<W>(pass, U{} + deferred_index_, old), fits, pass);
+        } else {
+            if (rs.ids) {
+                const U old = load_lanes<U>(rs.ids + gx, fits, pass);
+                store_lanes<U>(rs.ids + gx, simd::select<W>(pass, U{} + no_deferred, old), fits, pass);
+            }
+            U rgba;
+            if constexpr (N == 0) {
+                rgba = shader_.template shade_lanes<W>(nullptr);
+            } else {
+                // Perspective-correct, as raster_triangle: var/w and 1/w
+                // linear in window space, then divided.
+                const F w = simd::reciprocal_or_zero<W>(rs.oow + oow_dx_ * xr);
+                F v[N];
+                for (int k = 0; k < N; ++k) v[k] = (rs.var[k] + var_dx_[k] * xr) * w;
+                rgba = shader_.template shade_lanes<W>(v);
+            }
+            const U old = load_lanes<U>(rs.color + gx, fits, pass);
+            store_lanes<U>(rs.color + gx, simd::select<W>(pass, rgba, old), fits, pass);
+        }
+    }
+
+    std::uint64_t fragments = 0, shaded = 0;
+
+private:
+    const TriSetup<N>& t_;
+    const Shader& shader_;
+    const RasterTarget& target_;
+    // Copies, not references: colour stores are byte stores, which may
+    // alias anything, so values read through a reference would be reloaded
+    // per group.
+    DepthFunc depth_func_;
+    bool depth_write_;
+    float z_dx_, x0_, oow_dx_;
+    float var_dx_[N > 0 ? N : 1];
+    std::uint32_t deferred_index_ = no_deferred;
+};
+
+/// Rasterizes the rows of `t` that `bands` owns: the exact spans of
+/// raster_triangle's edge walk, shaded W pixels at a time. Wider triangles
+/// take this path: a span has no uncovered pixels to test, while the
+/// bounding box of a triangle is at least half empty.
+template <class Shader, bool DepthTest, int W>
+void raster_span_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, const RasterTarget& target,
+                          const BandSet& bands, RasterCounters& counters) {
+    LaneShading<Shader, DepthTest, W> lanes(t, shader, target);
+    const simd::I<W> lane = simd::lane_index<W>();
+    for_each_span(t, bands, [&](int row, int x_lo, int x_hi) {
+        const RowStart<Shader::varyings> rs = start_row(t, target, row);
+        for (int gx = x_lo; gx <= x_hi; gx += W) lanes.group(rs, gx, lane <= x_hi - gx);
+    });
+    counters.fragments += lanes.fragments;
+    counters.shaded += lanes.shaded;
+}
+
+}  // namespace glim::render

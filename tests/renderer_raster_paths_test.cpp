@@ -1,0 +1,143 @@
+// The three rasterizers of renderer/ against each other: the scalar edge
+// walk (raster_triangle, the reference explanations probe), the bounding-box
+// lanes for small triangles and the span lanes for larger ones must produce
+// the same pixels, depths and deferred ids, bit for bit, for any triangle,
+// depth function and band.
+#include <catch2/catch.hpp>
+
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "renderer/raster_small.hpp"
+
+using namespace glim::render;
+
+namespace {
+
+/// Packs the low bits of two perspective-corrected varyings into a colour,
+/// so that any difference in their arithmetic shows.
+struct BitsShader {
+    static constexpr int varyings = 2;
+    static constexpr bool deferred = false;
+    static std::uint32_t bits(float v) {
+        std::uint32_t u;
+        std::memcpy(&u, &v, sizeof u);
+        return u;
+    }
+    RGBA8 shade(const float* v) const {
+        const std::uint32_t a = bits(v[0]), b = bits(v[1]);
+        return RGBA8{static_cast<std::uint8_t>(a), static_cast<std::uint8_t>(a >> 8), static_cast<std::uint8_t>(b),
+                     static_cast<std::uint8_t>(b >> 8)};
+    }
+    template <int W>
+    simd::U<W> shade_lanes(const simd::F<W>* v) const {
+        simd::U<W> out{};
+        for (int k = 0; k < W; ++k) {
+            const float lane[2] = {v[0][k], v[1][k]};
+            const RGBA8 c = shade(lane);
+            out[k] = static_cast<std::uint32_t>(c.r) | c.g << 8 | c.b << 16 | static_cast<std::uint32_t>(c.a) << 24;
+        }
+        return out;
+    }
+};
+
+struct Buffers {
+    std::vector<RGBA8> color;
+    std::vector<float> depth;
+    std::vector<std::uint32_t> ids;
+    std::uint64_t fragments = 0, shaded = 0;
+    bool operator==(const Buffers& o) const {
+        return std::memcmp(color.data(), o.color.data(), color.size() * sizeof(RGBA8)) == 0 &&
+               std::memcmp(depth.data(), o.depth.data(), depth.size() * sizeof(float)) == 0 && ids == o.ids &&
+               fragments == o.fragments && shaded == o.shaded;
+    }
+};
+
+enum class Path { scalar, small_lanes, span_lanes };
+
+constexpr int width = 83, height = 70;  // rows end mid-group for 4 and 8 lanes
+
+template <int W>
+Buffers draw(Path path, const std::vector<TriSetup<2>>& tris, DepthFunc func, bool write, const BandSet& bands,
+             const std::vector<float>& initial_depth) {
+    Buffers b;
+    b.color.assign(static_cast<std::size_t>(width) * height, RGBA8{1, 2, 3, 4});
+    b.depth = initial_depth;
+    b.ids.assign(b.color.size(), 7);
+    RasterTarget target;
+    target.color = b.color.data();
+    target.depth = b.depth.data();
+    target.width = width;
+    target.depth_func = func;
+    target.depth_write = write;
+    target.deferred_ids = b.ids.data();  // a colour store clears the pixel's id
+    RasterCounters counters;
+    const BitsShader shader;
+    for (const TriSetup<2>& t : tris) {
+        if (path == Path::scalar) raster_triangle<BitsShader, true>(t, shader, target, bands, counters);
+        else if (path == Path::span_lanes) raster_span_triangle<BitsShader, true, W>(t, shader, target, bands, counters);
+        else if (t.small) raster_small_triangle<BitsShader, true, W>(t, shader, target, bands, counters);
+    }
+    b.fragments = counters.fragments;
+    b.shaded = counters.shaded;
+    return b;
+}
+
+}  // namespace
+
+TEST_CASE("scalar, bounding-box and span rasterizers agree bit for bit", "[renderer][raster]") {
+    std::mt19937 rng(20261214);
+    std::uniform_real_distribution<float> pos(-8.0f, static_cast<float>(width) + 8.0f);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::uniform_real_distribution<float> size(1.0f, 40.0f);
+    std::vector<float> initial_depth(static_cast<std::size_t>(width) * height);
+    for (float& d : initial_depth) d = unit(rng);
+    const Scissor scissor{0, 0, width - 1, height - 1};
+
+    int small = 0, large = 0;
+    for (int round = 0; round < 40; ++round) {
+        std::vector<TriSetup<2>> tris;
+        while (tris.size() < 60) {
+            // Mostly triangles near a random centre, some of them small.
+            const float cx = pos(rng), cy = pos(rng), r = size(rng);
+            SetupVertex<2> v[3];
+            for (SetupVertex<2>& sv : v) {
+                const float wx = cx + (unit(rng) - 0.5f) * 2.0f * r, wy = cy + (unit(rng) - 0.5f) * 2.0f * r;
+                sv.X = snap(wx);
+                sv.Y = snap(wy);
+                sv.x = wx - 0.5f;
+                sv.y = wy - 0.5f;
+                sv.z = unit(rng) * 1.2f - 0.1f;  // some depths outside [0, 1]: clamped
+                sv.oow = 0.2f + unit(rng);
+                sv.var[0] = unit(rng) * sv.oow;
+                sv.var[1] = (unit(rng) - 0.5f) * 100.0f * sv.oow;
+            }
+            const std::int64_t area = fixed_area(v[0], v[1], v[2]);
+            if (area == 0) continue;
+            TriSetup<2> t;
+            if (!setup_triangle(v[0], v[1], v[2], area, scissor, t)) continue;
+            (t.small ? small : large) += 1;
+            tris.push_back(t);
+        }
+        const auto func = static_cast<DepthFunc>(round % 8);
+        const bool write = round % 3 != 0;
+        // The whole image, one band, and one worker's bands of three.
+        const BandSet band_sets[] = {BandSet{}, BandSet{1, 3}, BandSet{2, 3}};
+        for (const BandSet& bands : band_sets) {
+            const Buffers ref = draw<1>(Path::scalar, tris, func, write, bands, initial_depth);
+            CHECK(draw<4>(Path::span_lanes, tris, func, write, bands, initial_depth) == ref);
+            CHECK(draw<8>(Path::span_lanes, tris, func, write, bands, initial_depth) == ref);
+            // The bounding-box lanes take small triangles only: compare on those.
+            std::vector<TriSetup<2>> only_small;
+            for (const TriSetup<2>& t : tris)
+                if (t.small) only_small.push_back(t);
+            const Buffers small_ref = draw<1>(Path::scalar, only_small, func, write, bands, initial_depth);
+            CHECK(draw<4>(Path::small_lanes, only_small, func, write, bands, initial_depth) == small_ref);
+            CHECK(draw<8>(Path::small_lanes, only_small, func, write, bands, initial_depth) == small_ref);
+        }
+    }
+    // Both kinds were exercised.
+    CHECK(small > 200);
+    CHECK(large > 200);
+}
