@@ -347,14 +347,14 @@ bool probe_triangle(const BatchPlan& plan, Shader& shader, const FrameArrays& ar
     RasterTarget target;
     target.color = scratch.data();
     target.width = width;
-    BandSet bands;
+    const RowBand every_row;
     RasterCounters counters;
     auto raster = [&](const SetupVertex<N>& a, const SetupVertex<N>& b, const SetupVertex<N>& c, std::int64_t area) {
         TriSetup<N> t;
         if (!setup_triangle(a, b, c, area, pixel, t)) return;
         const bool before = probe.hit;
         probe.hit = false;
-        raster_triangle<Probe<Shader>, false>(t, probe, target, bands, counters);
+        raster_triangle<Probe<Shader>, false>(t, probe, target, every_row, counters);
         if (probe.hit) {
             const float yr = static_cast<float>(y) - t.y0, xr = static_cast<float>(x) - t.x0;
             const float z = (t.z.base + t.z.dy * yr) + t.z.dx * xr;

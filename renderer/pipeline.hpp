@@ -83,7 +83,7 @@ struct DrawContext {
     const Scene* scene = nullptr;
     FrameArrays* arrays = nullptr;
     RasterTarget target;
-    BandSet bands;  // the rows being drawn: one band at a time
+    RowBand band;  // the rows being drawn: one band at a time
     RasterCounters counters;
     std::uint64_t clipped = 0;
 };

@@ -17,35 +17,22 @@
 namespace glim::render {
 
 /// Rows are grouped in bands of 2^band_shift scanlines; band k belongs to
-/// worker k % workers. A worker walks the triangles of its rows in order and
-/// touches only its own rows, so each pixel sees the same operations in the
-/// same order for any worker count: the image is bit-identical. The draw
-/// stage narrows the set to one band, BandSet{band, band count}.
-struct BandSet {
-    int worker = 0, workers = 1;
-    // 32-row bands: most small triangles fall in one band (set up once), and
-    // 1080 rows still give 34 bands to balance.
-    static constexpr int band_shift = 5;
+/// worker k % workers, which clears, draws and resolves it. The worker walks
+/// the triangles of a band in order and touches only the band's rows, so
+/// each pixel sees the same operations in the same order for any worker
+/// count: the image is bit-identical.
+/// 32-row bands: most small triangles fall in one band (set up once), a band
+/// of a 1920-pixel row (colour, depth, deferred ids) stays in a core's L2
+/// cache, and 1080 rows still give 34 bands to balance.
+inline constexpr int band_shift = 5;
 
-    bool owns_row(int row) const { return ((row >> band_shift) % workers) == worker; }
-    /// First row >= row that this worker owns.
-    int next_owned_row(int row) const {
-        if (workers == 1 || owns_row(row)) return row;
-        const int band = row >> band_shift;
-        const int next_band = band + ((worker - band % workers) + workers) % workers;
-        return next_band << band_shift;
-    }
-    /// End of the owned run of rows starting at `row`.
-    int run_end(int row) const {
-        if (workers == 1) return 1 << 30;
-        return ((row >> band_shift) + 1) << band_shift;
-    }
-    /// Whether rows [lo, hi] contain a row of this worker.
-    bool touches(int lo, int hi) const {
-        if (lo > hi) return false;
-        if (workers == 1) return true;
-        return next_owned_row(lo) <= hi;
-    }
+/// The rows [begin, end) one pass of a stage works on: a band, or every row.
+struct RowBand {
+    int begin = 0, end = 1 << 30;
+
+    static RowBand of(int band) { return {band << band_shift, (band + 1) << band_shift}; }
+    /// Whether rows [lo, hi] include one of the band's.
+    bool touches(int lo, int hi) const { return lo <= hi && lo < end && hi >= begin; }
 };
 
 /// Deferred Phong shading: a Phong fragment that passes the depth test only
@@ -107,46 +94,43 @@ struct RasterTarget {
     std::vector<DeferredTriangle>* deferred = nullptr;  // this worker's triangles
 };
 
-/// Shades this worker's deferred pixels and forgets them; returns how many.
-/// The pixels of a span whose triangles light alike go to one shade call
-/// (a sphere's span is one call), which lights them as lanes.
-inline std::uint64_t resolve_deferred(const RasterTarget& target, const BandSet& bands, int height) {
+/// Shades the deferred pixels of the band's rows and forgets them (the
+/// caller clears the worker's records after its last band); returns how
+/// many. The pixels of a span whose triangles light alike go to one shade
+/// call (a sphere's span is one call), which lights them as lanes.
+inline std::uint64_t resolve_deferred(const RasterTarget& target, const RowBand& band, int height) {
     if (target.deferred_ids == nullptr || target.deferred->empty()) return 0;
     std::uint64_t shaded = 0;
     const DeferredTriangle* tris = target.deferred->data();
     const int width = target.width;
-    for (int row = bands.next_owned_row(0); row < height; row = bands.next_owned_row(row)) {
-        const int run_end = std::min(height, bands.run_end(row));
-        for (; row < run_end; ++row) {
-            const std::size_t offset = static_cast<std::size_t>(row) * width;
-            std::uint32_t* ids = target.deferred_ids + offset;
-            RGBA8* color = target.color + offset;
-            for (int x = 0; x < width; x += deferred_group) {
-                const int n = std::min(deferred_group, width - x);
-                std::uint32_t tail[deferred_group];
-                const std::uint32_t* span = ids + x;
-                if (n < deferred_group) {
-                    std::fill(tail, tail + deferred_group, no_deferred);
-                    std::copy(ids + x, ids + x + n, tail);
-                    span = tail;
-                }
-                unsigned lanes = 0;
-                for (int k = 0; k < deferred_group; k += 4) {
-                    simd::U<4> quad;
-                    std::memcpy(&quad, span + k, sizeof quad);
-                    lanes |= simd::sign_bits<4>(quad != no_deferred) << k;
-                }
-                if (lanes == 0) continue;
-                shaded += static_cast<std::uint64_t>(std::popcount(lanes));
-                while (lanes != 0) {
-                    const DeferredTriangle& lead = tris[span[std::countr_zero(lanes)]];
-                    lanes = lead.shade(tris, span, lanes, x, row, color + x);
-                }
-                std::fill(ids + x, ids + x + n, no_deferred);
+    for (int row = band.begin, end = std::min(height, band.end); row < end; ++row) {
+        const std::size_t offset = static_cast<std::size_t>(row) * width;
+        std::uint32_t* ids = target.deferred_ids + offset;
+        RGBA8* color = target.color + offset;
+        for (int x = 0; x < width; x += deferred_group) {
+            const int n = std::min(deferred_group, width - x);
+            std::uint32_t tail[deferred_group];
+            const std::uint32_t* span = ids + x;
+            if (n < deferred_group) {
+                std::fill(tail, tail + deferred_group, no_deferred);
+                std::copy(ids + x, ids + x + n, tail);
+                span = tail;
             }
+            unsigned lanes = 0;
+            for (int k = 0; k < deferred_group; k += 4) {
+                simd::U<4> quad;
+                std::memcpy(&quad, span + k, sizeof quad);
+                lanes |= simd::sign_bits<4>(quad != no_deferred) << k;
+            }
+            if (lanes == 0) continue;
+            shaded += static_cast<std::uint64_t>(std::popcount(lanes));
+            while (lanes != 0) {
+                const DeferredTriangle& lead = tris[span[std::countr_zero(lanes)]];
+                lanes = lead.shade(tris, span, lanes, x, row, color + x);
+            }
+            std::fill(ids + x, ids + x + n, no_deferred);
         }
     }
-    target.deferred->clear();
     return shaded;
 }
 
@@ -181,14 +165,17 @@ struct RowStart {
     float* depth;
     std::uint32_t* ids;  // null without deferred shading
 };
-template <int N>
+/// Without `varyings` (deferred shading interpolates at resolve), only z.
+template <int N, bool varyings = true>
 inline RowStart<N> start_row(const TriSetup<N>& t, const RasterTarget& target, int row) {
     RowStart<N> rs;
     const float yr = static_cast<float>(row) - t.y0;
     rs.z = t.z.base + t.z.dy * yr;
     rs.oow = 0.0f;
-    if constexpr (N > 0) rs.oow = t.oow.base + t.oow.dy * yr;
-    for (int k = 0; k < N; ++k) rs.var[k] = t.var[k].base + t.var[k].dy * yr;
+    if constexpr (varyings) {
+        if constexpr (N > 0) rs.oow = t.oow.base + t.oow.dy * yr;
+        for (int k = 0; k < N; ++k) rs.var[k] = t.var[k].base + t.var[k].dy * yr;
+    }
     const std::size_t row_offset = static_cast<std::size_t>(row) * target.width;
     rs.color = target.color + row_offset;
     rs.depth = target.depth + row_offset;
@@ -196,12 +183,12 @@ inline RowStart<N> start_row(const TriSetup<N>& t, const RasterTarget& target, i
     return rs;
 }
 
-/// Calls span(row, x_lo, x_hi) for each row of `t` that `bands` owns and
-/// that has pixels: the exact covered columns, from a DDA of the edges
-/// (no division per row; each band's first row starts it from scratch, so a
-/// row's span does not depend on where the walk began).
+/// Calls span(row, x_lo, x_hi) for each row of `t` in `band` that has
+/// pixels: the exact covered columns, from a DDA of the edges (no division
+/// per row; the band's first row starts it from scratch, so a row's span
+/// does not depend on where the walk began).
 template <int N, class SpanFn>
-inline void for_each_span(const TriSetup<N>& t, const BandSet& bands, SpanFn&& span) {
+inline void for_each_span(const TriSetup<N>& t, const RowBand& band, SpanFn&& span) {
     // Setup leaves the DDA steps of small triangles to this walk.
     std::int64_t step_q[3], step_r[3];
     for (int k = 0; k < t.edge_count; ++k) {
@@ -209,37 +196,35 @@ inline void for_each_span(const TriSetup<N>& t, const BandSet& bands, SpanFn&& s
         step_q[k] = t.small ? floor_div(e.b, e.d) : e.step_q;
         step_r[k] = t.small ? e.b - step_q[k] * e.d : e.step_r;
     }
-    int row = bands.next_owned_row(t.row_begin);
-    while (row < t.row_end) {
-        const int run_end = std::min(t.row_end, bands.run_end(row));
-        // Start each edge's DDA exactly at this row.
-        std::int64_t q[3], r[3];
+    int row = std::max(t.row_begin, band.begin);
+    const int row_end = std::min(t.row_end, band.end);
+    if (row >= row_end) return;
+    // Start each edge's DDA exactly at this row.
+    std::int64_t q[3], r[3];
+    for (int k = 0; k < t.edge_count; ++k) {
+        const EdgeWalk& e = t.edges[k];
+        const std::int64_t n = e.b * row + e.c;
+        q[k] = floor_div(n, e.d);
+        r[k] = n - q[k] * e.d;
+    }
+    for (; row < row_end; ++row) {
+        std::int64_t lo = t.x_min, hi = t.x_max;
         for (int k = 0; k < t.edge_count; ++k) {
             const EdgeWalk& e = t.edges[k];
-            const std::int64_t n = e.b * row + e.c;
-            q[k] = floor_div(n, e.d);
-            r[k] = n - q[k] * e.d;
-        }
-        for (; row < run_end; ++row) {
-            std::int64_t lo = t.x_min, hi = t.x_max;
-            for (int k = 0; k < t.edge_count; ++k) {
-                const EdgeWalk& e = t.edges[k];
-                if (e.left) lo = std::max(lo, -q[k]);
-                else hi = std::min(hi, q[k]);
-                q[k] += step_q[k];
-                r[k] += step_r[k];
-                if (r[k] >= e.d) {
-                    r[k] -= e.d;
-                    ++q[k];
-                }
+            if (e.left) lo = std::max(lo, -q[k]);
+            else hi = std::min(hi, q[k]);
+            q[k] += step_q[k];
+            r[k] += step_r[k];
+            if (r[k] >= e.d) {
+                r[k] -= e.d;
+                ++q[k];
             }
-            if (lo <= hi) span(row, static_cast<int>(lo), static_cast<int>(hi));
         }
-        row = bands.next_owned_row(row);
+        if (lo <= hi) span(row, static_cast<int>(lo), static_cast<int>(hi));
     }
 }
 
-/// Rasterizes the rows of `t` that `bands` owns, one pixel at a time: the
+/// Rasterizes the rows of `t` in `band`, one pixel at a time: the
 /// reference for the lane rasterizers (raster_lanes.hpp), and what
 /// explanations probe. Shader provides
 ///   static constexpr int varyings;
@@ -249,10 +234,10 @@ inline void for_each_span(const TriSetup<N>& t, const BandSet& bands, SpanFn&& s
 /// DepthTest false means GL_DEPTH_TEST disabled: no test, no depth write.
 template <class Shader, bool DepthTest>
 void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, const RasterTarget& target,
-                     const BandSet& bands, RasterCounters& counters) {
+                     const RowBand& band, RasterCounters& counters) {
     constexpr int N = Shader::varyings;
     std::uint32_t deferred_index = no_deferred;
-    for_each_span(t, bands, [&](int row, int x_lo, int x_hi) {
+    for_each_span(t, band, [&](int row, int x_lo, int x_hi) {
         counters.fragments += static_cast<std::uint64_t>(x_hi - x_lo + 1);
         const RowStart<N> rs = start_row(t, target, row);
         // The span loop works on locals only: colour stores are byte

@@ -29,6 +29,17 @@ inline simd::I<W> depth_passes_lanes(DepthFunc f, simd::F<W> z, simd::F<W> store
     return ~all;
 }
 
+/// depth_passes_lanes for a depth function known at compile time.
+template <DepthFunc Func, int W>
+inline simd::I<W> depth_passes_lanes(simd::F<W> z, simd::F<W> stored) {
+    if constexpr (Func == DepthFunc::never || Func == DepthFunc::always) {
+        const simd::I<W> all = simd::splat<W>(0.0f) == 0.0f;
+        return Func == DepthFunc::always ? all : ~all;
+    } else {
+        return depth_passes_lanes<W>(Func, z, stored);
+    }
+}
+
 /// W consecutive 4-byte values (floats, ids, RGBA8) of a row at `p`; `fits` says all W lie in the
 /// row, otherwise only lanes set in `mask` are read (the rest are 0) and
 /// written, so nothing outside the framebuffer row is touched.
@@ -74,8 +85,10 @@ public:
 
     /// Pixels gx + k of the row for the lanes set in `pass` (covered).
     void group(const RowStart<N>& rs, int gx, I pass) {
+        constexpr unsigned all_lanes = (1u << W) - 1;
         const I x = simd::lane_index<W>() + gx;
-        fragments += static_cast<std::uint64_t>(simd::count<W>(pass));
+        unsigned lanes = simd::sign_bits<W>(pass);
+        fragments += static_cast<std::uint64_t>(std::popcount(lanes));
         const bool fits = gx + W <= target_.width;
         const F xr = simd::to_float<W>(x) - x0_;
         if constexpr (DepthTest) {
@@ -83,18 +96,24 @@ public:
             z = simd::select<W>(z > 0.0f, simd::select<W>(z < 1.0f, z, simd::splat<W>(1.0f)), simd::splat<W>(0.0f));
             const F stored = load_lanes<F>(rs.depth + gx, fits, pass);
             pass &= depth_passes_lanes<W>(depth_func_, z, stored);
-            if (!simd::any<W>(pass)) return;
+            lanes = simd::sign_bits<W>(pass);
+            if (lanes == 0) return;
             if (depth_write_) store_lanes<F>(rs.depth + gx, simd::select<W>(pass, z, stored), fits, pass);
         }
-        shaded += static_cast<std::uint64_t>(simd::count<W>(pass));
+        shaded += static_cast<std::uint64_t>(std::popcount(lanes));
+        // Inside a triangle every lane passes: the stores need no blend with
+        // what the buffer held.
+        const bool whole = fits && lanes == all_lanes;
         if constexpr (Shader::deferred) {
             if (deferred_index_ == no_deferred) deferred_index_ = push_deferred(*target_.deferred, shader_, t_);
-            const U old = load_lanes<U>(rs.ids + gx, fits, pass);
-            store_lanes<U>(rs.ids + gx, simd::select<W>(pass, U{} + deferred_index_, old), fits, pass);
+            const U ids = U{} + deferred_index_;
+            if (whole) std::memcpy(static_cast<void*>(rs.ids + gx), &ids, sizeof ids);
+            else store_lanes<U>(rs.ids + gx, simd::select<W>(pass, ids, load_lanes<U>(rs.ids + gx, fits, pass)), fits, pass);
         } else {
             if (rs.ids) {
-                const U old = load_lanes<U>(rs.ids + gx, fits, pass);
-                store_lanes<U>(rs.ids + gx, simd::select<W>(pass, U{} + no_deferred, old), fits, pass);
+                const U none = U{} + no_deferred;
+                if (whole) std::memcpy(static_cast<void*>(rs.ids + gx), &none, sizeof none);
+                else store_lanes<U>(rs.ids + gx, simd::select<W>(pass, none, load_lanes<U>(rs.ids + gx, fits, pass)), fits, pass);
             }
             U rgba;
             if constexpr (N == 0) {
@@ -107,14 +126,85 @@ public:
                 for (int k = 0; k < N; ++k) v[k] = (rs.var[k] + var_dx_[k] * xr) * w;
                 rgba = shader_.template shade_lanes<W>(v);
             }
-            const U old = load_lanes<U>(rs.color + gx, fits, pass);
-            store_lanes<U>(rs.color + gx, simd::select<W>(pass, rgba, old), fits, pass);
+            if (whole) std::memcpy(static_cast<void*>(rs.color + gx), &rgba, sizeof rgba);
+            else store_lanes<U>(rs.color + gx, simd::select<W>(pass, rgba, load_lanes<U>(rs.color + gx, fits, pass)), fits, pass);
+        }
+    }
+
+    /// Deferred shading of the span x_lo .. x_hi of a row: W pixels at a
+    /// time with no branch per group (what a layer of overdraw costs is this
+    /// loop). A group that reaches past the span but not past the row
+    /// rewrites its outside pixels with what they held: rows belong to one
+    /// worker. Groups past the row's end go through group().
+    void deferred_span(const RowStart<N>& rs, int x_lo, int x_hi) {
+        static_assert(Shader::deferred);
+        // The record is made before a fragment is known to pass; finish()
+        // drops it again if none did.
+        if (deferred_index_ == no_deferred) deferred_index_ = push_deferred(*target_.deferred, shader_, t_);
+        const int last = std::min(x_hi, target_.width - W);  // last group start inside the row
+        int gx = x_lo;
+        if (gx <= last) {
+            if constexpr (!DepthTest) {
+                gx = blend_groups<DepthFunc::always>(rs, gx, last, x_hi);
+            } else {
+                switch (depth_func_) {
+                    case DepthFunc::never: gx = blend_groups<DepthFunc::never>(rs, gx, last, x_hi); break;
+                    case DepthFunc::less: gx = blend_groups<DepthFunc::less>(rs, gx, last, x_hi); break;
+                    case DepthFunc::equal: gx = blend_groups<DepthFunc::equal>(rs, gx, last, x_hi); break;
+                    case DepthFunc::lequal: gx = blend_groups<DepthFunc::lequal>(rs, gx, last, x_hi); break;
+                    case DepthFunc::greater: gx = blend_groups<DepthFunc::greater>(rs, gx, last, x_hi); break;
+                    case DepthFunc::notequal: gx = blend_groups<DepthFunc::notequal>(rs, gx, last, x_hi); break;
+                    case DepthFunc::gequal: gx = blend_groups<DepthFunc::gequal>(rs, gx, last, x_hi); break;
+                    case DepthFunc::always: gx = blend_groups<DepthFunc::always>(rs, gx, last, x_hi); break;
+                }
+            }
+            fragments += static_cast<std::uint64_t>(std::min(gx, x_hi + 1) - x_lo);
+        }
+        const I lane = simd::lane_index<W>();
+        for (; gx <= x_hi; gx += W) group(rs, gx, lane <= x_hi - gx);
+    }
+
+    /// Adds the triangle's counts and drops a deferred record no fragment uses.
+    void finish(RasterCounters& counters) {
+        for (int k = 0; k < W; ++k) shaded += static_cast<std::uint64_t>(-static_cast<std::int64_t>(passed_[k]));
+        counters.fragments += fragments;
+        counters.shaded += shaded;
+        if constexpr (Shader::deferred) {
+            if (deferred_index_ != no_deferred && shaded == 0) target_.deferred->pop_back();
         }
     }
 
     std::uint64_t fragments = 0, shaded = 0;
 
 private:
+    template <DepthFunc Func>
+    int blend_groups(const RowStart<N>& rs, int gx, int last, int x_hi) {
+        const U id = U{} + deferred_index_;
+        const I lane = simd::lane_index<W>();
+        for (; gx <= last; gx += W) {
+            I pass = lane <= x_hi - gx;
+            if constexpr (DepthTest) {
+                const F xr = simd::to_float<W>(lane + gx) - x0_;
+                F z = rs.z + z_dx_ * xr;
+                z = simd::select<W>(z > 0.0f, simd::select<W>(z < 1.0f, z, simd::splat<W>(1.0f)),
+                                    simd::splat<W>(0.0f));
+                F stored;
+                std::memcpy(&stored, rs.depth + gx, sizeof stored);
+                pass &= depth_passes_lanes<Func, W>(z, stored);
+                if (depth_write_) {
+                    const F written = simd::select<W>(pass, z, stored);
+                    std::memcpy(rs.depth + gx, &written, sizeof written);
+                }
+            }
+            U ids;
+            std::memcpy(&ids, rs.ids + gx, sizeof ids);
+            ids = simd::select<W>(pass, id, ids);
+            std::memcpy(rs.ids + gx, &ids, sizeof ids);
+            passed_ += pass;
+        }
+        return gx;
+    }
+
     const TriSetup<N>& t_;
     const Shader& shader_;
     const RasterTarget& target_;
@@ -126,23 +216,27 @@ private:
     float z_dx_, x0_, oow_dx_;
     float var_dx_[N > 0 ? N : 1];
     std::uint32_t deferred_index_ = no_deferred;
+    I passed_{};  // -1 per fragment blend_groups passed
 };
 
-/// Rasterizes the rows of `t` that `bands` owns: the exact spans of
+/// Rasterizes the rows of `t` in `band`: the exact spans of
 /// raster_triangle's edge walk, shaded W pixels at a time. Wider triangles
 /// take this path: a span has no uncovered pixels to test, while the
 /// bounding box of a triangle is at least half empty.
 template <class Shader, bool DepthTest, int W>
 void raster_span_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, const RasterTarget& target,
-                          const BandSet& bands, RasterCounters& counters) {
+                          const RowBand& band, RasterCounters& counters) {
     LaneShading<Shader, DepthTest, W> lanes(t, shader, target);
     const simd::I<W> lane = simd::lane_index<W>();
-    for_each_span(t, bands, [&](int row, int x_lo, int x_hi) {
-        const RowStart<Shader::varyings> rs = start_row(t, target, row);
-        for (int gx = x_lo; gx <= x_hi; gx += W) lanes.group(rs, gx, lane <= x_hi - gx);
+    for_each_span(t, band, [&](int row, int x_lo, int x_hi) {
+        const RowStart<Shader::varyings> rs = start_row<Shader::varyings, !Shader::deferred>(t, target, row);
+        if constexpr (Shader::deferred) {
+            lanes.deferred_span(rs, x_lo, x_hi);
+        } else {
+            for (int gx = x_lo; gx <= x_hi; gx += W) lanes.group(rs, gx, lane <= x_hi - gx);
+        }
     });
-    counters.fragments += lanes.fragments;
-    counters.shaded += lanes.shaded;
+    lanes.finish(counters);
 }
 
 }  // namespace glim::render

@@ -12,10 +12,10 @@
 
 namespace glim::render {
 
-/// Rasterizes the rows of a small triangle (t.small) that `bands` owns.
+/// Rasterizes the rows of a small triangle (t.small) in `band`.
 template <class Shader, bool DepthTest, int W>
 void raster_small_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, const RasterTarget& target,
-                           const BandSet& bands, RasterCounters& counters) {
+                           const RowBand& band, RasterCounters& counters) {
     constexpr int N = Shader::varyings;
     using I = simd::I<W>;
 
@@ -35,33 +35,30 @@ void raster_small_triangle(const TriSetup<Shader::varyings>& t, const Shader& sh
                                         static_cast<std::int32_t>(a[2] * W)};
 
     LaneShading<Shader, DepthTest, W> lanes(t, shader, target);
-    for (int row = bands.next_owned_row(t.row_begin); row < t.row_end; row = bands.next_owned_row(row)) {
-        const int run_end = std::min(t.row_end, bands.run_end(row));
-        for (; row < run_end; ++row) {
-            // |E| < 2^28 over the box and the lanes beyond it (setup's bound).
-            std::int32_t e_row[3];
-            for (int k = 0; k < 3; ++k)
-                e_row[k] = static_cast<std::int32_t>(a[k] * t.col_lo + b[k] * row + c[k]);
+    const int row_end = std::min(t.row_end, band.end);
+    for (int row = std::max(t.row_begin, band.begin); row < row_end; ++row) {
+        // |E| < 2^28 over the box and the lanes beyond it (setup's bound).
+        std::int32_t e_row[3];
+        for (int k = 0; k < 3; ++k)
+            e_row[k] = static_cast<std::int32_t>(a[k] * t.col_lo + b[k] * row + c[k]);
 
-            const RowStart<N> rs = start_row(t, target, row);
-            // The next row's buffers are a framebuffer row away (another
-            // page): ask for them while this row is shaded.
-            if (row + 1 < run_end) {
-                __builtin_prefetch(rs.depth + target.width + t.col_lo, 1);
-                __builtin_prefetch(rs.color + target.width + t.col_lo, 1);
-            }
+        const RowStart<N> rs = start_row<N, !Shader::deferred>(t, target, row);
+        // The next row's buffers are a framebuffer row away (another
+        // page): ask for them while this row is shaded.
+        if (row + 1 < row_end) {
+            __builtin_prefetch(rs.depth + target.width + t.col_lo, 1);
+            __builtin_prefetch(rs.color + target.width + t.col_lo, 1);
+        }
 
-            for (int gx = t.col_lo; gx <= t.col_hi; gx += W) {
-                const I x = lane + gx;
-                const I e = (lane_step[0] + e_row[0]) | (lane_step[1] + e_row[1]) | (lane_step[2] + e_row[2]);
-                for (int k = 0; k < 3; ++k) e_row[k] += group_step[k];
-                const I pass = (e >= 0) & (x <= t.col_hi);
-                if (simd::any<W>(pass)) lanes.group(rs, gx, pass);
-            }
+        for (int gx = t.col_lo; gx <= t.col_hi; gx += W) {
+            const I x = lane + gx;
+            const I e = (lane_step[0] + e_row[0]) | (lane_step[1] + e_row[1]) | (lane_step[2] + e_row[2]);
+            for (int k = 0; k < 3; ++k) e_row[k] += group_step[k];
+            const I pass = (e >= 0) & (x <= t.col_hi);
+            if (simd::any<W>(pass)) lanes.group(rs, gx, pass);
         }
     }
-    counters.fragments += lanes.fragments;
-    counters.shaded += lanes.shaded;
+    lanes.finish(counters);
 }
 
 }  // namespace glim::render

@@ -87,19 +87,18 @@ bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions&
 
 namespace {
 
-/// glClear on the rows `bands` owns (the whole framebuffer: glClear ignores
-/// the viewport). Each worker clears the rows it rasterizes.
-void clear_rows(Framebuffer& fb, const ClearOp& op, const BandSet& bands) {
+/// glClear on the rows of bands w, w + workers, ... (the whole framebuffer:
+/// glClear ignores the viewport). Each worker clears the rows it rasterizes.
+void clear_rows(Framebuffer& fb, const ClearOp& op, int w, int workers) {
     const RGBA8 c{unorm8_from_float(op.clear_color.r), unorm8_from_float(op.clear_color.g),
                   unorm8_from_float(op.clear_color.b), unorm8_from_float(op.clear_color.a)};
     const float d = op.clear_depth > 0.0f ? std::min(op.clear_depth, 1.0f) : 0.0f;
-    for (int row = bands.next_owned_row(0); row < fb.height; row = bands.next_owned_row(row)) {
-        const int end = std::min(fb.height, bands.run_end(row));
-        const std::size_t first = static_cast<std::size_t>(row) * fb.width;
-        const std::size_t last = static_cast<std::size_t>(end) * fb.width;
+    for (int band = w; (band << band_shift) < fb.height; band += workers) {
+        const RowBand rows = RowBand::of(band);
+        const std::size_t first = static_cast<std::size_t>(rows.begin) * fb.width;
+        const std::size_t last = static_cast<std::size_t>(std::min(fb.height, rows.end)) * fb.width;
         if (op.color) std::fill(fb.color.begin() + first, fb.color.begin() + last, c);
         if (op.depth) std::fill(fb.depth.begin() + first, fb.depth.begin() + last, d);
-        row = end;
     }
 }
 
@@ -169,7 +168,7 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
     ThreadPool pool(options.threads);
     const int workers = pool.size();
     // Worker w owns bands w, w + workers, ... (clear, draw and resolve alike).
-    const int band_count = (fb.height + (1 << BandSet::band_shift) - 1) >> BandSet::band_shift;
+    const int band_count = (fb.height + (1 << band_shift) - 1) >> band_shift;
     local.threads = workers;
 
     std::unique_ptr<FrameArrays> scratch = scratch_cache().take();
@@ -216,7 +215,9 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
         if (!uses_deferred) return;
         pool.run([&](int w) {
             DrawContext& ctx = contexts[static_cast<std::size_t>(w)];
-            ctx.counters.deferred_shaded += resolve_deferred(ctx.target, BandSet{w, workers}, fb.height);
+            for (int band = w; band < band_count; band += workers)
+                ctx.counters.deferred_shaded += resolve_deferred(ctx.target, RowBand::of(band), fb.height);
+            ctx.target.deferred->clear();
         });
     };
 
@@ -285,7 +286,7 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
             DrawContext& ctx = contexts[static_cast<std::size_t>(w)];
             std::vector<std::size_t> next(static_cast<std::size_t>(workers));
             for (int band = w; band < band_count; band += workers) {
-                ctx.bands = BandSet{band, band_count};
+                ctx.band = RowBand::of(band);
                 std::fill(next.begin(), next.end(), 0);
                 auto bin_of = [&](int src) -> const std::vector<BinnedTriangle>& {
                     return arrays.bins[static_cast<std::size_t>(src) * band_count + band].triangles;
@@ -325,7 +326,7 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
             } else {
                 resolve();
             }
-            pool.run([&](int w) { clear_rows(fb, op, BandSet{w, workers}); });
+            pool.run([&](int w) { clear_rows(fb, op, w, workers); });
             ++local.clears;
             continue;
         }

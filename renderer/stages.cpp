@@ -132,9 +132,9 @@ void setup_and_raster(const SetupVertex<Shader::varyings>& a, const SetupVertex<
     TriSetup<Shader::varyings> t;
     if (!setup_triangle(a, b, c, area, plan.scissor, t)) return;
     if (t.small && t.col_hi - t.col_lo < 2 * W)
-        raster_small_triangle<Shader, DepthTest, W>(t, shader, ctx.target, ctx.bands, ctx.counters);
+        raster_small_triangle<Shader, DepthTest, W>(t, shader, ctx.target, ctx.band, ctx.counters);
     else
-        raster_span_triangle<Shader, DepthTest, W>(t, shader, ctx.target, ctx.bands, ctx.counters);
+        raster_span_triangle<Shader, DepthTest, W>(t, shader, ctx.target, ctx.band, ctx.counters);
 }
 
 /// Homogeneous orientation: det[x y w] of the clip positions has the sign of
@@ -244,7 +244,7 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx, const BinnedTriangle* b
             if (area == 0 || (area > 0) != ccw) continue;
             int lo, hi;
             snapped_row_range(sv[0].Y, sv[k].Y, sv[k + 1].Y, lo, hi);
-            if (!ctx.bands.touches(std::max(lo, sc.y0), std::min(hi, sc.y1))) continue;
+            if (!ctx.band.touches(std::max(lo, sc.y0), std::min(hi, sc.y1))) continue;
             setup_and_raster<Shader, DepthTest, W>(sv[0], sv[k], sv[k + 1], area, plan, shader, ctx);
         }
     }
@@ -387,8 +387,8 @@ void bin_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, i
             if (provoking != nullptr && provoking[t] < vcount)
                 arrays.needed[provoking[t]].store(1, std::memory_order_relaxed);
         }
-        const int last_band = std::min(hi >> BandSet::band_shift, band_count - 1);
-        for (int band = std::max(lo, 0) >> BandSet::band_shift; band <= last_band; ++band)
+        const int last_band = std::min(hi >> band_shift, band_count - 1);
+        for (int band = std::max(lo, 0) >> band_shift; band <= last_band; ++band)
             bins[band].triangles.push_back(bt);
     }
 }

@@ -7,6 +7,7 @@
 
 #include <cstring>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 #include "renderer/raster_small.hpp"
@@ -42,15 +43,28 @@ struct BitsShader {
     }
 };
 
+/// Deferred shading: the rasterizers only record the triangle per pixel.
+struct DeferredBitsShader : BitsShader {
+    static constexpr bool deferred = true;
+    void defer(const TriSetup<2>& t, DeferredTriangle& d) const {
+        d.x0 = t.x0;
+        d.y0 = t.y0;
+        d.oow = t.oow;
+        d.var[0] = t.var[0];
+        d.var[1] = t.var[1];
+    }
+};
+
 struct Buffers {
     std::vector<RGBA8> color;
     std::vector<float> depth;
     std::vector<std::uint32_t> ids;
+    std::vector<float> records;  // x0 and y0 of each deferred record
     std::uint64_t fragments = 0, shaded = 0;
     bool operator==(const Buffers& o) const {
         return std::memcmp(color.data(), o.color.data(), color.size() * sizeof(RGBA8)) == 0 &&
                std::memcmp(depth.data(), o.depth.data(), depth.size() * sizeof(float)) == 0 && ids == o.ids &&
-               fragments == o.fragments && shaded == o.shaded;
+               records == o.records && fragments == o.fragments && shaded == o.shaded;
     }
 };
 
@@ -58,8 +72,8 @@ enum class Path { scalar, small_lanes, span_lanes };
 
 constexpr int width = 83, height = 70;  // rows end mid-group for 4 and 8 lanes
 
-template <int W>
-Buffers draw(Path path, const std::vector<TriSetup<2>>& tris, DepthFunc func, bool write, const BandSet& bands,
+template <class Shader, int W>
+Buffers draw(Path path, const std::vector<TriSetup<2>>& tris, DepthFunc func, bool write, const RowBand& band,
              const std::vector<float>& initial_depth) {
     Buffers b;
     b.color.assign(static_cast<std::size_t>(width) * height, RGBA8{1, 2, 3, 4});
@@ -72,16 +86,43 @@ Buffers draw(Path path, const std::vector<TriSetup<2>>& tris, DepthFunc func, bo
     target.depth_func = func;
     target.depth_write = write;
     target.deferred_ids = b.ids.data();  // a colour store clears the pixel's id
+    std::vector<DeferredTriangle> deferred;
+    target.deferred = &deferred;
     RasterCounters counters;
-    const BitsShader shader;
-    for (const TriSetup<2>& t : tris) {
-        if (path == Path::scalar) raster_triangle<BitsShader, true>(t, shader, target, bands, counters);
-        else if (path == Path::span_lanes) raster_span_triangle<BitsShader, true, W>(t, shader, target, bands, counters);
-        else if (t.small) raster_small_triangle<BitsShader, true, W>(t, shader, target, bands, counters);
+    const Shader shader;
+    auto raster = [&](auto depth_test) {
+        constexpr bool test = decltype(depth_test)::value;
+        for (const TriSetup<2>& t : tris) {
+            if (path == Path::scalar) raster_triangle<Shader, test>(t, shader, target, band, counters);
+            else if (path == Path::span_lanes) raster_span_triangle<Shader, test, W>(t, shader, target, band, counters);
+            else if (t.small) raster_small_triangle<Shader, test, W>(t, shader, target, band, counters);
+        }
+    };
+    // Depth function `never` stands for GL_DEPTH_TEST disabled as well.
+    if (func == DepthFunc::never && !write) raster(std::false_type{});
+    else raster(std::true_type{});
+    for (const DeferredTriangle& d : deferred) {
+        b.records.push_back(d.x0);
+        b.records.push_back(d.y0);
     }
     b.fragments = counters.fragments;
     b.shaded = counters.shaded;
     return b;
+}
+
+template <class Shader>
+void compare_paths(const std::vector<TriSetup<2>>& tris, DepthFunc func, bool write, const RowBand& band,
+                   const std::vector<float>& initial_depth) {
+    const Buffers ref = draw<Shader, 1>(Path::scalar, tris, func, write, band, initial_depth);
+    CHECK(draw<Shader, 4>(Path::span_lanes, tris, func, write, band, initial_depth) == ref);
+    CHECK(draw<Shader, 8>(Path::span_lanes, tris, func, write, band, initial_depth) == ref);
+    // The bounding-box lanes take small triangles only: compare on those.
+    std::vector<TriSetup<2>> only_small;
+    for (const TriSetup<2>& t : tris)
+        if (t.small) only_small.push_back(t);
+    const Buffers small_ref = draw<Shader, 1>(Path::scalar, only_small, func, write, band, initial_depth);
+    CHECK(draw<Shader, 4>(Path::small_lanes, only_small, func, write, band, initial_depth) == small_ref);
+    CHECK(draw<Shader, 8>(Path::small_lanes, only_small, func, write, band, initial_depth) == small_ref);
 }
 
 }  // namespace
@@ -122,19 +163,11 @@ TEST_CASE("scalar, bounding-box and span rasterizers agree bit for bit", "[rende
         }
         const auto func = static_cast<DepthFunc>(round % 8);
         const bool write = round % 3 != 0;
-        // The whole image, one band, and one worker's bands of three.
-        const BandSet band_sets[] = {BandSet{}, BandSet{1, 3}, BandSet{2, 3}};
-        for (const BandSet& bands : band_sets) {
-            const Buffers ref = draw<1>(Path::scalar, tris, func, write, bands, initial_depth);
-            CHECK(draw<4>(Path::span_lanes, tris, func, write, bands, initial_depth) == ref);
-            CHECK(draw<8>(Path::span_lanes, tris, func, write, bands, initial_depth) == ref);
-            // The bounding-box lanes take small triangles only: compare on those.
-            std::vector<TriSetup<2>> only_small;
-            for (const TriSetup<2>& t : tris)
-                if (t.small) only_small.push_back(t);
-            const Buffers small_ref = draw<1>(Path::scalar, only_small, func, write, bands, initial_depth);
-            CHECK(draw<4>(Path::small_lanes, only_small, func, write, bands, initial_depth) == small_ref);
-            CHECK(draw<8>(Path::small_lanes, only_small, func, write, bands, initial_depth) == small_ref);
+        // Every row, and bands that start and end inside triangles.
+        const RowBand bands[] = {RowBand{}, RowBand::of(0), RowBand::of(1), RowBand{17, 50}};
+        for (const RowBand& band : bands) {
+            compare_paths<BitsShader>(tris, func, write, band, initial_depth);
+            compare_paths<DeferredBitsShader>(tris, func, write, band, initial_depth);
         }
     }
     // Both kinds were exercised.
