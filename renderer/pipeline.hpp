@@ -74,7 +74,7 @@ struct FrameArrays {
     HugeVector<glm::vec4> lit[2];  // Gouraud/flat colours of the front and back face
     HugeVector<std::uint32_t> deferred_ids;                // per pixel, for deferred Phong
     bool deferred_ids_clean = false;  // every entry is no_deferred (true after a complete frame)
-    std::vector<std::vector<DeferredTriangle>> deferred;    // per worker
+    std::vector<DeferredArena> deferred;    // per worker
     std::vector<Bin> bins;  // [source worker * band count + band]
 };
 

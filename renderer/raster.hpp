@@ -5,9 +5,13 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
-#include <vector>
+#include <memory>
+#include <new>
+#include <stdexcept>
+#include <type_traits>
 
 #include "renderer/framebuffer.hpp"
 #include "renderer/scene.hpp"
@@ -40,7 +44,6 @@ struct RowBand {
 /// resolve time, for the fragment that is still visible. The triangle keeps
 /// the planes needed to re-interpolate its varyings at any pixel, with the
 /// same arithmetic as immediate shading.
-inline constexpr int max_deferred_varyings = 10;
 inline constexpr std::uint32_t no_deferred = 0xffffffffu;
 
 /// Resolve walks each row in spans of deferred_group pixels (the widest
@@ -49,36 +52,85 @@ inline constexpr std::uint32_t no_deferred = 0xffffffffu;
 /// partial span at a row's end is copied and padded with no_deferred, since
 /// the next row may belong to another worker).
 inline constexpr int deferred_group = 16;
-struct DeferredTriangle;
-/// Shades the span's pixels x + k (bit k of `lanes`, ids[k] their triangles)
-/// whose triangles light like the first one's: the same shade function,
-/// lighting context and face. Writes color[k] for them and returns the lanes
-/// left for another call.
-using DeferredShadeFn = unsigned (*)(const DeferredTriangle* tris, const std::uint32_t* ids, unsigned lanes, int x,
+/// Shades the span's pixels x + k (bit k of `lanes`, ids[k] their records in
+/// `records`) whose triangles light like the first one's: the same shade
+/// function, lighting context and face. Writes color[k] for them and returns
+/// the lanes left for another call.
+using DeferredShadeFn = unsigned (*)(const std::byte* records, const std::uint32_t* ids, unsigned lanes, int x,
                                      int y, RGBA8* color);
 
-struct DeferredTriangle {
-    struct Unset {};
-    DeferredTriangle() = default;
-    explicit DeferredTriangle(Unset) {}  // the planes stay unset: push_deferred fills them
-
-    float x0 = 0, y0 = 0;
+/// What every deferred record starts with; the shader's planes follow.
+struct DeferredHeader {
+    DeferredShadeFn shade;
+    const void* shader_data;  // the batch's lighting context
+    float x0, y0;             // plane reference
+    int face;
     Plane oow;
-    Plane var[max_deferred_varyings];  // the shader's varyings; the rest unset
-    const void* shader_data = nullptr;  // the batch's lighting context
-    int face = 0;
-    DeferredShadeFn shade = nullptr;
 };
+/// A triangle's record with its N varying planes. Sized by the shader (a
+/// Phong triangle without colour material takes 112 bytes, not the 160 of
+/// the widest), since most triangles of a frame write one and resolve reads
+/// it back: a tenth of the frame's memory traffic.
+template <int N>
+struct DeferredRecord {
+    DeferredHeader header;
+    Plane var[N > 0 ? N : 1];
+};
+
+/// One worker's deferred records, back to back. A record's id is its offset
+/// in 8-byte units, so records of different sizes share the arena and the
+/// id plane.
+class DeferredArena {
+public:
+    static constexpr std::size_t unit = 8;
+
+    bool empty() const { return size_ == 0; }
+    std::size_t bytes() const { return size_; }
+    void clear() { size_ = 0; }
+    const std::byte* data() const { return data_.get(); }
+    /// Drops the records from id on (the last ones pushed).
+    void truncate(std::uint32_t id) { size_ = static_cast<std::size_t>(id) * unit; }
+
+    /// A new record, left unset for the caller to fill; `id` receives its id.
+    template <class Record>
+    Record& push(std::uint32_t& id) {
+        static_assert(sizeof(Record) % unit == 0 && alignof(Record) <= unit && std::is_trivially_copyable_v<Record>);
+        if (size_ + sizeof(Record) > capacity_) grow(sizeof(Record));
+        id = static_cast<std::uint32_t>(size_ / unit);
+        Record* r = ::new (static_cast<void*>(data_.get() + size_)) Record;
+        size_ += sizeof(Record);
+        return *r;
+    }
+
+private:
+    void grow(std::size_t more) {
+        const std::size_t capacity = std::max<std::size_t>({capacity_ * 2, size_ + more, 1 << 16});
+        // Ids are 32-bit offsets in units (no_deferred excluded): at most 32 GB.
+        if (capacity / unit >= no_deferred) throw std::length_error("glim: too many deferred triangles in a frame");
+        std::unique_ptr<std::byte[]> bigger(new std::byte[capacity]);
+        if (size_ > 0) std::memcpy(bigger.get(), data_.get(), size_);
+        data_ = std::move(bigger);
+        capacity_ = capacity;
+    }
+
+    std::unique_ptr<std::byte[]> data_;
+    std::size_t size_ = 0, capacity_ = 0;
+};
+
+/// The record with id `id` in an arena's data.
+template <class Record>
+inline const Record& deferred_record(const std::byte* records, std::uint32_t id) {
+    return *std::launder(reinterpret_cast<const Record*>(records + static_cast<std::size_t>(id) * DeferredArena::unit));
+}
 
 /// Appends the deferred record of triangle `t` (Shader::defer fills it in
 /// place: most triangles of a frame get one, and building a zeroed temporary
 /// first, then copying it, was a tenth of Phong's rasterization time).
 template <class Shader, class Setup>
-inline std::uint32_t push_deferred(std::vector<DeferredTriangle>& list, const Shader& shader, const Setup& t) {
-    const auto index = static_cast<std::uint32_t>(list.size());
-    list.emplace_back(DeferredTriangle::Unset{});
-    shader.defer(t, list.back());
-    return index;
+inline std::uint32_t push_deferred(DeferredArena& arena, const Shader& shader, const Setup& t) {
+    std::uint32_t id;
+    shader.defer(t, arena.push<DeferredRecord<Shader::varyings>>(id));
+    return id;
 }
 
 /// Depth state of a batch and the framebuffer planes.
@@ -91,7 +143,7 @@ struct RasterTarget {
     // Per-pixel index into `deferred` (no_deferred when the colour buffer
     // holds the final colour); null when the frame draws no Phong batch.
     std::uint32_t* deferred_ids = nullptr;
-    std::vector<DeferredTriangle>* deferred = nullptr;  // this worker's triangles
+    DeferredArena* deferred = nullptr;  // this worker's records
 };
 
 /// Shades the deferred pixels of the band's rows and forgets them (the
@@ -101,7 +153,7 @@ struct RasterTarget {
 inline std::uint64_t resolve_deferred(const RasterTarget& target, const RowBand& band, int height) {
     if (target.deferred_ids == nullptr || target.deferred->empty()) return 0;
     std::uint64_t shaded = 0;
-    const DeferredTriangle* tris = target.deferred->data();
+    const std::byte* records = target.deferred->data();
     const int width = target.width;
     for (int row = band.begin, end = std::min(height, band.end); row < end; ++row) {
         const std::size_t offset = static_cast<std::size_t>(row) * width;
@@ -125,8 +177,8 @@ inline std::uint64_t resolve_deferred(const RasterTarget& target, const RowBand&
             if (lanes == 0) continue;
             shaded += static_cast<std::uint64_t>(std::popcount(lanes));
             while (lanes != 0) {
-                const DeferredTriangle& lead = tris[span[std::countr_zero(lanes)]];
-                lanes = lead.shade(tris, span, lanes, x, row, color + x);
+                const auto& lead = deferred_record<DeferredHeader>(records, span[std::countr_zero(lanes)]);
+                lanes = lead.shade(records, span, lanes, x, row, color + x);
             }
             std::fill(ids + x, ids + x + n, no_deferred);
         }
@@ -213,12 +265,15 @@ inline void for_each_span(const TriSetup<N>& t, const RowBand& band, SpanFn&& sp
             const EdgeWalk& e = t.edges[k];
             if (e.left) lo = std::max(lo, -q[k]);
             else hi = std::min(hi, q[k]);
+            // Step to the next row: q += step_q, r += step_r, and carry
+            // once if r reached d. The carry comes without a branch (the
+            // pattern of an edge's carries is irregular): over is -1 when
+            // r >= d (r < 2d, so d - 1 - r is negative), else 0.
             q[k] += step_q[k];
             r[k] += step_r[k];
-            if (r[k] >= e.d) {
-                r[k] -= e.d;
-                ++q[k];
-            }
+            const std::int64_t over = (e.d - 1 - r[k]) >> 63;
+            q[k] -= over;
+            r[k] -= over & e.d;
         }
         if (lo <= hi) span(row, static_cast<int>(lo), static_cast<int>(hi));
     }
@@ -230,7 +285,7 @@ inline void for_each_span(const TriSetup<N>& t, const RowBand& band, SpanFn&& sp
 ///   static constexpr int varyings;
 ///   static constexpr bool deferred;
 ///   RGBA8 shade(const float* varyings) const;   // perspective-corrected values
-///   void defer(const TriSetup&, DeferredTriangle&) const;  // when deferred
+///   void defer(const TriSetup&, DeferredRecord<varyings>&) const;  // when deferred
 /// DepthTest false means GL_DEPTH_TEST disabled: no test, no depth write.
 template <class Shader, bool DepthTest>
 void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, const RasterTarget& target,

@@ -170,7 +170,7 @@ public:
         counters.fragments += fragments;
         counters.shaded += shaded;
         if constexpr (Shader::deferred) {
-            if (deferred_index_ != no_deferred && shaded == 0) target_.deferred->pop_back();
+            if (deferred_index_ != no_deferred && shaded == 0) target_.deferred->truncate(deferred_index_);
         }
     }
 

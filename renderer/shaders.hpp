@@ -102,7 +102,6 @@ template <unsigned F, bool HasColor, int W = 4>
 struct PhongShader {
     static constexpr int varyings = HasColor ? 10 : 6;
     static constexpr bool deferred = true;
-    static_assert(varyings <= max_deferred_varyings);
     const LightingContext* lc;
     const glm::vec4* position;
     const glm::vec3* normal;
@@ -158,28 +157,29 @@ struct PhongShader {
         return out;
     }
 
-    void defer(const TriSetup<varyings>& t, DeferredTriangle& d) const {
-        d.x0 = t.x0;
-        d.y0 = t.y0;
-        d.oow = t.oow;
+    using Record = DeferredRecord<varyings>;
+    void defer(const TriSetup<varyings>& t, Record& d) const {
+        d.header.x0 = t.x0;
+        d.header.y0 = t.y0;
+        d.header.oow = t.oow;
         for (int k = 0; k < varyings; ++k) d.var[k] = t.var[k];
-        d.shader_data = lc;
-        d.face = face;
-        if constexpr (W == 8) d.shade = resolve_avx512_ok ? &resolve_avx512 : &resolve_avx2;
-        else d.shade = &resolve;
+        d.header.shader_data = lc;
+        d.header.face = face;
+        if constexpr (W == 8) d.header.shade = resolve_avx512_ok ? &resolve_avx512 : &resolve_avx2;
+        else d.header.shade = &resolve;
     }
     /// Interpolates and lights the span's lanes (see DeferredShadeFn), N at a
     /// time. Interpolation runs once per distinct triangle of the N lanes,
     /// with its planes broadcast, and keeps the lanes of that triangle: per
     /// lane the arithmetic of raster_triangle's perspective-correct varyings.
     template <int N>
-    static unsigned resolve_lanes(const DeferredTriangle* tris, const std::uint32_t* ids, unsigned lanes, int x,
+    static unsigned resolve_lanes(const std::byte* records, const std::uint32_t* ids, unsigned lanes, int x,
                                   int y, RGBA8* color) {
         using L = simd::F<N>;  // N lanes of lighting (not the rasterizer's W)
         using M = simd::I<N>;
         using Packed = simd::U<N>;
         static_assert(deferred_group % N == 0);
-        const DeferredTriangle& lead = tris[ids[std::countr_zero(lanes)]];
+        const DeferredHeader& lead = deferred_record<Record>(records, ids[std::countr_zero(lanes)]).header;
         const LightingContext& lc = *static_cast<const LightingContext*>(lead.shader_data);
         const int face = lead.face;
         const float yf = static_cast<float>(y);
@@ -199,15 +199,18 @@ struct PhongShader {
                 const M mine = id == t;
                 const unsigned bits = simd::sign_bits<N>(mine) & pending;
                 pending &= ~bits;
-                const DeferredTriangle& d = tris[t];
-                if (d.shade != lead.shade || d.shader_data != lead.shader_data || d.face != lead.face) {
+                // A record of another shader only shares the header: read
+                // the planes once the header says it is one of ours.
+                const DeferredHeader& h = deferred_record<DeferredHeader>(records, t);
+                if (h.shade != lead.shade || h.shader_data != lead.shader_data || h.face != lead.face) {
                     others |= bits << first;
                     continue;
                 }
                 shaded |= bits;
-                const float yr = yf - d.y0;
-                const L xr = xf - d.x0;
-                const L w = simd::reciprocal_or_zero<N>((d.oow.base + d.oow.dy * yr) + d.oow.dx * xr);
+                const Record& d = deferred_record<Record>(records, t);
+                const float yr = yf - h.y0;
+                const L xr = xf - h.x0;
+                const L w = simd::reciprocal_or_zero<N>((h.oow.base + h.oow.dy * yr) + h.oow.dx * xr);
                 for (int k = 0; k < varyings; ++k)
                     v[k] = simd::select<N>(mine, ((d.var[k].base + d.var[k].dy * yr) + d.var[k].dx * xr) * w, v[k]);
             }
@@ -227,19 +230,19 @@ struct PhongShader {
     }
     // The entry points resolve_deferred calls; flatten inlines the whole
     // lighting equation, so with AVX2 (AVX-512) all of it is compiled for it.
-    [[GLIM_FLATTEN]] static unsigned resolve(const DeferredTriangle* tris, const std::uint32_t* ids, unsigned lanes,
+    [[GLIM_FLATTEN]] static unsigned resolve(const std::byte* records, const std::uint32_t* ids, unsigned lanes,
                                              int x, int y, RGBA8* color) {
-        return resolve_lanes<4>(tris, ids, lanes, x, y, color);
+        return resolve_lanes<4>(records, ids, lanes, x, y, color);
     }
-    [[GLIM_TARGET_AVX2, GLIM_FLATTEN]] static unsigned resolve_avx2(const DeferredTriangle* tris,
+    [[GLIM_TARGET_AVX2, GLIM_FLATTEN]] static unsigned resolve_avx2(const std::byte* records,
                                                                       const std::uint32_t* ids, unsigned lanes, int x,
                                                                       int y, RGBA8* color) {
-        return resolve_lanes<8>(tris, ids, lanes, x, y, color);
+        return resolve_lanes<8>(records, ids, lanes, x, y, color);
     }
-    [[GLIM_TARGET_AVX512, GLIM_FLATTEN]] static unsigned resolve_avx512(const DeferredTriangle* tris,
+    [[GLIM_TARGET_AVX512, GLIM_FLATTEN]] static unsigned resolve_avx512(const std::byte* records,
                                                                           const std::uint32_t* ids, unsigned lanes,
                                                                           int x, int y, RGBA8* color) {
-        return resolve_lanes<16>(tris, ids, lanes, x, y, color);
+        return resolve_lanes<16>(records, ids, lanes, x, y, color);
     }
 };
 

@@ -46,10 +46,10 @@ struct BitsShader {
 /// Deferred shading: the rasterizers only record the triangle per pixel.
 struct DeferredBitsShader : BitsShader {
     static constexpr bool deferred = true;
-    void defer(const TriSetup<2>& t, DeferredTriangle& d) const {
-        d.x0 = t.x0;
-        d.y0 = t.y0;
-        d.oow = t.oow;
+    void defer(const TriSetup<2>& t, DeferredRecord<2>& d) const {
+        d.header.x0 = t.x0;
+        d.header.y0 = t.y0;
+        d.header.oow = t.oow;
         d.var[0] = t.var[0];
         d.var[1] = t.var[1];
     }
@@ -86,7 +86,7 @@ Buffers draw(Path path, const std::vector<TriSetup<2>>& tris, DepthFunc func, bo
     target.depth_func = func;
     target.depth_write = write;
     target.deferred_ids = b.ids.data();  // a colour store clears the pixel's id
-    std::vector<DeferredTriangle> deferred;
+    DeferredArena deferred;
     target.deferred = &deferred;
     RasterCounters counters;
     const Shader shader;
@@ -101,9 +101,12 @@ Buffers draw(Path path, const std::vector<TriSetup<2>>& tris, DepthFunc func, bo
     // Depth function `never` stands for GL_DEPTH_TEST disabled as well.
     if (func == DepthFunc::never && !write) raster(std::false_type{});
     else raster(std::true_type{});
-    for (const DeferredTriangle& d : deferred) {
-        b.records.push_back(d.x0);
-        b.records.push_back(d.y0);
+    // The records in order: every record of the arena is a DeferredRecord<2>.
+    for (std::uint32_t id = 0; id * DeferredArena::unit < deferred.bytes();
+         id += sizeof(DeferredRecord<2>) / DeferredArena::unit) {
+        const DeferredHeader& h = deferred_record<DeferredHeader>(deferred.data(), id);
+        b.records.push_back(h.x0);
+        b.records.push_back(h.y0);
     }
     b.fragments = counters.fragments;
     b.shaded = counters.shaded;
