@@ -342,7 +342,12 @@ inline void clipped_row_range(const BatchPlan& plan, const PostVertex& A, const 
     auto row = [&](const PostVertex& v) { return v.clip.y / v.clip.w * xf.sy + xf.ty - 0.5f; };
     const float ya = row(A), yb = row(B), yc = row(C);
     const float y_min = std::min({ya, yb, yc}) - 1.0f, y_max = std::max({ya, yb, yc}) + 1.0f;
-    // Compared in float first: the rows of a far guard-band vertex exceed int.
+    // Compared in float before any conversion: a far vertex's row exceeds
+    // int (and NaN compares false, keeping the scissor's rows).
+    if (y_min > static_cast<float>(hi) || y_max < static_cast<float>(lo)) {
+        hi = lo - 1;  // no row
+        return;
+    }
     if (y_min > static_cast<float>(lo)) lo = static_cast<int>(std::floor(y_min));
     if (y_max < static_cast<float>(hi)) hi = static_cast<int>(std::ceil(y_max));
 }
