@@ -60,7 +60,7 @@ struct BinnedTriangle {
 
 /// The triangles one worker classified for one band of rows, for every
 /// batch of the run in order (ascending `plan`).
-struct Bin {
+struct alignas(cache_line) Bin {
     std::vector<BinnedTriangle> triangles;
 };
 
@@ -78,8 +78,8 @@ struct FrameArrays {
     std::vector<Bin> bins;  // [source worker * band count + band]
 };
 
-/// What one worker needs to draw a batch.
-struct DrawContext {
+/// What one worker needs to draw a batch (and its counters).
+struct alignas(cache_line) DrawContext {
     const Scene* scene = nullptr;
     FrameArrays* arrays = nullptr;
     RasterTarget target;

@@ -77,10 +77,15 @@ struct DeferredRecord {
     Plane var[N > 0 ? N : 1];
 };
 
+/// Objects that each worker writes (its draw context, its records, its bins)
+/// start a cache line apart: two workers writing one line slowed frames by
+/// up to 40%, depending on where the heap happened to put them.
+inline constexpr std::size_t cache_line = 64;
+
 /// One worker's deferred records, back to back. A record's id is its offset
 /// in 8-byte units, so records of different sizes share the arena and the
 /// id plane.
-class DeferredArena {
+class alignas(cache_line) DeferredArena {
 public:
     static constexpr std::size_t unit = 8;
 
