@@ -278,10 +278,9 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
             }
         }
         // Each worker draws its bands one at a time, so that a band's rows
-        // stay in cache through every batch (overdraw costs cache, not memory
-        // traffic). Within a band: the batches in order, and within a batch
-        // the triangles the workers binned for it in source order, which is
-        // triangle order.
+        // can stay in cache through every batch drawn over them. Within a
+        // band: the batches in order, and within a batch the triangles the
+        // workers binned for it in source order, which is triangle order.
         pool.run([&](int w) {
             DrawContext& ctx = contexts[static_cast<std::size_t>(w)];
             std::vector<std::size_t> next(static_cast<std::size_t>(workers));
