@@ -92,8 +92,7 @@ public:
         const bool fits = gx + W <= target_.width;
         const F xr = simd::to_float<W>(x) - x0_;
         if constexpr (DepthTest) {
-            F z = rs.z + z_dx_ * xr;
-            z = simd::select<W>(z > 0.0f, simd::select<W>(z < 1.0f, z, simd::splat<W>(1.0f)), simd::splat<W>(0.0f));
+            const F z = depth_at(rs, xr);
             const F stored = load_lanes<F>(rs.depth + gx, fits, pass);
             pass &= depth_passes_lanes<W>(depth_func_, z, stored);
             lanes = simd::sign_bits<W>(pass);
@@ -106,15 +105,9 @@ public:
         const bool whole = fits && lanes == all_lanes;
         if constexpr (Shader::deferred) {
             if (deferred_index_ == no_deferred) deferred_index_ = push_deferred(*target_.deferred, shader_, t_);
-            const U ids = U{} + deferred_index_;
-            if (whole) std::memcpy(static_cast<void*>(rs.ids + gx), &ids, sizeof ids);
-            else store_lanes<U>(rs.ids + gx, simd::select<W>(pass, ids, load_lanes<U>(rs.ids + gx, fits, pass)), fits, pass);
+            store_passing(rs.ids + gx, U{} + deferred_index_, pass, whole, fits);
         } else {
-            if (rs.ids) {
-                const U none = U{} + no_deferred;
-                if (whole) std::memcpy(static_cast<void*>(rs.ids + gx), &none, sizeof none);
-                else store_lanes<U>(rs.ids + gx, simd::select<W>(pass, none, load_lanes<U>(rs.ids + gx, fits, pass)), fits, pass);
-            }
+            if (rs.ids) store_passing(rs.ids + gx, U{} + no_deferred, pass, whole, fits);
             U rgba;
             if constexpr (N == 0) {
                 rgba = shader_.template shade_lanes<W>(nullptr);
@@ -126,8 +119,7 @@ public:
                 for (int k = 0; k < N; ++k) v[k] = (rs.var[k] + var_dx_[k] * xr) * w;
                 rgba = shader_.template shade_lanes<W>(v);
             }
-            if (whole) std::memcpy(static_cast<void*>(rs.color + gx), &rgba, sizeof rgba);
-            else store_lanes<U>(rs.color + gx, simd::select<W>(pass, rgba, load_lanes<U>(rs.color + gx, fits, pass)), fits, pass);
+            store_passing(rs.color + gx, rgba, pass, whole, fits);
         }
     }
 
@@ -177,6 +169,22 @@ public:
     std::uint64_t fragments = 0, shaded = 0;
 
 private:
+    /// The window depth at offsets xr from the plane's reference, clamped
+    /// to [0, 1] as raster_triangle clamps it (NaN becomes 0).
+    F depth_at(const RowStart<N>& rs, F xr) const {
+        const F z = rs.z + z_dx_ * xr;
+        return simd::select<W>(z > 0.0f, simd::select<W>(z < 1.0f, z, simd::splat<W>(1.0f)), simd::splat<W>(0.0f));
+    }
+
+    /// v into the W values at p for the lanes set in `pass`: a plain store
+    /// when every lane passes inside the row (`whole`), else blended with
+    /// what p holds.
+    template <class V, class T>
+    static void store_passing(T* p, V v, I pass, bool whole, bool fits) {
+        if (whole) std::memcpy(static_cast<void*>(p), &v, sizeof v);
+        else store_lanes<V>(p, simd::select<W>(pass, v, load_lanes<V>(p, fits, pass)), fits, pass);
+    }
+
     template <DepthFunc Func>
     int blend_groups(const RowStart<N>& rs, int gx, int last, int x_hi) {
         const U id = U{} + deferred_index_;
@@ -184,10 +192,7 @@ private:
         for (; gx <= last; gx += W) {
             I pass = lane <= x_hi - gx;
             if constexpr (DepthTest) {
-                const F xr = simd::to_float<W>(lane + gx) - x0_;
-                F z = rs.z + z_dx_ * xr;
-                z = simd::select<W>(z > 0.0f, simd::select<W>(z < 1.0f, z, simd::splat<W>(1.0f)),
-                                    simd::splat<W>(0.0f));
+                const F z = depth_at(rs, simd::to_float<W>(lane + gx) - x0_);
                 F stored;
                 std::memcpy(&stored, rs.depth + gx, sizeof stored);
                 pass &= depth_passes_lanes<Func, W>(z, stored);

@@ -337,10 +337,10 @@ inline void clipped_row_range(const BatchPlan& plan, const PostVertex& A, const 
                               const PostVertex& C, int& lo, int& hi) {
     lo = plan.scissor.y0;
     hi = plan.scissor.y1;
-    if (!(A.clip.w > 0.0f && B.clip.w > 0.0f && C.clip.w > 0.0f)) return;
-    const ViewportTransform& xf = plan.viewport;
-    auto row = [&](const PostVertex& v) { return v.clip.y / v.clip.w * xf.sy + xf.ty - 0.5f; };
-    const float ya = row(A), yb = row(B), yc = row(C);
+    float x, ya, yb, yc, z, oow;
+    if (!to_window(A.clip, plan.viewport, x, ya, z, oow) || !to_window(B.clip, plan.viewport, x, yb, z, oow) ||
+        !to_window(C.clip, plan.viewport, x, yc, z, oow))
+        return;
     const float y_min = std::min({ya, yb, yc}) - 1.0f, y_max = std::max({ya, yb, yc}) + 1.0f;
     // Compared in float before any conversion: a far vertex's row exceeds
     // int (and NaN compares false, keeping the scissor's rows).
