@@ -3,6 +3,7 @@ add_library(glim_render STATIC
   framebuffer.cpp
   lighting.cpp
   png.cpp
+  raster_deferred.cpp
   render.cpp
   stages.cpp
   thread_pool.cpp

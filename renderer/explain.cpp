@@ -133,13 +133,14 @@ PixelSources find_pixel_sources(const Scene& scene, const RenderOptions& options
     const Framebuffer fb = render(ids, id_options);
     out.width = fb.width;
     out.height = fb.height;
-    out.ids.resize(fb.color.size());
-    for (std::size_t i = 0; i < fb.color.size(); ++i) {
-        const RGBA8 c = fb.color[i];
-        const std::uint32_t id = static_cast<std::uint32_t>(c.r) | static_cast<std::uint32_t>(c.g) << 8 |
-                                 static_cast<std::uint32_t>(c.b) << 16 | static_cast<std::uint32_t>(c.a) << 24;
-        out.ids[i] = id < next_id ? id : no_triangle_id;
-    }
+    out.ids.resize(static_cast<std::size_t>(fb.width) * fb.height);
+    for (int y = 0; y < fb.height; ++y)
+        for (int x = 0; x < fb.width; ++x) {
+            const RGBA8 c = fb.at(x, y);
+            const std::uint32_t id = static_cast<std::uint32_t>(c.r) | static_cast<std::uint32_t>(c.g) << 8 |
+                                     static_cast<std::uint32_t>(c.b) << 16 | static_cast<std::uint32_t>(c.a) << 24;
+            out.ids[static_cast<std::size_t>(y) * fb.width + x] = id < next_id ? id : no_triangle_id;
+        }
     return out;
 }
 
@@ -347,6 +348,7 @@ bool probe_triangle(const BatchPlan& plan, Shader& shader, const FrameArrays& ar
     RasterTarget target;
     target.color = scratch.data();
     target.width = width;
+    target.pitch = width;
     const RowBand every_row;
     RasterCounters counters;
     auto raster = [&](const SetupVertex<N>& a, const SetupVertex<N>& b, const SetupVertex<N>& c, std::int64_t area) {

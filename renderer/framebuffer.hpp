@@ -2,6 +2,7 @@
 // (row 0 is the BOTTOM row, as glReadPixels and OSMesa return it).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <vector>
@@ -28,9 +29,23 @@ inline std::uint8_t unorm8_from_float(float v) {
     return static_cast<std::uint8_t>(bits & 0xffu);
 }
 
-/// Colour and depth planes, row-major, row 0 at the bottom.
+/// Pixels from one row to the next in a plane of `width` pixels: the width
+/// rounded up to 16 pixels (64 bytes), and to an odd multiple of 16. Rows a
+/// multiple of 4 KB apart cost: a load from one row then looks as if it
+/// depended on a store to the same column of the row before it (the CPU
+/// compares the address bits below 4 KB first), so rasterization waits on
+/// its own stores. With an odd multiple of 64 bytes, only rows 64 apart
+/// share those bits; 8 layers of overdraw at 1024x768 drew 3 times slower
+/// with pitch 1024 than with 1040.
+inline int plane_pitch(int width) {
+    const int rounded = (std::max(width, 0) + 15) / 16 * 16;
+    return (rounded / 16) % 2 == 0 ? rounded + 16 : rounded;
+}
+
+/// Colour and depth planes, row-major, row 0 at the bottom; row y starts at
+/// element y * pitch (the pixels between width and pitch are padding).
 struct Framebuffer {
-    int width = 0, height = 0;
+    int width = 0, height = 0, pitch = 0;
     HugeVector<RGBA8> color;
     HugeVector<float> depth;
 
@@ -38,10 +53,11 @@ struct Framebuffer {
     /// GL's initial contents: colour (0,0,0,0), depth 1.
     Framebuffer(int w, int h);
 
-    RGBA8& at(int x, int y) { return color[static_cast<std::size_t>(y) * width + x]; }
-    const RGBA8& at(int x, int y) const { return color[static_cast<std::size_t>(y) * width + x]; }
-    float& depth_at(int x, int y) { return depth[static_cast<std::size_t>(y) * width + x]; }
-    float depth_at(int x, int y) const { return depth[static_cast<std::size_t>(y) * width + x]; }
+    std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * pitch + x; }
+    RGBA8& at(int x, int y) { return color[index(x, y)]; }
+    const RGBA8& at(int x, int y) const { return color[index(x, y)]; }
+    float& depth_at(int x, int y) { return depth[index(x, y)]; }
+    float depth_at(int x, int y) const { return depth[index(x, y)]; }
 };
 
 /// PNG bytes of the colour plane, top row first (stb_image_write).

@@ -12,6 +12,7 @@
 #include "renderer/clip.hpp"
 #include "renderer/lighting.hpp"
 #include "renderer/raster.hpp"
+#include "renderer/raster_deferred.hpp"
 #include "renderer/render.hpp"
 #include "renderer/scene.hpp"
 #include "renderer/setup.hpp"
@@ -119,6 +120,7 @@ struct BatchPlan {
     VertexStageFn vertex_stage = nullptr;    // positions (and unlit colours)
     VertexStageFn lighting_stage = nullptr;  // lit Gouraud/flat: colours of the vertices bin_stage marked
     DrawFn draw = nullptr;
+    DeferredSmallFn deferred_small = nullptr;  // Phong: small triangles' depth test and ids
 };
 
 /// Widens [lo, hi] to the values below `limit` among v[0..n); the AVX2

@@ -98,11 +98,11 @@ void append_bytes(void* context, void* data, int size) {
 std::vector<unsigned char> encode_png(const Framebuffer& fb) {
     std::vector<unsigned char> out;
     if (fb.width <= 0 || fb.height <= 0 || !png_settings_applied) return out;
-    const int stride = fb.width * 4;
+    const int stride = fb.pitch * 4;
     // The framebuffer's row 0 is the bottom; PNG starts at the top. Start at
     // the last row and walk upwards with a negative stride.
     const auto* last_row = reinterpret_cast<const unsigned char*>(
-        fb.color.data() + static_cast<std::size_t>(fb.height - 1) * fb.width);
+        fb.color.data() + fb.index(0, fb.height - 1));
     stbi_write_png_to_func(append_bytes, &out, fb.width, fb.height, 4, last_row, -stride);
     return out;
 }

@@ -143,6 +143,7 @@ struct RasterTarget {
     RGBA8* color = nullptr;
     float* depth = nullptr;
     int width = 0;
+    int pitch = 0;  // elements from one row to the next, in every plane (Framebuffer::pitch)
     DepthFunc depth_func = DepthFunc::less;
     bool depth_write = true;
     // Per-pixel index into `deferred` (no_deferred when the colour buffer
@@ -161,7 +162,7 @@ inline std::uint64_t resolve_deferred(const RasterTarget& target, const RowBand&
     const std::byte* records = target.deferred->data();
     const int width = target.width;
     for (int row = band.begin, end = std::min(height, band.end); row < end; ++row) {
-        const std::size_t offset = static_cast<std::size_t>(row) * width;
+        const std::size_t offset = static_cast<std::size_t>(row) * target.pitch;
         std::uint32_t* ids = target.deferred_ids + offset;
         RGBA8* color = target.color + offset;
         for (int x = 0; x < width; x += deferred_group) {
@@ -233,7 +234,7 @@ inline RowStart<N> start_row(const TriSetup<N>& t, const RasterTarget& target, i
         if constexpr (N > 0) rs.oow = t.oow.base + t.oow.dy * yr;
         for (int k = 0; k < N; ++k) rs.var[k] = t.var[k].base + t.var[k].dy * yr;
     }
-    const std::size_t row_offset = static_cast<std::size_t>(row) * target.width;
+    const std::size_t row_offset = static_cast<std::size_t>(row) * target.pitch;
     rs.color = target.color + row_offset;
     rs.depth = target.depth + row_offset;
     rs.ids = target.deferred_ids ? target.deferred_ids + row_offset : nullptr;

@@ -46,8 +46,8 @@ void raster_small_triangle(const TriSetup<Shader::varyings>& t, const Shader& sh
         // The next row's buffers are a framebuffer row away (another
         // page): ask for them while this row is shaded.
         if (row + 1 < row_end) {
-            __builtin_prefetch(rs.depth + target.width + t.col_lo, 1);
-            __builtin_prefetch(rs.color + target.width + t.col_lo, 1);
+            __builtin_prefetch(rs.depth + target.pitch + t.col_lo, 1);
+            __builtin_prefetch(rs.color + target.pitch + t.col_lo, 1);
         }
 
         for (int gx = t.col_lo; gx <= t.col_hi; gx += W) {

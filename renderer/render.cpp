@@ -95,8 +95,8 @@ void clear_rows(Framebuffer& fb, const ClearOp& op, int w, int workers) {
     const float d = op.clear_depth > 0.0f ? std::min(op.clear_depth, 1.0f) : 0.0f;
     for (int band = w; (band << band_shift) < fb.height; band += workers) {
         const RowBand rows = RowBand::of(band);
-        const std::size_t first = static_cast<std::size_t>(rows.begin) * fb.width;
-        const std::size_t last = static_cast<std::size_t>(std::min(fb.height, rows.end)) * fb.width;
+        const std::size_t first = static_cast<std::size_t>(rows.begin) * fb.pitch;
+        const std::size_t last = static_cast<std::size_t>(std::min(fb.height, rows.end)) * fb.pitch;
         if (op.color) std::fill(fb.color.begin() + first, fb.color.begin() + last, c);
         if (op.depth) std::fill(fb.depth.begin() + first, fb.depth.begin() + last, d);
     }
@@ -143,7 +143,7 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
 
 void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& options, RenderStats* stats) {
     if (fb.width != std::max(scene.width, 0) || fb.height != std::max(scene.height, 0) ||
-        fb.color.size() != static_cast<std::size_t>(fb.width) * fb.height ||
+        fb.pitch != plane_pitch(fb.width) || fb.color.size() != static_cast<std::size_t>(fb.pitch) * fb.height ||
         fb.depth.size() != fb.color.size()) {
         fb = Framebuffer(scene.width, scene.height);
     } else {
@@ -205,6 +205,7 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
         c.target.color = fb.color.data();
         c.target.depth = fb.depth.data();
         c.target.width = fb.width;
+        c.target.pitch = fb.pitch;
         if (uses_deferred) {
             c.target.deferred_ids = arrays.deferred_ids.data();
             c.target.deferred = &arrays.deferred[static_cast<std::size_t>(w)];

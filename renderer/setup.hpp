@@ -65,9 +65,9 @@ struct EdgeWalk {
 /// lanes (raster_small_triangle): there |E| < 2^28 fits 32-bit lanes.
 inline constexpr std::int32_t small_triangle_pixels = 32;
 
-/// Everything rasterization needs; plain data, no allocation.
-template <int N>
-struct TriSetup {
+/// What rasterization needs of a set-up triangle besides its varyings:
+/// coverage, depth and 1/w. Plain data, no allocation.
+struct TriCoverage {
     int row_begin, row_end;  // rows [begin, end), already clipped to the scissor
     int x_min, x_max;        // scissor columns, inclusive
     int col_lo, col_hi;      // columns of the bounding box within the scissor, inclusive
@@ -76,6 +76,11 @@ struct TriSetup {
     EdgeWalk edges[3];
     float x0, y0;  // plane reference (vertex 0, shifted)
     Plane z, oow;
+};
+
+/// Everything rasterization needs.
+template <int N>
+struct TriSetup : TriCoverage {
     Plane var[N > 0 ? N : 1];
 };
 

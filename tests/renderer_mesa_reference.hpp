@@ -51,8 +51,7 @@ class MesaReference {
             }
         }
         glFinish();
-        for (std::size_t i = 0; i < fb.color.size(); ++i)
-            fb.color[i] = RGBA8{buffer_[4 * i], buffer_[4 * i + 1], buffer_[4 * i + 2], buffer_[4 * i + 3]};
+        read_back(fb);
         return fb;
     }
 
@@ -76,12 +75,20 @@ class MesaReference {
         glLoadIdentity();
         draw();
         glFinish();
-        for (std::size_t i = 0; i < fb.color.size(); ++i)
-            fb.color[i] = RGBA8{buffer_[4 * i], buffer_[4 * i + 1], buffer_[4 * i + 2], buffer_[4 * i + 3]};
+        read_back(fb);
         return fb;
     }
 
   private:
+    /// OSMesa's rows are `width` pixels apart, the framebuffer's `pitch`.
+    void read_back(Framebuffer& fb) const {
+        for (int y = 0; y < fb.height; ++y)
+            for (int x = 0; x < fb.width; ++x) {
+                const std::size_t i = static_cast<std::size_t>(y) * fb.width + x;
+                fb.at(x, y) = RGBA8{buffer_[4 * i], buffer_[4 * i + 1], buffer_[4 * i + 2], buffer_[4 * i + 3]};
+            }
+    }
+
     static GLenum depth_func(DepthFunc f) {
         switch (f) {
             case DepthFunc::never: return GL_NEVER;
@@ -185,25 +192,26 @@ struct ImageDiff {
 /// `background` marks undrawn pixels (the clear colour) for the coverage figure.
 inline ImageDiff compare_images(const Framebuffer& a, const Framebuffer& b, RGBA8 background) {
     ImageDiff d;
-    if (a.color.size() != b.color.size() || a.color.empty()) {
+    if (a.width != b.width || a.height != b.height || a.color.empty()) {
         d.mean_abs = 255;
         d.frac_over_2 = d.coverage_diff = 1;
         return d;
     }
     long long sum = 0;
-    for (std::size_t i = 0; i < a.color.size(); ++i) {
-        const RGBA8 p = a.color[i], q = b.color[i];
-        const int diffs[4] = {std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b), std::abs(p.a - q.a)};
-        int m = 0;
-        for (int c : diffs) {
-            sum += c;
-            m = std::max(m, c);
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            const RGBA8 p = a.at(x, y), q = b.at(x, y);
+            const int diffs[4] = {std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b), std::abs(p.a - q.a)};
+            int m = 0;
+            for (int c : diffs) {
+                sum += c;
+                m = std::max(m, c);
+            }
+            d.max_diff = std::max(d.max_diff, m);
+            if (m > 2) ++d.pixels_over_2;
+            if ((p == background) != (q == background)) ++d.coverage_mismatches;
         }
-        d.max_diff = std::max(d.max_diff, m);
-        if (m > 2) ++d.pixels_over_2;
-        if ((p == background) != (q == background)) ++d.coverage_mismatches;
-    }
-    const double n = static_cast<double>(a.color.size());
+    const double n = static_cast<double>(a.width) * a.height;
     d.mean_abs = static_cast<double>(sum) / (4.0 * n);
     d.frac_over_2 = static_cast<double>(d.pixels_over_2) / n;
     d.coverage_diff = static_cast<double>(d.coverage_mismatches) / n;

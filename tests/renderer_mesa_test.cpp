@@ -20,8 +20,9 @@ MesaReference& mesa() {
 }
 
 bool same_coverage(const Framebuffer& a, const Framebuffer& b) {
-    for (std::size_t i = 0; i < a.color.size(); ++i)
-        if ((a.color[i].a != 0) != (b.color[i].a != 0)) return false;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x)
+            if ((a.at(x, y).a != 0) != (b.at(x, y).a != 0)) return false;
     return true;
 }
 
@@ -99,10 +100,11 @@ TEST_CASE("float to unorm8 conversion equals llvmpipe's", "[renderer][mesa]") {
         }
         const Framebuffer ours = render(s, single_thread());
         const Framebuffer ref = mesa().render(s);
-        for (std::size_t i = 0; i < ours.color.size(); ++i) {
-            ++total;
-            if (!(ours.color[i] == ref.color[i])) ++mismatches;
-        }
+        for (int y = 0; y < ours.height; ++y)
+            for (int x = 0; x < ours.width; ++x) {
+                ++total;
+                if (!(ours.at(x, y) == ref.at(x, y))) ++mismatches;
+            }
     }
     std::printf("[renderer_mesa] unorm8 rounding: %d/%d values identical to llvmpipe\n", total - mismatches, total);
     CHECK(mismatches == 0);

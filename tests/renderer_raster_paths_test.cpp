@@ -1,8 +1,9 @@
-// The three rasterizers of renderer/ against each other: the scalar edge
-// walk (raster_triangle, the reference explanations probe), the bounding-box
-// lanes for small triangles and the span lanes for larger ones must produce
-// the same pixels, depths and deferred ids, bit for bit, for any triangle,
-// depth function and band.
+// The rasterizers of renderer/ against each other: the scalar edge walk
+// (raster_triangle, the reference explanations probe), the bounding-box
+// lanes for small triangles, the span lanes for larger ones and deferred
+// shading's walk of small triangles (raster_deferred) must produce the same
+// pixels, depths and deferred ids, bit for bit, for any triangle, depth
+// function and band.
 #include <catch2/catch.hpp>
 
 #include <cstring>
@@ -10,6 +11,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "renderer/pipeline.hpp"
+#include "renderer/raster_deferred.hpp"
 #include "renderer/raster_small.hpp"
 
 using namespace glim::render;
@@ -68,13 +71,14 @@ struct Buffers {
     }
 };
 
-enum class Path { scalar, small_lanes, span_lanes };
+// deferred_small: raster_deferred_small_triangle through `deferred_rows`.
+enum class Path { scalar, small_lanes, span_lanes, deferred_small };
 
 constexpr int width = 83, height = 70;  // rows end mid-group for 4 and 8 lanes
 
 template <class Shader, int W>
 Buffers draw(Path path, const std::vector<TriSetup<2>>& tris, DepthFunc func, bool write, const RowBand& band,
-             const std::vector<float>& initial_depth) {
+             const std::vector<float>& initial_depth, DeferredSmallFn deferred_rows = nullptr) {
     Buffers b;
     b.color.assign(static_cast<std::size_t>(width) * height, RGBA8{1, 2, 3, 4});
     b.depth = initial_depth;
@@ -83,6 +87,7 @@ Buffers draw(Path path, const std::vector<TriSetup<2>>& tris, DepthFunc func, bo
     target.color = b.color.data();
     target.depth = b.depth.data();
     target.width = width;
+    target.pitch = width;
     target.depth_func = func;
     target.depth_write = write;
     target.deferred_ids = b.ids.data();  // a colour store clears the pixel's id
@@ -94,6 +99,10 @@ Buffers draw(Path path, const std::vector<TriSetup<2>>& tris, DepthFunc func, bo
         constexpr bool test = decltype(depth_test)::value;
         for (const TriSetup<2>& t : tris) {
             if (path == Path::scalar) raster_triangle<Shader, test>(t, shader, target, band, counters);
+            else if (path == Path::deferred_small) {
+                if constexpr (Shader::deferred)
+                    if (t.small) raster_deferred_small_triangle(deferred_rows, t, shader, target, band, test, counters);
+            }
             else if (path == Path::span_lanes) raster_span_triangle<Shader, test, W>(t, shader, target, band, counters);
             else if (t.small) raster_small_triangle<Shader, test, W>(t, shader, target, band, counters);
         }
@@ -126,6 +135,18 @@ void compare_paths(const std::vector<TriSetup<2>>& tris, DepthFunc func, bool wr
     const Buffers small_ref = draw<Shader, 1>(Path::scalar, only_small, func, write, band, initial_depth);
     CHECK(draw<Shader, 4>(Path::small_lanes, only_small, func, write, band, initial_depth) == small_ref);
     CHECK(draw<Shader, 8>(Path::small_lanes, only_small, func, write, band, initial_depth) == small_ref);
+    // Deferred shading's own walk of small triangles, in each instruction
+    // set this CPU runs.
+    if constexpr (Shader::deferred) {
+        CHECK(draw<Shader, 1>(Path::deferred_small, only_small, func, write, band, initial_depth,
+                              &raster_deferred_small_baseline) == small_ref);
+        if (cpu_has_avx2())
+            CHECK(draw<Shader, 1>(Path::deferred_small, only_small, func, write, band, initial_depth,
+                                  &raster_deferred_small_avx2) == small_ref);
+        if (cpu_has_avx512())
+            CHECK(draw<Shader, 1>(Path::deferred_small, only_small, func, write, band, initial_depth,
+                                  &raster_deferred_small_avx512) == small_ref);
+    }
 }
 
 }  // namespace

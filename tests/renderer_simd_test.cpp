@@ -24,7 +24,8 @@ bool same_frame(const render::Framebuffer& a, const render::Framebuffer& b) {
 
 std::size_t differing_pixels(const render::Framebuffer& a, const render::Framebuffer& b) {
     std::size_t n = 0;
-    for (std::size_t i = 0; i < a.color.size() && i < b.color.size(); ++i) n += !(a.color[i] == b.color[i]);
+    for (int y = 0; y < std::min(a.height, b.height); ++y)
+        for (int x = 0; x < std::min(a.width, b.width); ++x) n += !(a.at(x, y) == b.at(x, y));
     return n;
 }
 

@@ -45,15 +45,17 @@ inline ScriptRun run_script(const std::string& text, int w, int h, const std::st
 /// Every depth value a finite number in [0, 1] (the colour plane is unorm8
 /// and cannot hold a NaN; a NaN colour shows as a Mesa mismatch instead).
 inline bool depth_is_sane(const render::Framebuffer& fb) {
-    for (float z : fb.depth)
-        if (!(z >= 0.0f && z <= 1.0f)) return false;
+    for (int y = 0; y < fb.height; ++y)
+        for (int x = 0; x < fb.width; ++x)
+            if (!(fb.depth_at(x, y) >= 0.0f && fb.depth_at(x, y) <= 1.0f)) return false;
     return true;
 }
 
 /// Pixels that differ from `background`.
 inline long long covered_pixels(const render::Framebuffer& fb, render::RGBA8 background = {}) {
     long long n = 0;
-    for (const render::RGBA8& c : fb.color) n += !(c == background);
+    for (int y = 0; y < fb.height; ++y)
+        for (int x = 0; x < fb.width; ++x) n += !(fb.at(x, y) == background);
     return n;
 }
 
