@@ -120,7 +120,7 @@ struct BatchPlan {
     VertexStageFn vertex_stage = nullptr;    // positions (and unlit colours)
     VertexStageFn lighting_stage = nullptr;  // lit Gouraud/flat: colours of the vertices bin_stage marked
     DrawFn draw = nullptr;
-    DeferredSmallFn deferred_small = nullptr;  // Phong: small triangles' depth test and ids
+    DeferredSmallFn deferred_small = nullptr;  // Phong: small triangles' depth test and ids, if the kernels have it
 };
 
 /// Widens [lo, hi] to the values below `limit` among v[0..n); the AVX2

@@ -1,15 +1,16 @@
 // Rasterization of small triangles under deferred (Phong) shading: only the
 // depth test and the triangle's id per pixel, since lighting waits for the
-// resolve. This is what a layer of overdraw costs, so it is walked leaner
-// than the general lane rasterizers: the edges' DDA runs for all edges at
-// once in 32-bit lanes, the depth function is a template parameter, and the
-// spans need no per-pixel coverage test. The pixels, depths, ids and counts
-// are exactly raster_triangle's.
+// resolve. This is what a layer of overdraw costs, so where the CPU has
+// AVX-512 it is walked leaner than the general lane rasterizers can: the
+// depth function is a template parameter and every load and store is
+// masked to the covered lanes. The pixels, depths, ids and counts are
+// exactly raster_triangle's.
 #pragma once
 
 #include <cstdint>
 
 #include "renderer/raster.hpp"
+#include "renderer/render.hpp"
 
 namespace glim::render {
 
@@ -20,25 +21,19 @@ namespace glim::render {
 using DeferredSmallFn = std::uint64_t (*)(const TriCoverage& t, const RasterTarget& target, const RowBand& band,
                                           std::uint32_t id, bool depth_test, RasterCounters& counters);
 
-/// 4 lanes of baseline x86-64 (or plain C++ elsewhere).
-std::uint64_t raster_deferred_small_baseline(const TriCoverage& t, const RasterTarget& target, const RowBand& band,
-                                             std::uint32_t id, bool depth_test, RasterCounters& counters);
-/// 8 lanes; only where cpu_has_avx2().
-std::uint64_t raster_deferred_small_avx2(const TriCoverage& t, const RasterTarget& target, const RowBand& band,
-                                         std::uint32_t id, bool depth_test, RasterCounters& counters);
-/// 16 lanes; only where cpu_has_avx512().
-std::uint64_t raster_deferred_small_avx512(const TriCoverage& t, const RasterTarget& target, const RowBand& band,
-                                           std::uint32_t id, bool depth_test, RasterCounters& counters);
+/// The walk for a render's kernels (usable_kernels()), or null where they
+/// have none: then small triangles take the general lane rasterizers.
+DeferredSmallFn deferred_small_walk(SimdKernels kernels);
 
-/// A small triangle of a deferred shader through `rows`, one of the above:
-/// its record first, dropped again if no fragment passed.
+/// A small triangle of a deferred shader through `walk`: its record first,
+/// dropped again if no fragment passed.
 template <class Shader>
-void raster_deferred_small_triangle(DeferredSmallFn rows, const TriSetup<Shader::varyings>& t, const Shader& shader,
+void raster_deferred_small_triangle(DeferredSmallFn walk, const TriSetup<Shader::varyings>& t, const Shader& shader,
                                     const RasterTarget& target, const RowBand& band, bool depth_test,
                                     RasterCounters& counters) {
     static_assert(Shader::deferred);
     const std::uint32_t id = push_deferred(*target.deferred, shader, t);
-    if (rows(t, target, band, id, depth_test, counters) == 0) target.deferred->truncate(id);
+    if (walk(t, target, band, id, depth_test, counters) == 0) target.deferred->truncate(id);
 }
 
 }  // namespace glim::render

@@ -132,7 +132,7 @@ void setup_and_raster(const SetupVertex<Shader::varyings>& a, const SetupVertex<
     TriSetup<Shader::varyings> t;
     if (!setup_triangle(a, b, c, area, plan.scissor, t)) return;
     if constexpr (Shader::deferred) {
-        if (t.small) {
+        if (t.small && plan.deferred_small) {
             raster_deferred_small_triangle(plan.deferred_small, t, shader, ctx.target, ctx.band, DepthTest,
                                            ctx.counters);
             return;
@@ -432,8 +432,8 @@ SimdKernels usable_kernels(SimdKernels requested) {
 }
 
 void select_stages(BatchPlan& plan) {
-    // AVX-512 widens the lighting and the deferred triangles' depth test;
-    // the rest of rasterization stays 8 lanes there.
+    // AVX-512 widens the lighting and has its own walk of deferred small
+    // triangles; the rest of rasterization stays 8 lanes there.
     const bool avx2 = plan.kernels != SimdKernels::sse2;
     const unsigned f = plan.lighting ? (plan.lighting_context.features & lf_all) : 0;
     constexpr auto features = std::make_integer_sequence<unsigned, lf_all + 1>{};
@@ -444,9 +444,7 @@ void select_stages(BatchPlan& plan) {
         const bool has_color = plan.lighting_context.color_material;
         plan.draw = has_color ? phong_table<true>(features, plan.depth_test, avx2)[f]
                               : phong_table<false>(features, plan.depth_test, avx2)[f];
-        plan.deferred_small = plan.kernels == SimdKernels::avx512 ? &raster_deferred_small_avx512
-                              : avx2                              ? &raster_deferred_small_avx2
-                                                                  : &raster_deferred_small_baseline;
+        plan.deferred_small = deferred_small_walk(plan.kernels);
         return;
     }
     if (plan.lighting) {

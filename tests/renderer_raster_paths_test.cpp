@@ -6,12 +6,12 @@
 // function and band.
 #include <catch2/catch.hpp>
 
+#include <cstdio>
 #include <cstring>
 #include <random>
 #include <type_traits>
 #include <vector>
 
-#include "renderer/pipeline.hpp"
 #include "renderer/raster_deferred.hpp"
 #include "renderer/raster_small.hpp"
 
@@ -135,17 +135,11 @@ void compare_paths(const std::vector<TriSetup<2>>& tris, DepthFunc func, bool wr
     const Buffers small_ref = draw<Shader, 1>(Path::scalar, only_small, func, write, band, initial_depth);
     CHECK(draw<Shader, 4>(Path::small_lanes, only_small, func, write, band, initial_depth) == small_ref);
     CHECK(draw<Shader, 8>(Path::small_lanes, only_small, func, write, band, initial_depth) == small_ref);
-    // Deferred shading's own walk of small triangles, in each instruction
-    // set this CPU runs.
+    // Deferred shading's own walk of small triangles, where this CPU has it.
     if constexpr (Shader::deferred) {
-        CHECK(draw<Shader, 1>(Path::deferred_small, only_small, func, write, band, initial_depth,
-                              &raster_deferred_small_baseline) == small_ref);
-        if (cpu_has_avx2())
-            CHECK(draw<Shader, 1>(Path::deferred_small, only_small, func, write, band, initial_depth,
-                                  &raster_deferred_small_avx2) == small_ref);
-        if (cpu_has_avx512())
-            CHECK(draw<Shader, 1>(Path::deferred_small, only_small, func, write, band, initial_depth,
-                                  &raster_deferred_small_avx512) == small_ref);
+        if (const DeferredSmallFn walk = deferred_small_walk(usable_kernels(SimdKernels::best)))
+            CHECK(draw<Shader, 1>(Path::deferred_small, only_small, func, write, band, initial_depth, walk) ==
+                  small_ref);
     }
 }
 
@@ -197,4 +191,6 @@ TEST_CASE("scalar, bounding-box and span rasterizers agree bit for bit", "[rende
     // Both kinds were exercised.
     CHECK(small > 200);
     CHECK(large > 200);
+    std::printf("[raster_paths] deferred small-triangle walk: %s\n",
+                deferred_small_walk(usable_kernels(SimdKernels::best)) ? "compared (AVX-512)" : "none on this CPU");
 }
