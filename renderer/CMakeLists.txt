@@ -22,10 +22,17 @@ target_compile_options(glim_render PRIVATE ${GLIM_WARNINGS}
   # sqrt and friends as plain instructions; nothing here reads errno.
   -fno-math-errno)
 
-# PNG encoding through the system zlib when present (Debian zlib1g-dev): ~6x
-# fewer instructions than stb's own deflate; otherwise stb's (renderer/png.cpp).
+# PNG encoding (renderer/png.cpp) through libdeflate when present (Debian
+# libdeflate-dev), else the system zlib (zlib1g-dev: ~6x fewer instructions
+# than stb's own deflate), else stb's.
+find_path(LIBDEFLATE_INCLUDE_DIR libdeflate.h)
+find_library(LIBDEFLATE_LIBRARY deflate)
 find_package(ZLIB QUIET)
-if(ZLIB_FOUND)
+if(LIBDEFLATE_INCLUDE_DIR AND LIBDEFLATE_LIBRARY)
+  target_compile_definitions(glim_render PRIVATE GLIM_HAVE_LIBDEFLATE)
+  target_include_directories(glim_render PRIVATE ${LIBDEFLATE_INCLUDE_DIR})
+  target_link_libraries(glim_render PRIVATE ${LIBDEFLATE_LIBRARY})
+elseif(ZLIB_FOUND)
   target_compile_definitions(glim_render PRIVATE GLIM_HAVE_ZLIB)
   target_link_libraries(glim_render PRIVATE ZLIB::ZLIB)
 endif()

@@ -3,10 +3,12 @@
 // Encoding speed matters: for a small scene the PNG is most of the process's
 // run time. stb's defaults (its own deflate at level 8, all five row filters
 // tried on every row) took ~280M instructions for a 512x512 render. With the
-// system zlib (when CMake finds it) at level 1 and the "up" filter forced on
-// every row it is ~45M for a file of about the same size (80 KB against
-// 89 KB on examples/lecture/lecture_sphere.glim); without zlib, stb's deflate
-// at level 1 with the "none" filter is the fastest of stb's settings.
+// "up" filter forced on every row, the system zlib at level 1 took ~38M for
+// a file of about the same size (80 KB against 89 KB on
+// examples/lecture/lecture_sphere.glim), and libdeflate at level 1, used
+// when CMake finds it, ~21M for 63 KB (the same filtered bytes, compressed
+// better). Without either, stb's deflate at level 1 with the "none" filter
+// is the fastest of stb's settings.
 #include <algorithm>
 #include <cstddef>
 #include <cstdlib>
@@ -30,7 +32,31 @@ namespace {
 #define STBIW_REALLOC_SIZED(p, old_size, new_size) png_realloc(p, old_size, new_size)
 #define STBIW_FREE(p) std::free(p)
 
-#ifdef GLIM_HAVE_ZLIB
+#if defined(GLIM_HAVE_LIBDEFLATE)
+#include <libdeflate.h>
+
+namespace {
+/// stb's zlib hook: one whole-buffer zlib stream from libdeflate, result
+/// from STBIW_MALLOC (stb frees it).
+unsigned char* deflate_compress(unsigned char* data, int data_len, int* out_len, int /*quality*/) {
+    *out_len = 0;
+    libdeflate_compressor* c = libdeflate_alloc_compressor(1);
+    if (c == nullptr) return nullptr;
+    const std::size_t bound = libdeflate_zlib_compress_bound(c, static_cast<std::size_t>(data_len));
+    auto* out = static_cast<unsigned char*>(glim::render::allocate_block(bound));
+    const std::size_t n = out ? libdeflate_zlib_compress(c, data, static_cast<std::size_t>(data_len), out, bound) : 0;
+    libdeflate_free_compressor(c);
+    if (n == 0) {
+        std::free(out);
+        return nullptr;
+    }
+    *out_len = static_cast<int>(n);
+    return out;
+}
+}  // namespace
+
+#define STBIW_ZLIB_COMPRESS deflate_compress
+#elif defined(GLIM_HAVE_ZLIB)
 #include <zlib.h>
 
 namespace {
@@ -75,7 +101,7 @@ namespace glim::render {
 
 namespace {
 
-#ifdef GLIM_HAVE_ZLIB
+#if defined(GLIM_HAVE_LIBDEFLATE) || defined(GLIM_HAVE_ZLIB)
 constexpr int png_level = 1, png_filter = 2;  // filter 2 = up
 #else
 constexpr int png_level = 1, png_filter = 0;  // filter 0 = none
