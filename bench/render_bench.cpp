@@ -106,26 +106,54 @@ std::optional<double> time_process(const Config& c, const fs::path& scene, const
     return t[t.size() / 2];
 }
 
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
 void versus_llvmpipe(const Config& c) {
     const fs::path grid = fs::path(GLIM_SOURCE_DIR) / "bench/scenes/heavy_grid.glim";
     const std::string size = c.quick ? "960x540" : "1920x1080";
-    std::printf("\n== glim against llvmpipe (%d threads each, median of %d frames) ==\n", c.threads, c.frames);
+    // llvmpipe, glim Gouraud and glim Phong take turns, three rounds: the
+    // host's load changes from minute to minute, and a ratio of two frames
+    // measured seconds apart inside one round is steadier than one of
+    // frames measured a minute apart.
+    const int rounds = c.quick ? 1 : 3;
+    std::printf("\n== glim against llvmpipe (%d threads each, median of %d frames, %d alternating rounds) ==\n",
+                c.threads, c.frames, rounds);
     std::printf("glim frame = rendering the interpreted Scene; llvmpipe frame = display() with its immediate-mode\n"
-                "submission; the last column adds glim's interpretation to its frame for the like-for-like total.\n\n");
+                "submission; the last column adds glim's interpretation to its frame for the like-for-like total.\n"
+                "ms: medians over the rounds; ratios: medians of each round's ratio.\n\n");
     std::printf("%-22s %-10s %-10s %10s %12s %10s %16s\n", "scene", "size", "mode", "glim ms", "llvmpipe ms", "ratio",
                 "ratio with interp");
-    auto llvm = time_llvmpipe(c, "glim_bench_ref_heavy_grid", size);
-    auto row = [&](const char* mode, const std::string& extra, const char* target) {
-        auto g = time_glim(c, grid, size, extra);
-        if (!g || !llvm) {
-            std::printf("%-22s %-10s %-10s   (failed)\n", "heavy_grid", size.c_str(), mode);
-            return;
-        }
-        std::printf("%-22s %-10s %-10s %10.1f %12.1f %9.2fx %15.2fx   target <= %s\n", "heavy_grid", size.c_str(), mode,
-                    g->render_ms, *llvm, g->render_ms / *llvm, (g->render_ms + g->interpret_ms) / *llvm, target);
+    struct Mode {
+        const char* name;
+        std::string extra;
+        const char* target;
+        std::vector<double> ms, ratio, ratio_with_interp;
     };
-    row("gouraud", "", "0.5x");
-    row("phong", "--shading phong", "0.75x");
+    Mode modes[] = {{"gouraud", "", "0.5x", {}, {}, {}}, {"phong", "--shading phong", "0.75x", {}, {}, {}}};
+    std::vector<double> llvm_ms;
+    for (int round = 0; round < rounds; ++round) {
+        const auto llvm = time_llvmpipe(c, "glim_bench_ref_heavy_grid", size);
+        if (!llvm) break;
+        llvm_ms.push_back(*llvm);
+        for (Mode& m : modes) {
+            const auto g = time_glim(c, grid, size, m.extra);
+            if (!g) continue;
+            m.ms.push_back(g->render_ms);
+            m.ratio.push_back(g->render_ms / *llvm);
+            m.ratio_with_interp.push_back((g->render_ms + g->interpret_ms) / *llvm);
+        }
+    }
+    for (const Mode& m : modes) {
+        if (llvm_ms.size() != static_cast<std::size_t>(rounds) || m.ms.size() != llvm_ms.size()) {
+            std::printf("%-22s %-10s %-10s   (failed)\n", "heavy_grid", size.c_str(), m.name);
+            continue;
+        }
+        std::printf("%-22s %-10s %-10s %10.1f %12.1f %9.2fx %15.2fx   target <= %s\n", "heavy_grid", size.c_str(),
+                    m.name, median(m.ms), median(llvm_ms), median(m.ratio), median(m.ratio_with_interp), m.target);
+    }
 
     const fs::path lecture = fs::path(GLIM_SOURCE_DIR) / "examples/lecture/lecture_sphere.glim";
     if (auto p = time_process(c, lecture, "512x512", c.quick ? 5 : 11))
