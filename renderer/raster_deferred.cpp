@@ -49,15 +49,10 @@ template <DepthFunc Func, bool Write>
 [[gnu::target("avx512f,avx512dq,avx512bw,avx512vl")]] std::uint64_t walk_box_avx512(
     const TriCoverage& t, const RasterTarget& target, int row, int row_end, std::uint32_t id,
     std::uint64_t& fragments) {
-    // E_k(i, j) = a_k i + b_k j + c_k >= 0 for every edge (see setup_triangle
-    // and raster_small_triangle); a missing edge is E = 0.
-    std::int64_t a[3] = {0, 0, 0}, b[3] = {0, 0, 0}, c[3] = {0, 0, 0};
-    for (int k = 0; k < t.edge_count; ++k) {
-        const EdgeWalk& e = t.edges[k];
-        a[k] = e.left ? e.d : -e.d;
-        b[k] = e.b;
-        c[k] = e.c;
-    }
+    const EdgeFunctions edge = edge_functions(t);
+    const std::int64_t* a = edge.a;
+    const std::int64_t* b = edge.b;
+    const std::int64_t* c = edge.c;
     // Per group of 8 columns from col_lo: a_k times the column offsets, the
     // lanes inside the box, and z_dx (x - x0), so that a row adds only its
     // own terms. |E| < 2^28 over the box and the lanes beyond it (setup).

@@ -40,13 +40,6 @@ inline simd::I<W> depth_passes_lanes(simd::F<W> z, simd::F<W> stored) {
     }
 }
 
-/// Window depths clamped to [0, 1] as raster_triangle clamps them (NaN
-/// becomes 0).
-template <int W>
-inline simd::F<W> clamp_depth(simd::F<W> z) {
-    return simd::select<W>(z > 0.0f, simd::select<W>(z < 1.0f, z, simd::splat<W>(1.0f)), simd::splat<W>(0.0f));
-}
-
 /// W consecutive 4-byte values (floats, ids, RGBA8) of a row at `p`; `fits` says all W lie in the
 /// row, otherwise only lanes set in `mask` are read (the rest are 0) and
 /// written, so nothing outside the framebuffer row is touched.
@@ -178,7 +171,10 @@ public:
 private:
     /// The window depth at offsets xr from the plane's reference, clamped
     /// to [0, 1] as raster_triangle clamps it (NaN becomes 0).
-    F depth_at(const RowStart<N>& rs, F xr) const { return clamp_depth<W>(rs.z + z_dx_ * xr); }
+    F depth_at(const RowStart<N>& rs, F xr) const {
+        const F z = rs.z + z_dx_ * xr;
+        return simd::select<W>(z > 0.0f, simd::select<W>(z < 1.0f, z, simd::splat<W>(1.0f)), simd::splat<W>(0.0f));
+    }
 
     /// v into the W values at p for the lanes set in `pass`: a plain store
     /// when every lane passes inside the row (`whole`), else blended with

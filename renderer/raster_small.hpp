@@ -19,15 +19,10 @@ void raster_small_triangle(const TriSetup<Shader::varyings>& t, const Shader& sh
     constexpr int N = Shader::varyings;
     using I = simd::I<W>;
 
-    // E_k(i, j) = a_k i + b_k j + c_k >= 0 for every edge (see setup_triangle);
-    // a missing edge is E = 0, which never excludes a pixel.
-    std::int64_t a[3] = {0, 0, 0}, b[3] = {0, 0, 0}, c[3] = {0, 0, 0};
-    for (int k = 0; k < t.edge_count; ++k) {
-        const EdgeWalk& e = t.edges[k];
-        a[k] = e.left ? e.d : -e.d;
-        b[k] = e.b;
-        c[k] = e.c;
-    }
+    const EdgeFunctions edge = edge_functions(t);
+    const std::int64_t* a = edge.a;
+    const std::int64_t* b = edge.b;
+    const std::int64_t* c = edge.c;
     const I lane = simd::lane_index<W>();
     I lane_step[3];
     for (int k = 0; k < 3; ++k) lane_step[k] = lane * static_cast<std::int32_t>(a[k]);

@@ -84,6 +84,26 @@ struct TriSetup : TriCoverage {
     Plane var[N > 0 ? N : 1];
 };
 
+/// A triangle's edge functions over pixel centres, E_k(i, j) = a_k i + b_k j
+/// + c_k, with pixel (i, j) covered where every E_k >= 0 (the EdgeWalk bounds,
+/// unrolled: d x <= n(j) for a right edge, d x >= -n(j) for a left one). A
+/// missing edge (horizontal ones) is E = 0, which never excludes a pixel; the
+/// row range carries their constraint.
+struct EdgeFunctions {
+    std::int64_t a[3], b[3], c[3];
+};
+
+inline EdgeFunctions edge_functions(const TriCoverage& t) {
+    EdgeFunctions f{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    for (int k = 0; k < t.edge_count; ++k) {
+        const EdgeWalk& e = t.edges[k];
+        f.a[k] = e.left ? e.d : -e.d;
+        f.b[k] = e.b;
+        f.c[k] = e.c;
+    }
+    return f;
+}
+
 /// Scissor rectangle in pixels, inclusive bounds (the viewport clipped to the framebuffer).
 struct Scissor {
     int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
