@@ -122,7 +122,7 @@ template <DepthFunc Func, bool Write>
 
 /// The rows of `t` in `band`, through the walk for the batch's depth state.
 std::uint64_t raster_deferred_small_avx512(const TriCoverage& t, const RasterTarget& target, const RowBand& band,
-                                    std::uint32_t id, bool depth_test, RasterCounters& counters) {
+                                           std::uint32_t id, bool depth_test, RasterCounters& counters) {
     const int row = std::max(t.row_begin, band.begin), row_end = std::min(t.row_end, band.end);
     if (row >= row_end) return 0;
     std::uint64_t fragments = 0, shaded = 0;
