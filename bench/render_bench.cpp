@@ -92,6 +92,11 @@ std::optional<double> time_llvmpipe(const Config& c, const std::string& referenc
     return number_after(*text, "median_ms");
 }
 
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
 /// Wall time of whole `glim render` processes, median of `runs`.
 std::optional<double> time_process(const Config& c, const fs::path& scene, const std::string& size, int runs) {
     std::vector<double> t;
@@ -102,13 +107,7 @@ std::optional<double> time_process(const Config& c, const fs::path& scene, const
         if (!run(cmd)) return std::nullopt;
         t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
-    std::sort(t.begin(), t.end());
-    return t[t.size() / 2];
-}
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
+    return median(t);
 }
 
 void versus_llvmpipe(const Config& c) {
@@ -184,9 +183,8 @@ void skip_ratios(const Config& c) {
             std::printf("%-48s (failed)\n", k.what.c_str());
             continue;
         }
-        std::sort(bs.begin(), bs.end());
-        std::sort(vs.begin(), vs.end());
-        std::printf("%-48s %10.2f %10.2f %7.2fx   %s\n", k.what.c_str(), bs[1], vs[1], vs[1] / std::max(bs[1], 1e-3),
+        const double b = median(bs), v = median(vs);
+        std::printf("%-48s %10.2f %10.2f %7.2fx   %s\n", k.what.c_str(), b, v, v / std::max(b, 1e-3),
                     k.expectation.c_str());
     }
 }
