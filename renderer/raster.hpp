@@ -199,6 +199,24 @@ struct RasterCounters {
     std::uint64_t deferred_shaded = 0;  // Phong lighting evaluations at resolve
 };
 
+/// f(std::integral_constant<DepthFunc, func>{}): a loop that takes the depth
+/// function as a template parameter, chosen once per triangle or span.
+template <class F>
+inline decltype(auto) with_depth_func(DepthFunc func, F&& f) {
+    using D = DepthFunc;
+    switch (func) {
+        case D::never: return f(std::integral_constant<D, D::never>{});
+        case D::less: return f(std::integral_constant<D, D::less>{});
+        case D::equal: return f(std::integral_constant<D, D::equal>{});
+        case D::lequal: return f(std::integral_constant<D, D::lequal>{});
+        case D::greater: return f(std::integral_constant<D, D::greater>{});
+        case D::notequal: return f(std::integral_constant<D, D::notequal>{});
+        case D::gequal: return f(std::integral_constant<D, D::gequal>{});
+        case D::always: break;
+    }
+    return f(std::integral_constant<D, D::always>{});
+}
+
 inline bool depth_passes(DepthFunc f, float z, float stored) {
     switch (f) {
         case DepthFunc::never: return false;

@@ -1,7 +1,6 @@
 #include "renderer/raster_deferred.hpp"
 
 #include <algorithm>
-#include <type_traits>
 
 #include "renderer/simd.hpp"
 
@@ -125,27 +124,14 @@ std::uint64_t raster_deferred_small_avx512(const TriCoverage& t, const RasterTar
                                            std::uint32_t id, bool depth_test, RasterCounters& counters) {
     const int row = std::max(t.row_begin, band.begin), row_end = std::min(t.row_end, band.end);
     if (row >= row_end) return 0;
-    std::uint64_t fragments = 0, shaded = 0;
-    auto walk = [&](auto func) {
-        constexpr DepthFunc f = decltype(func)::value;
-        shaded = target.depth_write ? walk_box_avx512<f, true>(t, target, row, row_end, id, fragments)
-                                    : walk_box_avx512<f, false>(t, target, row, row_end, id, fragments);
-    };
-    using F = DepthFunc;
-    if (!depth_test) {
-        shaded = walk_box_avx512<F::always, false>(t, target, row, row_end, id, fragments);
-    } else {
-        switch (target.depth_func) {
-            case F::never: walk(std::integral_constant<F, F::never>{}); break;
-            case F::less: walk(std::integral_constant<F, F::less>{}); break;
-            case F::equal: walk(std::integral_constant<F, F::equal>{}); break;
-            case F::lequal: walk(std::integral_constant<F, F::lequal>{}); break;
-            case F::greater: walk(std::integral_constant<F, F::greater>{}); break;
-            case F::notequal: walk(std::integral_constant<F, F::notequal>{}); break;
-            case F::gequal: walk(std::integral_constant<F, F::gequal>{}); break;
-            case F::always: walk(std::integral_constant<F, F::always>{}); break;
-        }
-    }
+    std::uint64_t fragments = 0;
+    const std::uint64_t shaded =
+        !depth_test ? walk_box_avx512<DepthFunc::always, false>(t, target, row, row_end, id, fragments)
+                    : with_depth_func(target.depth_func, [&](auto func) {
+                          constexpr DepthFunc f = decltype(func)::value;
+                          return target.depth_write ? walk_box_avx512<f, true>(t, target, row, row_end, id, fragments)
+                                                    : walk_box_avx512<f, false>(t, target, row, row_end, id, fragments);
+                      });
     counters.fragments += fragments;
     counters.shaded += shaded;
     return shaded;

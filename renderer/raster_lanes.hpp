@@ -139,16 +139,9 @@ public:
             if constexpr (!DepthTest) {
                 gx = blend_groups<DepthFunc::always>(rs, gx, last, x_hi);
             } else {
-                switch (depth_func_) {
-                    case DepthFunc::never: gx = blend_groups<DepthFunc::never>(rs, gx, last, x_hi); break;
-                    case DepthFunc::less: gx = blend_groups<DepthFunc::less>(rs, gx, last, x_hi); break;
-                    case DepthFunc::equal: gx = blend_groups<DepthFunc::equal>(rs, gx, last, x_hi); break;
-                    case DepthFunc::lequal: gx = blend_groups<DepthFunc::lequal>(rs, gx, last, x_hi); break;
-                    case DepthFunc::greater: gx = blend_groups<DepthFunc::greater>(rs, gx, last, x_hi); break;
-                    case DepthFunc::notequal: gx = blend_groups<DepthFunc::notequal>(rs, gx, last, x_hi); break;
-                    case DepthFunc::gequal: gx = blend_groups<DepthFunc::gequal>(rs, gx, last, x_hi); break;
-                    case DepthFunc::always: gx = blend_groups<DepthFunc::always>(rs, gx, last, x_hi); break;
-                }
+                gx = with_depth_func(depth_func_, [&](auto func) {
+                    return blend_groups<decltype(func)::value>(rs, gx, last, x_hi);
+                });
             }
             fragments += static_cast<std::uint64_t>(std::min(gx, x_hi + 1) - x_lo);
         }

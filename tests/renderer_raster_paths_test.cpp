@@ -71,14 +71,14 @@ struct Buffers {
     }
 };
 
-// deferred_small: raster_deferred_small_triangle through `deferred_rows`.
+// deferred_small: raster_deferred_small_triangle through `deferred_walk`.
 enum class Path { scalar, small_lanes, span_lanes, deferred_small };
 
 constexpr int width = 83, height = 70;  // rows end mid-group for 4 and 8 lanes
 
 template <class Shader, int W>
 Buffers draw(Path path, const std::vector<TriSetup<2>>& tris, DepthFunc func, bool write, const RowBand& band,
-             const std::vector<float>& initial_depth, DeferredSmallFn deferred_rows = nullptr) {
+             const std::vector<float>& initial_depth, DeferredSmallFn deferred_walk = nullptr) {
     Buffers b;
     b.color.assign(static_cast<std::size_t>(width) * height, RGBA8{1, 2, 3, 4});
     b.depth = initial_depth;
@@ -101,7 +101,7 @@ Buffers draw(Path path, const std::vector<TriSetup<2>>& tris, DepthFunc func, bo
             if (path == Path::scalar) raster_triangle<Shader, test>(t, shader, target, band, counters);
             else if (path == Path::deferred_small) {
                 if constexpr (Shader::deferred)
-                    if (t.small) raster_deferred_small_triangle(deferred_rows, t, shader, target, band, test, counters);
+                    if (t.small) raster_deferred_small_triangle(deferred_walk, t, shader, target, band, test, counters);
             }
             else if (path == Path::span_lanes) raster_span_triangle<Shader, test, W>(t, shader, target, band, counters);
             else if (t.small) raster_small_triangle<Shader, test, W>(t, shader, target, band, counters);
