@@ -105,6 +105,7 @@ void bin_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, i
 struct BatchPlan {
     const DrawBatch* batch = nullptr;
     const RenderState* state = nullptr;
+    const VertexArrays* vertices = nullptr;  // the scene's (deferred records read them at resolve)
     ShadeModel shading = ShadeModel::smooth;
     bool lighting = false;
     LightingContext lighting_context;
@@ -120,6 +121,7 @@ struct BatchPlan {
     VertexStageFn vertex_stage = nullptr;    // positions (and unlit colours)
     VertexStageFn lighting_stage = nullptr;  // lit Gouraud/flat: colours of the vertices bin_stage marked
     DrawFn draw = nullptr;
+    bool deferred = false;  // Phong: draw writes deferred ids, resolve lights them
     DeferredSmallFn deferred_small = nullptr;  // Phong: small triangles' depth test and ids, if the kernels have it
 };
 
@@ -136,6 +138,10 @@ void select_stages(BatchPlan& plan);
 /// Whether this CPU (and its OS) runs AVX2, or AVX-512 F/DQ/BW/VL (checked once).
 bool cpu_has_avx2();
 bool cpu_has_avx512();
+/// Whether this CPU's AVX-512 runs 512-bit vectors at least as fast per lane
+/// as 256-bit ones: AMD's (Zen 4 and 5; Intel's cores may lower their clock
+/// or split the ports for them).
+bool cpu_prefers_512bit_vectors();
 
 /// Prepares the plan of one batch exactly as render() does (scissor, clip
 /// planes, viewport transform, culling, lighting context, stages); false when

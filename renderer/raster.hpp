@@ -41,9 +41,9 @@ struct RowBand {
 
 /// Deferred Phong shading: a Phong fragment that passes the depth test only
 /// records which triangle it belongs to; the lighting runs once per pixel at
-/// resolve time, for the fragment that is still visible. The triangle keeps
-/// the planes needed to re-interpolate its varyings at any pixel, with the
-/// same arithmetic as immediate shading.
+/// resolve time, for the fragment that is still visible. The triangle's
+/// record gives the planes needed to re-interpolate its varyings at any
+/// pixel, with the same arithmetic as immediate shading.
 inline constexpr std::uint32_t no_deferred = 0xffffffffu;
 
 /// Resolve walks each row in spans of deferred_group pixels (the widest
@@ -56,15 +56,17 @@ inline constexpr int deferred_group = 16;
 /// `records`) whose triangles light like the first one's: the same shade
 /// function, lighting context and face. Writes color[k] for them and returns
 /// the lanes left for another call.
-using DeferredShadeFn = unsigned (*)(const std::byte* records, const std::uint32_t* ids, unsigned lanes, int x,
-                                     int y, RGBA8* color);
+/// The shade function may complete records it reads (see DeferredVertices).
+using DeferredShadeFn = unsigned (*)(std::byte* records, const std::uint32_t* ids, unsigned lanes, int x, int y,
+                                     RGBA8* color);
 
 /// What every deferred record starts with; the shader's planes follow.
 struct DeferredHeader {
     DeferredShadeFn shade;
-    const void* shader_data;  // the batch's lighting context
+    const void* shader_data;  // the batch's plan
     float x0, y0;             // plane reference
-    int face;
+    std::uint16_t face;
+    std::uint16_t planes_pending;  // 1: the record holds DeferredVertices, not yet oow and its planes
     Plane oow;
 };
 /// A triangle's record with its N varying planes. Sized by the shader (a
@@ -75,6 +77,19 @@ template <int N>
 struct DeferredRecord {
     DeferredHeader header;
     Plane var[N > 0 ? N : 1];
+};
+
+/// What the record of a triangle that needed no clipping holds where its
+/// planes go, until resolve first reads it: its scene vertices and their
+/// window positions and 1 / w. The varyings' planes cost more to set up
+/// than the triangle's coverage and depth, and under overdraw most
+/// records are never read (the 8 layers of the overdraw benchmark read
+/// one in eight), so they are computed only for records still visible.
+/// Records are per worker and per band, and the worker that rasterizes a
+/// band also resolves it, so completing a record in place needs no lock.
+struct DeferredVertices {
+    std::uint32_t index[3];
+    float x[3], y[3], oow[3];
 };
 
 /// Objects that each worker writes (its draw context, its records, its bins)
@@ -93,6 +108,7 @@ public:
     std::size_t bytes() const { return size_; }
     void clear() { size_ = 0; }
     const std::byte* data() const { return data_.get(); }
+    std::byte* data() { return data_.get(); }
     /// Drops the records from id on (the last ones pushed).
     void truncate(std::uint32_t id) { size_ = static_cast<std::size_t>(id) * unit; }
 
@@ -127,6 +143,10 @@ template <class Record>
 inline const Record& deferred_record(const std::byte* records, std::uint32_t id) {
     return *std::launder(reinterpret_cast<const Record*>(records + static_cast<std::size_t>(id) * DeferredArena::unit));
 }
+template <class Record>
+inline Record& deferred_record(std::byte* records, std::uint32_t id) {
+    return *std::launder(reinterpret_cast<Record*>(records + static_cast<std::size_t>(id) * DeferredArena::unit));
+}
 
 /// Appends the deferred record of triangle `t` (Shader::defer fills it in
 /// place: most triangles of a frame get one, and building a zeroed temporary
@@ -134,7 +154,7 @@ inline const Record& deferred_record(const std::byte* records, std::uint32_t id)
 template <class Shader, class Setup>
 inline std::uint32_t push_deferred(DeferredArena& arena, const Shader& shader, const Setup& t) {
     std::uint32_t id;
-    shader.defer(t, arena.push<DeferredRecord<Shader::varyings>>(id));
+    shader.defer(t, arena.push<typename Shader::Record>(id));
     return id;
 }
 
@@ -159,7 +179,7 @@ struct RasterTarget {
 inline std::uint64_t resolve_deferred(const RasterTarget& target, const RowBand& band, int height) {
     if (target.deferred_ids == nullptr || target.deferred->empty()) return 0;
     std::uint64_t shaded = 0;
-    const std::byte* records = target.deferred->data();
+    std::byte* records = target.deferred->data();
     const int width = target.width;
     for (int row = band.begin, end = std::min(height, band.end); row < end; ++row) {
         const std::size_t offset = static_cast<std::size_t>(row) * target.pitch;
@@ -309,7 +329,7 @@ inline void for_each_span(const TriSetup<N>& t, const RowBand& band, SpanFn&& sp
 ///   static constexpr int varyings;
 ///   static constexpr bool deferred;
 ///   RGBA8 shade(const float* varyings) const;   // perspective-corrected values
-///   void defer(const TriSetup&, DeferredRecord<varyings>&) const;  // when deferred
+///   using Record; void defer(const TriSetup&, Record&) const;  // when deferred
 /// DepthTest false means GL_DEPTH_TEST disabled: no test, no depth write.
 template <class Shader, bool DepthTest>
 void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, const RasterTarget& target,

@@ -1,7 +1,9 @@
 #include "renderer/raster_deferred.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 
+#include "renderer/pipeline.hpp"
 #include "renderer/simd.hpp"
 
 namespace glim::render {
@@ -11,126 +13,227 @@ namespace {
 #if defined(__x86_64__) || defined(__i386__)
 #define GLIM_DEFERRED_WALK_AVX512 1
 
-/// The walk: the three edge functions over the bounding box, 8 lanes at a
-/// time, as raster_small_triangle evaluates them, with AVX-512VL mask
-/// registers. A masked load or store touches only its lanes (the others
-/// cannot fault), so a group needs no blend with what the buffers held and
-/// no special case at a row's end. The edge functions need no division per
-/// triangle: a walk of the exact spans by a DDA of the edges (set up with
-/// two divisions per edge) was as fast on the 32-pixel triangles of the
-/// overdraw benchmark and 4% slower on heavy_grid's few-pixel ones, and the
-/// same walk in AVX2 lanes without mask registers was slower than the
-/// general lane rasterizers there (so only AVX-512 has this walk). 8 lanes,
-/// not 16: 512-bit groups ran slower. Its own target attribute, not
-/// GLIM_TARGET_AVX512: intrinsics need it even in builds without flatten,
-/// and no vector crosses its boundary. Conversions, min and max are written
-/// in their all-lanes masked forms: GCC 12's unmasked ones pass an
-/// uninitialised vector as the masked-off source and warn about it.
-constexpr __mmask8 all_lanes8 = 0xff;
+/// The walk: the three edge functions over the bounding box, a group of
+/// lanes at a time, as raster_small_triangle evaluates them, with AVX-512
+/// mask registers. A masked load or store touches only its lanes (the
+/// others cannot fault), so a group needs no blend with what the buffers
+/// held and no special case at a row's end. The edge functions need no
+/// division per triangle: a walk of the exact spans by a DDA of the edges
+/// (set up with two divisions per edge) was as fast on the 32-pixel
+/// triangles of the overdraw benchmark and 4% slower on heavy_grid's
+/// few-pixel ones, and the same walk in AVX2 lanes without mask registers
+/// was slower than the general lane rasterizers there (so only AVX-512 has
+/// this walk).
+///
+/// Groups of 8 lanes (ymm) or 16 (zmm), one walk for both through the
+/// lane types below. Which is faster depends on the CPU: on AMD's Zen 5,
+/// which executes 512-bit operations at full width, 16 lanes walk a
+/// 32-pixel box in 2 groups a row instead of 4, and the frame of the 8
+/// layers of the overdraw benchmark took 3.97 ms against 4.28 (heavy_grid
+/// Phong within 1%); on the Intel Xeon where this walk was written, 16
+/// lanes took 4.0 ms against 2.3 for the same layers. Its own target
+/// attribute, not GLIM_TARGET_AVX512: intrinsics need it even in builds
+/// without flatten, and no vector crosses its boundary. Conversions, min
+/// and max are written in their all-lanes masked forms: GCC 12's unmasked
+/// ones pass an uninitialised vector as the masked-off source and warn.
+#define GLIM_WALK_TARGET gnu::target("avx512f,avx512dq,avx512bw,avx512vl"), gnu::always_inline
 
-template <DepthFunc Func>
-[[gnu::target("avx512f,avx512dq,avx512bw,avx512vl"), gnu::always_inline]] inline __mmask8 depth_passes_avx512(
-    __mmask8 covered, __m256 z, __m256 stored) {
+/// The operations of the walk on 8 lanes (AVX-512VL on ymm registers).
+struct Lanes8 {
+    static constexpr int width = 8;
+    using F = __m256;
+    using I = __m256i;
+    using M = __mmask8;
+    static constexpr M all = 0xff;
+
+    [[GLIM_WALK_TARGET]] static I index() { return _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7); }
+    [[GLIM_WALK_TARGET]] static I splat(std::int32_t v) { return _mm256_set1_epi32(v); }
+    [[GLIM_WALK_TARGET]] static F splat(float v) { return _mm256_set1_ps(v); }
+    [[GLIM_WALK_TARGET]] static I add(I a, I b) { return _mm256_add_epi32(a, b); }
+    [[GLIM_WALK_TARGET]] static I mul(I a, I b) { return _mm256_mullo_epi32(a, b); }
+    [[GLIM_WALK_TARGET]] static F add(F a, F b) { return _mm256_add_ps(a, b); }
+    [[GLIM_WALK_TARGET]] static F sub(F a, F b) { return _mm256_sub_ps(a, b); }
+    [[GLIM_WALK_TARGET]] static F mul(F a, F b) { return _mm256_mul_ps(a, b); }
+    [[GLIM_WALK_TARGET]] static F to_float(I a) { return _mm256_maskz_cvtepi32_ps(all, a); }
+    [[GLIM_WALK_TARGET]] static F max(F a, F b) { return _mm256_maskz_max_ps(all, a, b); }
+    [[GLIM_WALK_TARGET]] static F min(F a, F b) { return _mm256_maskz_min_ps(all, a, b); }
+    /// Bitwise a | b | c.
+    [[GLIM_WALK_TARGET]] static I or3(I a, I b, I c) { return _mm256_ternarylogic_epi32(a, b, c, 0xfe); }
+    [[GLIM_WALK_TARGET]] static M less_equal(I a, I b) { return _mm256_cmple_epi32_mask(a, b); }
+    /// The lanes of m where a >= 0.
+    [[GLIM_WALK_TARGET]] static M non_negative(M m, I a) {
+        return _mm256_mask_cmpge_epi32_mask(m, a, _mm256_setzero_si256());
+    }
+    template <int Predicate>
+    [[GLIM_WALK_TARGET]] static M compare(M m, F a, F b) {
+        return _mm256_mask_cmp_ps_mask(m, a, b, Predicate);
+    }
+    [[GLIM_WALK_TARGET]] static F load(M m, const float* p) { return _mm256_maskz_loadu_ps(m, p); }
+    [[GLIM_WALK_TARGET]] static void store(float* p, M m, F v) { _mm256_mask_storeu_ps(p, m, v); }
+    [[GLIM_WALK_TARGET]] static void store(std::uint32_t* p, M m, I v) { _mm256_mask_storeu_epi32(p, m, v); }
+    /// counts + 1 in the lanes of m.
+    [[GLIM_WALK_TARGET]] static I count(I counts, M m) {
+        return _mm256_mask_sub_epi32(counts, m, counts, _mm256_set1_epi32(-1));
+    }
+    [[GLIM_WALK_TARGET]] static std::uint64_t sum(I counts) {
+        alignas(32) std::int32_t c[width];
+        _mm256_store_si256(reinterpret_cast<__m256i*>(c), counts);
+        std::uint64_t s = 0;
+        for (const std::int32_t v : c) s += static_cast<std::uint64_t>(v);
+        return s;
+    }
+};
+
+/// The same on 16 lanes (AVX-512F on zmm registers).
+struct Lanes16 {
+    static constexpr int width = 16;
+    using F = __m512;
+    using I = __m512i;
+    using M = __mmask16;
+    static constexpr M all = 0xffff;
+
+    [[GLIM_WALK_TARGET]] static I index() {
+        return _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    }
+    [[GLIM_WALK_TARGET]] static I splat(std::int32_t v) { return _mm512_set1_epi32(v); }
+    [[GLIM_WALK_TARGET]] static F splat(float v) { return _mm512_set1_ps(v); }
+    [[GLIM_WALK_TARGET]] static I add(I a, I b) { return _mm512_add_epi32(a, b); }
+    [[GLIM_WALK_TARGET]] static I mul(I a, I b) { return _mm512_mullo_epi32(a, b); }
+    [[GLIM_WALK_TARGET]] static F add(F a, F b) { return _mm512_add_ps(a, b); }
+    [[GLIM_WALK_TARGET]] static F sub(F a, F b) { return _mm512_sub_ps(a, b); }
+    [[GLIM_WALK_TARGET]] static F mul(F a, F b) { return _mm512_mul_ps(a, b); }
+    [[GLIM_WALK_TARGET]] static F to_float(I a) { return _mm512_maskz_cvtepi32_ps(all, a); }
+    [[GLIM_WALK_TARGET]] static F max(F a, F b) { return _mm512_maskz_max_ps(all, a, b); }
+    [[GLIM_WALK_TARGET]] static F min(F a, F b) { return _mm512_maskz_min_ps(all, a, b); }
+    [[GLIM_WALK_TARGET]] static I or3(I a, I b, I c) { return _mm512_ternarylogic_epi32(a, b, c, 0xfe); }
+    [[GLIM_WALK_TARGET]] static M less_equal(I a, I b) { return _mm512_cmple_epi32_mask(a, b); }
+    [[GLIM_WALK_TARGET]] static M non_negative(M m, I a) {
+        return _mm512_mask_cmpge_epi32_mask(m, a, _mm512_setzero_si512());
+    }
+    template <int Predicate>
+    [[GLIM_WALK_TARGET]] static M compare(M m, F a, F b) {
+        return _mm512_mask_cmp_ps_mask(m, a, b, Predicate);
+    }
+    [[GLIM_WALK_TARGET]] static F load(M m, const float* p) { return _mm512_maskz_loadu_ps(m, p); }
+    [[GLIM_WALK_TARGET]] static void store(float* p, M m, F v) { _mm512_mask_storeu_ps(p, m, v); }
+    [[GLIM_WALK_TARGET]] static void store(std::uint32_t* p, M m, I v) { _mm512_mask_storeu_epi32(p, m, v); }
+    [[GLIM_WALK_TARGET]] static I count(I counts, M m) {
+        return _mm512_mask_sub_epi32(counts, m, counts, _mm512_set1_epi32(-1));
+    }
+    [[GLIM_WALK_TARGET]] static std::uint64_t sum(I counts) {
+        alignas(64) std::int32_t c[width];
+        _mm512_store_si512(c, counts);
+        std::uint64_t s = 0;
+        for (const std::int32_t v : c) s += static_cast<std::uint64_t>(v);
+        return s;
+    }
+};
+
+template <class L, DepthFunc Func>
+[[GLIM_WALK_TARGET]] inline typename L::M depth_passes(typename L::M covered, typename L::F z,
+                                                       typename L::F stored) {
     switch (Func) {
         case DepthFunc::never: return 0;
-        case DepthFunc::less: return _mm256_mask_cmp_ps_mask(covered, z, stored, _CMP_LT_OQ);
-        case DepthFunc::equal: return _mm256_mask_cmp_ps_mask(covered, z, stored, _CMP_EQ_OQ);
-        case DepthFunc::lequal: return _mm256_mask_cmp_ps_mask(covered, z, stored, _CMP_LE_OQ);
-        case DepthFunc::greater: return _mm256_mask_cmp_ps_mask(covered, z, stored, _CMP_GT_OQ);
-        case DepthFunc::notequal: return _mm256_mask_cmp_ps_mask(covered, z, stored, _CMP_NEQ_UQ);
-        case DepthFunc::gequal: return _mm256_mask_cmp_ps_mask(covered, z, stored, _CMP_GE_OQ);
+        case DepthFunc::less: return L::template compare<_CMP_LT_OQ>(covered, z, stored);
+        case DepthFunc::equal: return L::template compare<_CMP_EQ_OQ>(covered, z, stored);
+        case DepthFunc::lequal: return L::template compare<_CMP_LE_OQ>(covered, z, stored);
+        case DepthFunc::greater: return L::template compare<_CMP_GT_OQ>(covered, z, stored);
+        case DepthFunc::notequal: return L::template compare<_CMP_NEQ_UQ>(covered, z, stored);
+        case DepthFunc::gequal: return L::template compare<_CMP_GE_OQ>(covered, z, stored);
         case DepthFunc::always: return covered;
     }
     return 0;
 }
 
-template <DepthFunc Func, bool Write>
-[[gnu::target("avx512f,avx512dq,avx512bw,avx512vl")]] std::uint64_t walk_box_avx512(
+/// The walk of a box `Groups` groups wide. With the group count known, the
+/// per-group constants and the edge functions stay in registers, and a row
+/// costs only its groups, an add per edge and group, and its depth.
+template <class L, DepthFunc Func, bool Write, int Groups>
+[[gnu::target("avx512f,avx512dq,avx512bw,avx512vl")]] std::uint64_t walk_box(
     const TriCoverage& t, const RasterTarget& target, int row, int row_end, std::uint32_t id,
     std::uint64_t& fragments) {
+    using F = typename L::F;
+    using I = typename L::I;
+    using M = typename L::M;
+    constexpr int W = L::width;
     const EdgeFunctions edge = edge_functions(t);
-    const std::int64_t* a = edge.a;
-    const std::int64_t* b = edge.b;
-    const std::int64_t* c = edge.c;
-    // Per group of 8 columns from col_lo: a_k times the column offsets, the
-    // lanes inside the box, and z_dx (x - x0), so that a row adds only its
-    // own terms. |E| < 2^28 over the box and the lanes beyond it (setup).
-    constexpr int max_groups = (small_triangle_pixels + 1 + 7) / 8;
-    const int groups = (t.col_hi - t.col_lo) / 8 + 1;
-    const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-    __m256i column_e[3][max_groups];
-    __m256 z_offsets[max_groups];
-    __mmask8 in_box[max_groups];
-    for (int g = 0; g < groups; ++g) {
-        const __m256i offset = _mm256_add_epi32(lane, _mm256_set1_epi32(8 * g));
-        for (int k = 0; k < 3; ++k)
-            column_e[k][g] = _mm256_mullo_epi32(offset, _mm256_set1_epi32(static_cast<std::int32_t>(a[k])));
-        in_box[g] = _mm256_cmple_epi32_mask(offset, _mm256_set1_epi32(t.col_hi - t.col_lo));
-        const __m256 x = _mm256_maskz_cvtepi32_ps(all_lanes8, _mm256_add_epi32(offset, _mm256_set1_epi32(t.col_lo)));
-        z_offsets[g] = _mm256_mul_ps(_mm256_set1_ps(t.z.dx), _mm256_sub_ps(x, _mm256_set1_ps(t.x0)));
-    }
-    std::int32_t e_row[3], e_step[3];
+    // Per group of W columns from col_lo: the edge functions at the row,
+    // the lanes inside the box, and z_dx (x - x0), so that a row adds only
+    // its own terms. |E| < 2^28 over the box and the lanes beyond it (setup).
+    I e[3][Groups], e_step[3];
+    F z_offsets[Groups];
+    M in_box[Groups];
     for (int k = 0; k < 3; ++k) {
-        e_row[k] = static_cast<std::int32_t>(a[k] * t.col_lo + b[k] * row + c[k]);
-        e_step[k] = static_cast<std::int32_t>(b[k]);
+        e_step[k] = L::splat(static_cast<std::int32_t>(edge.b[k]));
+        const I at_row = L::splat(static_cast<std::int32_t>(edge.a[k] * t.col_lo + edge.b[k] * row + edge.c[k]));
+        const I a = L::splat(static_cast<std::int32_t>(edge.a[k]));
+        for (int g = 0; g < Groups; ++g) e[k][g] = L::add(at_row, L::mul(L::add(L::index(), L::splat(W * g)), a));
+    }
+    for (int g = 0; g < Groups; ++g) {
+        const I offset = L::add(L::index(), L::splat(W * g));
+        in_box[g] = L::less_equal(offset, L::splat(t.col_hi - t.col_lo));
+        const F x = L::to_float(L::add(offset, L::splat(t.col_lo)));
+        z_offsets[g] = L::mul(L::splat(t.z.dx), L::sub(x, L::splat(t.x0)));
     }
 
     const std::size_t pitch = static_cast<std::size_t>(target.pitch);
     float* depth = target.depth + static_cast<std::size_t>(row) * pitch + t.col_lo;
     std::uint32_t* ids = target.deferred_ids + static_cast<std::size_t>(row) * pitch + t.col_lo;
-    const __m256i id_lanes = _mm256_set1_epi32(static_cast<int>(id));
-    const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
-    const __m256i minus_one = _mm256_set1_epi32(-1), izero = _mm256_setzero_si256();
-    __m256i passed = izero, covered = izero;
+    const I id_lanes = L::splat(static_cast<std::int32_t>(id));
+    const F zero = L::splat(0.0f), one = L::splat(1.0f);
+    I passed = L::splat(0), covered = L::splat(0);
     for (; row < row_end; ++row, depth += pitch, ids += pitch) {
-        const __m256i r0 = _mm256_set1_epi32(e_row[0]), r1 = _mm256_set1_epi32(e_row[1]),
-                      r2 = _mm256_set1_epi32(e_row[2]);
-        for (int k = 0; k < 3; ++k) e_row[k] += e_step[k];
-        const __m256 z_row = _mm256_set1_ps(t.z.base + t.z.dy * (static_cast<float>(row) - t.y0));
-        for (int g = 0; g < groups; ++g) {
+        const F z_row = L::splat(t.z.base + t.z.dy * (static_cast<float>(row) - t.y0));
+        for (int g = 0; g < Groups; ++g) {
             // Covered where no edge function is negative: the OR of the three has no sign bit.
-            const __m256i any_negative = _mm256_ternarylogic_epi32(_mm256_add_epi32(column_e[0][g], r0),
-                                                                   _mm256_add_epi32(column_e[1][g], r1),
-                                                                   _mm256_add_epi32(column_e[2][g], r2), 0xfe);
-            const __mmask8 cover = _mm256_mask_cmpge_epi32_mask(in_box[g], any_negative, izero);
-            covered = _mm256_mask_sub_epi32(covered, cover, covered, minus_one);
-            __mmask8 pass = cover;
+            const M cover = L::non_negative(in_box[g], L::or3(e[0][g], e[1][g], e[2][g]));
+            for (int k = 0; k < 3; ++k) e[k][g] = L::add(e[k][g], e_step[k]);
+            covered = L::count(covered, cover);
+            M pass = cover;
             if constexpr (Func != DepthFunc::always || Write) {
+                F z = L::add(z_row, z_offsets[g]);
                 // raster_triangle's depth, clamped to [0, 1] (NaN to 0):
                 // max(z, 0) is z > 0 ? z : 0, min(., 1) is . < 1 ? . : 1.
-                __m256 z = _mm256_add_ps(z_row, z_offsets[g]);
-                z = _mm256_maskz_min_ps(all_lanes8, _mm256_maskz_max_ps(all_lanes8, z, zero), one);
-                pass = depth_passes_avx512<Func>(cover, z, _mm256_maskz_loadu_ps(cover, depth + 8 * g));
-                if constexpr (Write) _mm256_mask_storeu_ps(depth + 8 * g, pass, z);
+                z = L::min(L::max(z, zero), one);
+                pass = depth_passes<L, Func>(cover, z, L::load(cover, depth + W * g));
+                if constexpr (Write) L::store(depth + W * g, pass, z);
             }
-            _mm256_mask_storeu_epi32(ids + 8 * g, pass, id_lanes);
-            passed = _mm256_mask_sub_epi32(passed, pass, passed, minus_one);
+            L::store(ids + W * g, pass, id_lanes);
+            passed = L::count(passed, pass);
         }
     }
-    alignas(32) std::int32_t counts[16];
-    _mm256_store_si256(reinterpret_cast<__m256i*>(counts), passed);
-    _mm256_store_si256(reinterpret_cast<__m256i*>(counts + 8), covered);
-    std::uint64_t shaded = 0, fragments_here = 0;
-    for (int k = 0; k < 8; ++k) {
-        shaded += static_cast<std::uint64_t>(counts[k]);
-        fragments_here += static_cast<std::uint64_t>(counts[8 + k]);
+    fragments += L::sum(covered);
+    return L::sum(passed);
+}
+
+/// walk_box for the box's group count (at most 33 columns: 3 groups of 16
+/// or 5 of 8).
+template <class L, DepthFunc Func, bool Write>
+std::uint64_t walk_box(const TriCoverage& t, const RasterTarget& target, int row, int row_end, std::uint32_t id,
+                       std::uint64_t& fragments) {
+    static_assert((small_triangle_pixels + 1 + L::width - 1) / L::width <= 5);
+    switch ((t.col_hi - t.col_lo) / L::width + 1) {
+        case 1: return walk_box<L, Func, Write, 1>(t, target, row, row_end, id, fragments);
+        case 2: return walk_box<L, Func, Write, 2>(t, target, row, row_end, id, fragments);
+        case 3: return walk_box<L, Func, Write, 3>(t, target, row, row_end, id, fragments);
+        case 4: return walk_box<L, Func, Write, 4>(t, target, row, row_end, id, fragments);
+        default: return walk_box<L, Func, Write, 5>(t, target, row, row_end, id, fragments);
     }
-    fragments += fragments_here;
-    return shaded;
 }
 
 /// The rows of `t` in `band`, through the walk for the batch's depth state.
-std::uint64_t raster_deferred_small_avx512(const TriCoverage& t, const RasterTarget& target, const RowBand& band,
-                                           std::uint32_t id, bool depth_test, RasterCounters& counters) {
+template <class L>
+std::uint64_t raster_deferred_small(const TriCoverage& t, const RasterTarget& target, const RowBand& band,
+                                    std::uint32_t id, bool depth_test, RasterCounters& counters) {
     const int row = std::max(t.row_begin, band.begin), row_end = std::min(t.row_end, band.end);
     if (row >= row_end) return 0;
     std::uint64_t fragments = 0;
     const std::uint64_t shaded =
-        !depth_test ? walk_box_avx512<DepthFunc::always, false>(t, target, row, row_end, id, fragments)
+        !depth_test ? walk_box<L, DepthFunc::always, false>(t, target, row, row_end, id, fragments)
                     : with_depth_func(target.depth_func, [&](auto func) {
                           constexpr DepthFunc f = decltype(func)::value;
-                          return target.depth_write ? walk_box_avx512<f, true>(t, target, row, row_end, id, fragments)
-                                                    : walk_box_avx512<f, false>(t, target, row, row_end, id, fragments);
+                          return target.depth_write ? walk_box<L, f, true>(t, target, row, row_end, id, fragments)
+                                                    : walk_box<L, f, false>(t, target, row, row_end, id, fragments);
                       });
     counters.fragments += fragments;
     counters.shaded += shaded;
@@ -141,11 +244,17 @@ std::uint64_t raster_deferred_small_avx512(const TriCoverage& t, const RasterTar
 
 }  // namespace
 
-DeferredSmallFn deferred_small_walk(SimdKernels kernels) {
+DeferredSmallFn deferred_small_walk(SimdKernels kernels, DeferredWalkLanes lanes) {
 #if defined(GLIM_DEFERRED_WALK_AVX512)
-    if (kernels == SimdKernels::avx512) return &raster_deferred_small_avx512;
-#endif
+    if (kernels != SimdKernels::avx512) return nullptr;
+    if (lanes == DeferredWalkLanes::cpu_preference)
+        lanes = cpu_prefers_512bit_vectors() ? DeferredWalkLanes::sixteen : DeferredWalkLanes::eight;
+    return lanes == DeferredWalkLanes::sixteen ? &raster_deferred_small<Lanes16> : &raster_deferred_small<Lanes8>;
+#else
+    (void)kernels;
+    (void)lanes;
     return nullptr;
+#endif
 }
 
 }  // namespace glim::render

@@ -21,9 +21,15 @@ namespace glim::render {
 using DeferredSmallFn = std::uint64_t (*)(const TriCoverage& t, const RasterTarget& target, const RowBand& band,
                                           std::uint32_t id, bool depth_test, RasterCounters& counters);
 
+/// How many pixels a group of the walk covers: 8 (ymm registers) or 16
+/// (zmm), or what this CPU runs faster (cpu_prefers_512bit_vectors()).
+/// Both give the same pixels; tests compare them.
+enum class DeferredWalkLanes { cpu_preference, eight, sixteen };
+
 /// The walk for a render's kernels (usable_kernels()), or null where they
 /// have none: then small triangles take the general lane rasterizers.
-DeferredSmallFn deferred_small_walk(SimdKernels kernels);
+DeferredSmallFn deferred_small_walk(SimdKernels kernels,
+                                    DeferredWalkLanes lanes = DeferredWalkLanes::cpu_preference);
 
 /// A small triangle of a deferred shader through `walk`: its record first,
 /// dropped again if no fragment passed.

@@ -5,6 +5,7 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 #include "renderer/pipeline.hpp"
 #include "renderer/shaders.hpp"
@@ -28,6 +29,7 @@ bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions&
     const RenderState& st = scene.states[batch.state];
     plan.batch = &batch;
     plan.state = &st;
+    plan.vertices = &scene.vertices;
     plan.shading = options.shading_override.value_or(st.shade_model);
     plan.lighting = st.lighting;
     plan.kernels = usable_kernels(options.kernels);
@@ -87,19 +89,16 @@ bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions&
 
 namespace {
 
-/// glClear on the rows of bands w, w + workers, ... (the whole framebuffer:
-/// glClear ignores the viewport). Each worker clears the rows it rasterizes.
-void clear_rows(Framebuffer& fb, const ClearOp& op, int w, int workers) {
+/// glClear on the rows of one band (the whole width: glClear ignores the viewport).
+void clear_band(Framebuffer& fb, const ClearOp& op, int band) {
     const RGBA8 c{unorm8_from_float(op.clear_color.r), unorm8_from_float(op.clear_color.g),
                   unorm8_from_float(op.clear_color.b), unorm8_from_float(op.clear_color.a)};
     const float d = op.clear_depth > 0.0f ? std::min(op.clear_depth, 1.0f) : 0.0f;
-    for (int band = w; (band << band_shift) < fb.height; band += workers) {
-        const RowBand rows = RowBand::of(band);
-        const std::size_t first = static_cast<std::size_t>(rows.begin) * fb.pitch;
-        const std::size_t last = static_cast<std::size_t>(std::min(fb.height, rows.end)) * fb.pitch;
-        if (op.color) std::fill(fb.color.begin() + first, fb.color.begin() + last, c);
-        if (op.depth) std::fill(fb.depth.begin() + first, fb.depth.begin() + last, d);
-    }
+    const RowBand rows = RowBand::of(band);
+    const std::size_t first = static_cast<std::size_t>(rows.begin) * fb.pitch;
+    const std::size_t last = static_cast<std::size_t>(std::min(fb.height, rows.end)) * fb.pitch;
+    if (op.color) std::fill(fb.color.begin() + first, fb.color.begin() + last, c);
+    if (op.depth) std::fill(fb.depth.begin() + first, fb.depth.begin() + last, d);
 }
 
 /// Frame scratch kept between render() calls: re-touching fresh pages costs
@@ -212,14 +211,31 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
             c.target.deferred->clear();
         }
     }
+    // A clear waits for the next draw pass, which clears each band just
+    // before drawing it: the band's rows are then in the core's cache when
+    // the first triangles test their depth (cleared all at once, the
+    // framebuffer left the cache before most bands were drawn, and a
+    // frame's first depth test of each pixel waited on memory).
+    std::optional<ClearOp> pending_clear;
+    auto clear_now = [&] {
+        if (!pending_clear) return;
+        pool.run([&](int w) {
+            for (int band = w; band < band_count; band += workers) clear_band(fb, *pending_clear, band);
+        });
+        pending_clear.reset();
+    };
+    // Whether some pixel may hold a deferred id (resolve and the clear of
+    // colour forget them all; a clean cached plane starts the frame clean).
+    bool ids_dirty = false;
     auto resolve = [&] {
-        if (!uses_deferred) return;
+        if (!uses_deferred || !ids_dirty) return;
         pool.run([&](int w) {
             DrawContext& ctx = contexts[static_cast<std::size_t>(w)];
             for (int band = w; band < band_count; band += workers)
                 ctx.counters.deferred_shaded += resolve_deferred(ctx.target, RowBand::of(band), fb.height);
             ctx.target.deferred->clear();
         });
+        ids_dirty = false;
     };
 
     // Consecutive draws form a run: one parallel vertex pass, then one
@@ -230,7 +246,11 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
     // their lighting contexts.
     std::deque<BatchPlan> plans;
     std::vector<const BatchPlan*> run;
-    auto flush_run = [&] {
+    // With `then_resolve` (a resolve follows the run), each band is
+    // resolved as soon as it is drawn, while its pixels and the records its
+    // triangles just wrote are still in the core's cache: resolved after
+    // the whole frame, the first bands' records had gone to memory.
+    auto flush_run = [&](bool then_resolve) {
         if (run.empty()) return;
         pool.run([&](int w) {
             for (const BatchPlan* p : run) {
@@ -278,6 +298,9 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
                 }
             }
         }
+        const bool draws_deferred =
+            std::any_of(run.begin(), run.end(), [](const BatchPlan* p) { return p->deferred; });
+        const bool resolve_bands = then_resolve && uses_deferred && (ids_dirty || draws_deferred);
         // Each worker draws its bands one at a time, so that a band's rows
         // can stay in cache through every batch drawn over them. Within a
         // band: the batches in order, and within a batch the triangles the
@@ -286,6 +309,7 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
             DrawContext& ctx = contexts[static_cast<std::size_t>(w)];
             std::vector<std::size_t> next(static_cast<std::size_t>(workers));
             for (int band = w; band < band_count; band += workers) {
+                if (pending_clear) clear_band(fb, *pending_clear, band);
                 ctx.band = RowBand::of(band);
                 std::fill(next.begin(), next.end(), 0);
                 auto bin_of = [&](int src) -> const std::vector<BinnedTriangle>& {
@@ -309,24 +333,31 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
                         next[src] = last;
                     }
                 }
+                if (resolve_bands) ctx.counters.deferred_shaded += resolve_deferred(ctx.target, ctx.band, fb.height);
             }
+            if (resolve_bands) ctx.target.deferred->clear();
         });
+        pending_clear.reset();
+        ids_dirty = !resolve_bands && (ids_dirty || draws_deferred);
         run.clear();
     };
 
     for (const Command& cmd : scene.commands) {
         if (cmd.kind == Command::Kind::clear) {
             if (cmd.index >= scene.clears.size()) continue;
-            flush_run();
             const ClearOp& op = scene.clears[cmd.index];
-            if (op.color && uses_deferred) {
+            const bool discards_deferred = op.color && uses_deferred;
+            flush_run(!discards_deferred);
+            clear_now();  // an earlier clear that no draw followed
+            if (discards_deferred) {
                 // The clear overwrites every deferred pixel: nothing to shade.
-                std::fill(arrays.deferred_ids.begin(), arrays.deferred_ids.end(), no_deferred);
+                if (ids_dirty) std::fill(arrays.deferred_ids.begin(), arrays.deferred_ids.end(), no_deferred);
                 for (auto& list : arrays.deferred) list.clear();
             } else {
                 resolve();
             }
-            pool.run([&](int w) { clear_rows(fb, op, w, workers); });
+            ids_dirty = false;
+            pending_clear = op;
             ++local.clears;
             continue;
         }
@@ -341,14 +372,15 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
         }
         for (const BatchPlan* other : run) {
             if (plan.vertex_begin < other->vertex_end && other->vertex_begin < plan.vertex_end) {
-                flush_run();
+                flush_run(false);
                 break;
             }
         }
-        if (run.size() == BinnedTriangle::max_plans) flush_run();
+        if (run.size() == BinnedTriangle::max_plans) flush_run(false);
         run.push_back(&plan);
     }
-    flush_run();
+    flush_run(true);
+    clear_now();
     resolve();
     arrays.deferred_ids_clean = uses_deferred || ids_were_clean;
 

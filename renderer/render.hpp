@@ -12,6 +12,7 @@ namespace glim::render {
 
 /// The instruction sets of the renderer's kernel instances: SSE2 (baseline
 /// x86-64, 4 lanes), AVX2 (8 lanes) and AVX-512 (the lighting in 16 lanes,
+/// deferred Phong's walk of small triangles in 8 or 16, the rest of
 /// rasterization as AVX2). All give the same bits; tests compare them.
 enum class SimdKernels { sse2, avx2, avx512, best };
 

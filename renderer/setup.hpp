@@ -120,14 +120,37 @@ float float_area(const SetupVertex<N>& a, const SetupVertex<N>& b, const SetupVe
     return (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
 }
 
-inline Plane make_plane(float f0, float f1, float f2, float e1x, float e1y, float e2x, float e2y, float inv_area) {
-    const float d1 = f1 - f0, d2 = f2 - f0;
-    Plane p;
-    p.base = f0;
-    p.dx = (d1 * e2y - d2 * e1y) * inv_area;
-    p.dy = (d2 * e1x - d1 * e2x) * inv_area;
-    if (!std::isfinite(p.dx) || !std::isfinite(p.dy)) p.dx = p.dy = 0.0f;
-    return p;
+/// The plane through three vertices' values of an attribute, solved for its
+/// window-space gradient (Cramer's rule on the edges from vertex 0). Made
+/// once per triangle; every attribute's plane then costs two products per
+/// derivative.
+struct PlaneBasis {
+    float e1x, e1y, e2x, e2y, inv_area;
+
+    /// From the float (unsnapped) window positions, as llvmpipe.
+    PlaneBasis(float x0, float y0, float x1, float y1, float x2, float y2)
+        : e1x(x1 - x0), e1y(y1 - y0), e2x(x2 - x0), e2y(y2 - y0) {
+        const float farea = e1x * e2y - e2x * e1y;
+        inv_area = std::fabs(farea) > 1e-30f ? 1.0f / farea : 0.0f;
+    }
+
+    Plane plane(float f0, float f1, float f2) const {
+        const float d1 = f1 - f0, d2 = f2 - f0;
+        Plane p;
+        p.base = f0;
+        p.dx = (d1 * e2y - d2 * e1y) * inv_area;
+        p.dy = (d2 * e1x - d1 * e2x) * inv_area;
+        if (!std::isfinite(p.dx) || !std::isfinite(p.dy)) p.dx = p.dy = 0.0f;
+        return p;
+    }
+};
+
+/// The planes of 1/w and of the N varyings / w of three setup vertices.
+template <int N>
+void varying_planes(const PlaneBasis& basis, const SetupVertex<N>& v0, const SetupVertex<N>& v1,
+                    const SetupVertex<N>& v2, Plane& oow, Plane* var) {
+    oow = basis.plane(v0.oow, v1.oow, v2.oow);
+    for (int k = 0; k < N; ++k) var[k] = basis.plane(v0.var[k], v1.var[k], v2.var[k]);
 }
 
 /// floor and ceil of n / 256 (arithmetic shift floors negative values too).
@@ -212,16 +235,11 @@ bool setup_triangle(const SetupVertex<N>& v0, const SetupVertex<N>& v1, const Se
     t.x_min = scissor.x0;
     t.x_max = scissor.x1;
 
-    // Attribute planes from the float (unsnapped) positions, as llvmpipe.
-    const float e1x = v1.x - v0.x, e1y = v1.y - v0.y;
-    const float e2x = v2.x - v0.x, e2y = v2.y - v0.y;
-    const float farea = e1x * e2y - e2x * e1y;
-    const float inv_area = std::fabs(farea) > 1e-30f ? 1.0f / farea : 0.0f;
+    const PlaneBasis basis(v0.x, v0.y, v1.x, v1.y, v2.x, v2.y);
     t.x0 = v0.x;
     t.y0 = v0.y;
-    t.z = make_plane(v0.z, v1.z, v2.z, e1x, e1y, e2x, e2y, inv_area);
-    if constexpr (N > 0) t.oow = make_plane(v0.oow, v1.oow, v2.oow, e1x, e1y, e2x, e2y, inv_area);
-    for (int k = 0; k < N; ++k) t.var[k] = make_plane(v0.var[k], v1.var[k], v2.var[k], e1x, e1y, e2x, e2y, inv_area);
+    t.z = basis.plane(v0.z, v1.z, v2.z);
+    if constexpr (N > 0) varying_planes(basis, v0, v1, v2, t.oow, t.var);
     return true;
 }
 

@@ -102,27 +102,23 @@ template <unsigned F, bool HasColor, int W = 4>
 struct PhongShader {
     static constexpr int varyings = HasColor ? 10 : 6;
     static constexpr bool deferred = true;
+    const BatchPlan* plan;
     const LightingContext* lc;
-    const glm::vec4* position;
-    const glm::vec3* normal;
-    const glm::vec4* color;
+    const VertexArrays* vertices;
     int face = 0;
     bool resolve_avx512_ok;
 
-    PhongShader(const BatchPlan& plan, const Scene& scene, const FrameArrays&)
-        : lc(&plan.lighting_context),
-          position(scene.vertices.position_eye.data()),
-          normal(scene.vertices.normal_eye.data()),
-          color(scene.vertices.color.data()),
-          resolve_avx512_ok(plan.kernels == SimdKernels::avx512) {}
+    PhongShader(const BatchPlan& p, const Scene& scene, const FrameArrays&)
+        : plan(&p), lc(&p.lighting_context), vertices(&scene.vertices),
+          resolve_avx512_ok(p.kernels == SimdKernels::avx512) {}
     void begin_triangle(std::uint32_t, int f) {
         // One-sided lighting lights back faces with the front material and
         // the normal as given; two-sided uses the back material and -n.
         face = lc->two_side ? f : 0;
     }
-    void load(std::uint32_t v, float* out) const {
-        const glm::vec3 p = eye_point(position[v]);
-        const glm::vec3& n = normal[v];
+    static void load_vertex(const VertexArrays& va, std::uint32_t v, float* out) {
+        const glm::vec3 p = eye_point(va.position_eye[v]);
+        const glm::vec3& n = va.normal_eye[v];
         out[0] = p.x;
         out[1] = p.y;
         out[2] = p.z;
@@ -130,13 +126,14 @@ struct PhongShader {
         out[4] = n.y;
         out[5] = n.z;
         if constexpr (HasColor) {
-            const glm::vec4& c = color[v];
+            const glm::vec4& c = va.color[v];
             out[6] = c.r;
             out[7] = c.g;
             out[8] = c.b;
             out[9] = c.a;
         }
     }
+    void load(std::uint32_t v, float* out) const { load_vertex(*vertices, v, out); }
     /// The packed RGBA8 colours of L points given as varying lanes.
     template <int L>
     static simd::U<L> shade_lanes(const LightingContext& lc, int face, const simd::F<L>* v) {
@@ -158,29 +155,59 @@ struct PhongShader {
     }
 
     using Record = DeferredRecord<varyings>;
+    static_assert(sizeof(DeferredVertices) <= sizeof(Record::var));
+    /// The complete record of a clipped piece of a triangle.
     void defer(const TriSetup<varyings>& t, Record& d) const {
-        d.header.x0 = t.x0;
-        d.header.y0 = t.y0;
+        defer_header(t, d.header);
         d.header.oow = t.oow;
         for (int k = 0; k < varyings; ++k) d.var[k] = t.var[k];
-        d.header.shader_data = lc;
-        d.header.face = face;
-        if constexpr (W == 8) d.header.shade = resolve_avx512_ok ? &resolve_avx512 : &resolve_avx2;
-        else d.header.shade = &resolve;
+        d.header.planes_pending = 0;
+    }
+    /// The record of an unclipped triangle, with its vertices instead of
+    /// its planes (`t` has coverage and depth only).
+    void defer(const TriCoverage& t, const DeferredVertices& v, Record& d) const {
+        defer_header(t, d.header);
+        std::memcpy(static_cast<void*>(d.var), &v, sizeof v);
+        d.header.planes_pending = 1;
+    }
+    void defer_header(const TriCoverage& t, DeferredHeader& h) const {
+        h.x0 = t.x0;
+        h.y0 = t.y0;
+        h.shader_data = plan;
+        h.face = static_cast<std::uint16_t>(face);
+        if constexpr (W == 8) h.shade = resolve_avx512_ok ? &resolve_avx512 : &resolve_avx2;
+        else h.shade = &resolve;
+    }
+    /// The planes a record of DeferredVertices lacks, computed as setup_triangle
+    /// computes them from the same vertices (the same bits).
+    static void complete(Record& d) {
+        DeferredVertices v;
+        std::memcpy(&v, static_cast<const void*>(d.var), sizeof v);
+        const VertexArrays& va = *static_cast<const BatchPlan*>(d.header.shader_data)->vertices;
+        SetupVertex<varyings> sv[3];
+        for (int k = 0; k < 3; ++k) {
+            float var[varyings];
+            load_vertex(va, v.index[k], var);
+            sv[k].oow = v.oow[k];
+            for (int j = 0; j < varyings; ++j) sv[k].var[j] = var[j] * v.oow[k];
+        }
+        const PlaneBasis basis(v.x[0], v.y[0], v.x[1], v.y[1], v.x[2], v.y[2]);
+        varying_planes(basis, sv[0], sv[1], sv[2], d.header.oow, d.var);
+        d.header.planes_pending = 0;
     }
     /// Interpolates and lights the span's lanes (see DeferredShadeFn), N at a
     /// time. Interpolation runs once per distinct triangle of the N lanes,
     /// with its planes broadcast, and keeps the lanes of that triangle: per
     /// lane the arithmetic of raster_triangle's perspective-correct varyings.
     template <int N>
-    static unsigned resolve_lanes(const std::byte* records, const std::uint32_t* ids, unsigned lanes, int x,
-                                  int y, RGBA8* color) {
+    static unsigned resolve_lanes(std::byte* records, const std::uint32_t* ids, unsigned lanes, int x, int y,
+                                  RGBA8* color) {
         using L = simd::F<N>;  // N lanes of lighting (not the rasterizer's W)
         using M = simd::I<N>;
         using Packed = simd::U<N>;
         static_assert(deferred_group % N == 0);
         const DeferredHeader& lead = deferred_record<Record>(records, ids[std::countr_zero(lanes)]).header;
-        const LightingContext& lc = *static_cast<const LightingContext*>(lead.shader_data);
+        const LightingContext& lc = static_cast<const BatchPlan*>(lead.shader_data)->lighting_context;
         const int face = lead.face;
         const float yf = static_cast<float>(y);
         unsigned others = 0;
@@ -207,7 +234,8 @@ struct PhongShader {
                     continue;
                 }
                 shaded |= bits;
-                const Record& d = deferred_record<Record>(records, t);
+                Record& d = deferred_record<Record>(records, t);
+                if (d.header.planes_pending != 0) complete(d);
                 const float yr = yf - h.y0;
                 const L xr = xf - h.x0;
                 const L w = simd::reciprocal_or_zero<N>((h.oow.base + h.oow.dy * yr) + h.oow.dx * xr);
@@ -230,20 +258,35 @@ struct PhongShader {
     }
     // The entry points resolve_deferred calls; flatten inlines the whole
     // lighting equation, so with AVX2 (AVX-512) all of it is compiled for it.
-    [[GLIM_FLATTEN]] static unsigned resolve(const std::byte* records, const std::uint32_t* ids, unsigned lanes,
+    [[GLIM_FLATTEN]] static unsigned resolve(std::byte* records, const std::uint32_t* ids, unsigned lanes,
                                              int x, int y, RGBA8* color) {
         return resolve_lanes<4>(records, ids, lanes, x, y, color);
     }
-    [[GLIM_TARGET_AVX2, GLIM_FLATTEN]] static unsigned resolve_avx2(const std::byte* records,
+    [[GLIM_TARGET_AVX2, GLIM_FLATTEN]] static unsigned resolve_avx2(std::byte* records,
                                                                       const std::uint32_t* ids, unsigned lanes, int x,
                                                                       int y, RGBA8* color) {
         return resolve_lanes<8>(records, ids, lanes, x, y, color);
     }
-    [[GLIM_TARGET_AVX512, GLIM_FLATTEN]] static unsigned resolve_avx512(const std::byte* records,
+    [[GLIM_TARGET_AVX512, GLIM_FLATTEN]] static unsigned resolve_avx512(std::byte* records,
                                                                           const std::uint32_t* ids, unsigned lanes,
                                                                           int x, int y, RGBA8* color) {
         return resolve_lanes<16>(records, ids, lanes, x, y, color);
     }
+};
+
+/// A deferred shader as the rasterizers see a triangle that needed no
+/// clipping: coverage and depth only, no varyings. Its record keeps the
+/// triangle's vertices, and resolve computes the planes of the records
+/// still visible (see DeferredVertices).
+template <class Shader>
+struct DeferredByVertices {
+    static constexpr int varyings = 0;
+    static constexpr bool deferred = true;
+    using Record = typename Shader::Record;
+    const Shader* shader;
+    DeferredVertices vertices;
+
+    void defer(const TriSetup<0>& t, Record& d) const { shader->defer(t, vertices, d); }
 };
 
 }  // namespace glim::render

@@ -209,6 +209,18 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx, const BinnedTriangle* b
 
         if ((bt.flags & BinnedTriangle::clipped) == 0) {
             shader.begin_triangle(provoking_vertex, back ? 1 : 0);
+            if constexpr (Shader::deferred) {
+                // Coverage and depth only; the record keeps the vertices.
+                const DeferredByVertices<Shader> by_vertices{
+                    &shader, {{i0, i1, i2}, {A.x, B.x, C.x}, {A.y, B.y, C.y}, {A.oow, B.oow, C.oow}}};
+                SetupVertex<0> sa, sb, scv;
+                make_setup_vertex(A, nullptr, sa);
+                make_setup_vertex(B, nullptr, sb);
+                make_setup_vertex(C, nullptr, scv);
+                setup_and_raster<DeferredByVertices<Shader>, DepthTest, W>(sa, sb, scv, bt.area, plan, by_vertices,
+                                                                            ctx);
+                continue;
+            }
             SetupVertex<N> sa, sb, scv;
             float var[N > 0 ? N : 1];
             shader.load(i0, var);
@@ -425,6 +437,15 @@ bool cpu_has_avx512() {
 #endif
 }
 
+bool cpu_prefers_512bit_vectors() {
+#if defined(__x86_64__) || defined(__i386__)
+    static const bool prefers = cpu_has_avx512() && __builtin_cpu_is("amd");
+    return prefers;
+#else
+    return false;
+#endif
+}
+
 SimdKernels usable_kernels(SimdKernels requested) {
     const SimdKernels widest =
         cpu_has_avx512() ? SimdKernels::avx512 : cpu_has_avx2() ? SimdKernels::avx2 : SimdKernels::sse2;
@@ -439,6 +460,7 @@ void select_stages(BatchPlan& plan) {
     constexpr auto features = std::make_integer_sequence<unsigned, lf_all + 1>{};
     const bool phong = plan.shading == ShadeModel::phong && plan.lighting;
     plan.lighting_stage = nullptr;
+    plan.deferred = phong;
     if (phong) {
         plan.vertex_stage = &position_stage<false>;
         const bool has_color = plan.lighting_context.color_material;

@@ -49,6 +49,7 @@ struct BitsShader {
 /// Deferred shading: the rasterizers only record the triangle per pixel.
 struct DeferredBitsShader : BitsShader {
     static constexpr bool deferred = true;
+    using Record = DeferredRecord<2>;
     void defer(const TriSetup<2>& t, DeferredRecord<2>& d) const {
         d.header.x0 = t.x0;
         d.header.y0 = t.y0;
@@ -74,7 +75,7 @@ struct Buffers {
 // deferred_small: raster_deferred_small_triangle through `deferred_walk`.
 enum class Path { scalar, small_lanes, span_lanes, deferred_small };
 
-constexpr int width = 83, height = 70;  // rows end mid-group for 4 and 8 lanes
+constexpr int width = 83, height = 70;  // rows end mid-group for 4, 8 and 16 lanes
 
 template <class Shader, int W>
 Buffers draw(Path path, const std::vector<TriSetup<2>>& tris, DepthFunc func, bool write, const RowBand& band,
@@ -135,11 +136,12 @@ void compare_paths(const std::vector<TriSetup<2>>& tris, DepthFunc func, bool wr
     const Buffers small_ref = draw<Shader, 1>(Path::scalar, only_small, func, write, band, initial_depth);
     CHECK(draw<Shader, 4>(Path::small_lanes, only_small, func, write, band, initial_depth) == small_ref);
     CHECK(draw<Shader, 8>(Path::small_lanes, only_small, func, write, band, initial_depth) == small_ref);
-    // Deferred shading's own walk of small triangles, where this CPU has it.
+    // Deferred shading's own walks of small triangles, where this CPU has them.
     if constexpr (Shader::deferred) {
-        if (const DeferredSmallFn walk = deferred_small_walk(usable_kernels(SimdKernels::best)))
-            CHECK(draw<Shader, 1>(Path::deferred_small, only_small, func, write, band, initial_depth, walk) ==
-                  small_ref);
+        for (const DeferredWalkLanes lanes : {DeferredWalkLanes::eight, DeferredWalkLanes::sixteen})
+            if (const DeferredSmallFn walk = deferred_small_walk(usable_kernels(SimdKernels::best), lanes))
+                CHECK(draw<Shader, 1>(Path::deferred_small, only_small, func, write, band, initial_depth, walk) ==
+                      small_ref);
     }
 }
 
@@ -192,5 +194,6 @@ TEST_CASE("scalar, bounding-box and span rasterizers agree bit for bit", "[rende
     CHECK(small > 200);
     CHECK(large > 200);
     std::printf("[raster_paths] deferred small-triangle walk: %s\n",
-                deferred_small_walk(usable_kernels(SimdKernels::best)) ? "compared (AVX-512)" : "none on this CPU");
+                deferred_small_walk(usable_kernels(SimdKernels::best)) ? "compared (AVX-512, 8 and 16 lanes)"
+                                                                       : "none on this CPU");
 }
