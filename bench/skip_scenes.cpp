@@ -169,6 +169,25 @@ std::vector<SkipCase> skip_cases() {
     off.extra = grid_again("    glTranslatef(40.0f, 0.0f, 0.0f);\n", "");
     add("off_screen", "the grid again, off screen to the side", base, off, "~1 + rejection");
 
+    // The same under Phong, where the lighting runs once per visible pixel
+    // instead of once per vertex, so that what it skips shows in the frame.
+    Grid phong = base;
+    phong.shade = "GL_PHONG_WIN";
+    Grid phong_disabled = phong;
+    phong_disabled.lights += disabled_lights();
+    add("phong_disabled_lights", "Phong: 7 configured but disabled lights", phong, phong_disabled,
+        "~1.00 (cost nothing)");
+    Grid phong_no_spec = phong;
+    phong_no_spec.material = "";
+    add("phong_zero_specular", "Phong: zero specular material", phong, phong_no_spec, "< 1");
+    Grid phong_point = phong, phong_directional = phong;
+    phong_point.lights = point_light;
+    add("phong_directional", "Phong: directional instead of attenuated point", phong_point, phong_directional, "< 1");
+    Grid phong_spot = phong, phong_no_spot = phong;
+    phong_spot.lights = spot_light("60.0f");
+    phong_no_spot.lights = spot_light("180.0f");
+    add("phong_cutoff_180", "Phong: spot cutoff 180 instead of 60", phong_spot, phong_no_spot, "< 1");
+
     cases.push_back({"overdraw", "Phong: 8 layers of overdraw instead of 1", overdraw(1), overdraw(8), "<= 1.3"});
     return cases;
 }

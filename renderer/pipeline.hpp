@@ -139,8 +139,9 @@ void select_stages(BatchPlan& plan);
 bool cpu_has_avx2();
 bool cpu_has_avx512();
 /// Whether this CPU's AVX-512 runs 512-bit vectors at least as fast per lane
-/// as 256-bit ones: AMD's (Zen 4 and 5; Intel's cores may lower their clock
-/// or split the ports for them).
+/// as 256-bit ones: AMD's. Zen 5 executes them at full width (measured:
+/// raster_deferred.cpp), Zen 4 as two halves at the same rate per lane;
+/// Intel's cores may lower their clock for 512-bit work, so they keep 256.
 bool cpu_prefers_512bit_vectors();
 
 /// Prepares the plan of one batch exactly as render() does (scissor, clip

@@ -26,12 +26,11 @@ namespace {
 /// this walk).
 ///
 /// Groups of 8 lanes (ymm) or 16 (zmm), one walk for both through the
-/// lane types below. Which is faster depends on the CPU: on AMD's Zen 5,
-/// which executes 512-bit operations at full width, 16 lanes walk a
-/// 32-pixel box in 2 groups a row instead of 4, and the frame of the 8
-/// layers of the overdraw benchmark took 3.97 ms against 4.28 (heavy_grid
-/// Phong within 1%); on the Intel Xeon where this walk was written, 16
-/// lanes took 4.0 ms against 2.3 for the same layers. Its own target
+/// lane types below, picked by cpu_prefers_512bit_vectors(). On AMD's Zen
+/// 5, which executes 512-bit operations at full width, 16 lanes walk a
+/// 32-pixel box in 2 groups a row instead of 4: the frame of the 8 layers
+/// of the overdraw benchmark took 3.97 ms against 4.28 at 2 threads, and
+/// heavy_grid's Phong frame stayed within 1%. Its own target
 /// attribute, not GLIM_TARGET_AVX512: intrinsics need it even in builds
 /// without flatten, and no vector crosses its boundary. Conversions, min
 /// and max are written in their all-lanes masked forms: GCC 12's unmasked
