@@ -172,6 +172,17 @@ struct RasterTarget {
     DeferredArena* deferred = nullptr;  // this worker's records
 };
 
+/// The set bits of a span's 16-bit lane mask. Resolve's loop is baseline
+/// x86-64 code, which has no popcnt instruction: std::popcount there is a
+/// call into libgcc for every span (half a per cent of a Phong frame).
+inline std::uint64_t lane_count(unsigned m) {
+    static_assert(deferred_group <= 16);
+    m = m - ((m >> 1) & 0x5555u);
+    m = (m & 0x3333u) + ((m >> 2) & 0x3333u);
+    m = (m + (m >> 4)) & 0x0f0fu;
+    return (m + (m >> 8)) & 0x1fu;
+}
+
 /// Shades the deferred pixels of the band's rows and forgets them (the
 /// caller clears the worker's records after its last band); returns how
 /// many. The pixels of a span whose triangles light alike go to one shade
@@ -201,7 +212,7 @@ inline std::uint64_t resolve_deferred(const RasterTarget& target, const RowBand&
                 lanes |= simd::sign_bits<4>(quad != no_deferred) << k;
             }
             if (lanes == 0) continue;
-            shaded += static_cast<std::uint64_t>(std::popcount(lanes));
+            shaded += lane_count(lanes);
             while (lanes != 0) {
                 const auto& lead = deferred_record<DeferredHeader>(records, span[std::countr_zero(lanes)]);
                 lanes = lead.shade(records, span, lanes, x, row, color + x);
