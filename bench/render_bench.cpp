@@ -161,7 +161,7 @@ void versus_llvmpipe(const Config& c) {
 
 void skip_ratios(const Config& c) {
     std::printf("\n== cost follows what the scene uses: glim render ms, variant / base ==\n\n");
-    std::printf("%-48s %10s %10s %8s   %s\n", "what is skipped", "base ms", "variant ms", "ratio", "expectation");
+    std::printf("%-55s %10s %10s %8s   %s\n", "what is skipped", "base ms", "variant ms", "ratio", "expectation");
     const std::string size = c.quick ? "512x384" : "1024x768";
     for (const bench::SkipCase& k : bench::skip_cases()) {
         fs::path base = c.work / (k.name + "_base.glim"), variant = c.work / (k.name + "_variant.glim");
@@ -180,11 +180,11 @@ void skip_ratios(const Config& c) {
             vs.push_back(v->render_ms);
         }
         if (bs.size() != 3) {
-            std::printf("%-48s (failed)\n", k.what.c_str());
+            std::printf("%-55s (failed)\n", k.what.c_str());
             continue;
         }
         const double b = median(bs), v = median(vs);
-        std::printf("%-48s %10.2f %10.2f %7.2fx   %s\n", k.what.c_str(), b, v, v / std::max(b, 1e-3),
+        std::printf("%-55s %10.2f %10.2f %7.2fx   %s\n", k.what.c_str(), b, v, v / std::max(b, 1e-3),
                     k.expectation.c_str());
     }
 }

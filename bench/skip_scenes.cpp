@@ -136,22 +136,25 @@ std::vector<SkipCase> skip_cases() {
     };
     Grid base;
 
-    Grid disabled = base;
-    disabled.lights += disabled_lights();
-    add("disabled_lights", "7 configured but disabled lights", base, disabled, "~1.00 (cost nothing)");
-
-    Grid no_spec = base;
-    no_spec.material = "";
-    add("zero_specular", "zero specular material (no specular term)", base, no_spec, "< 1");
-
-    Grid point = base, directional = base;
-    point.lights = point_light;
-    add("directional", "directional instead of attenuated point light", point, directional, "< 1");
-
-    Grid spot = base, no_spot = base;
-    spot.lights = spot_light("60.0f");
-    no_spot.lights = spot_light("180.0f");
-    add("cutoff_180", "spot cutoff 180 instead of 60 (no spot term)", spot, no_spot, "< 1");
+    // What the lighting skips, for a grid lit as `lit`; `prefix` names the shading.
+    auto add_lighting_terms = [&](const Grid& lit, const std::string& name, const std::string& prefix) {
+        Grid disabled = lit;
+        disabled.lights += disabled_lights();
+        add(name + "disabled_lights", prefix + "7 configured but disabled lights", lit, disabled,
+            "~1.00 (cost nothing)");
+        Grid no_spec = lit;
+        no_spec.material = "";
+        add(name + "zero_specular", prefix + "zero specular material (no specular term)", lit, no_spec, "< 1");
+        Grid point = lit, directional = lit;
+        point.lights = point_light;
+        add(name + "directional", prefix + "directional instead of attenuated point light", point, directional,
+            "< 1");
+        Grid spot = lit, no_spot = lit;
+        spot.lights = spot_light("60.0f");
+        no_spot.lights = spot_light("180.0f");
+        add(name + "cutoff_180", prefix + "spot cutoff 180 instead of 60 (no spot term)", spot, no_spot, "< 1");
+    };
+    add_lighting_terms(base, "", "");
 
     Grid unlit = base;
     unlit.lighting = false;
@@ -173,20 +176,7 @@ std::vector<SkipCase> skip_cases() {
     // instead of once per vertex, so that what it skips shows in the frame.
     Grid phong = base;
     phong.shade = "GL_PHONG_WIN";
-    Grid phong_disabled = phong;
-    phong_disabled.lights += disabled_lights();
-    add("phong_disabled_lights", "Phong: 7 configured but disabled lights", phong, phong_disabled,
-        "~1.00 (cost nothing)");
-    Grid phong_no_spec = phong;
-    phong_no_spec.material = "";
-    add("phong_zero_specular", "Phong: zero specular material", phong, phong_no_spec, "< 1");
-    Grid phong_point = phong, phong_directional = phong;
-    phong_point.lights = point_light;
-    add("phong_directional", "Phong: directional instead of attenuated point", phong_point, phong_directional, "< 1");
-    Grid phong_spot = phong, phong_no_spot = phong;
-    phong_spot.lights = spot_light("60.0f");
-    phong_no_spot.lights = spot_light("180.0f");
-    add("phong_cutoff_180", "Phong: spot cutoff 180 instead of 60", phong_spot, phong_no_spot, "< 1");
+    add_lighting_terms(phong, "phong_", "Phong: ");
 
     cases.push_back({"overdraw", "Phong: 8 layers of overdraw instead of 1", overdraw(1), overdraw(8), "<= 1.3"});
     return cases;
