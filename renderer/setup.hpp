@@ -122,8 +122,8 @@ float float_area(const SetupVertex<N>& a, const SetupVertex<N>& b, const SetupVe
 
 /// The plane through three vertices' values of an attribute, solved for its
 /// window-space gradient (Cramer's rule on the edges from vertex 0). Made
-/// once per triangle; every attribute's plane then costs two products per
-/// derivative.
+/// once per triangle; every attribute's plane then costs three products
+/// per derivative.
 struct PlaneBasis {
     float e1x, e1y, e2x, e2y, inv_area;
 
