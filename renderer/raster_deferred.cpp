@@ -1,7 +1,6 @@
 #include "renderer/raster_deferred.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 
 #include "renderer/pipeline.hpp"
 #include "renderer/simd.hpp"
@@ -35,7 +34,8 @@ namespace {
 /// without flatten, and no vector crosses its boundary. Conversions, min
 /// and max are written in their all-lanes masked forms: GCC 12's unmasked
 /// ones pass an uninitialised vector as the masked-off source and warn.
-#define GLIM_WALK_TARGET gnu::target("avx512f,avx512dq,avx512bw,avx512vl"), gnu::always_inline
+#define GLIM_WALK_ISA gnu::target("avx512f,avx512dq,avx512bw,avx512vl")
+#define GLIM_WALK_TARGET GLIM_WALK_ISA, gnu::always_inline
 
 /// The operations of the walk on 8 lanes (AVX-512VL on ymm registers).
 struct Lanes8 {
@@ -148,7 +148,7 @@ template <class L, DepthFunc Func>
 /// per-group constants and the edge functions stay in registers, and a row
 /// costs only its groups, an add per edge and group, and its depth.
 template <class L, DepthFunc Func, bool Write, int Groups>
-[[gnu::target("avx512f,avx512dq,avx512bw,avx512vl")]] std::uint64_t walk_box(
+[[GLIM_WALK_ISA]] std::uint64_t walk_box(
     const TriCoverage& t, const RasterTarget& target, int row, int row_end, std::uint32_t id,
     std::uint64_t& fragments) {
     using F = typename L::F;
@@ -162,14 +162,15 @@ template <class L, DepthFunc Func, bool Write, int Groups>
     I e[3][Groups], e_step[3];
     F z_offsets[Groups];
     M in_box[Groups];
+    I at_row[3], a[3];
     for (int k = 0; k < 3; ++k) {
         e_step[k] = L::splat(static_cast<std::int32_t>(edge.b[k]));
-        const I at_row = L::splat(static_cast<std::int32_t>(edge.a[k] * t.col_lo + edge.b[k] * row + edge.c[k]));
-        const I a = L::splat(static_cast<std::int32_t>(edge.a[k]));
-        for (int g = 0; g < Groups; ++g) e[k][g] = L::add(at_row, L::mul(L::add(L::index(), L::splat(W * g)), a));
+        at_row[k] = L::splat(static_cast<std::int32_t>(edge.a[k] * t.col_lo + edge.b[k] * row + edge.c[k]));
+        a[k] = L::splat(static_cast<std::int32_t>(edge.a[k]));
     }
     for (int g = 0; g < Groups; ++g) {
         const I offset = L::add(L::index(), L::splat(W * g));
+        for (int k = 0; k < 3; ++k) e[k][g] = L::add(at_row[k], L::mul(offset, a[k]));
         in_box[g] = L::less_equal(offset, L::splat(t.col_hi - t.col_lo));
         const F x = L::to_float(L::add(offset, L::splat(t.col_lo)));
         z_offsets[g] = L::mul(L::splat(t.z.dx), L::sub(x, L::splat(t.x0)));

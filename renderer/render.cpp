@@ -226,9 +226,10 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
     };
     // Whether some pixel may hold a deferred id (resolve and the clear of
     // colour forget them all; a clean cached plane starts the frame clean).
+    // Only deferred batches set it, so it implies uses_deferred.
     bool ids_dirty = false;
     auto resolve = [&] {
-        if (!uses_deferred || !ids_dirty) return;
+        if (!ids_dirty) return;
         pool.run([&](int w) {
             DrawContext& ctx = contexts[static_cast<std::size_t>(w)];
             for (int band = w; band < band_count; band += workers)
@@ -300,7 +301,7 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
         }
         const bool draws_deferred =
             std::any_of(run.begin(), run.end(), [](const BatchPlan* p) { return p->deferred; });
-        const bool resolve_bands = then_resolve && uses_deferred && (ids_dirty || draws_deferred);
+        const bool resolve_bands = then_resolve && (ids_dirty || draws_deferred);
         // Each worker draws its bands one at a time, so that a band's rows
         // can stay in cache through every batch drawn over them. Within a
         // band: the batches in order, and within a batch the triangles the
