@@ -74,12 +74,13 @@ struct Lanes8 {
     [[GLIM_WALK_TARGET]] static I count(I counts, M m) {
         return _mm256_mask_sub_epi32(counts, m, counts, _mm256_set1_epi32(-1));
     }
+    /// The sum of the lanes (of counts, each at most 33 rows of 5 groups).
     [[GLIM_WALK_TARGET]] static std::uint64_t sum(I counts) {
-        alignas(32) std::int32_t c[width];
-        _mm256_store_si256(reinterpret_cast<__m256i*>(c), counts);
-        std::uint64_t s = 0;
-        for (const std::int32_t v : c) s += static_cast<std::uint64_t>(v);
-        return s;
+        __m128i s = _mm_add_epi32(_mm256_maskz_extracti32x4_epi32(0xf, counts, 0),
+                                  _mm256_maskz_extracti32x4_epi32(0xf, counts, 1));
+        s = _mm_add_epi32(s, _mm_shuffle_epi32(s, 0x4e));
+        s = _mm_add_epi32(s, _mm_shuffle_epi32(s, 0xb1));
+        return static_cast<std::uint32_t>(_mm_cvtsi128_si32(s));
     }
 };
 
@@ -120,11 +121,8 @@ struct Lanes16 {
         return _mm512_mask_sub_epi32(counts, m, counts, _mm512_set1_epi32(-1));
     }
     [[GLIM_WALK_TARGET]] static std::uint64_t sum(I counts) {
-        alignas(64) std::int32_t c[width];
-        _mm512_store_si512(c, counts);
-        std::uint64_t s = 0;
-        for (const std::int32_t v : c) s += static_cast<std::uint64_t>(v);
-        return s;
+        return Lanes8::sum(_mm256_add_epi32(_mm512_maskz_extracti32x8_epi32(0xff, counts, 0),
+                                            _mm512_maskz_extracti32x8_epi32(0xff, counts, 1)));
     }
 };
 

@@ -73,7 +73,7 @@ struct TriCoverage {
     int col_lo, col_hi;      // columns of the bounding box within the scissor, inclusive
     bool small;              // extent <= small_triangle_pixels: step_q and step_r are not set
     int edge_count;
-    EdgeWalk edges[3];
+    EdgeWalk edges[3];  // edges[edge_count..2] are E = 0 (no pixel excluded)
     float x0, y0;  // plane reference (vertex 0, shifted)
     Plane z, oow;
 };
@@ -94,8 +94,10 @@ struct EdgeFunctions {
 };
 
 inline EdgeFunctions edge_functions(const TriCoverage& t) {
-    EdgeFunctions f{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-    for (int k = 0; k < t.edge_count; ++k) {
+    // Every entry of t.edges is set (see setup_triangle): no zeroed
+    // temporary to fill, which the callers' loops read back from memory.
+    EdgeFunctions f;
+    for (int k = 0; k < 3; ++k) {
         const EdgeWalk& e = t.edges[k];
         f.a[k] = e.left ? e.d : -e.d;
         f.b[k] = e.b;
@@ -134,14 +136,32 @@ struct PlaneBasis {
         inv_area = std::fabs(farea) > 1e-30f ? 1.0f / farea : 0.0f;
     }
 
+    /// The plane through f0, f1, f2; a slope that is not finite (a
+    /// degenerate triangle's) makes both slopes 0.
     Plane plane(float f0, float f1, float f2) const {
+        float probe = 0.0f;
+        Plane p = plane_unchecked(f0, f1, f2, probe);
+        if (probe != 0.0f) zero_if_not_finite(p);
+        return p;
+    }
+
+    /// plane() without its test of the slopes: `probe` gains (dx + dy) * 0,
+    /// which stays 0 while both are finite (and their sum is) and is NaN
+    /// otherwise. A triangle's planes then take one test of the probe, and
+    /// zero_if_not_finite only when it fails: the tests per plane were 2% of
+    /// the instructions of heavy_grid's Gouraud triangle loop (callgrind).
+    Plane plane_unchecked(float f0, float f1, float f2, float& probe) const {
         const float d1 = f1 - f0, d2 = f2 - f0;
         Plane p;
         p.base = f0;
         p.dx = (d1 * e2y - d2 * e1y) * inv_area;
         p.dy = (d2 * e1x - d1 * e2x) * inv_area;
-        if (!std::isfinite(p.dx) || !std::isfinite(p.dy)) p.dx = p.dy = 0.0f;
+        probe += (p.dx + p.dy) * 0.0f;
         return p;
+    }
+
+    static void zero_if_not_finite(Plane& p) {
+        if (!std::isfinite(p.dx) || !std::isfinite(p.dy)) p.dx = p.dy = 0.0f;
     }
 };
 
@@ -149,8 +169,13 @@ struct PlaneBasis {
 template <int N>
 void varying_planes(const PlaneBasis& basis, const SetupVertex<N>& v0, const SetupVertex<N>& v1,
                     const SetupVertex<N>& v2, Plane& oow, Plane* var) {
-    oow = basis.plane(v0.oow, v1.oow, v2.oow);
-    for (int k = 0; k < N; ++k) var[k] = basis.plane(v0.var[k], v1.var[k], v2.var[k]);
+    float probe = 0.0f;
+    oow = basis.plane_unchecked(v0.oow, v1.oow, v2.oow, probe);
+    for (int k = 0; k < N; ++k) var[k] = basis.plane_unchecked(v0.var[k], v1.var[k], v2.var[k], probe);
+    if (probe != 0.0f) {
+        PlaneBasis::zero_if_not_finite(oow);
+        for (int k = 0; k < N; ++k) PlaneBasis::zero_if_not_finite(var[k]);
+    }
 }
 
 /// floor and ceil of n / 256 (arithmetic shift floors negative values too).
@@ -230,6 +255,9 @@ bool setup_triangle(const SetupVertex<N>& v0, const SetupVertex<N>& v1, const Se
         }
     }
     if (row_lo > row_hi) return false;
+    // The edges horizontal ones leave out: E = 0 everywhere, which excludes
+    // no pixel (edge_functions reads all three).
+    for (int k = t.edge_count; k < 3; ++k) t.edges[k] = EdgeWalk{0, 0, 0, 0, 0, true};
     t.row_begin = row_lo;
     t.row_end = row_hi + 1;
     t.x_min = scissor.x0;
