@@ -160,31 +160,35 @@ void versus_llvmpipe(const Config& c) {
 }
 
 void skip_ratios(const Config& c) {
-    std::printf("\n== cost follows what the scene uses: glim render ms, variant / base ==\n\n");
+    std::printf("\n== cost follows what the scene uses: glim render ms (medians), variant / base (median of the "
+                "rounds' ratios) ==\n\n");
     std::printf("%-55s %10s %10s %8s   %s\n", "what is skipped", "base ms", "variant ms", "ratio", "expectation");
     const std::string size = c.quick ? "512x384" : "1024x768";
     for (const bench::SkipCase& k : bench::skip_cases()) {
         fs::path base = c.work / (k.name + "_base.glim"), variant = c.work / (k.name + "_variant.glim");
         std::ofstream(base) << k.base;
         std::ofstream(variant) << k.variant;
-        // These frames are a few milliseconds: base and variant alternate
-        // three times (21 frames each) and the medians of the three are kept,
-        // so a burst of machine noise cannot land on one side only.
+        // These frames are a few milliseconds, and the host's load changes
+        // within a second: base and variant alternate seven times (21 frames
+        // each), and the ratio is the median of the rounds' ratios, each of
+        // two frames measured a fraction of a second apart, so that a burst
+        // of machine noise on one side of one round does not move it.
         Config many = c;
         many.frames = c.quick ? c.frames : 21;
-        std::vector<double> bs, vs;
-        for (int round = 0; round < 3; ++round) {
+        const int rounds = c.quick ? 3 : 7;
+        std::vector<double> bs, vs, ratios;
+        for (int round = 0; round < rounds; ++round) {
             auto b = time_glim(many, base, size), v = time_glim(many, variant, size);
             if (!b || !v) break;
             bs.push_back(b->render_ms);
             vs.push_back(v->render_ms);
+            ratios.push_back(v->render_ms / std::max(b->render_ms, 1e-3));
         }
-        if (bs.size() != 3) {
+        if (bs.size() != static_cast<std::size_t>(rounds)) {
             std::printf("%-55s (failed)\n", k.what.c_str());
             continue;
         }
-        const double b = median(bs), v = median(vs);
-        std::printf("%-55s %10.2f %10.2f %7.2fx   %s\n", k.what.c_str(), b, v, v / std::max(b, 1e-3),
+        std::printf("%-55s %10.2f %10.2f %7.2fx   %s\n", k.what.c_str(), median(bs), median(vs), median(ratios),
                     k.expectation.c_str());
     }
 }
