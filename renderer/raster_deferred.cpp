@@ -1,6 +1,7 @@
 #include "renderer/raster_deferred.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "renderer/pipeline.hpp"
 #include "renderer/simd.hpp"
@@ -145,7 +146,7 @@ template <class L, DepthFunc Func>
 /// The walk of a box `Groups` groups wide. With the group count known, the
 /// per-group constants and the edge functions stay in registers, and a row
 /// costs only its groups, an add per edge and group, and its depth.
-template <class L, DepthFunc Func, bool Write, int Groups>
+template <class L, DepthFunc Func, bool Write, int Groups, bool Clamp>
 [[GLIM_WALK_ISA]] std::uint64_t walk_box(
     const TriCoverage& t, const RasterTarget& target, int row, int row_end, std::uint32_t id,
     std::uint64_t& fragments) {
@@ -192,7 +193,7 @@ template <class L, DepthFunc Func, bool Write, int Groups>
                 F z = L::add(z_row, z_offsets[g]);
                 // raster_triangle's depth, clamped to [0, 1] (NaN to 0):
                 // max(z, 0) is z > 0 ? z : 0, min(., 1) is . < 1 ? . : 1.
-                z = L::min(L::max(z, zero), one);
+                if constexpr (Clamp) z = L::min(L::max(z, zero), one);
                 pass = depth_passes<L, Func>(cover, z, L::load(cover, depth + W * g));
                 if constexpr (Write) L::store(depth + W * g, pass, z);
             }
@@ -206,17 +207,43 @@ template <class L, DepthFunc Func, bool Write, int Groups>
 
 /// walk_box for the box's group count (at most 33 columns: 3 groups of 16
 /// or 5 of 8).
-template <class L, DepthFunc Func, bool Write>
+template <class L, DepthFunc Func, bool Write, bool Clamp = true>
 std::uint64_t walk_box(const TriCoverage& t, const RasterTarget& target, int row, int row_end, std::uint32_t id,
                        std::uint64_t& fragments) {
     static_assert((small_triangle_pixels + 1 + L::width - 1) / L::width <= 5);
     switch ((t.col_hi - t.col_lo) / L::width + 1) {
-        case 1: return walk_box<L, Func, Write, 1>(t, target, row, row_end, id, fragments);
-        case 2: return walk_box<L, Func, Write, 2>(t, target, row, row_end, id, fragments);
-        case 3: return walk_box<L, Func, Write, 3>(t, target, row, row_end, id, fragments);
-        case 4: return walk_box<L, Func, Write, 4>(t, target, row, row_end, id, fragments);
-        default: return walk_box<L, Func, Write, 5>(t, target, row, row_end, id, fragments);
+        case 1: return walk_box<L, Func, Write, 1, Clamp>(t, target, row, row_end, id, fragments);
+        case 2: return walk_box<L, Func, Write, 2, Clamp>(t, target, row, row_end, id, fragments);
+        case 3: return walk_box<L, Func, Write, 3, Clamp>(t, target, row, row_end, id, fragments);
+        case 4: return walk_box<L, Func, Write, 4, Clamp>(t, target, row, row_end, id, fragments);
+        default: return walk_box<L, Func, Write, 5, Clamp>(t, target, row, row_end, id, fragments);
     }
+}
+
+/// Whether the walk's depths over the box of `t` (rows [row, row_end)) all
+/// lie inside (0, 1), so that clamping them changes nothing. z is linear,
+/// so its exact values over the box lie between those at the box's
+/// corners. With each of the walk's terms (z.base, z.dy (row - y0), z.dx
+/// (x - x0)) at most 4 in magnitude, so that its sums are at most 12, its
+/// six roundings of 2^-24 relative put a computed depth (a corner's, as
+/// computed here with the walk's arithmetic, or any other pixel's) within
+/// 2^-18 of the exact one, and corners 2^-10 inside the unit interval
+/// leave room for twice that many times over. Measured: the 8-layer
+/// overdraw frame 1–2% faster.
+inline bool depths_inside_unit(const TriCoverage& t, int row, int row_end) {
+    const float dy_lo = t.z.dy * (static_cast<float>(row) - t.y0);
+    const float dy_hi = t.z.dy * (static_cast<float>(row_end - 1) - t.y0);
+    const float dx_lo = t.z.dx * (static_cast<float>(t.col_lo) - t.x0);
+    const float dx_hi = t.z.dx * (static_cast<float>(t.col_hi) - t.x0);
+    constexpr float bound = 4.0f, margin = 1.0f / 1024.0f;
+    if (!(std::fabs(t.z.base) <= bound && std::fabs(dy_lo) <= bound && std::fabs(dy_hi) <= bound &&
+          std::fabs(dx_lo) <= bound && std::fabs(dx_hi) <= bound))
+        return false;
+    const float corners[4] = {(t.z.base + dy_lo) + dx_lo, (t.z.base + dy_lo) + dx_hi, (t.z.base + dy_hi) + dx_lo,
+                              (t.z.base + dy_hi) + dx_hi};
+    for (const float z : corners)
+        if (!(z >= margin && z <= 1.0f - margin)) return false;
+    return true;
 }
 
 /// The rows of `t` in `band`, through the walk for the batch's depth state.
@@ -230,6 +257,11 @@ std::uint64_t raster_deferred_small(const TriCoverage& t, const RasterTarget& ta
         !depth_test ? walk_box<L, DepthFunc::always, false>(t, target, row, row_end, id, fragments)
                     : with_depth_func(target.depth_func, [&](auto func) {
                           constexpr DepthFunc f = decltype(func)::value;
+                          // The common depth state without the clamp where it changes nothing.
+                          if constexpr (f == DepthFunc::less || f == DepthFunc::lequal) {
+                              if (target.depth_write && depths_inside_unit(t, row, row_end))
+                                  return walk_box<L, f, true, false>(t, target, row, row_end, id, fragments);
+                          }
                           return target.depth_write ? walk_box<L, f, true>(t, target, row, row_end, id, fragments)
                                                     : walk_box<L, f, false>(t, target, row, row_end, id, fragments);
                       });

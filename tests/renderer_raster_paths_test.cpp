@@ -197,3 +197,52 @@ TEST_CASE("scalar, bounding-box and span rasterizers agree bit for bit", "[rende
                 deferred_small_walk(usable_kernels(SimdKernels::best)) ? "compared (AVX-512, 8 and 16 lanes)"
                                                                        : "none on this CPU");
 }
+
+// The deferred walk leaves out the depth clamp where every depth of a box
+// provably lies inside (0, 1) (depths_inside_unit): depths at and near the
+// ends of the interval, and steep ones, must still give the clamped bits.
+TEST_CASE("the deferred walk's depths near 0 and 1 match the clamped rasterizer", "[renderer][raster]") {
+    std::mt19937 rng(20261218);
+    std::uniform_real_distribution<float> pos(0.0f, static_cast<float>(width));
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::uniform_real_distribution<float> size(1.0f, 16.0f);
+    constexpr float margin = 1.0f / 1024.0f;
+    const float edges[] = {0.0f,   margin - 1e-6f, margin, margin + 1e-6f, 0.5f, 1.0f - margin - 1e-6f,
+                           1.0f - margin, 1.0f - margin + 1e-6f, 1.0f, -1e-7f, 1.0f + 1e-7f};
+    auto near_edge = [&] { return edges[static_cast<std::size_t>(unit(rng) * 10.999f)]; };
+    std::vector<float> initial_depth(static_cast<std::size_t>(width) * height);
+    for (float& d : initial_depth) d = unit(rng) < 0.5f ? near_edge() : unit(rng);
+    const Scissor scissor{0, 0, width - 1, height - 1};
+    int small = 0;
+    for (int round = 0; round < 24; ++round) {
+        std::vector<TriSetup<2>> tris;
+        while (tris.size() < 60) {
+            const float cx = pos(rng), cy = pos(rng), r = size(rng);
+            SetupVertex<2> v[3];
+            for (SetupVertex<2>& sv : v) {
+                const float wx = cx + (unit(rng) - 0.5f) * 2.0f * r, wy = cy + (unit(rng) - 0.5f) * 2.0f * r;
+                sv.X = snap(wx);
+                sv.Y = snap(wy);
+                sv.x = wx - 0.5f;
+                sv.y = wy - 0.5f;
+                sv.z = near_edge();
+                sv.oow = 0.2f + unit(rng);
+                sv.var[0] = unit(rng) * sv.oow;
+                sv.var[1] = unit(rng) * sv.oow;
+            }
+            const std::int64_t area = fixed_area(v[0], v[1], v[2]);
+            if (area == 0) continue;
+            TriSetup<2> t;
+            if (!setup_triangle(v[0], v[1], v[2], area, scissor, t) || !t.small) continue;
+            ++small;
+            tris.push_back(t);
+        }
+        // Less and lequal with writes take the unclamped walk; the others
+        // compare the clamped one on the same triangles.
+        const DepthFunc funcs[] = {DepthFunc::less, DepthFunc::lequal, DepthFunc::greater, DepthFunc::always};
+        const DepthFunc func = funcs[round % 4];
+        const bool write = round % 5 != 4;
+        compare_paths<DeferredBitsShader>(tris, func, write, RowBand{}, initial_depth);
+    }
+    CHECK(small == 24 * 60);
+}
