@@ -145,6 +145,28 @@ void compare_paths(const std::vector<TriSetup<2>>& tris, DepthFunc func, bool wr
     }
 }
 
+/// A random triangle of vertices within r of (cx, cy), with depths from
+/// `depth()`, set up into `t`; false when it has no area or no pixel row.
+template <class Depth>
+bool random_triangle(std::mt19937& rng, float cx, float cy, float r, Depth&& depth, TriSetup<2>& t) {
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    SetupVertex<2> v[3];
+    for (SetupVertex<2>& sv : v) {
+        const float wx = cx + (unit(rng) - 0.5f) * 2.0f * r, wy = cy + (unit(rng) - 0.5f) * 2.0f * r;
+        sv.X = snap(wx);
+        sv.Y = snap(wy);
+        sv.x = wx - 0.5f;
+        sv.y = wy - 0.5f;
+        sv.z = depth();
+        sv.oow = 0.2f + unit(rng);
+        sv.var[0] = unit(rng) * sv.oow;
+        sv.var[1] = (unit(rng) - 0.5f) * 100.0f * sv.oow;
+    }
+    const std::int64_t area = fixed_area(v[0], v[1], v[2]);
+    const Scissor scissor{0, 0, width - 1, height - 1};
+    return area != 0 && setup_triangle(v[0], v[1], v[2], area, scissor, t);
+}
+
 }  // namespace
 
 TEST_CASE("scalar, bounding-box and span rasterizers agree bit for bit", "[renderer][raster]") {
@@ -154,7 +176,6 @@ TEST_CASE("scalar, bounding-box and span rasterizers agree bit for bit", "[rende
     std::uniform_real_distribution<float> size(1.0f, 40.0f);
     std::vector<float> initial_depth(static_cast<std::size_t>(width) * height);
     for (float& d : initial_depth) d = unit(rng);
-    const Scissor scissor{0, 0, width - 1, height - 1};
 
     int small = 0, large = 0;
     for (int round = 0; round < 40; ++round) {
@@ -162,22 +183,9 @@ TEST_CASE("scalar, bounding-box and span rasterizers agree bit for bit", "[rende
         while (tris.size() < 60) {
             // Mostly triangles near a random centre, some of them small.
             const float cx = pos(rng), cy = pos(rng), r = size(rng);
-            SetupVertex<2> v[3];
-            for (SetupVertex<2>& sv : v) {
-                const float wx = cx + (unit(rng) - 0.5f) * 2.0f * r, wy = cy + (unit(rng) - 0.5f) * 2.0f * r;
-                sv.X = snap(wx);
-                sv.Y = snap(wy);
-                sv.x = wx - 0.5f;
-                sv.y = wy - 0.5f;
-                sv.z = unit(rng) * 1.2f - 0.1f;  // some depths outside [0, 1]: clamped
-                sv.oow = 0.2f + unit(rng);
-                sv.var[0] = unit(rng) * sv.oow;
-                sv.var[1] = (unit(rng) - 0.5f) * 100.0f * sv.oow;
-            }
-            const std::int64_t area = fixed_area(v[0], v[1], v[2]);
-            if (area == 0) continue;
             TriSetup<2> t;
-            if (!setup_triangle(v[0], v[1], v[2], area, scissor, t)) continue;
+            // Some depths outside [0, 1]: clamped.
+            if (!random_triangle(rng, cx, cy, r, [&] { return unit(rng) * 1.2f - 0.1f; }, t)) continue;
             (t.small ? small : large) += 1;
             tris.push_back(t);
         }
@@ -212,28 +220,13 @@ TEST_CASE("the deferred walk's depths near 0 and 1 match the clamped rasterizer"
     auto near_edge = [&] { return edges[static_cast<std::size_t>(unit(rng) * 10.999f)]; };
     std::vector<float> initial_depth(static_cast<std::size_t>(width) * height);
     for (float& d : initial_depth) d = unit(rng) < 0.5f ? near_edge() : unit(rng);
-    const Scissor scissor{0, 0, width - 1, height - 1};
     int small = 0;
     for (int round = 0; round < 24; ++round) {
         std::vector<TriSetup<2>> tris;
         while (tris.size() < 60) {
             const float cx = pos(rng), cy = pos(rng), r = size(rng);
-            SetupVertex<2> v[3];
-            for (SetupVertex<2>& sv : v) {
-                const float wx = cx + (unit(rng) - 0.5f) * 2.0f * r, wy = cy + (unit(rng) - 0.5f) * 2.0f * r;
-                sv.X = snap(wx);
-                sv.Y = snap(wy);
-                sv.x = wx - 0.5f;
-                sv.y = wy - 0.5f;
-                sv.z = near_edge();
-                sv.oow = 0.2f + unit(rng);
-                sv.var[0] = unit(rng) * sv.oow;
-                sv.var[1] = unit(rng) * sv.oow;
-            }
-            const std::int64_t area = fixed_area(v[0], v[1], v[2]);
-            if (area == 0) continue;
             TriSetup<2> t;
-            if (!setup_triangle(v[0], v[1], v[2], area, scissor, t) || !t.small) continue;
+            if (!random_triangle(rng, cx, cy, r, near_edge, t) || !t.small) continue;
             ++small;
             tris.push_back(t);
         }
