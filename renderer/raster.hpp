@@ -109,6 +109,8 @@ public:
     void clear() { size_ = 0; }
     const std::byte* data() const { return data_.get(); }
     std::byte* data() { return data_.get(); }
+    /// The id the next record will get.
+    std::uint32_t next_id() const { return static_cast<std::uint32_t>(size_ / unit); }
     /// Drops the records from id on (the last ones pushed).
     void truncate(std::uint32_t id) { size_ = static_cast<std::size_t>(id) * unit; }
 

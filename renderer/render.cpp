@@ -309,6 +309,9 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
         pool.run([&](int w) {
             DrawContext& ctx = contexts[static_cast<std::size_t>(w)];
             std::vector<std::size_t> next(static_cast<std::size_t>(workers));
+            // Records of earlier runs (not yet resolved) lie below this id;
+            // those a band of this run pushes only its own resolve reads.
+            const std::uint32_t run_records = ctx.target.deferred ? ctx.target.deferred->next_id() : 0;
             for (int band = w; band < band_count; band += workers) {
                 if (pending_clear) clear_band(fb, *pending_clear, band);
                 ctx.band = RowBand::of(band);
@@ -334,7 +337,14 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
                         next[src] = last;
                     }
                 }
-                if (resolve_bands) ctx.counters.deferred_shaded += resolve_deferred(ctx.target, ctx.band, fb.height);
+                if (resolve_bands) {
+                    ctx.counters.deferred_shaded += resolve_deferred(ctx.target, ctx.band, fb.height);
+                    // The next band reuses this band's records, so the
+                    // arena stays in the core's cache: kept to the run's
+                    // end, the records of the 8-layer overdraw benchmark
+                    // grew to 1 MB per worker at 2 threads.
+                    ctx.target.deferred->truncate(run_records);
+                }
             }
             if (resolve_bands) ctx.target.deferred->clear();
         });
