@@ -70,6 +70,7 @@ struct Lanes8 {
     }
     [[GLIM_WALK_TARGET]] static F load(M m, const float* p) { return _mm256_maskz_loadu_ps(m, p); }
     [[GLIM_WALK_TARGET]] static void store(float* p, M m, F v) { _mm256_mask_storeu_ps(p, m, v); }
+    [[GLIM_WALK_TARGET]] static void store_all(float* p, F v) { _mm256_store_ps(p, v); }
     [[GLIM_WALK_TARGET]] static void store(std::uint32_t* p, M m, I v) { _mm256_mask_storeu_epi32(p, m, v); }
     /// counts + 1 in the lanes of m.
     [[GLIM_WALK_TARGET]] static I count(I counts, M m) {
@@ -117,6 +118,7 @@ struct Lanes16 {
     }
     [[GLIM_WALK_TARGET]] static F load(M m, const float* p) { return _mm512_maskz_loadu_ps(m, p); }
     [[GLIM_WALK_TARGET]] static void store(float* p, M m, F v) { _mm512_mask_storeu_ps(p, m, v); }
+    [[GLIM_WALK_TARGET]] static void store_all(float* p, F v) { _mm512_store_ps(p, v); }
     [[GLIM_WALK_TARGET]] static void store(std::uint32_t* p, M m, I v) { _mm512_mask_storeu_epi32(p, m, v); }
     [[GLIM_WALK_TARGET]] static I count(I counts, M m) {
         return _mm512_mask_sub_epi32(counts, m, counts, _mm512_set1_epi32(-1));
@@ -143,29 +145,33 @@ template <class L, DepthFunc Func>
     return 0;
 }
 
-/// The walk of a box `Groups` groups wide. With the group count known, the
+/// The most rows a small triangle covers (its extent is at most
+/// small_triangle_pixels).
+constexpr int max_walk_rows = small_triangle_pixels + 1;
+
+/// The walk of a box `Groups` groups wide, over at most max_walk_rows rows. With the group count known, the
 /// per-group constants and the edge functions stay in registers, and a row
 /// costs only its groups, an add per edge and group, and its depth.
 template <class L, DepthFunc Func, bool Write, int Groups, bool Clamp>
 [[GLIM_WALK_ISA]] std::uint64_t walk_box(
-    const TriCoverage& t, const RasterTarget& target, int row, int row_end, std::uint32_t id,
+    const SmallTriangle& t, const RasterTarget& target, int row, int row_end, std::uint32_t id,
     std::uint64_t& fragments) {
     using F = typename L::F;
     using I = typename L::I;
     using M = typename L::M;
     constexpr int W = L::width;
-    const EdgeFunctions edge = edge_functions(t);
     // Per group of W columns from col_lo: the edge functions at the row,
     // the lanes inside the box, and z_dx (x - x0), so that a row adds only
-    // its own terms. |E| < 2^28 over the box and the lanes beyond it (setup).
+    // its own terms. |E| < 2^28 over the box and the lanes beyond it
+    // (SmallTriangle).
     I e[3][Groups], e_step[3];
     F z_offsets[Groups];
     M in_box[Groups];
     I at_row[3], a[3];
     for (int k = 0; k < 3; ++k) {
-        e_step[k] = L::splat(static_cast<std::int32_t>(edge.b[k]));
-        at_row[k] = L::splat(static_cast<std::int32_t>(edge.a[k] * t.col_lo + edge.b[k] * row + edge.c[k]));
-        a[k] = L::splat(static_cast<std::int32_t>(edge.a[k]));
+        e_step[k] = L::splat(t.b[k]);
+        at_row[k] = L::splat(t.c[k] + t.b[k] * (row - t.row_begin));
+        a[k] = L::splat(t.a[k]);
     }
     for (int g = 0; g < Groups; ++g) {
         const I offset = L::add(L::index(), L::splat(W * g));
@@ -175,14 +181,26 @@ template <class L, DepthFunc Func, bool Write, int Groups, bool Clamp>
         z_offsets[g] = L::mul(L::splat(t.z.dx), L::sub(x, L::splat(t.x0)));
     }
 
+    // Each row's depth at x0, z.base + z.dy (row - y0), computed W rows at
+    // a time into a table the rows broadcast from: one load a row instead
+    // of a conversion, three operations and a broadcast.
+    alignas(64) float z_rows[max_walk_rows + W];
+    for (int r = 0; r < row_end - row; r += W) {
+        const F y = L::to_float(L::add(L::index(), L::splat(row + r)));
+        L::store_all(z_rows + r, L::add(L::splat(t.z.base), L::mul(L::splat(t.z.dy), L::sub(y, L::splat(t.y0)))));
+    }
+
+    // One pointer walks the rows; the id plane is at a fixed distance from it.
     const std::size_t pitch = static_cast<std::size_t>(target.pitch);
     float* depth = target.depth + static_cast<std::size_t>(row) * pitch + t.col_lo;
-    std::uint32_t* ids = target.deferred_ids + static_cast<std::size_t>(row) * pitch + t.col_lo;
+    const std::ptrdiff_t to_ids = reinterpret_cast<char*>(target.deferred_ids) - reinterpret_cast<char*>(target.depth);
     const I id_lanes = L::splat(static_cast<std::int32_t>(id));
     const F zero = L::splat(0.0f), one = L::splat(1.0f);
     I passed = L::splat(0), covered = L::splat(0);
-    for (; row < row_end; ++row, depth += pitch, ids += pitch) {
-        const F z_row = L::splat(t.z.base + t.z.dy * (static_cast<float>(row) - t.y0));
+    const float* z_row_at = z_rows;
+    for (const float* z_end = z_rows + (row_end - row); z_row_at < z_end; ++z_row_at, depth += pitch) {
+        const F z_row = L::splat(*z_row_at);
+        std::uint32_t* ids = reinterpret_cast<std::uint32_t*>(reinterpret_cast<char*>(depth) + to_ids);
         for (int g = 0; g < Groups; ++g) {
             // Covered where no edge function is negative: the OR of the three has no sign bit.
             const M cover = L::non_negative(in_box[g], L::or3(e[0][g], e[1][g], e[2][g]));
@@ -206,18 +224,25 @@ template <class L, DepthFunc Func, bool Write, int Groups, bool Clamp>
 }
 
 /// walk_box for the box's group count (at most 33 columns: 3 groups of 16
-/// or 5 of 8).
+/// or 5 of 8), max_walk_rows rows at a time (a small triangle has no more:
+/// one call).
 template <class L, DepthFunc Func, bool Write, bool Clamp = true>
-std::uint64_t walk_box(const TriCoverage& t, const RasterTarget& target, int row, int row_end, std::uint32_t id,
+std::uint64_t walk_box(const SmallTriangle& t, const RasterTarget& target, int row, int row_end, std::uint32_t id,
                        std::uint64_t& fragments) {
     static_assert((small_triangle_pixels + 1 + L::width - 1) / L::width <= 5);
-    switch ((t.col_hi - t.col_lo) / L::width + 1) {
-        case 1: return walk_box<L, Func, Write, 1, Clamp>(t, target, row, row_end, id, fragments);
-        case 2: return walk_box<L, Func, Write, 2, Clamp>(t, target, row, row_end, id, fragments);
-        case 3: return walk_box<L, Func, Write, 3, Clamp>(t, target, row, row_end, id, fragments);
-        case 4: return walk_box<L, Func, Write, 4, Clamp>(t, target, row, row_end, id, fragments);
-        default: return walk_box<L, Func, Write, 5, Clamp>(t, target, row, row_end, id, fragments);
+    const int groups = (t.col_hi - t.col_lo) / L::width + 1;
+    std::uint64_t passed = 0;
+    for (; row < row_end; row += max_walk_rows) {
+        const int end = std::min(row_end, row + max_walk_rows);
+        switch (groups) {
+            case 1: passed += walk_box<L, Func, Write, 1, Clamp>(t, target, row, end, id, fragments); break;
+            case 2: passed += walk_box<L, Func, Write, 2, Clamp>(t, target, row, end, id, fragments); break;
+            case 3: passed += walk_box<L, Func, Write, 3, Clamp>(t, target, row, end, id, fragments); break;
+            case 4: passed += walk_box<L, Func, Write, 4, Clamp>(t, target, row, end, id, fragments); break;
+            default: passed += walk_box<L, Func, Write, 5, Clamp>(t, target, row, end, id, fragments); break;
+        }
     }
+    return passed;
 }
 
 /// Whether the walk's depths over the box of `t` (rows [row, row_end)) all
@@ -230,7 +255,7 @@ std::uint64_t walk_box(const TriCoverage& t, const RasterTarget& target, int row
 /// 2^-18 of the exact one, and corners 2^-10 inside the unit interval
 /// leave room for twice that many times over. Measured: the 8-layer
 /// overdraw frame 1–2% faster.
-inline bool depths_inside_unit(const TriCoverage& t, int row, int row_end) {
+inline bool depths_inside_unit(const SmallTriangle& t, int row, int row_end) {
     const float dy_lo = t.z.dy * (static_cast<float>(row) - t.y0);
     const float dy_hi = t.z.dy * (static_cast<float>(row_end - 1) - t.y0);
     const float dx_lo = t.z.dx * (static_cast<float>(t.col_lo) - t.x0);
@@ -248,7 +273,7 @@ inline bool depths_inside_unit(const TriCoverage& t, int row, int row_end) {
 
 /// The rows of `t` in `band`, through the walk for the batch's depth state.
 template <class L>
-std::uint64_t raster_deferred_small(const TriCoverage& t, const RasterTarget& target, const RowBand& band,
+std::uint64_t raster_deferred_small(const SmallTriangle& t, const RasterTarget& target, const RowBand& band,
                                     std::uint32_t id, bool depth_test, RasterCounters& counters) {
     const int row = std::max(t.row_begin, band.begin), row_end = std::min(t.row_end, band.end);
     if (row >= row_end) return 0;

@@ -11,14 +11,15 @@
 
 #include "renderer/raster.hpp"
 #include "renderer/render.hpp"
+#include "renderer/setup.hpp"
 
 namespace glim::render {
 
-/// Depth-tests the pixels of the small triangle `t` (t.small) in `band` (with
+/// Depth-tests the pixels of the small triangle `t` in `band` (with
 /// `depth_test` false: no test, no depth write) and stores `id` as the
 /// deferred id of those that pass; adds to `counters` and returns how many
 /// passed. The caller pushed the record `id` names.
-using DeferredSmallFn = std::uint64_t (*)(const TriCoverage& t, const RasterTarget& target, const RowBand& band,
+using DeferredSmallFn = std::uint64_t (*)(const SmallTriangle& t, const RasterTarget& target, const RowBand& band,
                                           std::uint32_t id, bool depth_test, RasterCounters& counters);
 
 /// How many pixels a group of the walk covers: 8 (ymm registers) or 16
@@ -31,14 +32,11 @@ enum class DeferredWalkLanes { cpu_preference, eight, sixteen };
 DeferredSmallFn deferred_small_walk(SimdKernels kernels,
                                     DeferredWalkLanes lanes = DeferredWalkLanes::cpu_preference);
 
-/// A small triangle of a deferred shader through `walk`: its record first,
-/// dropped again if no fragment passed.
-template <class Shader>
-void raster_deferred_small_triangle(DeferredSmallFn walk, const TriSetup<Shader::varyings>& t, const Shader& shader,
-                                    const RasterTarget& target, const RowBand& band, bool depth_test,
-                                    RasterCounters& counters) {
-    static_assert(Shader::deferred);
-    const std::uint32_t id = push_deferred(*target.deferred, shader, t);
+/// A small triangle of a deferred shader through `walk`, for the record
+/// `id` the caller pushed last: dropped again if no fragment passed.
+inline void raster_deferred_small_triangle(DeferredSmallFn walk, const SmallTriangle& t, std::uint32_t id,
+                                           const RasterTarget& target, const RowBand& band, bool depth_test,
+                                           RasterCounters& counters) {
     if (walk(t, target, band, id, depth_test, counters) == 0) target.deferred->truncate(id);
 }
 

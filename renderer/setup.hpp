@@ -271,4 +271,97 @@ bool setup_triangle(const SetupVertex<N>& v0, const SetupVertex<N>& v1, const Se
     return true;
 }
 
+/// A small triangle as deferred shading's walk takes it (raster_deferred):
+/// its box and its edge functions in 32-bit integers relative to the box's
+/// first column and row, E_k(col_lo + i, row_begin + j) = a_k i + b_k j +
+/// c_k, covered where every E_k >= 0 as in EdgeFunctions. The box's first
+/// pixel centre lies within the triangle's snapped extent, so relative to
+/// it a small triangle's vertices, like its edges' deltas, are at most
+/// 2^13 sub-pixel units (32 pixels) away: |c_k| <= 2^27 + 1, and over the
+/// box and the up to 47 columns a walk's groups reach past col_lo,
+/// |E_k| < 2^28.
+struct SmallTriangle {
+    int row_begin, row_end;  // rows [begin, end), clipped to the scissor
+    int col_lo, col_hi;      // box columns within the scissor, inclusive
+    std::int32_t a[3], b[3], c[3];
+    float x0, y0;  // plane reference (vertex 0, shifted)
+    Plane z;
+};
+
+/// The SmallTriangle of a set-up small triangle (t.small), for its pieces
+/// after clipping, which setup_triangle sets up: the same coverage.
+inline SmallTriangle small_triangle_from(const TriCoverage& t) {
+    const EdgeFunctions e = edge_functions(t);
+    SmallTriangle s;
+    s.row_begin = t.row_begin;
+    s.row_end = t.row_end;
+    s.col_lo = t.col_lo;
+    s.col_hi = t.col_hi;
+    for (int k = 0; k < 3; ++k) {
+        s.a[k] = static_cast<std::int32_t>(e.a[k]);
+        s.b[k] = static_cast<std::int32_t>(e.b[k]);
+        s.c[k] = static_cast<std::int32_t>(e.a[k] * t.col_lo + e.b[k] * t.row_begin + e.c[k]);
+    }
+    s.x0 = t.x0;
+    s.y0 = t.y0;
+    s.z = t.z;
+    return s;
+}
+
+/// What setup_small_triangle made of a triangle.
+enum class SmallSetup { empty, small, large };
+
+/// setup_triangle's coverage and depth for small triangles, straight into a
+/// SmallTriangle: deferred shading's layers of overdraw cost mostly this
+/// and the walk. V is any vertex with the window position x, y, z and the
+/// snapped X, Y of a SetupVertex; `area` is the vertices' fixed_area (non-
+/// zero). Returns `empty` when no pixel of the scissor can be covered and
+/// `large` (nothing set) when the triangle is not small.
+///
+/// The pixels are setup_triangle's. Its edge function of an edge with
+/// dy != 0 is the same here, shifted to the box. A horizontal edge it
+/// turns into a bound on rows (rows with 256 j >= Y0 under a bottom edge,
+/// dx > 0; 256 j < Y0 under a top one); here it is an edge function like
+/// the others, a = 0 and b j + c = dx (256 j - Y0) - tie, whose tie of 0
+/// for bottom edges and 1 for top ones gives those rows exactly. So every
+/// edge takes the same branch-free arithmetic, and the rows stay those of
+/// the vertices' extent: a row a horizontal edge excludes (a vertex on a
+/// pixel centre's row) is walked and covers nothing.
+template <class V>
+SmallSetup setup_small_triangle(const V& v0, const V& v1, const V& v2, std::int64_t area, const Scissor& scissor,
+                                SmallTriangle& t) {
+    const std::int32_t x_lo = std::min({v0.X, v1.X, v2.X}), x_hi = std::max({v0.X, v1.X, v2.X});
+    const std::int32_t y_lo = std::min({v0.Y, v1.Y, v2.Y}), y_hi = std::max({v0.Y, v1.Y, v2.Y});
+    constexpr std::int32_t small_extent = small_triangle_pixels * subpixel_one;
+    t.row_begin = std::max(static_cast<int>(ceil_subpixel(y_lo)), scissor.y0);
+    const int row_hi = std::min(static_cast<int>(floor_subpixel(y_hi)), scissor.y1);
+    t.col_lo = std::max(static_cast<int>(ceil_subpixel(x_lo)), scissor.x0);
+    t.col_hi = std::min(static_cast<int>(floor_subpixel(x_hi)), scissor.x1);
+    if (t.row_begin > row_hi || t.col_lo > t.col_hi) return SmallSetup::empty;
+    // |X|, |Y| < 2^23 (the guard band): the differences fit 32 bits.
+    if (x_hi - x_lo > small_extent || y_hi - y_lo > small_extent) return SmallSetup::large;
+    t.row_end = row_hi + 1;
+
+    const V* p[3] = {&v0, &v1, &v2};
+    if (area < 0) std::swap(p[1], p[2]);  // walk the edges counter-clockwise
+    const std::int32_t origin_x = t.col_lo * static_cast<std::int32_t>(subpixel_one);
+    const std::int32_t origin_y = t.row_begin * static_cast<std::int32_t>(subpixel_one);
+    for (int k = 0; k < 3; ++k) {
+        const V& a = *p[k];
+        const V& b = *p[(k + 1) % 3];
+        const std::int32_t dx = b.X - a.X, dy = b.Y - a.Y;
+        // Inclusive (E >= 0) for left edges and bottom horizontal ones,
+        // exclusive (E >= 1) for the rest (see setup_triangle).
+        const std::int32_t tie = dy < 0 || (dy == 0 && dx > 0) ? 0 : 1;
+        t.a[k] = -static_cast<std::int32_t>(subpixel_one) * dy;
+        t.b[k] = static_cast<std::int32_t>(subpixel_one) * dx;
+        t.c[k] = dy * (a.X - origin_x) - dx * (a.Y - origin_y) - tie;
+    }
+    const PlaneBasis basis(v0.x, v0.y, v1.x, v1.y, v2.x, v2.y);
+    t.x0 = v0.x;
+    t.y0 = v0.y;
+    t.z = basis.plane(v0.z, v1.z, v2.z);
+    return SmallSetup::small;
+}
+
 }  // namespace glim::render

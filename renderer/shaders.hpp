@@ -158,21 +158,21 @@ struct PhongShader {
     static_assert(sizeof(DeferredVertices) <= sizeof(Record::var));
     /// The complete record of a clipped piece of a triangle.
     void defer(const TriSetup<varyings>& t, Record& d) const {
-        defer_header(t, d.header);
+        defer_header(t.x0, t.y0, d.header);
         d.header.oow = t.oow;
         for (int k = 0; k < varyings; ++k) d.var[k] = t.var[k];
         d.header.planes_pending = 0;
     }
     /// The record of an unclipped triangle, with its vertices instead of
-    /// its planes (`t` has coverage and depth only).
-    void defer(const TriCoverage& t, const DeferredVertices& v, Record& d) const {
-        defer_header(t, d.header);
+    /// its planes (x0, y0: its planes' reference).
+    void defer(float x0, float y0, const DeferredVertices& v, Record& d) const {
+        defer_header(x0, y0, d.header);
         std::memcpy(static_cast<void*>(d.var), &v, sizeof v);
         d.header.planes_pending = 1;
     }
-    void defer_header(const TriCoverage& t, DeferredHeader& h) const {
-        h.x0 = t.x0;
-        h.y0 = t.y0;
+    void defer_header(float x0, float y0, DeferredHeader& h) const {
+        h.x0 = x0;
+        h.y0 = y0;
         h.shader_data = plan;
         h.face = static_cast<std::uint16_t>(face);
         if constexpr (W == 8) h.shade = resolve_avx512_ok ? &resolve_avx512 : &resolve_avx2;
@@ -286,7 +286,11 @@ struct DeferredByVertices {
     const Shader* shader;
     DeferredVertices vertices;
 
-    void defer(const TriSetup<0>& t, Record& d) const { shader->defer(t, vertices, d); }
+    /// For a TriSetup<0> or a SmallTriangle.
+    template <class Setup>
+    void defer(const Setup& t, Record& d) const {
+        shader->defer(t.x0, t.y0, vertices, d);
+    }
 };
 
 }  // namespace glim::render

@@ -133,8 +133,9 @@ void setup_and_raster(const SetupVertex<Shader::varyings>& a, const SetupVertex<
     if (!setup_triangle(a, b, c, area, plan.scissor, t)) return;
     if constexpr (Shader::deferred) {
         if (t.small && plan.deferred_small) {
-            raster_deferred_small_triangle(plan.deferred_small, t, shader, ctx.target, ctx.band, DepthTest,
-                                           ctx.counters);
+            const std::uint32_t id = push_deferred(*ctx.target.deferred, shader, t);
+            raster_deferred_small_triangle(plan.deferred_small, small_triangle_from(t), id, ctx.target, ctx.band,
+                                           DepthTest, ctx.counters);
             return;
         }
     }
@@ -213,6 +214,19 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx, const BinnedTriangle* b
                 // Coverage and depth only; the record keeps the vertices.
                 const DeferredByVertices<Shader> by_vertices{
                     &shader, {{i0, i1, i2}, {A.x, B.x, C.x}, {A.y, B.y, C.y}, {A.oow, B.oow, C.oow}}};
+                if (plan.deferred_small) {
+                    // Small triangles set up straight for the walk, from
+                    // the vertex stage's window positions.
+                    SmallTriangle small;
+                    const SmallSetup kind = setup_small_triangle(A, B, C, bt.area, plan.scissor, small);
+                    if (kind == SmallSetup::empty) continue;
+                    if (kind == SmallSetup::small) {
+                        const std::uint32_t id = push_deferred(*ctx.target.deferred, by_vertices, small);
+                        raster_deferred_small_triangle(plan.deferred_small, small, id, ctx.target, ctx.band,
+                                                       DepthTest, ctx.counters);
+                        continue;
+                    }
+                }
                 SetupVertex<0> sa, sb, scv;
                 make_setup_vertex(A, nullptr, sa);
                 make_setup_vertex(B, nullptr, sb);

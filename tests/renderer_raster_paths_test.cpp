@@ -101,8 +101,13 @@ Buffers draw(Path path, const std::vector<TriSetup<2>>& tris, DepthFunc func, bo
         for (const TriSetup<2>& t : tris) {
             if (path == Path::scalar) raster_triangle<Shader, test>(t, shader, target, band, counters);
             else if (path == Path::deferred_small) {
-                if constexpr (Shader::deferred)
-                    if (t.small) raster_deferred_small_triangle(deferred_walk, t, shader, target, band, test, counters);
+                if constexpr (Shader::deferred) {
+                    if (t.small) {
+                        const std::uint32_t id = push_deferred(deferred, shader, t);
+                        raster_deferred_small_triangle(deferred_walk, small_triangle_from(t), id, target, band, test,
+                                                       counters);
+                    }
+                }
             }
             else if (path == Path::span_lanes) raster_span_triangle<Shader, test, W>(t, shader, target, band, counters);
             else if (t.small) raster_small_triangle<Shader, test, W>(t, shader, target, band, counters);
@@ -238,4 +243,79 @@ TEST_CASE("the deferred walk's depths near 0 and 1 match the clamped rasterizer"
         compare_paths<DeferredBitsShader>(tris, func, write, RowBand{}, initial_depth);
     }
     CHECK(small == 24 * 60);
+}
+
+// Deferred shading sets up unclipped small triangles straight for its walk
+// (setup_small_triangle), with horizontal edges as edge functions rather
+// than bounds on rows: it must cover exactly setup_triangle's pixels, with
+// the same depth plane. Vertices on a quarter-pixel grid put edges
+// through pixel centres, make horizontal and vertical edges common, and a
+// scissor smaller than the frame cuts boxes.
+TEST_CASE("setup_small_triangle covers setup_triangle's pixels", "[renderer][raster]") {
+    std::mt19937 rng(20261218);
+    std::uniform_int_distribution<int> quarter(-8, 4 * 40);
+    std::uniform_int_distribution<int> offset(-4 * 20, 4 * 20);
+    std::uniform_int_distribution<int> pick(0, 3);
+    const Scissor scissor{3, 2, 35, 30};
+    int small = 0, large = 0, empty = 0, horizontal = 0;
+    for (int n = 0; n < 20000; ++n) {
+        SetupVertex<0> v[3];
+        const int cx = quarter(rng), cy = quarter(rng);
+        for (SetupVertex<0>& sv : v) {
+            const float wx = static_cast<float>(cx + offset(rng)) * 0.25f;
+            float wy = static_cast<float>(cy + offset(rng)) * 0.25f;
+            if (&sv != v && pick(rng) == 0) wy = (&sv)[-1].y + 0.5f;  // a horizontal edge
+            sv.X = snap(wx);
+            sv.Y = snap(wy);
+            sv.x = wx - 0.5f;
+            sv.y = wy - 0.5f;
+            sv.z = static_cast<float>(pick(rng)) * 0.3f + static_cast<float>(offset(rng)) * 0.001f;
+            sv.oow = 1.0f;
+        }
+        const std::int64_t area = fixed_area(v[0], v[1], v[2]);
+        if (area == 0) continue;
+        horizontal += v[0].Y == v[1].Y || v[1].Y == v[2].Y || v[2].Y == v[0].Y;
+        TriSetup<0> ref;
+        const bool any_row = setup_triangle(v[0], v[1], v[2], area, scissor, ref);
+        SmallTriangle t;
+        const SmallSetup kind = setup_small_triangle(v[0], v[1], v[2], area, scissor, t);
+        if (kind == SmallSetup::empty) {
+            ++empty;
+            CHECK_FALSE(any_row);
+            continue;
+        }
+        if (kind == SmallSetup::large) {
+            ++large;
+            CHECK((!any_row || !ref.small));
+            continue;
+        }
+        ++small;
+        if (any_row) {
+            REQUIRE(ref.small);
+            CHECK(std::memcmp(&ref.z, &t.z, sizeof t.z) == 0);
+            CHECK(ref.x0 == t.x0);
+            CHECK(ref.y0 == t.y0);
+        }
+        // Every pixel of the scissor, covered by both or by neither.
+        const EdgeFunctions e = edge_functions(ref);
+        int mismatches = 0;
+        for (int j = scissor.y0; j <= scissor.y1; ++j) {
+            for (int i = scissor.x0; i <= scissor.x1; ++i) {
+                bool by_ref = any_row && j >= ref.row_begin && j < ref.row_end && i >= ref.col_lo && i <= ref.col_hi;
+                for (int k = 0; k < 3 && by_ref; ++k) by_ref = e.a[k] * i + e.b[k] * j + e.c[k] >= 0;
+                bool by_small = j >= t.row_begin && j < t.row_end && i >= t.col_lo && i <= t.col_hi;
+                for (int k = 0; k < 3 && by_small; ++k)
+                    by_small = std::int64_t{t.a[k]} * (i - t.col_lo) + std::int64_t{t.b[k]} * (j - t.row_begin) +
+                                   t.c[k] >= 0;
+                mismatches += by_ref != by_small;
+            }
+        }
+        CHECK(mismatches == 0);
+    }
+    std::printf("[raster_paths] setup_small_triangle: %d small, %d large, %d empty, %d with a horizontal edge\n",
+                small, large, empty, horizontal);
+    CHECK(small > 5000);
+    CHECK(large > 1000);
+    CHECK(empty > 500);
+    CHECK(horizontal > 3000);
 }
