@@ -424,6 +424,75 @@ TEST_CASE("output is bit-identical for any thread count", "[renderer][threads]")
     }
 }
 
+// Under Phong, a batch that reuses an earlier batch's vertices starts a new
+// run, and the first run's deferred pixels wait, unresolved, for the next
+// run's resolve. Each band of that run drops its own records once resolved
+// (the next band reuses the memory); the first run's records, below them,
+// must survive for the bands that still show them. The reference draws
+// the second batch from copies of the vertices: one run, the same image.
+TEST_CASE("deferred pixels of an unresolved run keep their records through the next run", "[renderer][threads]") {
+    auto scene = [](bool reuse_vertices) {
+        Scene s;
+        s.width = 96;
+        s.height = 160;  // 5 bands of 32 rows
+        RenderState st;
+        st.clip_from_eye = ortho(0, 96, 0, 160, -1, 1);
+        st.viewport = Viewport{0, 0, 96, 160};
+        st.depth_test = true;
+        st.depth_func = DepthFunc::lequal;
+        st.lighting = true;
+        st.shade_model = ShadeModel::phong;
+        st.lights[0].enabled = true;
+        st.lights[0].position_eye = glm::vec4(30, 70, 60, 1);
+        st.lights[0].diffuse = glm::vec4(1);
+        st.front.diffuse = glm::vec4(1, 0.1f, 0.1f, 1);
+        s.states.push_back(st);
+        st.front.diffuse = glm::vec4(0.1f, 1, 0.1f, 1);
+        s.states.push_back(st);
+        add_clear(s, glm::vec4(0, 0, 0, 1));
+        // A grid of 8 x 10 quads of 12 x 16 pixels, normals tilted per vertex.
+        std::uint32_t grid[11][9];
+        for (int j = 0; j <= 10; ++j)
+            for (int i = 0; i <= 8; ++i)
+                grid[j][i] = add_vertex(s, glm::vec4(12.0f * i, 16.0f * j, 0, 1), glm::vec4(1),
+                                        glm::normalize(glm::vec3(0.1f * (i - 4), 0.1f * (j - 5), 1)));
+        auto quads = [&](int j0, int j1, const std::uint32_t (*v)[9]) {
+            for (int j = j0; j < j1; ++j)
+                for (int i = 0; i < 8; ++i) {
+                    add_triangle(s, v[j][i], v[j][i + 1], v[j + 1][i + 1]);
+                    add_triangle(s, v[j][i], v[j + 1][i + 1], v[j + 1][i]);
+                }
+        };
+        begin_batch(s, 0);
+        quads(0, 10, grid);
+        // The second material over rows 32 to 95 (bands 1 and 2) only.
+        std::uint32_t copies[11][9];
+        for (int j = 0; j <= 10; ++j)
+            for (int i = 0; i <= 8; ++i) {
+                const std::uint32_t v = grid[j][i];
+                copies[j][i] = reuse_vertices ? v
+                                              : add_vertex(s, s.vertices.position_eye[v], s.vertices.color[v],
+                                                           s.vertices.normal_eye[v]);
+            }
+        begin_batch(s, 1);
+        quads(2, 6, copies);
+        return s;
+    };
+    const Scene reused = scene(true), copied = scene(false);
+    const Framebuffer ref = render(copied, single_thread());
+    // The test means something: both materials show, in their rows.
+    CHECK(ref.at(40, 10).r > 3 * ref.at(40, 10).g);
+    CHECK(ref.at(40, 60).g > 3 * ref.at(40, 60).r);
+    CHECK(ref.at(40, 150).r > 3 * ref.at(40, 150).g);
+    for (int threads : {1, 2, 3}) {
+        RenderOptions o;
+        o.threads = threads;
+        const Framebuffer fb = render(reused, o);
+        CHECK(fb.color == ref.color);
+        CHECK(fb.depth == ref.depth);
+    }
+}
+
 TEST_CASE("encode_png writes the top row first", "[renderer][png]") {
     Framebuffer fb(3, 2);
     fb.at(0, 0) = RGBA8{255, 0, 0, 255};  // bottom-left
