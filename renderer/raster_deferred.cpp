@@ -183,7 +183,9 @@ template <class L, DepthFunc Func, bool Write, int Groups, bool Clamp>
 
     // Each row's depth at x0, z.base + z.dy (row - y0), computed W rows at
     // a time into a table the rows broadcast from: one load a row instead
-    // of a conversion, three operations and a broadcast.
+    // of a conversion, three operations and a broadcast. The caller passes
+    // at most max_walk_rows rows, so the last store ends before
+    // max_walk_rows + W.
     alignas(64) float z_rows[max_walk_rows + W];
     for (int r = 0; r < row_end - row; r += W) {
         const F y = L::to_float(L::add(L::index(), L::splat(row + r)));
