@@ -149,9 +149,10 @@ template <class L, DepthFunc Func>
 /// small_triangle_pixels).
 constexpr int max_walk_rows = small_triangle_pixels + 1;
 
-/// The walk of a box `Groups` groups wide, over at most max_walk_rows rows. With the group count known, the
-/// per-group constants and the edge functions stay in registers, and a row
-/// costs only its groups, an add per edge and group, and its depth.
+/// The walk of a box `Groups` groups wide, over at most max_walk_rows
+/// rows. With the group count known, the per-group constants and the edge
+/// functions stay in registers, and a row costs only its groups, an add
+/// per edge and group, and its depth.
 template <class L, DepthFunc Func, bool Write, int Groups, bool Clamp>
 [[GLIM_WALK_ISA]] std::uint64_t walk_box(
     const SmallTriangle& t, const RasterTarget& target, int row, int row_end, std::uint32_t id,

@@ -316,7 +316,7 @@ enum class SmallSetup { empty, small, large };
 /// and the walk. V is any vertex with the window position x, y, z and the
 /// snapped X, Y of a SetupVertex; `area` is the vertices' fixed_area (non-
 /// zero). Returns `empty` when no pixel of the scissor can be covered and
-/// `large` (nothing set) when the triangle is not small.
+/// `large` (t only partly set) when the triangle is not small.
 ///
 /// The pixels are setup_triangle's. Its edge function of an edge with
 /// dy != 0 is the same here, shifted to the box. A horizontal edge it
@@ -338,8 +338,11 @@ SmallSetup setup_small_triangle(const V& v0, const V& v1, const V& v2, std::int6
     t.col_lo = std::max(static_cast<int>(ceil_subpixel(x_lo)), scissor.x0);
     t.col_hi = std::min(static_cast<int>(floor_subpixel(x_hi)), scissor.x1);
     if (t.row_begin > row_hi || t.col_lo > t.col_hi) return SmallSetup::empty;
-    // |X|, |Y| < 2^23 (the guard band): the differences fit 32 bits.
-    if (x_hi - x_lo > small_extent || y_hi - y_lo > small_extent) return SmallSetup::large;
+    // In 64 bits: a window position that was not finite snaps to INT_MIN.
+    // Past this test every vertex, and the box's first pixel centre, lie
+    // within small_extent of each other, so 32 bits hold the rest.
+    if (std::int64_t{x_hi} - x_lo > small_extent || std::int64_t{y_hi} - y_lo > small_extent)
+        return SmallSetup::large;
     t.row_end = row_hi + 1;
 
     const V* p[3] = {&v0, &v1, &v2};
