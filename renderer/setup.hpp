@@ -198,6 +198,36 @@ inline void snapped_row_range(std::int32_t y_a, std::int32_t y_b, std::int32_t y
     hi = static_cast<int>(floor_subpixel(y_max));
 }
 
+/// A triangle's snapped extent and the pixel-centre rows and columns it
+/// spans within the scissor: the first step of both setups.
+struct SnappedBox {
+    std::int32_t x_lo, x_hi, y_lo, y_hi;
+    int row_lo, row_hi, col_lo, col_hi;  // inclusive, clipped to the scissor
+
+    bool empty() const { return row_lo > row_hi || col_lo > col_hi; }
+    /// Whether the extent is at most small_triangle_pixels each way; in 64
+    /// bits, since a window position that was not finite snaps to INT_MIN.
+    bool small() const {
+        constexpr std::int64_t small_extent = small_triangle_pixels * subpixel_one;
+        return std::int64_t{x_hi} - x_lo <= small_extent && std::int64_t{y_hi} - y_lo <= small_extent;
+    }
+};
+
+/// V is any vertex with the snapped X, Y of a SetupVertex.
+template <class V>
+SnappedBox snapped_box(const V& v0, const V& v1, const V& v2, const Scissor& scissor) {
+    SnappedBox b;
+    b.x_lo = std::min({v0.X, v1.X, v2.X});
+    b.x_hi = std::max({v0.X, v1.X, v2.X});
+    b.y_lo = std::min({v0.Y, v1.Y, v2.Y});
+    b.y_hi = std::max({v0.Y, v1.Y, v2.Y});
+    b.row_lo = static_cast<int>(std::max<std::int64_t>(ceil_subpixel(b.y_lo), scissor.y0));
+    b.row_hi = static_cast<int>(std::min<std::int64_t>(floor_subpixel(b.y_hi), scissor.y1));
+    b.col_lo = static_cast<int>(std::max<std::int64_t>(ceil_subpixel(b.x_lo), scissor.x0));
+    b.col_hi = static_cast<int>(std::min<std::int64_t>(floor_subpixel(b.x_hi), scissor.x1));
+    return b;
+}
+
 /// Sets up the triangle (any winding) for rasterization. `area` is its
 /// fixed_area (non-zero). Returns false when no pixel row remains.
 ///
@@ -213,19 +243,12 @@ bool setup_triangle(const SetupVertex<N>& v0, const SetupVertex<N>& v1, const Se
     const SetupVertex<N>* p[3] = {&v0, &v1, &v2};
     if (area < 0) std::swap(p[1], p[2]);  // walk the edges counter-clockwise
 
-    int row_lo, row_hi;
-    snapped_row_range(v0.Y, v1.Y, v2.Y, row_lo, row_hi);
-    row_lo = std::max(row_lo, scissor.y0);
-    row_hi = std::min(row_hi, scissor.y1);
-    if (row_lo > row_hi) return false;
-    const std::int32_t x_lo = std::min({v0.X, v1.X, v2.X}), x_hi = std::max({v0.X, v1.X, v2.X});
-    const std::int32_t y_lo = std::min({v0.Y, v1.Y, v2.Y}), y_hi = std::max({v0.Y, v1.Y, v2.Y});
-    t.col_lo = static_cast<int>(std::max<std::int64_t>(ceil_subpixel(x_lo), scissor.x0));
-    t.col_hi = static_cast<int>(std::min<std::int64_t>(floor_subpixel(x_hi), scissor.x1));
-    if (t.col_lo > t.col_hi) return false;
-    constexpr std::int64_t small_extent = small_triangle_pixels * subpixel_one;
-    t.small = static_cast<std::int64_t>(x_hi) - x_lo <= small_extent &&
-              static_cast<std::int64_t>(y_hi) - y_lo <= small_extent;
+    const SnappedBox box = snapped_box(v0, v1, v2, scissor);
+    if (box.empty()) return false;
+    int row_lo = box.row_lo, row_hi = box.row_hi;
+    t.col_lo = box.col_lo;
+    t.col_hi = box.col_hi;
+    t.small = box.small();
 
     t.edge_count = 0;
     for (int k = 0; k < 3; ++k) {
@@ -330,20 +353,15 @@ enum class SmallSetup { empty, small, large };
 template <class V>
 SmallSetup setup_small_triangle(const V& v0, const V& v1, const V& v2, std::int64_t area, const Scissor& scissor,
                                 SmallTriangle& t) {
-    const std::int32_t x_lo = std::min({v0.X, v1.X, v2.X}), x_hi = std::max({v0.X, v1.X, v2.X});
-    const std::int32_t y_lo = std::min({v0.Y, v1.Y, v2.Y}), y_hi = std::max({v0.Y, v1.Y, v2.Y});
-    constexpr std::int32_t small_extent = small_triangle_pixels * subpixel_one;
-    t.row_begin = std::max(static_cast<int>(ceil_subpixel(y_lo)), scissor.y0);
-    const int row_hi = std::min(static_cast<int>(floor_subpixel(y_hi)), scissor.y1);
-    t.col_lo = std::max(static_cast<int>(ceil_subpixel(x_lo)), scissor.x0);
-    t.col_hi = std::min(static_cast<int>(floor_subpixel(x_hi)), scissor.x1);
-    if (t.row_begin > row_hi || t.col_lo > t.col_hi) return SmallSetup::empty;
-    // In 64 bits: a window position that was not finite snaps to INT_MIN.
+    const SnappedBox box = snapped_box(v0, v1, v2, scissor);
+    if (box.empty()) return SmallSetup::empty;
     // Past this test every vertex, and the box's first pixel centre, lie
-    // within small_extent of each other, so 32 bits hold the rest.
-    if (std::int64_t{x_hi} - x_lo > small_extent || std::int64_t{y_hi} - y_lo > small_extent)
-        return SmallSetup::large;
-    t.row_end = row_hi + 1;
+    // within small_triangle_pixels of each other, so 32 bits hold the rest.
+    if (!box.small()) return SmallSetup::large;
+    t.row_begin = box.row_lo;
+    t.row_end = box.row_hi + 1;
+    t.col_lo = box.col_lo;
+    t.col_hi = box.col_hi;
 
     const V* p[3] = {&v0, &v1, &v2};
     if (area < 0) std::swap(p[1], p[2]);  // walk the edges counter-clockwise
