@@ -5,6 +5,7 @@ add_library(glim_render STATIC
   png.cpp
   raster_deferred.cpp
   render.cpp
+  setup_small_batch.cpp
   stages.cpp
   thread_pool.cpp
   # Teaching tools (glim explain, --terms, --wireframe, --compare): built on

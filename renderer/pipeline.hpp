@@ -123,6 +123,8 @@ struct BatchPlan {
     DrawFn draw = nullptr;
     bool deferred = false;  // Phong: draw writes deferred ids, resolve lights them
     DeferredSmallFn deferred_small = nullptr;  // Phong: small triangles' depth test and ids, if the kernels have it
+    SmallSetupFn small_setup = nullptr;        // with deferred_run: the set-up of 16 small triangles at once
+    DeferredRunFn deferred_run = nullptr;      // and their walk, a run of them at a time
 };
 
 /// Widens [lo, hi] to the values below `limit` among v[0..n); the AVX2

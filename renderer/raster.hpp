@@ -97,6 +97,22 @@ struct DeferredVertices {
 /// up to 40%, depending on where the heap happened to put them.
 inline constexpr std::size_t cache_line = 64;
 
+/// Writes at `record` (a DeferredRecord of any N) the record of a
+/// triangle that needed no clipping: the shading of `prototype` (its
+/// shade, shader_data and face), the plane reference x0, y0, and the
+/// vertices where the planes go, until resolve completes them.
+inline void write_vertices_record(std::byte* record, const DeferredHeader& prototype, float x0, float y0,
+                                  const DeferredVertices& v) {
+    static_assert(offsetof(DeferredRecord<1>, var) == sizeof(DeferredHeader) &&
+                  offsetof(DeferredRecord<10>, var) == sizeof(DeferredHeader));
+    DeferredHeader h = prototype;
+    h.x0 = x0;
+    h.y0 = y0;
+    h.planes_pending = 1;
+    std::memcpy(record, &h, sizeof h);
+    std::memcpy(record + sizeof h, &v, sizeof v);
+}
+
 /// One worker's deferred records, back to back. A record's id is its offset
 /// in 8-byte units, so records of different sizes share the arena and the
 /// id plane.
@@ -123,6 +139,16 @@ public:
         Record* r = ::new (static_cast<void*>(data_.get() + size_)) Record;
         size_ += sizeof(Record);
         return *r;
+    }
+
+    /// push() for a record whose type the caller does not name: `size`
+    /// bytes (a multiple of unit), left unset.
+    std::byte* push_bytes(std::size_t size, std::uint32_t& id) {
+        if (size_ + size > capacity_) grow(size);
+        id = static_cast<std::uint32_t>(size_ / unit);
+        std::byte* r = data_.get() + size_;
+        size_ += size;
+        return r;
     }
 
 private:

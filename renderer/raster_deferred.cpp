@@ -35,7 +35,7 @@ namespace {
 /// without flatten, and no vector crosses its boundary. Conversions, min
 /// and max are written in their all-lanes masked forms: GCC 12's unmasked
 /// ones pass an uninitialised vector as the masked-off source and warn.
-#define GLIM_WALK_ISA gnu::target("avx512f,avx512dq,avx512bw,avx512vl")
+#define GLIM_WALK_ISA GLIM_AVX512_INTRINSICS
 #define GLIM_WALK_TARGET GLIM_WALK_ISA, gnu::always_inline
 
 /// The operations of the walk on 8 lanes (AVX-512VL on ymm registers).
@@ -60,6 +60,8 @@ struct Lanes8 {
     /// Bitwise a | b | c.
     [[GLIM_WALK_TARGET]] static I or3(I a, I b, I c) { return _mm256_ternarylogic_epi32(a, b, c, 0xfe); }
     [[GLIM_WALK_TARGET]] static M less_equal(I a, I b) { return _mm256_cmple_epi32_mask(a, b); }
+    /// Whether every lane of a equals that of b.
+    [[GLIM_WALK_TARGET]] static bool equal(I a, I b) { return _mm256_cmpneq_epi32_mask(a, b) == 0; }
     /// The lanes of m where a >= 0.
     [[GLIM_WALK_TARGET]] static M non_negative(M m, I a) {
         return _mm256_mask_cmpge_epi32_mask(m, a, _mm256_setzero_si256());
@@ -76,7 +78,8 @@ struct Lanes8 {
     [[GLIM_WALK_TARGET]] static I count(I counts, M m) {
         return _mm256_mask_sub_epi32(counts, m, counts, _mm256_set1_epi32(-1));
     }
-    /// The sum of the lanes (of counts, each at most 33 rows of 5 groups).
+    /// The sum of the lanes (of counts, each at most a run of 16 triangles
+    /// of 33 rows of 5 groups).
     [[GLIM_WALK_TARGET]] static std::uint64_t sum(I counts) {
         __m128i s = _mm_add_epi32(_mm256_maskz_extracti32x4_epi32(0xf, counts, 0),
                                   _mm256_maskz_extracti32x4_epi32(0xf, counts, 1));
@@ -109,6 +112,7 @@ struct Lanes16 {
     [[GLIM_WALK_TARGET]] static F min(F a, F b) { return _mm512_maskz_min_ps(all, a, b); }
     [[GLIM_WALK_TARGET]] static I or3(I a, I b, I c) { return _mm512_ternarylogic_epi32(a, b, c, 0xfe); }
     [[GLIM_WALK_TARGET]] static M less_equal(I a, I b) { return _mm512_cmple_epi32_mask(a, b); }
+    [[GLIM_WALK_TARGET]] static bool equal(I a, I b) { return _mm512_cmpneq_epi32_mask(a, b) == 0; }
     [[GLIM_WALK_TARGET]] static M non_negative(M m, I a) {
         return _mm512_mask_cmpge_epi32_mask(m, a, _mm512_setzero_si512());
     }
@@ -152,11 +156,12 @@ constexpr int max_walk_rows = small_triangle_pixels + 1;
 /// The walk of a box `Groups` groups wide, over at most max_walk_rows
 /// rows. With the group count known, the per-group constants and the edge
 /// functions stay in registers, and a row costs only its groups, an add
-/// per edge and group, and its depth.
+/// per edge and group, and its depth. Adds one per covered pixel to the
+/// lanes of `covered` and one per pixel that passed to those of `passed`:
+/// the sums across lanes wait for the caller's last triangle.
 template <class L, DepthFunc Func, bool Write, int Groups, bool Clamp>
-[[GLIM_WALK_ISA]] std::uint64_t walk_box(
-    const SmallTriangle& t, const RasterTarget& target, int row, int row_end, std::uint32_t id,
-    std::uint64_t& fragments) {
+[[GLIM_WALK_ISA]] void walk_box(const SmallTriangle& t, const RasterTarget& target, int row, int row_end,
+                                std::uint32_t id, typename L::I& covered_lanes, typename L::I& passed_lanes) {
     using F = typename L::F;
     using I = typename L::I;
     using M = typename L::M;
@@ -199,7 +204,7 @@ template <class L, DepthFunc Func, bool Write, int Groups, bool Clamp>
     const std::ptrdiff_t to_ids = reinterpret_cast<char*>(target.deferred_ids) - reinterpret_cast<char*>(target.depth);
     const I id_lanes = L::splat(static_cast<std::int32_t>(id));
     const F zero = L::splat(0.0f), one = L::splat(1.0f);
-    I passed = L::splat(0), covered = L::splat(0);
+    I passed = passed_lanes, covered = covered_lanes;
     const float* z_row_at = z_rows;
     for (const float* z_end = z_rows + (row_end - row); z_row_at < z_end; ++z_row_at, depth += pitch) {
         const F z_row = L::splat(*z_row_at);
@@ -222,92 +227,133 @@ template <class L, DepthFunc Func, bool Write, int Groups, bool Clamp>
             passed = L::count(passed, pass);
         }
     }
-    fragments += L::sum(covered);
-    return L::sum(passed);
+    covered_lanes = covered;
+    passed_lanes = passed;
 }
 
 /// walk_box for the box's group count (at most 33 columns: 3 groups of 16
 /// or 5 of 8), max_walk_rows rows at a time (a small triangle has no more:
 /// one call).
 template <class L, DepthFunc Func, bool Write, bool Clamp = true>
-std::uint64_t walk_box(const SmallTriangle& t, const RasterTarget& target, int row, int row_end, std::uint32_t id,
-                       std::uint64_t& fragments) {
+[[GLIM_WALK_ISA]] void walk_box(const SmallTriangle& t, const RasterTarget& target, int row, int row_end,
+                                std::uint32_t id, typename L::I& covered, typename L::I& passed) {
     static_assert((small_triangle_pixels + 1 + L::width - 1) / L::width <= 5);
     const int groups = (t.col_hi - t.col_lo) / L::width + 1;
-    std::uint64_t passed = 0;
     for (; row < row_end; row += max_walk_rows) {
         const int end = std::min(row_end, row + max_walk_rows);
         switch (groups) {
-            case 1: passed += walk_box<L, Func, Write, 1, Clamp>(t, target, row, end, id, fragments); break;
-            case 2: passed += walk_box<L, Func, Write, 2, Clamp>(t, target, row, end, id, fragments); break;
-            case 3: passed += walk_box<L, Func, Write, 3, Clamp>(t, target, row, end, id, fragments); break;
-            case 4: passed += walk_box<L, Func, Write, 4, Clamp>(t, target, row, end, id, fragments); break;
-            default: passed += walk_box<L, Func, Write, 5, Clamp>(t, target, row, end, id, fragments); break;
+            case 1: walk_box<L, Func, Write, 1, Clamp>(t, target, row, end, id, covered, passed); break;
+            case 2: walk_box<L, Func, Write, 2, Clamp>(t, target, row, end, id, covered, passed); break;
+            case 3: walk_box<L, Func, Write, 3, Clamp>(t, target, row, end, id, covered, passed); break;
+            case 4: walk_box<L, Func, Write, 4, Clamp>(t, target, row, end, id, covered, passed); break;
+            default: walk_box<L, Func, Write, 5, Clamp>(t, target, row, end, id, covered, passed); break;
         }
     }
-    return passed;
 }
 
-/// Whether the walk's depths over the box of `t` (rows [row, row_end)) all
-/// lie inside (0, 1), so that clamping them changes nothing. z is linear,
-/// so its exact values over the box lie between those at the box's
-/// corners. With each of the walk's terms (z.base, z.dy (row - y0), z.dx
-/// (x - x0)) at most 4 in magnitude, so that its sums are at most 12, its
-/// six roundings of 2^-24 relative put a computed depth (a corner's, as
-/// computed here with the walk's arithmetic, or any other pixel's) within
-/// 2^-18 of the exact one, and corners 2^-10 inside the unit interval
-/// leave room for twice that many times over. Measured: the 8-layer
-/// overdraw frame 1–2% faster.
-inline bool depths_inside_unit(const SmallTriangle& t, int row, int row_end) {
-    const float dy_lo = t.z.dy * (static_cast<float>(row) - t.y0);
-    const float dy_hi = t.z.dy * (static_cast<float>(row_end - 1) - t.y0);
-    const float dx_lo = t.z.dx * (static_cast<float>(t.col_lo) - t.x0);
-    const float dx_hi = t.z.dx * (static_cast<float>(t.col_hi) - t.x0);
-    constexpr float bound = 4.0f, margin = 1.0f / 1024.0f;
-    if (!(std::fabs(t.z.base) <= bound && std::fabs(dy_lo) <= bound && std::fabs(dy_hi) <= bound &&
-          std::fabs(dx_lo) <= bound && std::fabs(dx_hi) <= bound))
-        return false;
-    const float corners[4] = {(t.z.base + dy_lo) + dx_lo, (t.z.base + dy_lo) + dx_hi, (t.z.base + dy_hi) + dx_lo,
-                              (t.z.base + dy_hi) + dx_hi};
-    for (const float z : corners)
-        if (!(z >= margin && z <= 1.0f - margin)) return false;
-    return true;
+/// The walk of the rows [row, row_end) of `t` for the batch's depth state
+/// (Func: its depth function as a type, as with_depth_func passes it),
+/// the clamp left out where it changes nothing (inside_unit: every depth
+/// of the rows lies in (0, 1)).
+template <class L, class Func>
+[[GLIM_WALK_ISA]] void walk_rows(Func, const SmallTriangle& t, const RasterTarget& target, int row, int row_end,
+                                 std::uint32_t id, bool inside_unit, typename L::I& covered, typename L::I& passed) {
+    constexpr DepthFunc f = Func::value;
+    if constexpr (f == DepthFunc::less || f == DepthFunc::lequal) {
+        if (target.depth_write && inside_unit)
+            return walk_box<L, f, true, false>(t, target, row, row_end, id, covered, passed);
+    }
+    if (target.depth_write) return walk_box<L, f, true>(t, target, row, row_end, id, covered, passed);
+    walk_box<L, f, false>(t, target, row, row_end, id, covered, passed);
 }
 
 /// The rows of `t` in `band`, through the walk for the batch's depth state.
 template <class L>
-std::uint64_t raster_deferred_small(const SmallTriangle& t, const RasterTarget& target, const RowBand& band,
-                                    std::uint32_t id, bool depth_test, RasterCounters& counters) {
+[[GLIM_WALK_ISA]] std::uint64_t raster_deferred_small(const SmallTriangle& t, const RasterTarget& target,
+                                                      const RowBand& band, std::uint32_t id, bool depth_test,
+                                                      RasterCounters& counters) {
     const int row = std::max(t.row_begin, band.begin), row_end = std::min(t.row_end, band.end);
     if (row >= row_end) return 0;
-    std::uint64_t fragments = 0;
-    const std::uint64_t shaded =
-        !depth_test ? walk_box<L, DepthFunc::always, false>(t, target, row, row_end, id, fragments)
-                    : with_depth_func(target.depth_func, [&](auto func) {
-                          constexpr DepthFunc f = decltype(func)::value;
-                          // The common depth state without the clamp where it changes nothing.
-                          if constexpr (f == DepthFunc::less || f == DepthFunc::lequal) {
-                              if (target.depth_write && depths_inside_unit(t, row, row_end))
-                                  return walk_box<L, f, true, false>(t, target, row, row_end, id, fragments);
-                          }
-                          return target.depth_write ? walk_box<L, f, true>(t, target, row, row_end, id, fragments)
-                                                    : walk_box<L, f, false>(t, target, row, row_end, id, fragments);
-                      });
-    counters.fragments += fragments;
+    typename L::I covered = L::splat(0), passed = L::splat(0);
+    if (!depth_test) {
+        walk_box<L, DepthFunc::always, false>(t, target, row, row_end, id, covered, passed);
+    } else {
+        const bool inside_unit = depths_inside_unit(t, row, row_end);
+        with_depth_func(target.depth_func, [&](auto func) {
+            walk_rows<L>(func, t, target, row, row_end, id, inside_unit, covered, passed);
+        });
+    }
+    const std::uint64_t shaded = L::sum(passed);
+    counters.fragments += L::sum(covered);
     counters.shaded += shaded;
     return shaded;
+}
+
+/// Lanes [first, last) of `lanes`, all small, in order: each one's record
+/// and walk, and its record dropped again if no fragment passed.
+template <class L, class Func>
+[[GLIM_WALK_ISA]] void walk_small_run(Func func, const SmallLanes& lanes, int first, int last,
+                                      const DeferredHeader* faces, std::size_t record_size,
+                                      const RasterTarget& target, const RowBand& band, bool depth_test,
+                                      RasterCounters& counters) {
+    using I = typename L::I;
+    I covered = L::splat(0), passed = L::splat(0);
+    DeferredArena& arena = *target.deferred;
+    for (int k = first; k < last; ++k) {
+        const SmallTriangle t = lanes.triangle(k);
+        const int row = std::max(t.row_begin, band.begin), row_end = std::min(t.row_end, band.end);
+        if (row >= row_end) continue;
+        std::uint32_t id;
+        write_vertices_record(arena.push_bytes(record_size, id), faces[(lanes.back >> k) & 1u], t.x0, t.y0,
+                              lanes.vertices(k));
+        const I before = passed;
+        if (!depth_test)
+            walk_box<L, DepthFunc::always, false>(t, target, row, row_end, id, covered, passed);
+        else
+            walk_rows<L>(func, t, target, row, row_end, id, ((lanes.inside_unit >> k) & 1u) != 0, covered, passed);
+        if (L::equal(passed, before)) arena.truncate(id);
+    }
+    counters.fragments += L::sum(covered);
+    counters.shaded += L::sum(passed);
+}
+
+template <class L>
+void deferred_small_run(const SmallLanes& lanes, int first, int last, const DeferredHeader* faces,
+                        std::size_t record_size, const RasterTarget& target, const RowBand& band, bool depth_test,
+                        RasterCounters& counters) {
+    with_depth_func(depth_test ? target.depth_func : DepthFunc::always, [&](auto func) {
+        walk_small_run<L>(func, lanes, first, last, faces, record_size, target, band, depth_test, counters);
+    });
 }
 
 #endif
 
 }  // namespace
 
+#if defined(GLIM_DEFERRED_WALK_AVX512)
+namespace {
+bool walks_sixteen_lanes(DeferredWalkLanes lanes) {
+    return lanes == DeferredWalkLanes::sixteen ||
+           (lanes == DeferredWalkLanes::cpu_preference && cpu_prefers_512bit_vectors());
+}
+}  // namespace
+#endif
+
 DeferredSmallFn deferred_small_walk(SimdKernels kernels, DeferredWalkLanes lanes) {
 #if defined(GLIM_DEFERRED_WALK_AVX512)
     if (kernels != SimdKernels::avx512) return nullptr;
-    if (lanes == DeferredWalkLanes::cpu_preference)
-        lanes = cpu_prefers_512bit_vectors() ? DeferredWalkLanes::sixteen : DeferredWalkLanes::eight;
-    return lanes == DeferredWalkLanes::sixteen ? &raster_deferred_small<Lanes16> : &raster_deferred_small<Lanes8>;
+    return walks_sixteen_lanes(lanes) ? &raster_deferred_small<Lanes16> : &raster_deferred_small<Lanes8>;
+#else
+    (void)kernels;
+    (void)lanes;
+    return nullptr;
+#endif
+}
+
+DeferredRunFn deferred_run_walk(SimdKernels kernels, DeferredWalkLanes lanes) {
+#if defined(GLIM_DEFERRED_WALK_AVX512)
+    if (kernels != SimdKernels::avx512) return nullptr;
+    return walks_sixteen_lanes(lanes) ? &deferred_small_run<Lanes16> : &deferred_small_run<Lanes8>;
 #else
     (void)kernels;
     (void)lanes;

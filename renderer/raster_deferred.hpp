@@ -7,11 +7,13 @@
 // exactly raster_triangle's.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "renderer/raster.hpp"
 #include "renderer/render.hpp"
 #include "renderer/setup.hpp"
+#include "renderer/setup_small_batch.hpp"
 
 namespace glim::render {
 
@@ -31,6 +33,21 @@ enum class DeferredWalkLanes { cpu_preference, eight, sixteen };
 /// have none: then small triangles take the general lane rasterizers.
 DeferredSmallFn deferred_small_walk(SimdKernels kernels,
                                     DeferredWalkLanes lanes = DeferredWalkLanes::cpu_preference);
+
+/// Walks lanes [first, last) of `lanes`, all small, in order, as
+/// raster_deferred_small_triangle walks each one's SmallTriangle: first
+/// appends its record (`record_size` bytes: faces[0] or, for a
+/// back-facing lane, faces[1] with the lane's plane reference and
+/// vertices, see write_vertices_record), then walks it, then drops the
+/// record again if no fragment passed. One call per run of small
+/// triangles: the depth function is chosen and the counts are summed
+/// across lanes once per run, not once per triangle.
+using DeferredRunFn = void (*)(const SmallLanes& lanes, int first, int last, const DeferredHeader* faces,
+                               std::size_t record_size, const RasterTarget& target, const RowBand& band,
+                               bool depth_test, RasterCounters& counters);
+
+/// The run walker for a render's kernels, or null where they have none.
+DeferredRunFn deferred_run_walk(SimdKernels kernels, DeferredWalkLanes lanes = DeferredWalkLanes::cpu_preference);
 
 /// A small triangle of a deferred shader through `walk`, for the record
 /// `id` the caller pushed last: dropped again if no fragment passed.

@@ -166,9 +166,9 @@ struct PhongShader {
     /// The record of an unclipped triangle, with its vertices instead of
     /// its planes (x0, y0: its planes' reference).
     void defer(float x0, float y0, const DeferredVertices& v, Record& d) const {
-        defer_header(x0, y0, d.header);
-        std::memcpy(static_cast<void*>(d.var), &v, sizeof v);
-        d.header.planes_pending = 1;
+        DeferredHeader prototype{};
+        defer_header(x0, y0, prototype);
+        write_vertices_record(reinterpret_cast<std::byte*>(&d), prototype, x0, y0, v);
     }
     void defer_header(float x0, float y0, DeferredHeader& h) const {
         h.x0 = x0;

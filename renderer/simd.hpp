@@ -38,6 +38,12 @@
 #define GLIM_TARGET_AVX2 gnu::target("avx2")
 #define GLIM_TARGET_AVX512 gnu::target("avx512f,avx512dq,avx512bw,avx512vl")
 #endif
+/// Code written with AVX-512 intrinsics (the deferred walk and its set-up)
+/// needs their target in every build, sanitizer builds included, and is run
+/// only where usable_kernels() found AVX-512.
+#if defined(__x86_64__) || defined(__i386__)
+#define GLIM_AVX512_INTRINSICS gnu::target("avx512f,avx512dq,avx512bw,avx512vl")
+#endif
 
 namespace glim::render::simd {
 

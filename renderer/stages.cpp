@@ -196,7 +196,40 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx, const BinnedTriangle* b
     const PostVertex* post = arrays.post.data();
     const Scissor& sc = plan.scissor;
 
+    // Deferred small triangles (plan.deferred_run): set up 16 at a time,
+    // and walked a run of consecutive small ones at a time, with the
+    // records' shading of either face made once.
+    [[maybe_unused]] SmallLanes lanes;
+    [[maybe_unused]] DeferredHeader faces[2]{};
+    [[maybe_unused]] int lane_count = 0;
+    const bool runs = Shader::deferred && plan.deferred_run != nullptr;
+    if constexpr (Shader::deferred) {
+        if (runs) {
+            for (int f = 0; f < 2; ++f) {
+                shader.begin_triangle(0, f);
+                shader.defer_header(0.0f, 0.0f, faces[f]);
+            }
+        }
+    }
     for (std::size_t entry = 0; entry < count; ++entry) {
+        if constexpr (Shader::deferred) {
+            if (runs) {
+                const int lane = static_cast<int>(entry % small_setup_lanes);
+                if (lane == 0) {
+                    lane_count = static_cast<int>(std::min<std::size_t>(small_setup_lanes, count - entry));
+                    plan.small_setup(post, indices, binned + entry, lane_count, plan.scissor, lanes);
+                }
+                if (lanes.kind[lane] == SmallSetup::empty) continue;
+                if (lanes.kind[lane] == SmallSetup::small) {
+                    int last = lane + 1;
+                    while (last < lane_count && lanes.kind[last] == SmallSetup::small) ++last;
+                    plan.deferred_run(lanes, lane, last, faces, sizeof(typename Shader::Record), ctx.target,
+                                      ctx.band, DepthTest, ctx.counters);
+                    entry += static_cast<std::size_t>(last - lane - 1);
+                    continue;
+                }
+            }
+        }
         const BinnedTriangle& bt = binned[entry];
         const std::uint32_t t = bt.triangle;
         const std::uint32_t* idx = indices + 3 * static_cast<std::size_t>(t);
@@ -214,19 +247,6 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx, const BinnedTriangle* b
                 // Coverage and depth only; the record keeps the vertices.
                 const DeferredByVertices<Shader> by_vertices{
                     &shader, {{i0, i1, i2}, {A.x, B.x, C.x}, {A.y, B.y, C.y}, {A.oow, B.oow, C.oow}}};
-                if (plan.deferred_small) {
-                    // Small triangles set up straight for the walk, from
-                    // the vertex stage's window positions.
-                    SmallTriangle small;
-                    const SmallSetup kind = setup_small_triangle(A, B, C, bt.area, plan.scissor, small);
-                    if (kind == SmallSetup::empty) continue;
-                    if (kind == SmallSetup::small) {
-                        const std::uint32_t id = push_deferred(*ctx.target.deferred, by_vertices, small);
-                        raster_deferred_small_triangle(plan.deferred_small, small, id, ctx.target, ctx.band,
-                                                       DepthTest, ctx.counters);
-                        continue;
-                    }
-                }
                 SetupVertex<0> sa, sb, scv;
                 make_setup_vertex(A, nullptr, sa);
                 make_setup_vertex(B, nullptr, sb);
@@ -481,6 +501,9 @@ void select_stages(BatchPlan& plan) {
         plan.draw = has_color ? phong_table<true>(features, plan.depth_test, avx2)[f]
                               : phong_table<false>(features, plan.depth_test, avx2)[f];
         plan.deferred_small = deferred_small_walk(plan.kernels);
+        plan.deferred_run = deferred_run_walk(plan.kernels);
+        plan.small_setup = plan.deferred_run ? small_setup_batch(plan.kernels) : nullptr;
+        if (!plan.small_setup) plan.deferred_run = nullptr;
         return;
     }
     if (plan.lighting) {

@@ -6,12 +6,16 @@
 // function and band.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <type_traits>
 #include <vector>
 
+#include "renderer/pipeline.hpp"
 #include "renderer/raster_deferred.hpp"
 #include "renderer/raster_small.hpp"
 
@@ -318,4 +322,253 @@ TEST_CASE("setup_small_triangle covers setup_triangle's pixels", "[renderer][ras
     CHECK(large > 1000);
     CHECK(empty > 500);
     CHECK(horizontal > 3000);
+}
+
+namespace {
+
+/// Lane k of `lanes` set to the small triangle t, as small_setup_batch
+/// sets a small lane up (vertices made up: the walk only copies them).
+void set_lane(SmallLanes& lanes, int k, const SmallTriangle& t, bool back) {
+    lanes.kind[k] = SmallSetup::small;
+    lanes.row_begin[k] = t.row_begin;
+    lanes.row_end[k] = t.row_end;
+    lanes.col_lo[k] = t.col_lo;
+    lanes.col_hi[k] = t.col_hi;
+    for (int e = 0; e < 3; ++e) {
+        lanes.a[e][k] = t.a[e];
+        lanes.b[e][k] = t.b[e];
+        lanes.c[e][k] = t.c[e];
+        lanes.index[e][k] = static_cast<std::uint32_t>(100 * k + e);
+        lanes.x[e][k] = e == 0 ? t.x0 : static_cast<float>(k + e);
+        lanes.y[e][k] = e == 0 ? t.y0 : static_cast<float>(k - e);
+        lanes.oow[e][k] = 0.5f + static_cast<float>(e);
+    }
+    lanes.z_base[k] = t.z.base;
+    lanes.z_dx[k] = t.z.dx;
+    lanes.z_dy[k] = t.z.dy;
+    const std::uint32_t bit = 1u << k;
+    lanes.back = back ? lanes.back | bit : lanes.back & ~bit;
+    lanes.inside_unit = depths_inside_unit(t, t.row_begin, t.row_end) ? lanes.inside_unit | bit
+                                                                      : lanes.inside_unit & ~bit;
+}
+
+struct WalkResult {
+    std::vector<float> depth;
+    std::vector<std::uint32_t> ids;
+    std::vector<std::byte> records;
+    std::uint64_t fragments = 0, shaded = 0;
+};
+
+using RunRecord = DeferredRecord<10>;  // room for DeferredVertices
+
+/// Every lane of `chunks` (all small) walked one by one (`walk`) or a run of
+/// consecutive lanes at a time (`run`, in runs of `run_length`).
+WalkResult walk_lanes(const std::vector<SmallLanes>& chunks, DeferredSmallFn walk, DeferredRunFn run, int run_length,
+                      DepthFunc func, bool write, bool depth_test, const RowBand& band,
+                      const std::vector<float>& initial_depth) {
+    WalkResult r;
+    r.depth = initial_depth;
+    r.ids.assign(initial_depth.size(), 7);
+    RasterTarget target;
+    target.depth = r.depth.data();
+    target.width = width;
+    target.pitch = width;
+    target.depth_func = func;
+    target.depth_write = write;
+    target.deferred_ids = r.ids.data();
+    DeferredArena arena;
+    target.deferred = &arena;
+    RasterCounters counters;
+    DeferredHeader faces[2]{};
+    faces[0].face = 0;
+    faces[1].face = 1;
+    for (const SmallLanes& lanes : chunks) {
+        if (run) {
+            for (int first = 0; first < SmallLanes::n; first += run_length)
+                run(lanes, first, std::min(SmallLanes::n, first + run_length), faces, sizeof(RunRecord), target,
+                    band, depth_test, counters);
+            continue;
+        }
+        for (int k = 0; k < SmallLanes::n; ++k) {
+            const SmallTriangle t = lanes.triangle(k);
+            // The records of triangles without a row in the band are pushed and dropped again.
+            std::uint32_t id;
+            write_vertices_record(arena.push_bytes(sizeof(RunRecord), id), faces[(lanes.back >> k) & 1u], t.x0,
+                                  t.y0, lanes.vertices(k));
+            raster_deferred_small_triangle(walk, t, id, target, band, depth_test, counters);
+        }
+    }
+    // What the walks wrote of each record: its header and vertices (the
+    // rest of a RunRecord is never set).
+    for (std::size_t at = 0; at < arena.bytes(); at += sizeof(RunRecord))
+        r.records.insert(r.records.end(), arena.data() + at,
+                         arena.data() + at + sizeof(DeferredHeader) + sizeof(DeferredVertices));
+    r.fragments = counters.fragments;
+    r.shaded = counters.shaded;
+    return r;
+}
+
+}  // namespace
+
+// The deferred walk of a run of small triangles (deferred_run_walk) must
+// leave exactly what walking each triangle with its own record does: the
+// same depths, ids, records (those that no fragment passed dropped again)
+// and counts, for any depth state, band and run length.
+TEST_CASE("the deferred run walk matches the walk of each small triangle", "[renderer][raster]") {
+    const SimdKernels kernels = usable_kernels(SimdKernels::best);
+    if (!deferred_run_walk(kernels)) {
+        std::printf("[raster_paths] deferred run walk: none on this CPU\n");
+        return;
+    }
+    std::mt19937 rng(20261219);
+    std::uniform_real_distribution<float> pos(-4.0f, static_cast<float>(width) + 4.0f);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::uniform_real_distribution<float> size(1.0f, 16.0f);
+    std::vector<float> initial_depth(static_cast<std::size_t>(width) * height);
+    for (float& d : initial_depth) d = unit(rng);
+    std::uint64_t dropped = 0, kept = 0;
+    for (int round = 0; round < 32; ++round) {
+        std::vector<SmallLanes> chunks(4);
+        for (SmallLanes& lanes : chunks) {
+            lanes.back = lanes.inside_unit = 0;
+            for (int k = 0; k < SmallLanes::n;) {
+                TriSetup<2> t;
+                const float cx = pos(rng), cy = pos(rng), r = size(rng);
+                if (!random_triangle(rng, cx, cy, r, [&] { return unit(rng) * 1.2f - 0.1f; }, t) || !t.small) continue;
+                set_lane(lanes, k++, small_triangle_from(t), unit(rng) < 0.3f);
+            }
+        }
+        const auto func = static_cast<DepthFunc>(round % 8);
+        const bool write = round % 3 != 0, depth_test = round % 5 != 4;
+        const RowBand band = round % 2 == 0 ? RowBand{} : RowBand{17, 50};
+        for (const DeferredWalkLanes lanes : {DeferredWalkLanes::eight, DeferredWalkLanes::sixteen}) {
+            const WalkResult ref = walk_lanes(chunks, deferred_small_walk(kernels, lanes), nullptr, 0, func, write,
+                                              depth_test, band, initial_depth);
+            for (const int run_length : {1, 5, 16}) {
+                const WalkResult run = walk_lanes(chunks, nullptr, deferred_run_walk(kernels, lanes), run_length,
+                                                  func, write, depth_test, band, initial_depth);
+                CHECK(std::memcmp(run.depth.data(), ref.depth.data(), ref.depth.size() * sizeof(float)) == 0);
+                CHECK(run.ids == ref.ids);
+                CHECK(run.records == ref.records);
+                CHECK(run.fragments == ref.fragments);
+                CHECK(run.shaded == ref.shaded);
+            }
+            const std::size_t records = ref.records.size() / (sizeof(DeferredHeader) + sizeof(DeferredVertices));
+            kept += records;
+            dropped += chunks.size() * SmallLanes::n - records;
+        }
+    }
+    std::printf("[raster_paths] deferred run walk: %llu records kept, %llu dropped\n",
+                static_cast<unsigned long long>(kept), static_cast<unsigned long long>(dropped));
+    CHECK(kept > 1000);
+    CHECK(dropped > 1000);
+}
+
+// small_setup_batch's lanes against setup_small_triangle, on the triangles
+// of a vertex array as bin_stage bins them: every field of a small lane bit
+// for bit, the same kind for every lane whose coordinates the lanes hold
+// (others may only be `large`), clipped entries `large`, and inside_unit as
+// depths_inside_unit over the box.
+TEST_CASE("the set-up of 16 small triangles at once matches setup_small_triangle", "[renderer][raster]") {
+    const SmallSetupFn setup = small_setup_batch(usable_kernels(SimdKernels::best));
+    if (!setup) {
+        std::printf("[raster_paths] 16-lane small set-up: none on this CPU\n");
+        return;
+    }
+    std::mt19937 rng(20261220);
+    std::uniform_int_distribution<int> quarter(-8, 4 * 40);
+    std::uniform_int_distribution<int> offset(-4 * 20, 4 * 20);
+    std::uniform_int_distribution<int> pick(0, 15);
+    const Scissor scissor{3, 2, 35, 30};
+    // Window positions as position_stage makes them, some far or not finite.
+    std::vector<PostVertex> post(3000);
+    for (std::size_t v = 0; v < post.size(); ++v) {
+        PostVertex& pv = post[v];
+        const int cx = quarter(rng), cy = quarter(rng);
+        float wx = static_cast<float>(cx + offset(rng)) * 0.25f, wy = static_cast<float>(cy + offset(rng)) * 0.25f;
+        const int odd = pick(rng);
+        if (odd == 0) wx = 3.0e6f;
+        if (odd == 1) wy = -std::numeric_limits<float>::infinity();
+        if (odd == 2) wx = std::numeric_limits<float>::quiet_NaN();
+        pv.x = wx - 0.5f;
+        pv.y = wy - 0.5f;
+        pv.z = static_cast<float>(pick(rng)) * 0.1f - 0.3f + static_cast<float>(offset(rng)) * 0.001f;
+        pv.oow = 1.0f / static_cast<float>(1 + pick(rng));
+        pv.X = static_cast<std::int32_t>(std::lrintf(pv.x * static_cast<float>(subpixel_one)));
+        pv.Y = static_cast<std::int32_t>(std::lrintf(pv.y * static_cast<float>(subpixel_one)));
+    }
+    // Triangles mostly of nearby vertices (small ones), some of any three;
+    // a horizontal edge where two vertices share a row.
+    std::uniform_int_distribution<std::uint32_t> any(0, static_cast<std::uint32_t>(post.size()) - 1);
+    std::uniform_int_distribution<int> near(-6, 6);
+    std::vector<std::uint32_t> indices;
+    std::vector<BinnedTriangle> binned;
+    for (std::uint32_t t = 0; binned.size() < 40000; ++t) {
+        const std::uint32_t i0 = any(rng);
+        auto around = [&] {
+            if (pick(rng) == 0) return any(rng);
+            const std::int64_t i = static_cast<std::int64_t>(i0) + near(rng);
+            return static_cast<std::uint32_t>(std::clamp<std::int64_t>(i, 0, static_cast<std::int64_t>(post.size()) - 1));
+        };
+        const std::uint32_t tri[3] = {i0, around(), around()};
+        if (pick(rng) < 3) post[tri[1]].Y = post[tri[0]].Y;
+        indices.insert(indices.end(), tri, tri + 3);
+        const PostVertex &a = post[tri[0]], &b = post[tri[1]], &c = post[tri[2]];
+        BinnedTriangle bt{};
+        bt.triangle = t;
+        bt.area = static_cast<std::int64_t>(b.X - static_cast<std::int64_t>(a.X)) * (c.Y - static_cast<std::int64_t>(a.Y)) -
+                  static_cast<std::int64_t>(c.X - static_cast<std::int64_t>(a.X)) * (b.Y - static_cast<std::int64_t>(a.Y));
+        if (bt.area == 0) continue;
+        bt.flags = (pick(rng) < 4 ? BinnedTriangle::back : 0u) | (pick(rng) == 0 ? BinnedTriangle::clipped : 0u);
+        binned.push_back(bt);
+    }
+    int counts[3] = {}, only_large = 0, clipped = 0, outside = 0;
+    std::uniform_int_distribution<int> chunk(1, small_setup_lanes);
+    for (std::size_t first = 0; first < binned.size();) {
+        const int n = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(chunk(rng)), binned.size() - first));
+        SmallLanes lanes;
+        setup(post.data(), indices.data(), binned.data() + first, n, scissor, lanes);
+        for (int k = 0; k < n; ++k) {
+            const BinnedTriangle& bt = binned[first + static_cast<std::size_t>(k)];
+            const std::uint32_t* idx = indices.data() + 3 * static_cast<std::size_t>(bt.triangle);
+            if ((bt.flags & BinnedTriangle::clipped) != 0) {
+                ++clipped;
+                CHECK(lanes.kind[k] == SmallSetup::large);
+                continue;
+            }
+            SmallTriangle ref;
+            const SmallSetup kind = setup_small_triangle(post[idx[0]], post[idx[1]], post[idx[2]], bt.area, scissor, ref);
+            bool held = true;
+            for (int j = 0; j < 3; ++j)
+                held = held && std::abs(std::int64_t{post[idx[j]].X}) <= (1 << 29) &&
+                       std::abs(std::int64_t{post[idx[j]].Y}) <= (1 << 29);
+            outside += !held;
+            if (!held && lanes.kind[k] == SmallSetup::large) {
+                ++only_large;
+                continue;
+            }
+            REQUIRE(lanes.kind[k] == kind);
+            ++counts[static_cast<int>(kind)];
+            if (kind != SmallSetup::small) continue;
+            const SmallTriangle t = lanes.triangle(k);
+            CHECK(std::memcmp(&t, &ref, sizeof t) == 0);
+            CHECK(((lanes.inside_unit >> k) & 1u) == (depths_inside_unit(ref, ref.row_begin, ref.row_end) ? 1u : 0u));
+            CHECK(((lanes.back >> k) & 1u) == ((bt.flags & BinnedTriangle::back) != 0 ? 1u : 0u));
+            const DeferredVertices v = lanes.vertices(k);
+            for (int j = 0; j < 3; ++j) {
+                CHECK(v.index[j] == idx[j]);
+                CHECK(std::memcmp(&v.x[j], &post[idx[j]].x, sizeof(float)) == 0);
+                CHECK(std::memcmp(&v.y[j], &post[idx[j]].y, sizeof(float)) == 0);
+                CHECK(std::memcmp(&v.oow[j], &post[idx[j]].oow, sizeof(float)) == 0);
+            }
+        }
+        first += static_cast<std::size_t>(n);
+    }
+    std::printf("[raster_paths] 16-lane small set-up: %d small, %d large, %d empty, %d clipped, %d with a far "
+                "vertex (%d of them left to setup_triangle)\n",
+                counts[1], counts[2], counts[0], clipped, outside, only_large);
+    CHECK(counts[static_cast<int>(SmallSetup::small)] > 5000);
+    CHECK(counts[static_cast<int>(SmallSetup::large)] > 1000);
+    CHECK(counts[static_cast<int>(SmallSetup::empty)] > 1000);
+    CHECK(outside > 1000);
 }

@@ -1,0 +1,251 @@
+#include "renderer/setup_small_batch.hpp"
+
+#include <bit>
+#include <climits>
+#include <cstddef>
+
+#include "renderer/pipeline.hpp"
+#include "renderer/simd.hpp"
+
+namespace glim::render {
+
+namespace {
+
+#if defined(GLIM_AVX512_INTRINSICS)
+
+/// A PostVertex in 4-byte units, the gathers' scale, and the greatest
+/// vertex index whose fields a 32-bit gather offset reaches.
+constexpr int post_units = static_cast<int>(sizeof(PostVertex) / 4);
+static_assert(sizeof(PostVertex) % 4 == 0);
+constexpr std::uint32_t max_gathered_vertex = (INT_MAX - post_units) / post_units;
+
+/// The lanes' snapped coordinates must lie within ±2^29 sub-pixel units,
+/// so that their differences, negations and the box's shifts stay exact in
+/// 32 bits. Others (a window position that was not finite snaps to
+/// INT_MIN) take setup_small_triangle; a vertex the clipper passed lies
+/// within the guard band, far inside.
+constexpr std::int32_t lane_coordinate_bound = 1 << 29;
+
+/// Shifts, min and max in their all-lanes masked forms: GCC 12's unmasked
+/// ones pass an uninitialised vector as the masked-off source and warn.
+constexpr __mmask16 all_lanes = 0xffff;
+[[GLIM_AVX512_INTRINSICS]] inline __m512i shift_left(__m512i a, unsigned n) {
+    return _mm512_maskz_slli_epi32(all_lanes, a, n);
+}
+[[GLIM_AVX512_INTRINSICS]] inline __m512i shift_right(__m512i a, unsigned n) {
+    return _mm512_maskz_srai_epi32(all_lanes, a, n);
+}
+[[GLIM_AVX512_INTRINSICS]] inline __m512i min3(__m512i a, __m512i b, __m512i c) {
+    return _mm512_maskz_min_epi32(all_lanes, _mm512_maskz_min_epi32(all_lanes, a, b), c);
+}
+[[GLIM_AVX512_INTRINSICS]] inline __m512i max3(__m512i a, __m512i b, __m512i c) {
+    return _mm512_maskz_max_epi32(all_lanes, _mm512_maskz_max_epi32(all_lanes, a, b), c);
+}
+
+struct VertexLanes {
+    __m512i X, Y;
+    __m512 x, y, z, oow;
+};
+
+/// The pairs of 4-byte fields at `field` of the lanes' vertices (offsets in
+/// 4-byte units), split into the first fields and the second ones: pairs of
+/// adjacent fields take two 8-lane gathers of 8 bytes, not two 16-lane
+/// gathers of 4 (AMD's Zen executes a gather element by element).
+[[GLIM_AVX512_INTRINSICS]] inline void gather_pairs(__mmask16 m, __m512i offsets, const PostVertex* post,
+                                                   std::size_t field, __m512i& first, __m512i& second) {
+    const char* base = reinterpret_cast<const char*>(post) + field;
+    const __m512i lo = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), static_cast<__mmask8>(m),
+                                                   _mm512_maskz_extracti32x8_epi32(static_cast<__mmask8>(0xff), offsets, 0), base, 4);
+    const __m512i hi = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), static_cast<__mmask8>(m >> 8),
+                                                   _mm512_maskz_extracti32x8_epi32(static_cast<__mmask8>(0xff), offsets, 1), base, 4);
+    const __m512i evens = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+    first = _mm512_permutex2var_epi32(lo, evens, hi);
+    second = _mm512_permutex2var_epi32(lo, _mm512_add_epi32(evens, _mm512_set1_epi32(1)), hi);
+}
+
+[[GLIM_AVX512_INTRINSICS]] inline VertexLanes gather_vertices(__mmask16 m, const std::uint32_t* vertex,
+                                                             const PostVertex* post) {
+    static_assert(offsetof(PostVertex, Y) == offsetof(PostVertex, X) + 4 &&
+                  offsetof(PostVertex, y) == offsetof(PostVertex, x) + 4 &&
+                  offsetof(PostVertex, oow) == offsetof(PostVertex, z) + 4);
+    const __m512i offsets = _mm512_mullo_epi32(_mm512_load_si512(vertex), _mm512_set1_epi32(post_units));
+    VertexLanes v;
+    gather_pairs(m, offsets, post, offsetof(PostVertex, X), v.X, v.Y);
+    __m512i x, y;
+    gather_pairs(m, offsets, post, offsetof(PostVertex, x), x, y);
+    v.x = _mm512_castsi512_ps(x);
+    v.y = _mm512_castsi512_ps(y);
+    __m512i z, oow;
+    gather_pairs(m, offsets, post, offsetof(PostVertex, z), z, oow);
+    v.z = _mm512_castsi512_ps(z);
+    v.oow = _mm512_castsi512_ps(oow);
+    return v;
+}
+
+/// The lanes of m whose value lies within ±lane_coordinate_bound.
+[[GLIM_AVX512_INTRINSICS]] inline __mmask16 within_bound(__mmask16 m, __m512i v) {
+    const __m512i shifted = _mm512_add_epi32(v, _mm512_set1_epi32(lane_coordinate_bound));
+    return _mm512_mask_cmple_epu32_mask(m, shifted, _mm512_set1_epi32(2 * lane_coordinate_bound));
+}
+
+/// floor_subpixel and ceil_subpixel, exact for the bounded lanes.
+[[GLIM_AVX512_INTRINSICS]] inline __m512i floor_lanes(__m512i n) { return shift_right(n, subpixel_bits); }
+[[GLIM_AVX512_INTRINSICS]] inline __m512i ceil_lanes(__m512i n) {
+    const __m512i zero = _mm512_setzero_si512();
+    return _mm512_sub_epi32(zero, shift_right(_mm512_sub_epi32(zero, n), subpixel_bits));
+}
+
+/// The edge function from vertex (ax, ay) to (bx, by), relative to the
+/// box's first pixel centre (origin): a = -256 dy, b = 256 dx,
+/// c = dy (ax - origin_x) - dx (ay - origin_y) - tie, with the tie 0 for
+/// left edges (dy < 0) and bottom horizontal ones (dy == 0, dx > 0).
+struct EdgeLanes {
+    __m512i a, b, c;
+};
+[[GLIM_AVX512_INTRINSICS]] inline EdgeLanes edge_lanes(__m512i ax, __m512i ay, __m512i bx, __m512i by,
+                                                      __m512i origin_x, __m512i origin_y) {
+    const __m512i zero = _mm512_setzero_si512();
+    const __m512i dx = _mm512_sub_epi32(bx, ax), dy = _mm512_sub_epi32(by, ay);
+    const __mmask16 inclusive = _mm512_cmplt_epi32_mask(dy, zero) |
+                                _mm512_mask_cmpgt_epi32_mask(_mm512_cmpeq_epi32_mask(dy, zero), dx, zero);
+    const __m512i tie = _mm512_maskz_mov_epi32(static_cast<__mmask16>(~inclusive), _mm512_set1_epi32(1));
+    EdgeLanes e;
+    e.a = _mm512_sub_epi32(zero, shift_left(dy, subpixel_bits));
+    e.b = shift_left(dx, subpixel_bits);
+    e.c = _mm512_sub_epi32(_mm512_sub_epi32(_mm512_mullo_epi32(dy, _mm512_sub_epi32(ax, origin_x)),
+                                            _mm512_mullo_epi32(dx, _mm512_sub_epi32(ay, origin_y))),
+                           tie);
+    return e;
+}
+
+[[GLIM_AVX512_INTRINSICS]] inline __m512 to_float(__m512i v) { return _mm512_maskz_cvtepi32_ps(all_lanes, v); }
+
+/// depths_inside_unit over the whole box, lane by lane (the same float
+/// operations; a comparison with NaN fails, as there).
+[[GLIM_AVX512_INTRINSICS]] inline __mmask16 depths_inside_unit_lanes(__mmask16 m, __m512i row_begin, __m512i row_end,
+                                                                    __m512i col_lo, __m512i col_hi, __m512 x0,
+                                                                    __m512 y0, __m512 z_base, __m512 z_dx,
+                                                                    __m512 z_dy) {
+    const __m512 dy_lo = _mm512_mul_ps(z_dy, _mm512_sub_ps(to_float(row_begin), y0));
+    const __m512 dy_hi = _mm512_mul_ps(z_dy, _mm512_sub_ps(to_float(_mm512_sub_epi32(row_end, _mm512_set1_epi32(1))), y0));
+    const __m512 dx_lo = _mm512_mul_ps(z_dx, _mm512_sub_ps(to_float(col_lo), x0));
+    const __m512 dx_hi = _mm512_mul_ps(z_dx, _mm512_sub_ps(to_float(col_hi), x0));
+    const __m512 bound = _mm512_set1_ps(4.0f), margin = _mm512_set1_ps(1.0f / 1024.0f),
+                 top = _mm512_set1_ps(1.0f - 1.0f / 1024.0f);
+    for (const __m512 term : {z_base, dy_lo, dy_hi, dx_lo, dx_hi})
+        m = _mm512_mask_cmp_ps_mask(m, _mm512_abs_ps(term), bound, _CMP_LE_OQ);
+    const __m512 lo = _mm512_add_ps(z_base, dy_lo), hi = _mm512_add_ps(z_base, dy_hi);
+    for (const __m512 corner : {_mm512_add_ps(lo, dx_lo), _mm512_add_ps(lo, dx_hi), _mm512_add_ps(hi, dx_lo),
+                                _mm512_add_ps(hi, dx_hi)}) {
+        m = _mm512_mask_cmp_ps_mask(m, corner, margin, _CMP_GE_OQ);
+        m = _mm512_mask_cmp_ps_mask(m, corner, top, _CMP_LE_OQ);
+    }
+    return m;
+}
+
+[[GLIM_AVX512_INTRINSICS]] void setup_small_triangles(const PostVertex* post, const std::uint32_t* indices,
+                                                      const BinnedTriangle* binned, int count,
+                                                      const Scissor& scissor, SmallLanes& lanes) {
+    __mmask16 active = 0, negative = 0;
+    lanes.back = 0;
+    for (int k = 0; k < small_setup_lanes; ++k) {
+        for (int j = 0; j < 3; ++j) lanes.index[j][k] = 0;
+        lanes.kind[k] = SmallSetup::large;
+        if (k >= count) continue;
+        const BinnedTriangle& bt = binned[k];
+        if ((bt.flags & BinnedTriangle::clipped) != 0) continue;
+        const std::uint32_t* idx = indices + 3 * static_cast<std::size_t>(bt.triangle);
+        if (idx[0] > max_gathered_vertex || idx[1] > max_gathered_vertex || idx[2] > max_gathered_vertex) continue;
+        for (int j = 0; j < 3; ++j) lanes.index[j][k] = idx[j];
+        active |= static_cast<__mmask16>(1u << k);
+        if (bt.area < 0) negative |= static_cast<__mmask16>(1u << k);
+        if ((bt.flags & BinnedTriangle::back) != 0) lanes.back |= 1u << k;
+    }
+    lanes.inside_unit = 0;
+    if (active == 0) return;
+    VertexLanes v[3];
+    for (int j = 0; j < 3; ++j) {
+        v[j] = gather_vertices(active, lanes.index[j], post);
+        _mm512_store_ps(lanes.x[j], v[j].x);
+        _mm512_store_ps(lanes.y[j], v[j].y);
+        _mm512_store_ps(lanes.oow[j], v[j].oow);
+    }
+    __mmask16 bounded = active;
+    for (const VertexLanes& p : v) bounded = within_bound(within_bound(bounded, p.X), p.Y);
+
+    // The snapped box (snapped_box), and its small test.
+    const __m512i x_lo = min3(v[0].X, v[1].X, v[2].X), x_hi = max3(v[0].X, v[1].X, v[2].X);
+    const __m512i y_lo = min3(v[0].Y, v[1].Y, v[2].Y), y_hi = max3(v[0].Y, v[1].Y, v[2].Y);
+    const __m512i row_lo = _mm512_maskz_max_epi32(all_lanes, ceil_lanes(y_lo), _mm512_set1_epi32(scissor.y0));
+    const __m512i row_hi = _mm512_maskz_min_epi32(all_lanes, floor_lanes(y_hi), _mm512_set1_epi32(scissor.y1));
+    const __m512i col_lo = _mm512_maskz_max_epi32(all_lanes, ceil_lanes(x_lo), _mm512_set1_epi32(scissor.x0));
+    const __m512i col_hi = _mm512_maskz_min_epi32(all_lanes, floor_lanes(x_hi), _mm512_set1_epi32(scissor.x1));
+    const __mmask16 empty = _mm512_mask_cmpgt_epi32_mask(bounded, row_lo, row_hi) |
+                            _mm512_mask_cmpgt_epi32_mask(bounded, col_lo, col_hi);
+    const __m512i small_extent = _mm512_set1_epi32(small_triangle_pixels * static_cast<std::int32_t>(subpixel_one));
+    const __mmask16 small =
+        _mm512_mask_cmple_epi32_mask(_mm512_mask_cmple_epi32_mask(bounded & ~empty, _mm512_sub_epi32(x_hi, x_lo),
+                                                                  small_extent),
+                                     _mm512_sub_epi32(y_hi, y_lo), small_extent);
+    for (unsigned m = empty; m != 0; m &= m - 1) lanes.kind[std::countr_zero(m)] = SmallSetup::empty;
+    if (small == 0) return;
+
+    // The edges counter-clockwise: vertices 1 and 2 swap where the area is negative.
+    const __m512i p1x = _mm512_mask_blend_epi32(negative, v[1].X, v[2].X);
+    const __m512i p1y = _mm512_mask_blend_epi32(negative, v[1].Y, v[2].Y);
+    const __m512i p2x = _mm512_mask_blend_epi32(negative, v[2].X, v[1].X);
+    const __m512i p2y = _mm512_mask_blend_epi32(negative, v[2].Y, v[1].Y);
+    const __m512i origin_x = shift_left(col_lo, subpixel_bits);
+    const __m512i origin_y = shift_left(row_lo, subpixel_bits);
+    const EdgeLanes edges[3] = {edge_lanes(v[0].X, v[0].Y, p1x, p1y, origin_x, origin_y),
+                                edge_lanes(p1x, p1y, p2x, p2y, origin_x, origin_y),
+                                edge_lanes(p2x, p2y, v[0].X, v[0].Y, origin_x, origin_y)};
+
+    // The depth plane (PlaneBasis::plane), from the unsnapped positions in the vertices' order.
+    const __m512 e1x = _mm512_sub_ps(v[1].x, v[0].x), e1y = _mm512_sub_ps(v[1].y, v[0].y);
+    const __m512 e2x = _mm512_sub_ps(v[2].x, v[0].x), e2y = _mm512_sub_ps(v[2].y, v[0].y);
+    const __m512 farea = _mm512_sub_ps(_mm512_mul_ps(e1x, e2y), _mm512_mul_ps(e2x, e1y));
+    const __mmask16 invertible = _mm512_cmp_ps_mask(_mm512_abs_ps(farea), _mm512_set1_ps(1e-30f), _CMP_GT_OQ);
+    const __m512 inv_area = _mm512_maskz_div_ps(invertible, _mm512_set1_ps(1.0f), farea);
+    const __m512 d1 = _mm512_sub_ps(v[1].z, v[0].z), d2 = _mm512_sub_ps(v[2].z, v[0].z);
+    __m512 z_dx = _mm512_mul_ps(_mm512_sub_ps(_mm512_mul_ps(d1, e2y), _mm512_mul_ps(d2, e1y)), inv_area);
+    __m512 z_dy = _mm512_mul_ps(_mm512_sub_ps(_mm512_mul_ps(d2, e1x), _mm512_mul_ps(d1, e2x)), inv_area);
+    // Both slopes 0 where either is not finite (PlaneBasis::zero_if_not_finite).
+    const __m512 infinity = _mm512_set1_ps(__builtin_inff());
+    const __mmask16 finite = _mm512_mask_cmp_ps_mask(_mm512_cmp_ps_mask(_mm512_abs_ps(z_dx), infinity, _CMP_LT_OQ),
+                                                     _mm512_abs_ps(z_dy), infinity, _CMP_LT_OQ);
+    z_dx = _mm512_maskz_mov_ps(finite, z_dx);
+    z_dy = _mm512_maskz_mov_ps(finite, z_dy);
+
+    const __m512i row_end = _mm512_add_epi32(row_hi, _mm512_set1_epi32(1));
+    _mm512_store_si512(lanes.row_begin, row_lo);
+    _mm512_store_si512(lanes.row_end, row_end);
+    _mm512_store_si512(lanes.col_lo, col_lo);
+    _mm512_store_si512(lanes.col_hi, col_hi);
+    for (int k = 0; k < 3; ++k) {
+        _mm512_store_si512(lanes.a[k], edges[k].a);
+        _mm512_store_si512(lanes.b[k], edges[k].b);
+        _mm512_store_si512(lanes.c[k], edges[k].c);
+    }
+    _mm512_store_ps(lanes.z_base, v[0].z);
+    _mm512_store_ps(lanes.z_dx, z_dx);
+    _mm512_store_ps(lanes.z_dy, z_dy);
+    lanes.inside_unit = depths_inside_unit_lanes(small, row_lo, row_end, col_lo, col_hi, v[0].x, v[0].y, v[0].z,
+                                                 z_dx, z_dy);
+    for (unsigned m = small; m != 0; m &= m - 1) lanes.kind[std::countr_zero(m)] = SmallSetup::small;
+}
+
+#endif
+
+}  // namespace
+
+SmallSetupFn small_setup_batch(SimdKernels kernels) {
+#if defined(GLIM_AVX512_INTRINSICS)
+    return kernels == SimdKernels::avx512 ? &setup_small_triangles : nullptr;
+#else
+    (void)kernels;
+    return nullptr;
+#endif
+}
+
+}  // namespace glim::render
