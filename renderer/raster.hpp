@@ -97,20 +97,27 @@ struct DeferredVertices {
 /// up to 40%, depending on where the heap happened to put them.
 inline constexpr std::size_t cache_line = 64;
 
-/// Writes at `record` (a DeferredRecord of any N) the record of a
+/// Writes at `record` (a DeferredRecord of any N) the header of a
 /// triangle that needed no clipping: the shading of `prototype` (its
-/// shade, shader_data and face), the plane reference x0, y0, and the
-/// vertices where the planes go, until resolve completes them.
-inline void write_vertices_record(std::byte* record, const DeferredHeader& prototype, float x0, float y0,
-                                  const DeferredVertices& v) {
+/// shade, shader_data and face), the plane reference x0, y0, and that its
+/// vertices (DeferredVertices, where the planes go) wait for resolve to
+/// complete them. Fields are stored straight into the record: a header
+/// built aside and copied is read back wider than it was written, which
+/// stalls each record on a failed store forwarding.
+inline void write_vertices_header(std::byte* record, const DeferredHeader& prototype, float x0, float y0) {
     static_assert(offsetof(DeferredRecord<1>, var) == sizeof(DeferredHeader) &&
                   offsetof(DeferredRecord<10>, var) == sizeof(DeferredHeader));
-    DeferredHeader h = prototype;
-    h.x0 = x0;
-    h.y0 = y0;
-    h.planes_pending = 1;
-    std::memcpy(record, &h, sizeof h);
-    std::memcpy(record + sizeof h, &v, sizeof v);
+    const std::uint16_t pending = 1;
+    std::memcpy(record, &prototype, sizeof prototype);
+    std::memcpy(record + offsetof(DeferredHeader, x0), &x0, sizeof x0);
+    std::memcpy(record + offsetof(DeferredHeader, y0), &y0, sizeof y0);
+    std::memcpy(record + offsetof(DeferredHeader, planes_pending), &pending, sizeof pending);
+}
+/// The header and then the vertices `v`.
+inline void write_vertices_record(std::byte* record, const DeferredHeader& prototype, float x0, float y0,
+                                  const DeferredVertices& v) {
+    write_vertices_header(record, prototype, x0, y0);
+    std::memcpy(record + sizeof(DeferredHeader), &v, sizeof v);
 }
 
 /// One worker's deferred records, back to back. A record's id is its offset

@@ -304,8 +304,9 @@ template <class L, class Func>
         const int row = std::max(t.row_begin, band.begin), row_end = std::min(t.row_end, band.end);
         if (row >= row_end) continue;
         std::uint32_t id;
-        write_vertices_record(arena.push_bytes(record_size, id), faces[(lanes.back >> k) & 1u], t.x0, t.y0,
-                              lanes.vertices(k));
+        std::byte* record = arena.push_bytes(record_size, id);
+        write_vertices_header(record, faces[(lanes.back >> k) & 1u], t.x0, t.y0);
+        lanes.write_vertices(k, record + sizeof(DeferredHeader));
         const I before = passed;
         if (!depth_test)
             walk_box<L, DepthFunc::always, false>(t, target, row, row_end, id, covered, passed);

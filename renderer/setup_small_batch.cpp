@@ -1,6 +1,6 @@
 #include "renderer/setup_small_batch.hpp"
 
-#include <bit>
+#include <algorithm>
 #include <climits>
 #include <cstddef>
 
@@ -18,6 +18,8 @@ namespace {
 constexpr int post_units = static_cast<int>(sizeof(PostVertex) / 4);
 static_assert(sizeof(PostVertex) % 4 == 0);
 constexpr std::uint32_t max_gathered_vertex = (INT_MAX - post_units) / post_units;
+/// The greatest triangle whose vertex indices a 32-bit gather offset reaches.
+constexpr std::uint32_t max_gathered_triangle = (INT_MAX - 2) / 3;
 
 /// The lanes' snapped coordinates must lie within ±2^29 sub-pixel units,
 /// so that their differences, negations and the box's shifts stay exact in
@@ -63,12 +65,12 @@ struct VertexLanes {
     second = _mm512_permutex2var_epi32(lo, _mm512_add_epi32(evens, _mm512_set1_epi32(1)), hi);
 }
 
-[[GLIM_AVX512_INTRINSICS]] inline VertexLanes gather_vertices(__mmask16 m, const std::uint32_t* vertex,
+[[GLIM_AVX512_INTRINSICS]] inline VertexLanes gather_vertices(__mmask16 m, __m512i vertex,
                                                              const PostVertex* post) {
     static_assert(offsetof(PostVertex, Y) == offsetof(PostVertex, X) + 4 &&
                   offsetof(PostVertex, y) == offsetof(PostVertex, x) + 4 &&
                   offsetof(PostVertex, oow) == offsetof(PostVertex, z) + 4);
-    const __m512i offsets = _mm512_mullo_epi32(_mm512_load_si512(vertex), _mm512_set1_epi32(post_units));
+    const __m512i offsets = _mm512_mullo_epi32(vertex, _mm512_set1_epi32(post_units));
     VertexLanes v;
     gather_pairs(m, offsets, post, offsetof(PostVertex, X), v.X, v.Y);
     __m512i x, y;
@@ -80,6 +82,55 @@ struct VertexLanes {
     v.z = _mm512_castsi512_ps(z);
     v.oow = _mm512_castsi512_ps(oow);
     return v;
+}
+
+/// The fields of binned[0..count) a lane needs, loaded as vectors (16
+/// entries of 4 dwords: triangle, flags and plan, area as 2 dwords) rather
+/// than entry by entry: the vertex gathers then wait on no store.
+struct BinnedLanes {
+    __m512i triangle;
+    __mmask16 direct;    // within count and not to be clipped
+    __mmask16 back;      // back-facing
+    __mmask16 negative;  // area < 0
+};
+
+/// Dword `field` of each of the 16 entries held by e[0..3] (4 entries each).
+[[GLIM_AVX512_INTRINSICS]] inline __m512i entry_field(const __m512i e[4], int field) {
+    const __m512i pick = _mm512_add_epi32(_mm512_setr_epi32(0, 4, 8, 12, 16, 20, 24, 28, 0, 0, 0, 0, 0, 0, 0, 0),
+                                          _mm512_set1_epi32(field));
+    const __m512i lo = _mm512_permutex2var_epi32(e[0], pick, e[1]);
+    const __m512i hi = _mm512_permutex2var_epi32(e[2], pick, e[3]);
+    // Entries 0-7 from lo, then 8-15 from hi.
+    return _mm512_maskz_shuffle_i64x2(static_cast<__mmask8>(0xff), lo, hi, _MM_SHUFFLE(1, 0, 1, 0));
+}
+
+[[GLIM_AVX512_INTRINSICS]] inline BinnedLanes binned_lanes(const BinnedTriangle* binned, int count) {
+    static_assert(sizeof(BinnedTriangle) == 16 && offsetof(BinnedTriangle, area) == 8);
+    const std::int32_t* words = reinterpret_cast<const std::int32_t*>(binned);
+    __m512i e[4];
+    for (int q = 0; q < 4; ++q) {
+        const int entries = std::clamp(count - 4 * q, 0, 4);
+        const __mmask16 m = static_cast<__mmask16>((1u << (4 * entries)) - 1);
+        e[q] = _mm512_maskz_loadu_epi32(m, words + 16 * q);
+    }
+    const __m512i flags = entry_field(e, 1);
+    const __mmask16 listed = static_cast<__mmask16>((1u << count) - 1);
+    BinnedLanes b;
+    b.triangle = entry_field(e, 0);
+    b.direct = _mm512_mask_testn_epi32_mask(listed, flags, _mm512_set1_epi32(BinnedTriangle::clipped));
+    b.back = _mm512_mask_test_epi32_mask(listed, flags, _mm512_set1_epi32(BinnedTriangle::back));
+    // The area's sign is that of its high dword (little-endian).
+    b.negative = _mm512_mask_cmplt_epi32_mask(listed, entry_field(e, 3), _mm512_setzero_si512());
+    return b;
+}
+
+/// The lanes' kinds: empty where `empty`, small where `small`, else large.
+[[GLIM_AVX512_INTRINSICS]] inline void store_kinds(SmallLanes& lanes, __mmask16 empty, __mmask16 small) {
+    static_assert(sizeof(SmallSetup) == 4);
+    __m512i kinds = _mm512_set1_epi32(static_cast<std::int32_t>(SmallSetup::large));
+    kinds = _mm512_mask_mov_epi32(kinds, empty, _mm512_set1_epi32(static_cast<std::int32_t>(SmallSetup::empty)));
+    kinds = _mm512_mask_mov_epi32(kinds, small, _mm512_set1_epi32(static_cast<std::int32_t>(SmallSetup::small)));
+    _mm512_storeu_si512(lanes.kind, kinds);
 }
 
 /// The lanes of m whose value lies within ±lane_coordinate_bound.
@@ -146,26 +197,27 @@ struct EdgeLanes {
 [[GLIM_AVX512_INTRINSICS]] void setup_small_triangles(const PostVertex* post, const std::uint32_t* indices,
                                                       const BinnedTriangle* binned, int count,
                                                       const Scissor& scissor, SmallLanes& lanes) {
-    __mmask16 active = 0, negative = 0;
-    lanes.back = 0;
-    for (int k = 0; k < small_setup_lanes; ++k) {
-        for (int j = 0; j < 3; ++j) lanes.index[j][k] = 0;
-        lanes.kind[k] = SmallSetup::large;
-        if (k >= count) continue;
-        const BinnedTriangle& bt = binned[k];
-        if ((bt.flags & BinnedTriangle::clipped) != 0) continue;
-        const std::uint32_t* idx = indices + 3 * static_cast<std::size_t>(bt.triangle);
-        if (idx[0] > max_gathered_vertex || idx[1] > max_gathered_vertex || idx[2] > max_gathered_vertex) continue;
-        for (int j = 0; j < 3; ++j) lanes.index[j][k] = idx[j];
-        active |= static_cast<__mmask16>(1u << k);
-        if (bt.area < 0) negative |= static_cast<__mmask16>(1u << k);
-        if ((bt.flags & BinnedTriangle::back) != 0) lanes.back |= 1u << k;
+    const BinnedLanes entries = binned_lanes(binned, count);
+    // The vertex indices, where the lanes' gathers reach them.
+    const __mmask16 listed = _mm512_mask_cmple_epu32_mask(entries.direct, entries.triangle,
+                                                          _mm512_set1_epi32(max_gathered_triangle));
+    const __m512i first_index = _mm512_mullo_epi32(entries.triangle, _mm512_set1_epi32(3));
+    __mmask16 active = listed;
+    __m512i vertex[3];
+    for (int j = 0; j < 3; ++j) {
+        vertex[j] = _mm512_mask_i32gather_epi32(_mm512_setzero_si512(), listed,
+                                                _mm512_add_epi32(first_index, _mm512_set1_epi32(j)), indices, 4);
+        active = _mm512_mask_cmple_epu32_mask(active, vertex[j], _mm512_set1_epi32(max_gathered_vertex));
+        _mm512_store_si512(lanes.index[j], vertex[j]);
     }
+    lanes.back = entries.back;
     lanes.inside_unit = 0;
+    store_kinds(lanes, 0, 0);
     if (active == 0) return;
+    const __mmask16 negative = entries.negative;
     VertexLanes v[3];
     for (int j = 0; j < 3; ++j) {
-        v[j] = gather_vertices(active, lanes.index[j], post);
+        v[j] = gather_vertices(active, vertex[j], post);
         _mm512_store_ps(lanes.x[j], v[j].x);
         _mm512_store_ps(lanes.y[j], v[j].y);
         _mm512_store_ps(lanes.oow[j], v[j].oow);
@@ -187,8 +239,7 @@ struct EdgeLanes {
         _mm512_mask_cmple_epi32_mask(_mm512_mask_cmple_epi32_mask(bounded & ~empty, _mm512_sub_epi32(x_hi, x_lo),
                                                                   small_extent),
                                      _mm512_sub_epi32(y_hi, y_lo), small_extent);
-    for (unsigned m = empty; m != 0; m &= m - 1) lanes.kind[std::countr_zero(m)] = SmallSetup::empty;
-    if (small == 0) return;
+    if (small == 0) return store_kinds(lanes, empty, 0);
 
     // The edges counter-clockwise: vertices 1 and 2 swap where the area is negative.
     const __m512i p1x = _mm512_mask_blend_epi32(negative, v[1].X, v[2].X);
@@ -232,7 +283,7 @@ struct EdgeLanes {
     _mm512_store_ps(lanes.z_dy, z_dy);
     lanes.inside_unit = depths_inside_unit_lanes(small, row_lo, row_end, col_lo, col_hi, v[0].x, v[0].y, v[0].z,
                                                  z_dx, z_dy);
-    for (unsigned m = small; m != 0; m &= m - 1) lanes.kind[std::countr_zero(m)] = SmallSetup::small;
+    store_kinds(lanes, empty, small);
 }
 
 #endif

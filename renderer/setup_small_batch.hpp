@@ -7,7 +7,9 @@
 // in the same order (nothing fused).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "renderer/raster.hpp"
 #include "renderer/render.hpp"
@@ -66,6 +68,15 @@ struct SmallLanes {
             v.oow[j] = oow[j][k];
         }
         return v;
+    }
+    /// vertices(k), stored field by field at `out` (see write_vertices_header).
+    void write_vertices(int k, std::byte* out) const {
+        for (int j = 0; j < 3; ++j) {
+            std::memcpy(out + offsetof(DeferredVertices, index) + 4 * j, &index[j][k], 4);
+            std::memcpy(out + offsetof(DeferredVertices, x) + 4 * j, &x[j][k], 4);
+            std::memcpy(out + offsetof(DeferredVertices, y) + 4 * j, &y[j][k], 4);
+            std::memcpy(out + offsetof(DeferredVertices, oow) + 4 * j, &oow[j][k], 4);
+        }
     }
 };
 

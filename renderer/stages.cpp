@@ -218,6 +218,15 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx, const BinnedTriangle* b
                 if (lane == 0) {
                     lane_count = static_cast<int>(std::min<std::size_t>(small_setup_lanes, count - entry));
                     plan.small_setup(post, indices, binned + entry, lane_count, plan.scissor, lanes);
+                    // The next set-up's vertices, fetched while this one's
+                    // triangles are walked: its gathers waited on them (the
+                    // other worker's vertex stage may have written them),
+                    // for half of the set-up's samples.
+                    const std::size_t next_end = std::min<std::size_t>(count, entry + 2 * small_setup_lanes);
+                    for (std::size_t e = entry + small_setup_lanes; e < next_end; ++e) {
+                        const std::uint32_t* next = indices + 3 * static_cast<std::size_t>(binned[e].triangle);
+                        for (int j = 0; j < 3; ++j) __builtin_prefetch(&post[next[j]].x);
+                    }
                 }
                 if (lanes.kind[lane] == SmallSetup::empty) continue;
                 if (lanes.kind[lane] == SmallSetup::small) {
