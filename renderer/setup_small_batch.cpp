@@ -24,8 +24,8 @@ constexpr std::uint32_t max_gathered_triangle = (INT_MAX - 2) / 3;
 /// The lanes' snapped coordinates must lie within ±2^29 sub-pixel units,
 /// so that their differences, negations and the box's shifts stay exact in
 /// 32 bits. Others (a window position that was not finite snaps to
-/// INT_MIN) take setup_small_triangle; a vertex the clipper passed lies
-/// within the guard band, far inside.
+/// INT_MIN) are left `large`, for setup_triangle; a vertex the clipper
+/// passed lies within the guard band, far inside.
 constexpr std::int32_t lane_coordinate_bound = 1 << 29;
 
 /// Shifts, min and max in their all-lanes masked forms: GCC 12's unmasked
@@ -56,10 +56,13 @@ struct VertexLanes {
 [[GLIM_AVX512_INTRINSICS]] inline void gather_pairs(__mmask16 m, __m512i offsets, const PostVertex* post,
                                                    std::size_t field, __m512i& first, __m512i& second) {
     const char* base = reinterpret_cast<const char*>(post) + field;
-    const __m512i lo = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), static_cast<__mmask8>(m),
-                                                   _mm512_maskz_extracti32x8_epi32(static_cast<__mmask8>(0xff), offsets, 0), base, 4);
-    const __m512i hi = _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), static_cast<__mmask8>(m >> 8),
-                                                   _mm512_maskz_extracti32x8_epi32(static_cast<__mmask8>(0xff), offsets, 1), base, 4);
+    const __mmask8 all8 = 0xff;
+    const __m256i offsets_lo = _mm512_maskz_extracti32x8_epi32(all8, offsets, 0);
+    const __m256i offsets_hi = _mm512_maskz_extracti32x8_epi32(all8, offsets, 1);
+    const __m512i lo =
+        _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), static_cast<__mmask8>(m), offsets_lo, base, 4);
+    const __m512i hi =
+        _mm512_mask_i32gather_epi64(_mm512_setzero_si512(), static_cast<__mmask8>(m >> 8), offsets_hi, base, 4);
     const __m512i evens = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
     first = _mm512_permutex2var_epi32(lo, evens, hi);
     second = _mm512_permutex2var_epi32(lo, _mm512_add_epi32(evens, _mm512_set1_epi32(1)), hi);
@@ -178,7 +181,8 @@ struct EdgeLanes {
                                                                     __m512 y0, __m512 z_base, __m512 z_dx,
                                                                     __m512 z_dy) {
     const __m512 dy_lo = _mm512_mul_ps(z_dy, _mm512_sub_ps(to_float(row_begin), y0));
-    const __m512 dy_hi = _mm512_mul_ps(z_dy, _mm512_sub_ps(to_float(_mm512_sub_epi32(row_end, _mm512_set1_epi32(1))), y0));
+    const __m512i last_row = _mm512_sub_epi32(row_end, _mm512_set1_epi32(1));
+    const __m512 dy_hi = _mm512_mul_ps(z_dy, _mm512_sub_ps(to_float(last_row), y0));
     const __m512 dx_lo = _mm512_mul_ps(z_dx, _mm512_sub_ps(to_float(col_lo), x0));
     const __m512 dx_hi = _mm512_mul_ps(z_dx, _mm512_sub_ps(to_float(col_hi), x0));
     const __m512 bound = _mm512_set1_ps(4.0f), margin = _mm512_set1_ps(1.0f / 1024.0f),

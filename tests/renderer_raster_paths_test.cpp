@@ -492,13 +492,13 @@ TEST_CASE("the set-up of 16 small triangles at once matches setup_small_triangle
         if (odd == 2) wx = std::numeric_limits<float>::quiet_NaN();
         pv.x = wx - 0.5f;
         pv.y = wy - 0.5f;
+        if (v > 0 && (odd == 3 || odd == 4)) pv.y = post[v - 1].y;  // a horizontal edge between neighbours
         pv.z = static_cast<float>(pick(rng)) * 0.1f - 0.3f + static_cast<float>(offset(rng)) * 0.001f;
         pv.oow = 1.0f / static_cast<float>(1 + pick(rng));
         pv.X = static_cast<std::int32_t>(std::lrintf(pv.x * static_cast<float>(subpixel_one)));
         pv.Y = static_cast<std::int32_t>(std::lrintf(pv.y * static_cast<float>(subpixel_one)));
     }
-    // Triangles mostly of nearby vertices (small ones), some of any three;
-    // a horizontal edge where two vertices share a row.
+    // Triangles mostly of nearby vertices (small ones), some of any three.
     std::uniform_int_distribution<std::uint32_t> any(0, static_cast<std::uint32_t>(post.size()) - 1);
     std::uniform_int_distribution<int> near(-6, 6);
     std::vector<std::uint32_t> indices;
@@ -508,24 +508,25 @@ TEST_CASE("the set-up of 16 small triangles at once matches setup_small_triangle
         auto around = [&] {
             if (pick(rng) == 0) return any(rng);
             const std::int64_t i = static_cast<std::int64_t>(i0) + near(rng);
-            return static_cast<std::uint32_t>(std::clamp<std::int64_t>(i, 0, static_cast<std::int64_t>(post.size()) - 1));
+            const std::int64_t last = static_cast<std::int64_t>(post.size()) - 1;
+            return static_cast<std::uint32_t>(std::clamp<std::int64_t>(i, 0, last));
         };
         const std::uint32_t tri[3] = {i0, around(), around()};
-        if (pick(rng) < 3) post[tri[1]].Y = post[tri[0]].Y;
         indices.insert(indices.end(), tri, tri + 3);
         const PostVertex &a = post[tri[0]], &b = post[tri[1]], &c = post[tri[2]];
         BinnedTriangle bt{};
         bt.triangle = t;
-        bt.area = static_cast<std::int64_t>(b.X - static_cast<std::int64_t>(a.X)) * (c.Y - static_cast<std::int64_t>(a.Y)) -
-                  static_cast<std::int64_t>(c.X - static_cast<std::int64_t>(a.X)) * (b.Y - static_cast<std::int64_t>(a.Y));
+        const std::int64_t ax = a.X, ay = a.Y, bx = b.X, by = b.Y, cx = c.X, cy = c.Y;
+        bt.area = (bx - ax) * (cy - ay) - (cx - ax) * (by - ay);
         if (bt.area == 0) continue;
         bt.flags = (pick(rng) < 4 ? BinnedTriangle::back : 0u) | (pick(rng) == 0 ? BinnedTriangle::clipped : 0u);
         binned.push_back(bt);
     }
-    int counts[3] = {}, only_large = 0, clipped = 0, outside = 0;
+    int counts[3] = {}, only_large = 0, clipped = 0, outside = 0, horizontal = 0;
     std::uniform_int_distribution<int> chunk(1, small_setup_lanes);
     for (std::size_t first = 0; first < binned.size();) {
-        const int n = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(chunk(rng)), binned.size() - first));
+        const std::size_t left = binned.size() - first;
+        const int n = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(chunk(rng)), left));
         SmallLanes lanes;
         setup(post.data(), indices.data(), binned.data() + first, n, scissor, lanes);
         for (int k = 0; k < n; ++k) {
@@ -537,7 +538,8 @@ TEST_CASE("the set-up of 16 small triangles at once matches setup_small_triangle
                 continue;
             }
             SmallTriangle ref;
-            const SmallSetup kind = setup_small_triangle(post[idx[0]], post[idx[1]], post[idx[2]], bt.area, scissor, ref);
+            const SmallSetup kind =
+                setup_small_triangle(post[idx[0]], post[idx[1]], post[idx[2]], bt.area, scissor, ref);
             bool held = true;
             for (int j = 0; j < 3; ++j)
                 held = held && std::abs(std::int64_t{post[idx[j]].X}) <= (1 << 29) &&
@@ -550,6 +552,8 @@ TEST_CASE("the set-up of 16 small triangles at once matches setup_small_triangle
             REQUIRE(lanes.kind[k] == kind);
             ++counts[static_cast<int>(kind)];
             if (kind != SmallSetup::small) continue;
+            const std::int32_t y0 = post[idx[0]].Y, y1 = post[idx[1]].Y, y2 = post[idx[2]].Y;
+            horizontal += y0 == y1 || y1 == y2 || y2 == y0;
             const SmallTriangle t = lanes.triangle(k);
             CHECK(std::memcmp(&t, &ref, sizeof t) == 0);
             CHECK(((lanes.inside_unit >> k) & 1u) == (depths_inside_unit(ref, ref.row_begin, ref.row_end) ? 1u : 0u));
@@ -564,11 +568,12 @@ TEST_CASE("the set-up of 16 small triangles at once matches setup_small_triangle
         }
         first += static_cast<std::size_t>(n);
     }
-    std::printf("[raster_paths] 16-lane small set-up: %d small, %d large, %d empty, %d clipped, %d with a far "
-                "vertex (%d of them left to setup_triangle)\n",
-                counts[1], counts[2], counts[0], clipped, outside, only_large);
+    std::printf("[raster_paths] 16-lane small set-up: %d small (%d with a horizontal edge), %d large, %d empty, "
+                "%d clipped, %d with a far vertex (%d of them left to setup_triangle)\n",
+                counts[1], horizontal, counts[2], counts[0], clipped, outside, only_large);
     CHECK(counts[static_cast<int>(SmallSetup::small)] > 5000);
     CHECK(counts[static_cast<int>(SmallSetup::large)] > 1000);
     CHECK(counts[static_cast<int>(SmallSetup::empty)] > 1000);
     CHECK(outside > 1000);
+    CHECK(horizontal > 500);
 }
