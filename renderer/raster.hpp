@@ -98,12 +98,13 @@ struct DeferredVertices {
 inline constexpr std::size_t cache_line = 64;
 
 /// Writes at `record` (a DeferredRecord of any N) the header of a
-/// triangle that needed no clipping: the shading of `prototype` (its
-/// shade, shader_data and face), the plane reference x0, y0, and that its
-/// vertices (DeferredVertices, where the planes go) wait for resolve to
-/// complete them. Fields are stored straight into the record: a header
-/// built aside and copied is read back wider than it was written, which
-/// stalls each record on a failed store forwarding.
+/// triangle that needed no clipping, as PhongShader::defer writes it: the
+/// shading of `prototype` (its shade, shader_data and face), the plane
+/// reference x0, y0, and that its vertices (DeferredVertices, where the
+/// planes go) wait for resolve to complete them. Fields are stored straight
+/// into the record: a header built aside and copied is read back wider
+/// than it was written, which stalls each record on a failed store
+/// forwarding.
 inline void write_vertices_header(std::byte* record, const DeferredHeader& prototype, float x0, float y0) {
     static_assert(offsetof(DeferredRecord<1>, var) == sizeof(DeferredHeader) &&
                   offsetof(DeferredRecord<10>, var) == sizeof(DeferredHeader));
@@ -112,12 +113,6 @@ inline void write_vertices_header(std::byte* record, const DeferredHeader& proto
     std::memcpy(record + offsetof(DeferredHeader, x0), &x0, sizeof x0);
     std::memcpy(record + offsetof(DeferredHeader, y0), &y0, sizeof y0);
     std::memcpy(record + offsetof(DeferredHeader, planes_pending), &pending, sizeof pending);
-}
-/// The header and then the vertices `v`.
-inline void write_vertices_record(std::byte* record, const DeferredHeader& prototype, float x0, float y0,
-                                  const DeferredVertices& v) {
-    write_vertices_header(record, prototype, x0, y0);
-    std::memcpy(record + sizeof(DeferredHeader), &v, sizeof v);
 }
 
 /// One worker's deferred records, back to back. A record's id is its offset

@@ -37,8 +37,8 @@ DeferredSmallFn deferred_small_walk(SimdKernels kernels,
 /// Walks lanes [first, last) of `lanes`, all small, in order, as
 /// raster_deferred_small_triangle walks each one's SmallTriangle: first
 /// appends its record (`record_size` bytes: faces[0] or, for a
-/// back-facing lane, faces[1] with the lane's plane reference and
-/// vertices, see write_vertices_record), then walks it, then drops the
+/// back-facing lane, faces[1] with the lane's plane reference, see
+/// write_vertices_header, then its vertices), then walks it, then drops the
 /// record again if no fragment passed. One call per run of small
 /// triangles: the depth function is chosen and the counts are summed
 /// across lanes once per run, not once per triangle.

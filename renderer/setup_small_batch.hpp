@@ -58,18 +58,8 @@ struct SmallLanes {
         t.z = Plane{z_base[k], z_dx[k], z_dy[k]};
         return t;
     }
-    /// What the record of lane k keeps until resolve.
-    DeferredVertices vertices(int k) const {
-        DeferredVertices v;
-        for (int j = 0; j < 3; ++j) {
-            v.index[j] = index[j][k];
-            v.x[j] = x[j][k];
-            v.y[j] = y[j][k];
-            v.oow[j] = oow[j][k];
-        }
-        return v;
-    }
-    /// vertices(k), stored field by field at `out` (see write_vertices_header).
+    /// What the record of lane k keeps until resolve, a DeferredVertices,
+    /// stored field by field at `out` (see write_vertices_header).
     void write_vertices(int k, std::byte* out) const {
         for (int j = 0; j < 3; ++j) {
             std::memcpy(out + offsetof(DeferredVertices, index) + 4 * j, &index[j][k], 4);

@@ -166,9 +166,9 @@ struct PhongShader {
     /// The record of an unclipped triangle, with its vertices instead of
     /// its planes (x0, y0: its planes' reference).
     void defer(float x0, float y0, const DeferredVertices& v, Record& d) const {
-        DeferredHeader prototype{};
-        defer_header(x0, y0, prototype);
-        write_vertices_record(reinterpret_cast<std::byte*>(&d), prototype, x0, y0, v);
+        defer_header(x0, y0, d.header);
+        std::memcpy(static_cast<void*>(d.var), &v, sizeof v);
+        d.header.planes_pending = 1;
     }
     void defer_header(float x0, float y0, DeferredHeader& h) const {
         h.x0 = x0;
@@ -286,11 +286,7 @@ struct DeferredByVertices {
     const Shader* shader;
     DeferredVertices vertices;
 
-    /// For a TriSetup<0> or a SmallTriangle.
-    template <class Setup>
-    void defer(const Setup& t, Record& d) const {
-        shader->defer(t.x0, t.y0, vertices, d);
-    }
+    void defer(const TriSetup<0>& t, Record& d) const { shader->defer(t.x0, t.y0, vertices, d); }
 };
 
 }  // namespace glim::render

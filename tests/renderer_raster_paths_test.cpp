@@ -154,6 +154,14 @@ void compare_paths(const std::vector<TriSetup<2>>& tris, DepthFunc func, bool wr
     }
 }
 
+/// A depth buffer of uniform random depths in [0, 1).
+std::vector<float> uniform_depths(std::mt19937& rng) {
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::vector<float> depth(static_cast<std::size_t>(width) * height);
+    for (float& d : depth) d = unit(rng);
+    return depth;
+}
+
 /// A random triangle of vertices within r of (cx, cy), with depths from
 /// `depth()`, set up into `t`; false when it has no area or no pixel row.
 template <class Depth>
@@ -183,8 +191,7 @@ TEST_CASE("scalar, bounding-box and span rasterizers agree bit for bit", "[rende
     std::uniform_real_distribution<float> pos(-8.0f, static_cast<float>(width) + 8.0f);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     std::uniform_real_distribution<float> size(1.0f, 40.0f);
-    std::vector<float> initial_depth(static_cast<std::size_t>(width) * height);
-    for (float& d : initial_depth) d = unit(rng);
+    const std::vector<float> initial_depth = uniform_depths(rng);
 
     int small = 0, large = 0;
     for (int round = 0; round < 40; ++round) {
@@ -393,8 +400,9 @@ WalkResult walk_lanes(const std::vector<SmallLanes>& chunks, DeferredSmallFn wal
             const SmallTriangle t = lanes.triangle(k);
             // The records of triangles without a row in the band are pushed and dropped again.
             std::uint32_t id;
-            write_vertices_record(arena.push_bytes(sizeof(RunRecord), id), faces[(lanes.back >> k) & 1u], t.x0,
-                                  t.y0, lanes.vertices(k));
+            std::byte* record = arena.push_bytes(sizeof(RunRecord), id);
+            write_vertices_header(record, faces[(lanes.back >> k) & 1u], t.x0, t.y0);
+            lanes.write_vertices(k, record + sizeof(DeferredHeader));
             raster_deferred_small_triangle(walk, t, id, target, band, depth_test, counters);
         }
     }
@@ -424,8 +432,7 @@ TEST_CASE("the deferred run walk matches the walk of each small triangle", "[ren
     std::uniform_real_distribution<float> pos(-4.0f, static_cast<float>(width) + 4.0f);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     std::uniform_real_distribution<float> size(1.0f, 16.0f);
-    std::vector<float> initial_depth(static_cast<std::size_t>(width) * height);
-    for (float& d : initial_depth) d = unit(rng);
+    const std::vector<float> initial_depth = uniform_depths(rng);
     std::uint64_t dropped = 0, kept = 0;
     for (int round = 0; round < 32; ++round) {
         std::vector<SmallLanes> chunks(4);
@@ -558,7 +565,8 @@ TEST_CASE("the set-up of 16 small triangles at once matches setup_small_triangle
             CHECK(std::memcmp(&t, &ref, sizeof t) == 0);
             CHECK(((lanes.inside_unit >> k) & 1u) == (depths_inside_unit(ref, ref.row_begin, ref.row_end) ? 1u : 0u));
             CHECK(((lanes.back >> k) & 1u) == ((bt.flags & BinnedTriangle::back) != 0 ? 1u : 0u));
-            const DeferredVertices v = lanes.vertices(k);
+            DeferredVertices v;
+            lanes.write_vertices(k, reinterpret_cast<std::byte*>(&v));
             for (int j = 0; j < 3; ++j) {
                 CHECK(v.index[j] == idx[j]);
                 CHECK(std::memcmp(&v.x[j], &post[idx[j]].x, sizeof(float)) == 0);
