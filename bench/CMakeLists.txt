@@ -16,3 +16,10 @@ if(TARGET glim AND COMMAND glim_mesa_reference)
     GLIM_BINARY_DIR="${PROJECT_BINARY_DIR}" GLIM_REF_BIN_DIR="${GLIM_REF_BIN_DIR}")
   add_dependencies(render_bench glim glim_bench_ref_heavy_grid)
 endif()
+
+# The deferred walk of small Phong triangles on its own: ns per row and per
+# triangle at several row pitches (what a layer of overdraw costs).
+add_executable(walk_bench walk_bench.cpp)
+target_include_directories(walk_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(walk_bench PRIVATE glim_render)
+target_compile_options(walk_bench PRIVATE ${GLIM_WARNINGS})

@@ -30,16 +30,28 @@ inline std::uint8_t unorm8_from_float(float v) {
 }
 
 /// Pixels from one row to the next in a plane of `width` pixels: the width
-/// rounded up to 16 pixels (64 bytes), and to an odd multiple of 16. Rows a
-/// multiple of 4 KB apart cost: a load from one row then looks as if it
-/// depended on a store to the same column of the row before it (the CPU
-/// compares the address bits below 4 KB first), so rasterization waits on
-/// its own stores. With an odd multiple of 64 bytes, only rows 64 apart
-/// share those bits; 8 layers of overdraw at 1024x768 drew 3 times slower
-/// with pitch 1024 than with 1040.
+/// rounded up to whole groups of 16 pixels (64 bytes), then to the first
+/// group count g for which each of the next 8 rows starts more than two
+/// groups away modulo 4 KB (k g mod 64 outside [-2, 2] for k = 1..8). A
+/// load whose address agrees below 4 KB with a store still in flight looks
+/// to the CPU as if it depended on that store (it compares those bits
+/// first), so rasterization would wait on its own stores: with pitch 1024,
+/// 8 layers of overdraw at 1024x768 drew 3 times slower than with 1040.
+/// With 1040 (g = 65), the rule before this one, a row's first group still
+/// agrees with the second group of the row walked just before it, which a
+/// walk two groups wide has just stored: bench/walk_bench measures 2.2-2.5
+/// ns a row there against 2.1-2.2 at 1072 (g = 67), what this rule gives.
 inline int plane_pitch(int width) {
-    const int rounded = (std::max(width, 0) + 15) / 16 * 16;
-    return (rounded / 16) % 2 == 0 ? rounded + 16 : rounded;
+    const auto near_4k = [](int groups) {
+        for (int k = 1; k <= 8; ++k) {
+            const int r = k * groups % 64;
+            if (r <= 2 || r >= 62) return true;
+        }
+        return false;
+    };
+    int groups = (std::max(width, 0) + 15) / 16;
+    while (near_4k(groups)) ++groups;
+    return groups * 16;
 }
 
 /// Colour and depth planes, row-major, row 0 at the bottom; row y starts at

@@ -3,7 +3,9 @@
 // shape, counts) or properties (exactly-once coverage, thread independence).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #define STB_IMAGE_IMPLEMENTATION
@@ -509,6 +511,34 @@ TEST_CASE("encode_png writes the top row first", "[renderer][png]") {
     CHECK(pixels[(0 * 3 + 2) * 4 + 3] == 128);
     CHECK(pixels[(1 * 3 + 0) * 4 + 0] == 255);
     stbi_image_free(pixels);
+}
+
+TEST_CASE("row pitch: whole 64-byte groups, rows 1 to 8 apart never within two groups modulo 4 KB",
+          "[renderer][raster]") {
+    // The property plane_pitch is for, in bytes: a row k below another
+    // (k = 1..8) starts more than 128 bytes (two groups of 16 floats) from
+    // it modulo 4096, so a walk up to three groups wide never loads a row
+    // at an address that agrees below 4 KB with one it has just stored.
+    // The rule before this one gave 1040 for 1024, whose next row lies one
+    // group away.
+    int widths = 0, padded = 0;
+    for (int width = 0; width <= 4200; ++width) {
+        const int pitch = plane_pitch(width);
+        const int rounded = (width + 15) / 16 * 16;
+        REQUIRE(pitch % 16 == 0);
+        REQUIRE(pitch >= rounded);
+        REQUIRE(pitch - rounded <= 5 * 16);  // a few groups at most
+        for (int k = 1; k <= 8; ++k) {
+            const long bytes = static_cast<long>(k) * pitch * 4 % 4096;
+            REQUIRE(std::min(bytes, 4096 - bytes) > 128);
+        }
+        ++widths;
+        padded += pitch != rounded;
+    }
+    CHECK(plane_pitch(1024) == 1072);
+    CHECK(plane_pitch(1920) == 1936);
+    std::printf("[raster] plane_pitch: %d widths, %d of them padded past their 16-pixel rounding\n", widths,
+                padded);
 }
 
 TEST_CASE("floor_div is exact near every integer boundary", "[renderer][raster]") {
