@@ -17,7 +17,6 @@
 //   build/bench/walk_bench [--rounds N]
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
