@@ -35,18 +35,17 @@ constexpr int quads = 32;    // across the row
 constexpr int layers = 8;
 
 struct Planes {
-    int pitch;
     std::vector<float> depth;
     std::vector<std::uint32_t> ids;
     DeferredArena arena;
     RasterTarget target;
 
     explicit Planes(int row_pitch)
-        : pitch(row_pitch), depth(static_cast<std::size_t>(row_pitch) * 32, 1.0f),
+        : depth(static_cast<std::size_t>(row_pitch) * 32, 1.0f),
           ids(depth.size(), no_deferred) {
         target.depth = depth.data();
         target.width = width;
-        target.pitch = pitch;
+        target.pitch = row_pitch;
         target.deferred_ids = ids.data();
         target.deferred = &arena;
     }
@@ -142,6 +141,7 @@ int main(int argc, char** argv) {
         {1072, "4 KB + 3 groups"},
     };
     for (const Case& c : cases) {
+        if (c.pitch == own && &c != cases) continue;  // measured in the first row already
         Planes planes(c.pitch);
         std::uint64_t short_fragments = 0, tall_fragments = 0;
         const double short_ns = walk_ns(walk, planes, short_tris, rounds, short_fragments);
