@@ -1,5 +1,6 @@
 # glim_render: Scene -> Framebuffer (scanline rasterizer, GL 1.x lighting, Phong) and PNG encoding.
 add_library(glim_render STATIC
+  bin_stage.cpp
   framebuffer.cpp
   lighting.cpp
   png.cpp

@@ -26,7 +26,8 @@ inline constexpr std::size_t huge_page_threshold = std::size_t{1} << 20;
 /// on, malloc below it. Null when out of memory.
 inline void* allocate_block(std::size_t bytes) {
     if (bytes < huge_page_threshold) return std::malloc(bytes > 0 ? bytes : 1);
-    if (bytes > std::numeric_limits<std::size_t>::max() - huge_page_bytes) return nullptr;
+    // No object exceeds PTRDIFF_MAX bytes (and GCC warns of an allocation it cannot bound so).
+    if (bytes > static_cast<std::size_t>(std::numeric_limits<std::ptrdiff_t>::max()) - huge_page_bytes) return nullptr;
     const std::size_t rounded = (bytes + huge_page_bytes - 1) / huge_page_bytes * huge_page_bytes;
     void* p = std::aligned_alloc(huge_page_bytes, rounded);
 #if defined(__linux__) && defined(MADV_HUGEPAGE)

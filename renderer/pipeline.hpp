@@ -127,6 +127,13 @@ struct BatchPlan {
     DeferredRunFn deferred_run = nullptr;      // and their walk, a run of them at a time
 };
 
+/// The provoking vertex array of a batch, or null (then the third vertex provokes).
+inline const std::uint32_t* batch_provoking(const Scene& scene, const DrawBatch& batch) {
+    if (scene.provoking.empty() || scene.provoking.size() * 3 < scene.indices.size() || batch.first_index % 3 != 0)
+        return nullptr;
+    return scene.provoking.data() + batch.first_index / 3;
+}
+
 /// Widens [lo, hi] to the values below `limit` among v[0..n); the AVX2
 /// version only where the CPU has AVX2.
 void index_range_baseline(const std::uint32_t* v, std::size_t n, std::uint32_t limit, std::uint32_t& lo,

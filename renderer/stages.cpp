@@ -145,45 +145,6 @@ void setup_and_raster(const SetupVertex<Shader::varyings>& a, const SetupVertex<
         raster_span_triangle<Shader, DepthTest, W>(t, shader, ctx.target, ctx.band, ctx.counters);
 }
 
-/// Homogeneous orientation: det[x y w] of the clip positions has the sign of
-/// the window-space area once w > 0, and stays meaningful for triangles that
-/// cross the eye plane (their clipped pieces all share it).
-inline float homogeneous_det(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c) {
-    return a.x * (b.y * c.w - c.y * b.w) - b.x * (a.y * c.w - c.y * a.w) + c.x * (a.y * b.w - b.y * a.w);
-}
-
-/// Facing and culling of a triangle that needs no clipping, as llvmpipe
-/// decides them: from the float window area, and dropped when snapping
-/// collapses or flips it. Returns false when it cannot draw.
-inline bool direct_triangle(const BatchPlan& plan, const PostVertex& A, const PostVertex& B, const PostVertex& C,
-                            bool& back, std::int64_t& area) {
-    if (!has_column(A.X, B.X, C.X, plan.scissor.x0, plan.scissor.x1)) return false;
-    const float det = (B.x - A.x) * (C.y - A.y) - (C.x - A.x) * (B.y - A.y);
-    if (!(det != 0.0f)) return false;
-    const bool ccw = det > 0.0f;
-    back = ccw != plan.front_is_ccw;
-    if (back ? plan.cull_back : plan.cull_front) return false;
-    area = static_cast<std::int64_t>(B.X - A.X) * (C.Y - A.Y) - static_cast<std::int64_t>(C.X - A.X) * (B.Y - A.Y);
-    return area != 0 && (area > 0) == ccw;
-}
-
-/// Facing and culling of a triangle that needs clipping.
-inline bool clipped_triangle(const BatchPlan& plan, const PostVertex& A, const PostVertex& B, const PostVertex& C,
-                             bool& ccw, bool& back) {
-    const float hdet = homogeneous_det(A.clip, B.clip, C.clip);
-    if (!(hdet != 0.0f)) return false;
-    ccw = hdet > 0.0f;
-    back = ccw != plan.front_is_ccw;
-    return !(back ? plan.cull_back : plan.cull_front);
-}
-
-/// The provoking vertex array of a batch, or null (then the third vertex provokes).
-inline const std::uint32_t* batch_provoking(const Scene& scene, const DrawBatch& batch) {
-    if (scene.provoking.empty() || scene.provoking.size() * 3 < scene.indices.size() || batch.first_index % 3 != 0)
-        return nullptr;
-    return scene.provoking.data() + batch.first_index / 3;
-}
-
 template <class Shader, bool DepthTest, int W>
 void draw_batch(const BatchPlan& plan, DrawContext& ctx, const BinnedTriangle* binned, std::size_t count) {
     constexpr int N = Shader::varyings;
@@ -388,76 +349,6 @@ void index_range(const std::uint32_t* v, std::size_t n, std::uint32_t limit, std
                                                            std::uint32_t limit, std::uint32_t& lo,
                                                            std::uint32_t& hi) {
     index_range<8>(v, n, limit, lo, hi);
-}
-
-/// Rows a triangle that needs clipping can cover, within the scissor. When
-/// every vertex is in front of the eye (w > 0 holds on the whole triangle),
-/// its clipped pieces lie inside its projection, so the vertices' window rows
-/// bound them (widened by a row for the rounding of clipped vertices);
-/// otherwise the projection is unbounded and every scissor row may be hit.
-inline void clipped_row_range(const BatchPlan& plan, const PostVertex& A, const PostVertex& B,
-                              const PostVertex& C, int& lo, int& hi) {
-    lo = plan.scissor.y0;
-    hi = plan.scissor.y1;
-    float x, ya, yb, yc, z, oow;
-    if (!to_window(A.clip, plan.viewport, x, ya, z, oow) || !to_window(B.clip, plan.viewport, x, yb, z, oow) ||
-        !to_window(C.clip, plan.viewport, x, yc, z, oow))
-        return;
-    const float y_min = std::min({ya, yb, yc}) - 1.0f, y_max = std::max({ya, yb, yc}) + 1.0f;
-    // Compared in float before any conversion: a far vertex's row exceeds
-    // int (and NaN compares false, keeping the scissor's rows).
-    if (y_min > static_cast<float>(hi) || y_max < static_cast<float>(lo)) {
-        hi = lo - 1;  // no row
-        return;
-    }
-    if (y_min > static_cast<float>(lo)) lo = static_cast<int>(std::floor(y_min));
-    if (y_max < static_cast<float>(hi)) hi = static_cast<int>(std::ceil(y_max));
-}
-
-void bin_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, int source, int band_count,
-               std::uint32_t run_index, std::uint32_t begin, std::uint32_t end, bool mark, std::uint64_t& clipped) {
-    const std::uint32_t* idx = scene.indices.data() + plan.batch->first_index;
-    const std::uint32_t* provoking = batch_provoking(scene, *plan.batch);
-    const std::uint32_t vcount = static_cast<std::uint32_t>(scene.vertices.size());
-    const PostVertex* post = arrays.post.data();
-    const Scissor& sc = plan.scissor;
-    Bin* bins = arrays.bins.data() + static_cast<std::size_t>(source) * band_count;
-    for (std::uint32_t t = begin; t < end; ++t) {
-        const std::uint32_t i0 = idx[3 * t], i1 = idx[3 * t + 1], i2 = idx[3 * t + 2];
-        if (i0 >= vcount || i1 >= vcount || i2 >= vcount) continue;
-        const PostVertex& A = post[i0];
-        const PostVertex& B = post[i1];
-        const PostVertex& C = post[i2];
-        if ((A.outcode & B.outcode & C.outcode) != 0) continue;  // entirely outside one plane
-        BinnedTriangle bt{t, 0, run_index, 0};
-        bool back = false;
-        int lo = 0, hi = -1;
-        if ((A.outcode | B.outcode | C.outcode) == 0) {
-            snapped_row_range(A.Y, B.Y, C.Y, lo, hi);
-            lo = std::max(lo, sc.y0);
-            hi = std::min(hi, sc.y1);
-            if (lo > hi) continue;
-            if (!direct_triangle(plan, A, B, C, back, bt.area)) continue;
-        } else {
-            ++clipped;
-            bool ccw;
-            if (!clipped_triangle(plan, A, B, C, ccw, back)) continue;
-            bt.flags = BinnedTriangle::clipped | (ccw ? BinnedTriangle::ccw : 0u);
-            clipped_row_range(plan, A, B, C, lo, hi);
-            if (lo > hi) continue;
-        }
-        if (back) bt.flags |= BinnedTriangle::back;
-        if (mark) {
-            arrays.needed[i0].store(1, std::memory_order_relaxed);
-            arrays.needed[i1].store(1, std::memory_order_relaxed);
-            arrays.needed[i2].store(1, std::memory_order_relaxed);
-            if (provoking != nullptr && provoking[t] < vcount)
-                arrays.needed[provoking[t]].store(1, std::memory_order_relaxed);
-        }
-        const int last_band = std::min(hi >> band_shift, band_count - 1);
-        for (int band = std::max(lo, 0) >> band_shift; band <= last_band; ++band)
-            bins[band].triangles.push_back(bt);
-    }
 }
 
 bool cpu_has_avx2() {
