@@ -4,6 +4,7 @@ add_library(glim_render STATIC
   framebuffer.cpp
   lighting.cpp
   png.cpp
+  position_lanes.cpp
   raster_deferred.cpp
   render.cpp
   setup_small_batch.cpp

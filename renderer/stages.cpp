@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "renderer/pipeline.hpp"
+#include "renderer/position_lanes.hpp"
 #include "renderer/raster_small.hpp"
 #include "renderer/shaders.hpp"
 
@@ -15,25 +16,30 @@ namespace glim::render {
 
 namespace {
 
-/// Clip position, outcode and window position of every vertex in range;
-/// with `UnlitColors` also the clamped vertex colours (lighting off).
+/// Clip position, outcode and window position of every vertex in range
+/// (16 at a time where the kernels have them: position_lanes); with
+/// `UnlitColors` also the clamped vertex colours (lighting off).
 template <bool UnlitColors>
 void position_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, std::uint32_t begin,
                     std::uint32_t end) {
     const RenderState& state = *plan.state;
     const VertexArrays& va = scene.vertices;
-    for (std::uint32_t v = begin; v < end; ++v) {
-        PostVertex& pv = arrays.post[v];
-        pv.clip = state.clip_from_eye * va.position_eye[v];
-        pv.outcode = outcode(plan.planes, pv.clip);
-        if (pv.outcode == 0) {
-            if (to_window(pv.clip, plan.viewport, pv.x, pv.y, pv.z, pv.oow)) {
-                pv.X = static_cast<std::int32_t>(std::lrintf(pv.x * static_cast<float>(subpixel_one)));
-                pv.Y = static_cast<std::int32_t>(std::lrintf(pv.y * static_cast<float>(subpixel_one)));
-            } else {
-                pv.outcode = 1u << 6;  // w == 0: only the clipper may use it (and drops it)
+    if (!position_lanes(plan, scene, arrays, begin, end)) {
+        for (std::uint32_t v = begin; v < end; ++v) {
+            PostVertex& pv = arrays.post[v];
+            pv.clip = state.clip_from_eye * va.position_eye[v];
+            pv.outcode = outcode(plan.planes, pv.clip);
+            if (pv.outcode == 0) {
+                if (to_window(pv.clip, plan.viewport, pv.x, pv.y, pv.z, pv.oow)) {
+                    pv.X = static_cast<std::int32_t>(std::lrintf(pv.x * static_cast<float>(subpixel_one)));
+                    pv.Y = static_cast<std::int32_t>(std::lrintf(pv.y * static_cast<float>(subpixel_one)));
+                } else {
+                    pv.outcode = 1u << 6;  // w == 0: only the clipper may use it (and drops it)
+                }
             }
         }
+    }
+    for (std::uint32_t v = begin; v < end; ++v) {
         if constexpr (UnlitColors) arrays.lit[0][v] = arrays.lit[1][v] = unlit_color(va.color[v]);
         if (arrays.needed) arrays.needed[v].store(0, std::memory_order_relaxed);
     }

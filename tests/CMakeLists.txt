@@ -45,6 +45,7 @@ endif()
 glim_add_test(renderer_raster_test SOURCES renderer_raster_test.cpp LIBS glim_render)
 glim_add_test(renderer_raster_paths_test SOURCES renderer_raster_paths_test.cpp LIBS glim_render)
 glim_add_test(renderer_bin_stage_test SOURCES renderer_bin_stage_test.cpp LIBS glim_render)
+glim_add_test(renderer_position_lanes_test SOURCES renderer_position_lanes_test.cpp LIBS glim_render)
 glim_add_test(renderer_lighting_test SOURCES renderer_lighting_test.cpp LIBS glim_render)
 # SSE2 and AVX2 kernels and thread counts, bit for bit, on every script.
 glim_add_test(renderer_simd_test SOURCES renderer_simd_test.cpp LIBS glim_interp glim_render)
