@@ -205,6 +205,16 @@ struct Wide {
     alignas(64) std::int64_t area[16];
     for (std::uint32_t t = begin; t < end; t += 16) {
         const int n = static_cast<int>(std::min<std::uint32_t>(16, end - t));
+        // The vertices two chunks ahead, a few of each chunk's 48: the
+        // gathers waited on them (heavy_grid's 5.6 MB of PostVertex are
+        // beyond the core's L2, and the other worker wrote half of them),
+        // for a quarter of the stage's samples. Every fifth index cut the
+        // stage's samples by 22%, each of them by 13%, every eighth by 20%.
+        if (end - t > 48) {
+            const std::uint32_t* ahead = c.indices + 3 * static_cast<std::size_t>(t + 32);
+            for (int w = 0; w < 48; w += 5)
+                if (ahead[w] < c.vertex_count) __builtin_prefetch(&c.post[ahead[w]].x);
+        }
         __m512i vertex[3];
         load_vertex_indices(c.indices + 3 * static_cast<std::size_t>(t), n, vertex);
         __mmask16 valid = static_cast<__mmask16>((1u << n) - 1);
