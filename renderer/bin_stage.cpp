@@ -209,7 +209,7 @@ struct Wide {
         // gathers waited on them (heavy_grid's 5.6 MB of PostVertex are
         // beyond the core's L2, and the other worker wrote half of them),
         // for a quarter of the stage's samples. Every fifth index cut the
-        // stage's samples by 22%, each of them by 13%, every eighth by 20%.
+        // stage's samples by 23%, each of them by 13%, every eighth by 20%.
         if (end - t > 48) {
             const std::uint32_t* ahead = c.indices + 3 * static_cast<std::size_t>(t + 32);
             for (int w = 0; w < 48; w += 5)
