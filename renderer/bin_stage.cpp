@@ -162,25 +162,6 @@ using namespace post_lanes;
     }
 }
 
-/// The snapped and window positions of the lanes' vertices.
-struct BinVertexLanes {
-    __m512i X, Y;
-    __m512 x, y;
-};
-
-[[GLIM_AVX512_INTRINSICS]] inline BinVertexLanes gather_bin_vertex(__mmask16 m, __m512i offsets,
-                                                                  const PostVertex* post) {
-    static_assert(offsetof(PostVertex, Y) == offsetof(PostVertex, X) + 4 &&
-                  offsetof(PostVertex, y) == offsetof(PostVertex, x) + 4);
-    BinVertexLanes v;
-    gather_pairs(m, offsets, post, offsetof(PostVertex, X), v.X, v.Y);
-    __m512i x, y;
-    gather_pairs(m, offsets, post, offsetof(PostVertex, x), x, y);
-    v.x = _mm512_castsi512_ps(x);
-    v.y = _mm512_castsi512_ps(y);
-    return v;
-}
-
 /// 16 lanes widened to 64 bits, in two halves of 8 (for the fixed-point area's products).
 struct Wide {
     __m512i lo, hi;
@@ -236,10 +217,10 @@ struct Wide {
         __mmask16 one_by_one = kept & ~direct;
         __mmask16 draws = 0, back = 0;
         if (direct != 0) {
-            BinVertexLanes p[3];
+            WindowLanes p[3];
             __mmask16 m = direct;
             for (int j = 0; j < 3; ++j) {
-                p[j] = gather_bin_vertex(direct, offsets[j], c.post);
+                p[j] = gather_window(direct, offsets[j], c.post);
                 m = within_bound(within_bound(m, p[j].X), p[j].Y);
             }
             one_by_one |= direct & ~m;

@@ -76,6 +76,25 @@ inline constexpr __mmask16 all_lanes = 0xffff;
     second = _mm512_permutex2var_epi32(lo, _mm512_add_epi32(evens, _mm512_set1_epi32(1)), hi);
 }
 
+/// The snapped and window positions of the lanes' vertices.
+struct WindowLanes {
+    __m512i X, Y;
+    __m512 x, y;
+};
+
+/// WindowLanes of the lanes of m at gather offsets `offsets` (vertex_offsets).
+[[GLIM_AVX512_INTRINSICS]] inline WindowLanes gather_window(__mmask16 m, __m512i offsets, const PostVertex* post) {
+    static_assert(offsetof(PostVertex, Y) == offsetof(PostVertex, X) + 4 &&
+                  offsetof(PostVertex, y) == offsetof(PostVertex, x) + 4);
+    WindowLanes v;
+    gather_pairs(m, offsets, post, offsetof(PostVertex, X), v.X, v.Y);
+    __m512i x, y;
+    gather_pairs(m, offsets, post, offsetof(PostVertex, x), x, y);
+    v.x = _mm512_castsi512_ps(x);
+    v.y = _mm512_castsi512_ps(y);
+    return v;
+}
+
 /// The gather offsets (in 4-byte units) of the lanes' vertices, below
 /// max_gathered_vertex + 1.
 [[GLIM_AVX512_INTRINSICS]] inline __m512i vertex_offsets(__m512i vertex) {

@@ -26,16 +26,10 @@ struct VertexLanes {
 
 [[GLIM_AVX512_INTRINSICS]] inline VertexLanes gather_vertices(__mmask16 m, __m512i vertex,
                                                              const PostVertex* post) {
-    static_assert(offsetof(PostVertex, Y) == offsetof(PostVertex, X) + 4 &&
-                  offsetof(PostVertex, y) == offsetof(PostVertex, x) + 4 &&
-                  offsetof(PostVertex, oow) == offsetof(PostVertex, z) + 4);
+    static_assert(offsetof(PostVertex, oow) == offsetof(PostVertex, z) + 4);
     const __m512i offsets = vertex_offsets(vertex);
-    VertexLanes v;
-    gather_pairs(m, offsets, post, offsetof(PostVertex, X), v.X, v.Y);
-    __m512i x, y;
-    gather_pairs(m, offsets, post, offsetof(PostVertex, x), x, y);
-    v.x = _mm512_castsi512_ps(x);
-    v.y = _mm512_castsi512_ps(y);
+    const WindowLanes w = gather_window(m, offsets, post);
+    VertexLanes v{w.X, w.Y, w.x, w.y, {}, {}};
     __m512i z, oow;
     gather_pairs(m, offsets, post, offsetof(PostVertex, z), z, oow);
     v.z = _mm512_castsi512_ps(z);
