@@ -38,7 +38,10 @@ inline bool direct_triangle(const BatchPlan& plan, const PostVertex& A, const Po
     const bool ccw = det > 0.0f;
     back = ccw != plan.front_is_ccw;
     if (back ? plan.cull_back : plan.cull_front) return false;
-    area = static_cast<std::int64_t>(B.X - A.X) * (C.Y - A.Y) - static_cast<std::int64_t>(C.X - A.X) * (B.Y - A.Y);
+    // The differences in 64 bits: exact for any snapped coordinates (those of
+    // the vertex stage lie within the guard band, far inside 32 bits).
+    const std::int64_t ax = A.X, ay = A.Y;
+    area = (B.X - ax) * (C.Y - ay) - (C.X - ax) * (B.Y - ay);
     return area != 0 && (area > 0) == ccw;
 }
 

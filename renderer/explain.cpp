@@ -370,8 +370,8 @@ bool probe_triangle(const BatchPlan& plan, Shader& shader, const FrameArrays& ar
         if (!(det != 0.0f)) return false;
         const bool ccw = det > 0.0f;
         facts.back = ccw != plan.front_is_ccw;
-        const std::int64_t area = static_cast<std::int64_t>(B.X - A.X) * (C.Y - A.Y) -
-                                  static_cast<std::int64_t>(C.X - A.X) * (B.Y - A.Y);
+        const std::int64_t ax = A.X, ay = A.Y;  // as bin_stage: differences in 64 bits
+        const std::int64_t area = (B.X - ax) * (C.Y - ay) - (C.X - ax) * (B.Y - ay);
         if (area == 0 || (area > 0) != ccw) return false;
         shader.begin_triangle(tri.provoking, facts.back ? 1 : 0);
         SetupVertex<N> sa, sb, sc;

@@ -114,7 +114,8 @@ struct Scissor {
 /// Signed doubled area from snapped coordinates (exact).
 template <int N>
 std::int64_t fixed_area(const SetupVertex<N>& a, const SetupVertex<N>& b, const SetupVertex<N>& c) {
-    return static_cast<std::int64_t>(b.X - a.X) * (c.Y - a.Y) - static_cast<std::int64_t>(c.X - a.X) * (b.Y - a.Y);
+    const std::int64_t ax = a.X, ay = a.Y;  // differences in 64 bits: exact for any coordinates
+    return (b.X - ax) * (c.Y - ay) - (c.X - ax) * (b.Y - ay);
 }
 
 template <int N>
