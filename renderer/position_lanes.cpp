@@ -2,7 +2,7 @@
 // vertices at a time. One at a time, a vertex took about 29 cycles (a
 // matrix product, seven plane tests, a division and two conversions in
 // scalar float), about as much as binning its triangle; heavy_grid has
-// 140,000 vertices a frame, the 8-layer overdraw benchmark 17,000.
+// 128,000 vertices a frame, the 8-layer overdraw benchmark 17,000.
 //
 // The vertices are read and written as they lie (16-byte positions,
 // 44-byte PostVertex): 4x4 transposes within each 128-bit block turn 16
@@ -26,8 +26,9 @@ namespace {
 /// unmasked ones pass an uninitialised vector as the masked-off source and warn.
 constexpr __mmask16 all = 0xffff;
 
-/// Rows r[0..3] (each block of 4 floats one item's 4 fields, for the items
-/// b, 4 + b, 8 + b, 12 + b in block b of r[0..3]) to fields f[0..3], and back.
+/// Rows r[0..3] (block b of r[q] holds the 4 fields of item 4 q + b) to
+/// fields f[0..3] (lane 4 b + q of f[k] holds field k of item 4 q + b), and
+/// back: the same shuffles invert themselves.
 [[GLIM_AVX512_INTRINSICS]] inline void transpose_blocks(const __m512 r[4], __m512 f[4]) {
     const __m512 t0 = _mm512_maskz_unpacklo_ps(all, r[0], r[1]), t1 = _mm512_maskz_unpackhi_ps(all, r[0], r[1]);
     const __m512 t2 = _mm512_maskz_unpacklo_ps(all, r[2], r[3]), t3 = _mm512_maskz_unpackhi_ps(all, r[2], r[3]);
