@@ -137,7 +137,10 @@ TEST_CASE("bin_stage bins 16 triangles at a time as it bins one at a time", "[re
         std::size_t entries = 0, clipped_entries = 0, back_entries = 0;
         for (std::size_t b = 0; b < one.bins.size(); ++b) {
             REQUIRE(one.bins[b].size() == lanes.bins[b].size());
-            CHECK(std::memcmp(one.bins[b].data(), lanes.bins[b].data(), one.bins[b].size() * sizeof(BinnedTriangle)) == 0);
+            // (An empty bin's data() may be null, which memcmp must not get.)
+            if (!one.bins[b].empty())
+                CHECK(std::memcmp(one.bins[b].data(), lanes.bins[b].data(),
+                                  one.bins[b].size() * sizeof(BinnedTriangle)) == 0);
             entries += one.bins[b].size();
             for (const BinnedTriangle& bt : one.bins[b]) {
                 clipped_entries += (bt.flags & BinnedTriangle::clipped) != 0;
