@@ -183,7 +183,6 @@ struct Wide {
 /// whose snapped coordinates lie within lane_coordinate_bound.
 [[GLIM_AVX512_INTRINSICS]] void bin_lanes(const BinContext& c, std::uint32_t begin, std::uint32_t end) {
     const BatchPlan& plan = c.plan;
-    const Scissor& sc = plan.scissor;
     const __m512i zero = _mm512_setzero_si512();
     alignas(64) std::int32_t row_lo[16], row_hi[16];
     alignas(64) std::int64_t area[16];
@@ -228,16 +227,11 @@ struct Wide {
             }
             one_by_one |= direct & ~m;
             // snapped_row_range within the scissor's rows, and has_column.
-            const __m512i lo = _mm512_maskz_max_epi32(all_lanes, ceil_lanes(min3(p[0].Y, p[1].Y, p[2].Y)),
-                                                      _mm512_set1_epi32(sc.y0));
-            const __m512i hi = _mm512_maskz_min_epi32(all_lanes, floor_lanes(max3(p[0].Y, p[1].Y, p[2].Y)),
-                                                      _mm512_set1_epi32(sc.y1));
-            const __m512i col_lo = _mm512_maskz_max_epi32(all_lanes, ceil_lanes(min3(p[0].X, p[1].X, p[2].X)),
-                                                          _mm512_set1_epi32(sc.x0));
-            const __m512i col_hi = _mm512_maskz_min_epi32(all_lanes, floor_lanes(max3(p[0].X, p[1].X, p[2].X)),
-                                                          _mm512_set1_epi32(sc.x1));
+            const __m512i Xs[3] = {p[0].X, p[1].X, p[2].X}, Ys[3] = {p[0].Y, p[1].Y, p[2].Y};
+            const BoxLanes box = snapped_box_lanes(Xs, Ys, plan.scissor);
+            const __m512i lo = box.row_lo, hi = box.row_hi;
             m = _mm512_mask_cmple_epi32_mask(m, lo, hi);
-            m = _mm512_mask_cmple_epi32_mask(m, col_lo, col_hi);
+            m = _mm512_mask_cmple_epi32_mask(m, box.col_lo, box.col_hi);
             // direct_triangle: the float window area's sign, then culling.
             const __m512 det =
                 _mm512_sub_ps(_mm512_mul_ps(_mm512_sub_ps(p[1].x, p[0].x), _mm512_sub_ps(p[2].y, p[0].y)),

@@ -57,6 +57,27 @@ inline constexpr __mmask16 all_lanes = 0xffff;
     return _mm512_sub_epi32(zero, shift_right(_mm512_sub_epi32(zero, n), subpixel_bits));
 }
 
+/// snapped_box in lanes: the snapped extent of the lanes' triangles (X, Y
+/// of their three vertices) and the pixel-centre rows and columns it spans
+/// within the scissor, inclusive.
+struct BoxLanes {
+    __m512i x_lo, x_hi, y_lo, y_hi;
+    __m512i row_lo, row_hi, col_lo, col_hi;
+};
+[[GLIM_AVX512_INTRINSICS]] inline BoxLanes snapped_box_lanes(const __m512i X[3], const __m512i Y[3],
+                                                            const Scissor& scissor) {
+    BoxLanes b;
+    b.x_lo = min3(X[0], X[1], X[2]);
+    b.x_hi = max3(X[0], X[1], X[2]);
+    b.y_lo = min3(Y[0], Y[1], Y[2]);
+    b.y_hi = max3(Y[0], Y[1], Y[2]);
+    b.row_lo = _mm512_maskz_max_epi32(all_lanes, ceil_lanes(b.y_lo), _mm512_set1_epi32(scissor.y0));
+    b.row_hi = _mm512_maskz_min_epi32(all_lanes, floor_lanes(b.y_hi), _mm512_set1_epi32(scissor.y1));
+    b.col_lo = _mm512_maskz_max_epi32(all_lanes, ceil_lanes(b.x_lo), _mm512_set1_epi32(scissor.x0));
+    b.col_hi = _mm512_maskz_min_epi32(all_lanes, floor_lanes(b.x_hi), _mm512_set1_epi32(scissor.x1));
+    return b;
+}
+
 /// The pairs of 4-byte fields at `field` of the lanes' vertices (offsets in
 /// 4-byte units), split into the first fields and the second ones: pairs of
 /// adjacent fields take two 8-lane gathers of 8 bytes, not two 16-lane

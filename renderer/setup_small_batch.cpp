@@ -167,12 +167,10 @@ struct EdgeLanes {
     for (const VertexLanes& p : v) bounded = within_bound(within_bound(bounded, p.X), p.Y);
 
     // The snapped box (snapped_box), and its small test.
-    const __m512i x_lo = min3(v[0].X, v[1].X, v[2].X), x_hi = max3(v[0].X, v[1].X, v[2].X);
-    const __m512i y_lo = min3(v[0].Y, v[1].Y, v[2].Y), y_hi = max3(v[0].Y, v[1].Y, v[2].Y);
-    const __m512i row_lo = _mm512_maskz_max_epi32(all_lanes, ceil_lanes(y_lo), _mm512_set1_epi32(scissor.y0));
-    const __m512i row_hi = _mm512_maskz_min_epi32(all_lanes, floor_lanes(y_hi), _mm512_set1_epi32(scissor.y1));
-    const __m512i col_lo = _mm512_maskz_max_epi32(all_lanes, ceil_lanes(x_lo), _mm512_set1_epi32(scissor.x0));
-    const __m512i col_hi = _mm512_maskz_min_epi32(all_lanes, floor_lanes(x_hi), _mm512_set1_epi32(scissor.x1));
+    const __m512i Xs[3] = {v[0].X, v[1].X, v[2].X}, Ys[3] = {v[0].Y, v[1].Y, v[2].Y};
+    const BoxLanes box = snapped_box_lanes(Xs, Ys, scissor);
+    const __m512i x_lo = box.x_lo, x_hi = box.x_hi, y_lo = box.y_lo, y_hi = box.y_hi;
+    const __m512i row_lo = box.row_lo, row_hi = box.row_hi, col_lo = box.col_lo, col_hi = box.col_hi;
     const __mmask16 empty = _mm512_mask_cmpgt_epi32_mask(bounded, row_lo, row_hi) |
                             _mm512_mask_cmpgt_epi32_mask(bounded, col_lo, col_hi);
     const __m512i small_extent = _mm512_set1_epi32(small_triangle_pixels * static_cast<std::int32_t>(subpixel_one));
