@@ -308,13 +308,14 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
         // can stay in cache through every batch drawn over them. Within a
         // band: the batches in order, and within a batch the triangles the
         // workers binned for it in source order, which is triangle order.
-        // A worker takes the next band not yet taken, unless the deferred
-        // ids of a band must stay with the worker whose records they name:
-        // ids of an earlier run, or ids this run leaves for a later resolve
-        // (resolve() walks the bands a worker owns, band % workers). On this
-        // shared host one vCPU often runs slower than the other for a
-        // while: with bands owned in turn, the 1-layer overdraw frame waited
-        // on one worker's 3.8 ms while the other's took 3.2.
+        // A worker takes the next band that no worker has taken yet, unless
+        // the deferred ids of a band must stay with the worker whose records
+        // they name: ids of an earlier run, or ids this run leaves for a
+        // later resolve (resolve() walks the bands a worker owns, band %
+        // workers). On this shared host one vCPU often runs slower than the
+        // other for a while: when each worker owned every other band, the
+        // 1-layer overdraw frame waited on one worker's 3.8 ms while the
+        // other's took 3.2.
         const bool dynamic = !ids_dirty && (resolve_bands || !draws_deferred);
         std::atomic<int> next_band{0};
         pool.run([&](int w) {
@@ -323,10 +324,10 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
             // Records of earlier runs (not yet resolved) lie below this id;
             // those a band of this run pushes only its own resolve reads.
             const std::uint32_t run_records = ctx.target.deferred ? ctx.target.deferred->next_id() : 0;
-            auto band_after = [&](int band) {
-                return dynamic ? next_band.fetch_add(1, std::memory_order_relaxed) : band + workers;
+            auto take_band = [&](int owned) {
+                return dynamic ? next_band.fetch_add(1, std::memory_order_relaxed) : owned;
             };
-            for (int band = dynamic ? band_after(0) : w; band < band_count; band = band_after(band)) {
+            for (int band = take_band(w); band < band_count; band = take_band(band + workers)) {
                 if (pending_clear) clear_band(fb, *pending_clear, band);
                 ctx.band = RowBand::of(band);
                 std::fill(next.begin(), next.end(), 0);
