@@ -87,7 +87,7 @@ struct BinContext {
     std::uint32_t vertex_count;
     const PostVertex* post;
     std::atomic<std::uint8_t>* needed;  // vertices to light, or null (no marking)
-    Bin* bins;                          // the source worker's, one per band
+    Bin* bins;                          // the source slice's, one per band
     int band_count;
     std::uint32_t run_index;
     std::uint64_t& clipped;

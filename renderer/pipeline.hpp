@@ -59,8 +59,8 @@ struct BinnedTriangle {
     std::int64_t area;        // fixed_area, for direct (unclipped) triangles
 };
 
-/// The triangles one worker classified for one band of rows, for every
-/// batch of the run in order (ascending `plan`).
+/// The triangles one slice of a run (render.cpp's RunSlices) classified for
+/// one band of rows, for every batch of the run in order (ascending `plan`).
 struct alignas(cache_line) Bin {
     std::vector<BinnedTriangle> triangles;
 };
@@ -76,7 +76,7 @@ struct FrameArrays {
     HugeVector<std::uint32_t> deferred_ids;                // per pixel, for deferred Phong
     bool deferred_ids_clean = false;  // every entry is no_deferred (true after a complete frame)
     std::vector<DeferredArena> deferred;    // per worker
-    std::vector<Bin> bins;  // [source worker * band count + band]
+    std::vector<Bin> bins;  // [slice * band count + band]
 };
 
 /// What one worker needs to draw a batch (and its counters).
@@ -96,7 +96,7 @@ using DrawFn = void (*)(const BatchPlan&, DrawContext&, const BinnedTriangle* tr
 
 /// Classifies triangles [begin, end) of the plan's batch once (rejected,
 /// direct or clipped; facing; culling) and appends those that can draw, as
-/// the run's batch `run_index`, to the bins of source worker `source` for
+/// the run's batch `run_index`, to the bins of slice `source` for
 /// every band of rows they touch (of `band_count`); with `mark`, flags their
 /// vertices as needed for lighting.
 void bin_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, int source, int band_count,

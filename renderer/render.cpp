@@ -128,6 +128,54 @@ ScratchCache& scratch_cache() {
     return cache;
 }
 
+/// The vertex and bin passes split a run's work into slices that the
+/// workers take in turn, as the draw pass does its bands: a worker done
+/// with a slice takes the next one that no worker has taken. Two slices per
+/// worker let a worker on a slower vCPU leave some of its share to the
+/// other. A slice is a contiguous stretch of the run's items (vertices or
+/// triangles) taken batch after batch, so that its bins hold triangles in
+/// triangle order, and the bins of slices 0, 1, ... in turn hold a batch's
+/// triangles in order whatever the worker count.
+class RunSlices {
+  public:
+    /// Items of batch k of the run: count(k).
+    template <class Count>
+    RunSlices(std::size_t batches, int slices, Count count) : slices_(slices), starts_(batches + 1, 0) {
+        for (std::size_t k = 0; k < batches; ++k) starts_[k + 1] = starts_[k] + count(k);
+    }
+    int count() const { return slices_; }
+    /// Calls f(k, begin, end) for each batch k with items [begin, end) in slice s.
+    template <class F>
+    void for_each_part(int s, F f) const {
+        const std::uint64_t total = starts_.back();
+        const std::uint64_t lo = total * static_cast<std::uint64_t>(s) / static_cast<std::uint64_t>(slices_);
+        const std::uint64_t hi = total * static_cast<std::uint64_t>(s + 1) / static_cast<std::uint64_t>(slices_);
+        if (lo >= hi) return;
+        // The first batch that ends after lo.
+        std::size_t k = static_cast<std::size_t>(std::upper_bound(starts_.begin(), starts_.end(), lo) - starts_.begin()) - 1;
+        for (; k + 1 < starts_.size() && starts_[k] < hi; ++k) {
+            const std::uint64_t b = std::max(lo, starts_[k]), e = std::min(hi, starts_[k + 1]);
+            if (b < e) f(k, static_cast<std::uint32_t>(b - starts_[k]), static_cast<std::uint32_t>(e - starts_[k]));
+        }
+    }
+
+  private:
+    int slices_;
+    std::vector<std::uint64_t> starts_;
+};
+
+/// Runs job(worker, slice) for every slice of `slices`, each once, the
+/// workers of `pool` taking the next slice not yet taken.
+template <class Job>
+void run_slices(ThreadPool& pool, int slices, Job job) {
+    std::atomic<int> next{0};
+    pool.run([&](int w) {
+        for (int s = next.fetch_add(1, std::memory_order_relaxed); s < slices;
+             s = next.fetch_add(1, std::memory_order_relaxed))
+            job(w, s);
+    });
+}
+
 bool vertex_data_consistent(const Scene& scene) {
     const std::size_t n = scene.vertices.position_eye.size();
     return scene.vertices.normal_eye.size() == n && scene.vertices.color.size() == n;
@@ -170,6 +218,7 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
     // Worker w owns bands w, w + workers, ... (clear, draw and resolve
     // alike), except where a draw pass lets the workers take bands in turn.
     const int band_count = (fb.height + (1 << band_shift) - 1) >> band_shift;
+    const int slice_count = workers == 1 ? 1 : 2 * workers;
     local.threads = workers;
 
     std::unique_ptr<FrameArrays> scratch = scratch_cache().take();
@@ -255,43 +304,40 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
     // the whole frame, the first bands' records had gone to memory.
     auto flush_run = [&](bool then_resolve) {
         if (run.empty()) return;
-        pool.run([&](int w) {
-            for (const BatchPlan* p : run) {
-                const BatchPlan& plan = *p;
-                const std::uint32_t len = plan.vertex_end - plan.vertex_begin;
-                const std::uint32_t begin = plan.vertex_begin + static_cast<std::uint32_t>(
-                                                                    static_cast<std::uint64_t>(len) * w / workers);
-                const std::uint32_t end = plan.vertex_begin + static_cast<std::uint32_t>(
-                                                                  static_cast<std::uint64_t>(len) * (w + 1) / workers);
-                plan.vertex_stage(plan, scene, arrays, begin, end);
-            }
+        const RunSlices vertex_slices(run.size(), slice_count, [&](std::size_t k) {
+            return std::uint64_t{run[k]->vertex_end - run[k]->vertex_begin};
         });
-        // Classify every triangle once, each worker a share of each batch,
-        // into per-band bins (and mark the vertices to light).
-        const std::size_t bin_count = static_cast<std::size_t>(workers) * band_count;
+        run_slices(pool, slice_count, [&](int, int s) {
+            vertex_slices.for_each_part(s, [&](std::size_t k, std::uint32_t begin, std::uint32_t end) {
+                const BatchPlan& plan = *run[k];
+                plan.vertex_stage(plan, scene, arrays, plan.vertex_begin + begin, plan.vertex_begin + end);
+            });
+        });
+        // Classify every triangle once, each slice of the run's triangles
+        // into its own per-band bins (and mark the vertices to light).
+        const std::size_t bin_count = static_cast<std::size_t>(slice_count) * band_count;
         if (arrays.bins.size() != bin_count) arrays.bins.assign(bin_count, Bin{});
-        pool.run([&](int w) {
-            Bin* bins = arrays.bins.data() + static_cast<std::size_t>(w) * band_count;
+        const RunSlices triangle_slices(run.size(), slice_count,
+                                        [&](std::size_t k) { return std::uint64_t{run[k]->batch->index_count / 3}; });
+        run_slices(pool, slice_count, [&](int w, int s) {
+            Bin* bins = arrays.bins.data() + static_cast<std::size_t>(s) * band_count;
             for (int b = 0; b < band_count; ++b) bins[b].triangles.clear();
-            for (std::size_t k = 0; k < run.size(); ++k) {
+            triangle_slices.for_each_part(s, [&](std::size_t k, std::uint32_t begin, std::uint32_t end) {
                 const BatchPlan* p = run[k];
-                const std::uint64_t tris = p->batch->index_count / 3;
-                bin_stage(*p, scene, arrays, w, band_count, static_cast<std::uint32_t>(k),
-                          static_cast<std::uint32_t>(tris * w / workers),
-                          static_cast<std::uint32_t>(tris * (w + 1) / workers), p->lighting_stage != nullptr,
-                          contexts[static_cast<std::size_t>(w)].clipped);
-            }
+                bin_stage(*p, scene, arrays, s, band_count, static_cast<std::uint32_t>(k), begin, end,
+                          p->lighting_stage != nullptr, contexts[static_cast<std::size_t>(w)].clipped);
+            });
         });
         const bool any_lit = std::any_of(run.begin(), run.end(), [](const BatchPlan* p) { return p->lighting_stage; });
         if (any_lit) {
-            pool.run([&](int w) {
-                for (const BatchPlan* p : run) {
-                    if (!p->lighting_stage) continue;
-                    const std::uint32_t len = p->vertex_end - p->vertex_begin;
-                    p->lighting_stage(*p, scene, arrays,
-                                      p->vertex_begin + static_cast<std::uint32_t>(static_cast<std::uint64_t>(len) * w / workers),
-                                      p->vertex_begin + static_cast<std::uint32_t>(static_cast<std::uint64_t>(len) * (w + 1) / workers));
-                }
+            const RunSlices lit_slices(run.size(), slice_count, [&](std::size_t k) {
+                return run[k]->lighting_stage ? std::uint64_t{run[k]->vertex_end - run[k]->vertex_begin} : 0;
+            });
+            run_slices(pool, slice_count, [&](int, int s) {
+                lit_slices.for_each_part(s, [&](std::size_t k, std::uint32_t begin, std::uint32_t end) {
+                    const BatchPlan& p = *run[k];
+                    p.lighting_stage(p, scene, arrays, p.vertex_begin + begin, p.vertex_begin + end);
+                });
             });
             if (stats) {
                 for (const BatchPlan* p : run) {
@@ -306,8 +352,8 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
         const bool resolve_bands = then_resolve && (ids_dirty || draws_deferred);
         // Each worker draws its bands one at a time, so that a band's rows
         // can stay in cache through every batch drawn over them. Within a
-        // band: the batches in order, and within a batch the triangles the
-        // workers binned for it in source order, which is triangle order.
+        // band: the batches in order, and within a batch the triangles its
+        // slices binned for it in slice order, which is triangle order.
         // A worker takes the next band that no worker has taken yet, unless
         // the deferred ids of a band must stay with the worker whose records
         // they name: ids of an earlier run, or ids this run leaves for a
@@ -320,7 +366,7 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
         std::atomic<int> next_band{0};
         pool.run([&](int w) {
             DrawContext& ctx = contexts[static_cast<std::size_t>(w)];
-            std::vector<std::size_t> next(static_cast<std::size_t>(workers));
+            std::vector<std::size_t> next(static_cast<std::size_t>(slice_count));
             // Records of earlier runs (not yet resolved) lie below this id;
             // those a band of this run pushes only its own resolve reads.
             const std::uint32_t run_records = ctx.target.deferred ? ctx.target.deferred->next_id() : 0;
@@ -336,7 +382,7 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
                 };
                 for (;;) {
                     std::uint32_t k = BinnedTriangle::max_plans;
-                    for (int src = 0; src < workers; ++src) {
+                    for (int src = 0; src < slice_count; ++src) {
                         const auto& tris = bin_of(src);
                         if (next[src] < tris.size()) k = std::min<std::uint32_t>(k, tris[next[src]].plan);
                     }
@@ -344,7 +390,7 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
                     const BatchPlan& plan = *run[k];
                     ctx.target.depth_func = plan.state->depth_func;
                     ctx.target.depth_write = plan.state->depth_write;
-                    for (int src = 0; src < workers; ++src) {
+                    for (int src = 0; src < slice_count; ++src) {
                         const auto& tris = bin_of(src);
                         std::size_t last = next[src];
                         while (last < tris.size() && tris[last].plan == k) ++last;
