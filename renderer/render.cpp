@@ -128,22 +128,21 @@ ScratchCache& scratch_cache() {
     return cache;
 }
 
-/// The vertex and bin passes split a run's work into slices that the
-/// workers take in turn, as the draw pass does its bands: a worker done
-/// with a slice takes the next one that no worker has taken. Two slices per
-/// worker let a worker on a slower vCPU leave some of its share to the
-/// other. A slice is a contiguous stretch of the run's items (vertices or
-/// triangles) taken batch after batch, so that its bins hold triangles in
-/// triangle order, and the bins of slices 0, 1, ... in turn hold a batch's
-/// triangles in order whatever the worker count.
+/// The vertex, bin and lighting passes split a run's work into slices,
+/// two per worker when there are several, contiguous stretches of the run's items (vertices or
+/// triangles) taken batch after batch, so that a slice's bins hold
+/// triangles in triangle order, and the bins of slices 0, 1, ... in turn
+/// hold a batch's triangles in order whatever the worker count.
 class RunSlices {
   public:
+    static int per_worker(int workers) { return workers == 1 ? 1 : 2; }
+
     /// Items of batch k of the run: count(k).
     template <class Count>
-    RunSlices(std::size_t batches, int slices, Count count) : slices_(slices), starts_(batches + 1, 0) {
+    RunSlices(std::size_t batches, int workers, Count count)
+        : slices_(workers * per_worker(workers)), starts_(batches + 1, 0) {
         for (std::size_t k = 0; k < batches; ++k) starts_[k + 1] = starts_[k] + count(k);
     }
-    int count() const { return slices_; }
     /// Calls f(k, begin, end) for each batch k with items [begin, end) in slice s.
     template <class F>
     void for_each_part(int s, F f) const {
@@ -164,15 +163,25 @@ class RunSlices {
     std::vector<std::uint64_t> starts_;
 };
 
-/// Runs job(worker, slice) for every slice of `slices`, each once, the
-/// workers of `pool` taking the next slice not yet taken.
+/// Runs job(worker, slice) once for every slice of RunSlices: worker w
+/// takes its own slices (w * per_worker, ...) first, in order, then those
+/// of the other workers that no worker has taken yet. Each pass thus keeps
+/// to the slices the worker had in the pass before (the vertices it
+/// transformed are those its binning reads, in its own cache), and on this
+/// shared host, where one vCPU often runs slower than the other for a
+/// while, the faster worker takes over what the slower has not started.
 template <class Job>
-void run_slices(ThreadPool& pool, int slices, Job job) {
-    std::atomic<int> next{0};
+void run_slices(ThreadPool& pool, Job job) {
+    const int workers = pool.size(), per_worker = RunSlices::per_worker(workers);
+    const std::unique_ptr<std::atomic<int>[]> taken(new std::atomic<int>[static_cast<std::size_t>(workers)]());
     pool.run([&](int w) {
-        for (int s = next.fetch_add(1, std::memory_order_relaxed); s < slices;
-             s = next.fetch_add(1, std::memory_order_relaxed))
-            job(w, s);
+        for (int k = 0; k < workers; ++k) {
+            const int owner = (w + k) % workers;
+            std::atomic<int>& next = taken[static_cast<std::size_t>(owner)];
+            for (int i = next.fetch_add(1, std::memory_order_relaxed); i < per_worker;
+                 i = next.fetch_add(1, std::memory_order_relaxed))
+                job(w, owner * per_worker + i);
+        }
     });
 }
 
@@ -218,7 +227,7 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
     // Worker w owns bands w, w + workers, ... (clear, draw and resolve
     // alike), except where a draw pass lets the workers take bands in turn.
     const int band_count = (fb.height + (1 << band_shift) - 1) >> band_shift;
-    const int slice_count = workers == 1 ? 1 : 2 * workers;
+    const int slice_count = workers * RunSlices::per_worker(workers);
     local.threads = workers;
 
     std::unique_ptr<FrameArrays> scratch = scratch_cache().take();
@@ -304,10 +313,10 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
     // the whole frame, the first bands' records had gone to memory.
     auto flush_run = [&](bool then_resolve) {
         if (run.empty()) return;
-        const RunSlices vertex_slices(run.size(), slice_count, [&](std::size_t k) {
+        const RunSlices vertex_slices(run.size(), workers, [&](std::size_t k) {
             return std::uint64_t{run[k]->vertex_end - run[k]->vertex_begin};
         });
-        run_slices(pool, slice_count, [&](int, int s) {
+        run_slices(pool, [&](int, int s) {
             vertex_slices.for_each_part(s, [&](std::size_t k, std::uint32_t begin, std::uint32_t end) {
                 const BatchPlan& plan = *run[k];
                 plan.vertex_stage(plan, scene, arrays, plan.vertex_begin + begin, plan.vertex_begin + end);
@@ -317,9 +326,9 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
         // into its own per-band bins (and mark the vertices to light).
         const std::size_t bin_count = static_cast<std::size_t>(slice_count) * band_count;
         if (arrays.bins.size() != bin_count) arrays.bins.assign(bin_count, Bin{});
-        const RunSlices triangle_slices(run.size(), slice_count,
+        const RunSlices triangle_slices(run.size(), workers,
                                         [&](std::size_t k) { return std::uint64_t{run[k]->batch->index_count / 3}; });
-        run_slices(pool, slice_count, [&](int w, int s) {
+        run_slices(pool, [&](int w, int s) {
             Bin* bins = arrays.bins.data() + static_cast<std::size_t>(s) * band_count;
             for (int b = 0; b < band_count; ++b) bins[b].triangles.clear();
             triangle_slices.for_each_part(s, [&](std::size_t k, std::uint32_t begin, std::uint32_t end) {
@@ -330,10 +339,10 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
         });
         const bool any_lit = std::any_of(run.begin(), run.end(), [](const BatchPlan* p) { return p->lighting_stage; });
         if (any_lit) {
-            const RunSlices lit_slices(run.size(), slice_count, [&](std::size_t k) {
+            const RunSlices lit_slices(run.size(), workers, [&](std::size_t k) {
                 return run[k]->lighting_stage ? std::uint64_t{run[k]->vertex_end - run[k]->vertex_begin} : 0;
             });
-            run_slices(pool, slice_count, [&](int, int s) {
+            run_slices(pool, [&](int, int s) {
                 lit_slices.for_each_part(s, [&](std::size_t k, std::uint32_t begin, std::uint32_t end) {
                     const BatchPlan& p = *run[k];
                     p.lighting_stage(p, scene, arrays, p.vertex_begin + begin, p.vertex_begin + end);
