@@ -361,8 +361,9 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
         const bool resolve_bands = then_resolve && (ids_dirty || draws_deferred);
         // Each worker draws its bands one at a time, so that a band's rows
         // can stay in cache through every batch drawn over them. Within a
-        // band: the batches in order, and within a batch the triangles its
-        // slices binned for it in slice order, which is triangle order.
+        // band: the bins of the slices in turn, which hold consecutive
+        // stretches of the run's triangles, so the batches in order and
+        // each batch's triangles in order.
         // A worker takes the next band that no worker has taken yet, unless
         // the deferred ids of a band must stay with the worker whose records
         // they name: ids of an earlier run, or ids this run leaves for a
@@ -375,7 +376,6 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
         std::atomic<int> next_band{0};
         pool.run([&](int w) {
             DrawContext& ctx = contexts[static_cast<std::size_t>(w)];
-            std::vector<std::size_t> next(static_cast<std::size_t>(slice_count));
             // Records of earlier runs (not yet resolved) lie below this id;
             // those a band of this run pushes only its own resolve reads.
             const std::uint32_t run_records = ctx.target.deferred ? ctx.target.deferred->next_id() : 0;
@@ -385,26 +385,16 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
             for (int band = take_band(w); band < band_count; band = take_band(band + workers)) {
                 if (pending_clear) clear_band(fb, *pending_clear, band);
                 ctx.band = RowBand::of(band);
-                std::fill(next.begin(), next.end(), 0);
-                auto bin_of = [&](int src) -> const std::vector<BinnedTriangle>& {
-                    return arrays.bins[static_cast<std::size_t>(src) * band_count + band].triangles;
-                };
-                for (;;) {
-                    std::uint32_t k = BinnedTriangle::max_plans;
-                    for (int src = 0; src < slice_count; ++src) {
-                        const auto& tris = bin_of(src);
-                        if (next[src] < tris.size()) k = std::min<std::uint32_t>(k, tris[next[src]].plan);
-                    }
-                    if (k == BinnedTriangle::max_plans) break;
-                    const BatchPlan& plan = *run[k];
-                    ctx.target.depth_func = plan.state->depth_func;
-                    ctx.target.depth_write = plan.state->depth_write;
-                    for (int src = 0; src < slice_count; ++src) {
-                        const auto& tris = bin_of(src);
-                        std::size_t last = next[src];
+                for (int slice = 0; slice < slice_count; ++slice) {
+                    const std::vector<BinnedTriangle>& tris =
+                        arrays.bins[static_cast<std::size_t>(slice) * band_count + band].triangles;
+                    for (std::size_t first = 0, last = 0; first < tris.size(); first = last) {
+                        const std::uint32_t k = tris[first].plan;
                         while (last < tris.size() && tris[last].plan == k) ++last;
-                        if (last > next[src]) plan.draw(plan, ctx, tris.data() + next[src], last - next[src]);
-                        next[src] = last;
+                        const BatchPlan& plan = *run[k];
+                        ctx.target.depth_func = plan.state->depth_func;
+                        ctx.target.depth_write = plan.state->depth_write;
+                        plan.draw(plan, ctx, tris.data() + first, last - first);
                     }
                 }
                 if (resolve_bands) {
