@@ -128,11 +128,11 @@ ScratchCache& scratch_cache() {
     return cache;
 }
 
-/// The vertex, bin and lighting passes split a run's work into slices,
-/// two per worker when there are several, contiguous stretches of the run's items (vertices or
-/// triangles) taken batch after batch, so that a slice's bins hold
-/// triangles in triangle order, and the bins of slices 0, 1, ... in turn
-/// hold a batch's triangles in order whatever the worker count.
+/// The vertex, bin and lighting passes split a run's work into slices, two
+/// per worker when there are several: consecutive stretches of the run's
+/// items (vertices or triangles), batch after batch. A slice's bins then
+/// hold triangles in triangle order, and the bins of slices 0, 1, ... in
+/// turn hold the run's triangles in order, whatever the worker count.
 class RunSlices {
   public:
     static int per_worker(int workers) { return workers == 1 ? 1 : 2; }
@@ -151,7 +151,8 @@ class RunSlices {
         const std::uint64_t hi = total * static_cast<std::uint64_t>(s + 1) / static_cast<std::uint64_t>(slices_);
         if (lo >= hi) return;
         // The first batch that ends after lo.
-        std::size_t k = static_cast<std::size_t>(std::upper_bound(starts_.begin(), starts_.end(), lo) - starts_.begin()) - 1;
+        std::size_t k =
+            static_cast<std::size_t>(std::upper_bound(starts_.begin(), starts_.end(), lo) - starts_.begin()) - 1;
         for (; k + 1 < starts_.size() && starts_[k] < hi; ++k) {
             const std::uint64_t b = std::max(lo, starts_[k]), e = std::min(hi, starts_[k + 1]);
             if (b < e) f(k, static_cast<std::uint32_t>(b - starts_[k]), static_cast<std::uint32_t>(e - starts_[k]));
@@ -167,9 +168,9 @@ class RunSlices {
 /// takes its own slices (w * per_worker, ...) first, in order, then those
 /// of the other workers that no worker has taken yet. Each pass thus keeps
 /// to the slices the worker had in the pass before (the vertices it
-/// transformed are those its binning reads, in its own cache), and on this
-/// shared host, where one vCPU often runs slower than the other for a
-/// while, the faster worker takes over what the slower has not started.
+/// transformed are mostly those its binning reads, in its own cache), and
+/// on this shared host, where one vCPU often runs slower than the other for
+/// a while, the faster worker takes over what the slower has not started.
 template <class Job>
 void run_slices(ThreadPool& pool, Job job) {
     const int workers = pool.size(), per_worker = RunSlices::per_worker(workers);
