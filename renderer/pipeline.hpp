@@ -2,6 +2,7 @@
 // loop: what render.cpp prepares once per batch.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -141,6 +142,26 @@ void index_range_baseline(const std::uint32_t* v, std::size_t n, std::uint32_t l
 void index_range_avx2(const std::uint32_t* v, std::size_t n, std::uint32_t limit, std::uint32_t& lo,
                       std::uint32_t& hi);
 
+/// The vertices [lo, hi] that a batch's triangles reference (lo > hi: none).
+struct VertexRange {
+    std::uint32_t lo = UINT32_MAX, hi = 0;
+    void widen(const VertexRange& o) {
+        lo = std::min(lo, o.lo);
+        hi = std::max(hi, o.hi);
+    }
+};
+
+/// Whether the batch's indices lie within the scene's index array.
+inline bool batch_indices_valid(const Scene& scene, const DrawBatch& batch) {
+    return batch.first_index <= scene.indices.size() && batch.index_count <= scene.indices.size() - batch.first_index;
+}
+
+/// Widens `range` to the vertices below the vertex count that triangles
+/// [first, last) of `batch` (batch_indices_valid) reference, their
+/// provoking vertices included: those need vertex-stage colours too.
+void widen_vertex_range(const Scene& scene, const DrawBatch& batch, std::uint32_t first, std::uint32_t last,
+                        SimdKernels kernels, VertexRange& range);
+
 /// Chooses the vertex stage and draw function instantiations for a plan.
 void select_stages(BatchPlan& plan);
 
@@ -158,6 +179,9 @@ bool cpu_prefers_512bit_vectors();
 /// the batch draws nothing. Public so that teaching tools (renderer/explain,
 /// renderer/wireframe) rebuild the very plan that drew a pixel.
 struct RenderOptions;
-bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions& options, BatchPlan& plan);
+/// `range`, where given, is the batch's whole widen_vertex_range (render()
+/// computes every batch's at once, in parallel).
+bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions& options, BatchPlan& plan,
+                const VertexRange* range = nullptr);
 
 }  // namespace glim::render

@@ -23,10 +23,21 @@ constexpr float guard_band_pixels = 4096.0f;
 
 }  // namespace
 
-bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions& options, BatchPlan& plan) {
+void widen_vertex_range(const Scene& scene, const DrawBatch& batch, std::uint32_t first, std::uint32_t last,
+                        SimdKernels kernels, VertexRange& range) {
+    if (first >= last) return;
+    const std::uint32_t vcount = static_cast<std::uint32_t>(scene.vertices.size());
+    const auto index_range = kernels == SimdKernels::sse2 ? &index_range_baseline : &index_range_avx2;
+    index_range(scene.indices.data() + batch.first_index + 3 * std::size_t{first}, 3 * std::size_t{last - first},
+                vcount, range.lo, range.hi);
+    if (const std::uint32_t* provoking = batch_provoking(scene, batch))
+        index_range(provoking + first, last - first, vcount, range.lo, range.hi);
+}
+
+bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions& options, BatchPlan& plan,
+                const VertexRange* range) {
     if (batch.state >= scene.states.size()) return false;
-    if (batch.first_index > scene.indices.size() || batch.index_count > scene.indices.size() - batch.first_index)
-        return false;
+    if (!batch_indices_valid(scene, batch)) return false;
     const RenderState& st = scene.states[batch.state];
     plan.batch = &batch;
     plan.state = &st;
@@ -73,17 +84,14 @@ bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions&
     plan.cull_back = st.cull && (st.cull_mode == CullMode::back || st.cull_mode == CullMode::front_and_back);
 
     // The vertex range the batch references (indices past the arrays are skipped later).
-    const std::uint32_t vcount = static_cast<std::uint32_t>(scene.vertices.size());
-    std::uint32_t lo = UINT32_MAX, hi = 0;
-    const auto index_range = plan.kernels == SimdKernels::sse2 ? &index_range_baseline : &index_range_avx2;
-    const std::uint32_t used = batch.index_count - batch.index_count % 3;
-    index_range(scene.indices.data() + batch.first_index, used, vcount, lo, hi);
-    // Explicit provoking vertices need their vertex-stage colours too.
-    if (!scene.provoking.empty() && scene.provoking.size() * 3 >= scene.indices.size() && batch.first_index % 3 == 0)
-        index_range(scene.provoking.data() + batch.first_index / 3, used / 3, vcount, lo, hi);
-    if (lo > hi) return false;
-    plan.vertex_begin = lo;
-    plan.vertex_end = hi + 1;
+    VertexRange own;
+    if (!range) {
+        widen_vertex_range(scene, batch, 0, batch.index_count / 3, plan.kernels, own);
+        range = &own;
+    }
+    if (range->lo > range->hi) return false;
+    plan.vertex_begin = range->lo;
+    plan.vertex_end = range->hi + 1;
     select_stages(plan);
     return true;
 }
@@ -184,6 +192,37 @@ void run_slices(ThreadPool& pool, Job job) {
                 job(w, owner * per_worker + i);
         }
     });
+}
+
+/// Every batch's widen_vertex_range, the workers taking the scene's
+/// triangles in slices as the passes of a run do. Planned batch by batch
+/// in the loop over the commands, this one pass over all the indices was
+/// the serial part of a frame: 0.5 ms of heavy_grid's 20 ms, and 0.04 ms
+/// of the 8-layer overdraw frame.
+std::vector<VertexRange> vertex_ranges(ThreadPool& pool, const Scene& scene, SimdKernels kernels) {
+    const std::size_t n = scene.batches.size();
+    const auto triangles = [&](std::size_t k) {
+        const DrawBatch& b = scene.batches[k];
+        return batch_indices_valid(scene, b) ? std::uint64_t{b.index_count / 3} : 0;
+    };
+    const RunSlices slices(n, pool.size(), triangles);
+    // A batch may lie in several slices: each slice keeps its own part of
+    // the batches it has, merged after.
+    struct Part {
+        std::size_t batch;
+        VertexRange range;
+    };
+    std::vector<std::vector<Part>> parts(static_cast<std::size_t>(pool.size() * RunSlices::per_worker(pool.size())));
+    run_slices(pool, [&](int, int s) {
+        slices.for_each_part(s, [&](std::size_t k, std::uint32_t begin, std::uint32_t end) {
+            Part& p = parts[static_cast<std::size_t>(s)].emplace_back(Part{k, {}});
+            widen_vertex_range(scene, scene.batches[k], begin, end, kernels, p.range);
+        });
+    });
+    std::vector<VertexRange> ranges(n);
+    for (const std::vector<Part>& slice : parts)
+        for (const Part& p : slice) ranges[p.batch].widen(p.range);
+    return ranges;
 }
 
 bool vertex_data_consistent(const Scene& scene) {
@@ -308,6 +347,7 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
     // their lighting contexts.
     std::deque<BatchPlan> plans;
     std::vector<const BatchPlan*> run;
+    const std::vector<VertexRange> ranges = vertex_ranges(pool, scene, usable_kernels(options.kernels));
     // With `then_resolve` (a resolve follows the run), each band is
     // resolved as soon as it is drawn, while its pixels and the records its
     // triangles just wrote are still in the core's cache: resolved after
@@ -438,7 +478,7 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
         local.triangles += batch.index_count / 3;
         ++local.batches;
         BatchPlan& plan = plans.emplace_back();
-        if (!plan_batch(scene, batch, options, plan)) {
+        if (!plan_batch(scene, batch, options, plan, &ranges[cmd.index])) {
             plans.pop_back();
             continue;
         }
