@@ -8,7 +8,7 @@ target_compile_options(interp_bench PRIVATE ${GLIM_WARNINGS})
 # glim against llvmpipe, the skip ratios and run time against error (lead).
 if(TARGET glim AND COMMAND glim_mesa_reference)
   glim_mesa_reference(glim_bench_ref_heavy_grid ${CMAKE_CURRENT_SOURCE_DIR}/scenes/heavy_grid.glim)
-  add_executable(render_bench render_bench.cpp skip_scenes.cpp)
+  add_executable(render_bench render_bench.cpp skip_scenes.cpp host_probe.cpp)
   target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(render_bench PRIVATE glim_sphere_reference)
   target_compile_options(render_bench PRIVATE ${GLIM_WARNINGS})

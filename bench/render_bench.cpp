@@ -20,6 +20,7 @@
 #include <vector>
 #include <unistd.h>
 
+#include "bench/host_probe.hpp"
 #include "bench/skip_scenes.hpp"
 #include "tools/png_io.hpp"
 #include "tools/sphere_reference.hpp"
@@ -286,6 +287,21 @@ void error_vs_time(const Config& c) {
     std::printf("\nwrote %s and %s\n", (c.out / "error_vs_time.csv").c_str(), (c.out / "error_vs_time.svg").c_str());
 }
 
+/// The host's state (bench/host_probe.hpp), printed at the start and the
+/// end of a run: on a shared host, frame times and the overdraw ratio mean
+/// little without it.
+void print_host_probe(const char* when) {
+    const bench::HostProbe p = bench::probe_host();
+    if (!p.available) {
+        std::printf("\nhost probe %s: ALU chain %.2f ns a step (no AVX-512: no store loop)\n", when, p.alu_ns);
+        return;
+    }
+    std::printf("\nhost probe %s: L1 store loop %.2f ns a group, ALU chain %.2f ns a step, ratio %.2f\n"
+                "  (on the development VM about 0.68 in quiet minutes and 0.9-1.0 in busy ones, when the\n"
+                "  store-heavy layers of overdraw slow down far more than the lighting)\n",
+                when, p.store_ns, p.alu_ns, p.ratio());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -305,9 +321,11 @@ int main(int argc, char** argv) {
     c.work = fs::temp_directory_path() / ("glim_bench_" + std::to_string(::getpid()));
     fs::create_directories(c.work);
     std::printf("glim render benchmark: %d threads, %s\n", c.threads, c.quick ? "quick" : "full");
+    print_host_probe("at the start");
     if (c.only.empty() || c.only == "llvmpipe") versus_llvmpipe(c);
     if (c.only.empty() || c.only == "skip") skip_ratios(c);
     if (c.only.empty() || c.only == "error") error_vs_time(c);
+    print_host_probe("at the end");
     fs::remove_all(c.work);
     return 0;
 }
