@@ -297,7 +297,7 @@ void print_host_probe(const char* when) {
         return;
     }
     std::printf("\nhost probe %s: L1 store loop %.2f ns a group, ALU chain %.2f ns a step, ratio %.2f\n"
-                "  (on the development VM about 0.68 in quiet minutes and 0.9-1.0 in busy ones, when the\n"
+                "  (on the development VM 0.5-0.7 in quiet minutes and 0.85-1.0 in busy ones, in which the\n"
                 "  store-heavy layers of overdraw slow down far more than the lighting)\n",
                 when, p.store_ns, p.alu_ns, p.ratio());
 }
