@@ -458,6 +458,7 @@ GlStatus GlContext::vertex(float x, float y, float z, float w) {
     if (cur == VertexCache::none) {
         // Normal groups rewrite their vertices' normals afterwards, so they never share.
         cur = static_cast<std::uint32_t>(va.size());
+        if (va.position_eye.size() == va.position_eye.capacity()) reserve_vertex_storage();
         va.position_eye.push_back(position);
         va.normal_eye.push_back(n_eye_);
         va.color.push_back(current_color_);
@@ -512,6 +513,7 @@ GlStatus GlContext::vertex(float x, float y, float z, float w) {
 }
 
 void GlContext::emit_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    if (scene_.indices.capacity() - scene_.indices.size() < 3) reserve_vertex_storage();
     scene_.indices.push_back(a);
     scene_.indices.push_back(b);
     scene_.indices.push_back(c);
@@ -563,15 +565,30 @@ GlStatus GlContext::begin(GLenum mode) {
     return gl_ok;
 }
 
-// The first draw reserves room for a million vertices. Reserving only maps
-// address space (pages are touched when written), so small scenes pay nothing,
-// while large ones skip the copies and double page faults of growing vectors
-// from empty; beyond that the vectors grow as usual.
+// Room for vertices is reserved in two steps. Reserving only maps address
+// space, and a page is paid for when first written: a 4 KB page with a fault
+// (~15 us on this VM), an array of 1 MB and more in 2 MB huge pages, each
+// zeroed whole on its first write. So the first draw reserves room for 8k
+// vertices, below the huge-page threshold: the lecture's 1,225 vertices touch
+// about 90 KB in small pages, where a million vertices' reservation (every
+// array in huge pages) had the kernel zero 10 MB, 1-1.5 ms of its whole
+// process. A draw that finds any array more than half full reserves for a
+// million at once, as does a vertex or triangle that finds its array full
+// (one draw may hold them all): a copy of at most 8k entries. Grown by
+// doubling from 32k instead, heavy_grid's arrays took 22-25 ms to interpret
+// against 11-13. Beyond a million the vectors grow as usual.
 void GlContext::reserve_vertex_storage() {
-    constexpr std::size_t initial = std::size_t(1) << 20;
+    constexpr std::size_t first = std::size_t(1) << 13, second = std::size_t(1) << 20;
     render::VertexArrays& va = scene_.vertices;
-    if (va.position_eye.capacity() >= initial) return;
-    std::size_t n = std::min(initial, limits_.max_vertices);
+    const auto half_full = [](const auto& v) { return v.size() > v.capacity() / 2; };
+    std::size_t n = 0;
+    if (va.position_eye.capacity() < first)
+        n = first;
+    else if (va.position_eye.capacity() < second &&
+             (half_full(va.position_eye) || half_full(scene_.indices) || half_full(scene_.provoking)))
+        n = second;
+    if (n == 0) return;
+    n = std::min(n, limits_.max_vertices);
     va.position_eye.reserve(n);
     va.normal_eye.reserve(n);
     va.color.reserve(n);

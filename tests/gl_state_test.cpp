@@ -10,6 +10,7 @@
 
 #include "interpreter/gl_constants.hpp"
 #include "interpreter/gl_context.hpp"
+#include "renderer/huge_pages.hpp"
 
 using namespace glim;
 using namespace glim::interp;
@@ -343,4 +344,31 @@ TEST_CASE("the window size sets the default viewport until glViewport", "[gl_sta
     Fixture g;
     CHECK(g.gl.set_window_size(0, 10).error == GlError::invalid_value);
     CHECK(g.gl.viewport(0, 0, -1, 10).error == GlError::invalid_value);
+}
+
+TEST_CASE("vertex storage stays in small pages for small scenes and is reserved once for large ones", "[gl_state]") {
+    Fixture f;
+    const auto draw_distinct = [&](int n, float base) {
+        REQUIRE(f.gl.begin(GL_TRIANGLES));
+        for (int i = 0; i < n; ++i) REQUIRE(f.gl.vertex(base + float(i), float(i % 7), 0, 1));
+        REQUIRE(f.gl.end());
+    };
+    // About the lecture sphere's 1,225 vertices: every array below the size
+    // from which HugeVector takes huge pages (each zeroed whole when touched).
+    for (int k = 0; k < 3; ++k) draw_distinct(999, 1000.0f * float(k));
+    const render::VertexArrays& va = f.scene.vertices;
+    REQUIRE(va.size() == 3 * 999);
+    CHECK(va.position_eye.capacity() * sizeof(glm::vec4) < render::huge_page_threshold);
+    CHECK(va.normal_eye.capacity() * sizeof(glm::vec3) < render::huge_page_threshold);
+    CHECK(va.color.capacity() * sizeof(glm::vec4) < render::huge_page_threshold);
+    CHECK(f.scene.indices.capacity() * sizeof(std::uint32_t) < render::huge_page_threshold);
+    CHECK(f.scene.provoking.capacity() * sizeof(std::uint32_t) < render::huge_page_threshold);
+    // One draw that outgrows the first reservation: room for a million
+    // vertices at once, not growth by doubling (each step a copy and fresh pages).
+    draw_distinct(20000, 1e5f);
+    REQUIRE(va.size() == 3 * 999 + 20000);
+    CHECK(va.position_eye.capacity() >= std::size_t{1} << 20);
+    CHECK(va.normal_eye.capacity() >= std::size_t{1} << 20);
+    CHECK(f.scene.indices.capacity() >= 3 * (std::size_t{1} << 20));
+    CHECK(f.scene.provoking.capacity() >= std::size_t{1} << 20);
 }
