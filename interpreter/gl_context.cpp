@@ -571,7 +571,7 @@ GlStatus GlContext::begin(GLenum mode) {
 // zeroed whole on its first write. So the first draw reserves room for 8k
 // vertices, below the huge-page threshold: the lecture's 1,225 vertices touch
 // about 90 KB in small pages, where a million vertices' reservation (every
-// array in huge pages) had the kernel zero 10 MB, 1-1.5 ms of its whole
+// array in huge pages) had the kernel zero 10 MB, 1.1-2.1 ms of its whole
 // process. A draw that finds any array more than half full reserves for a
 // million at once, as does a vertex or triangle that finds its array full
 // (one draw may hold them all): a copy of at most 8k entries. Grown by
