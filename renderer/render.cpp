@@ -144,12 +144,14 @@ ScratchCache& scratch_cache() {
 class RunSlices {
   public:
     static int per_worker(int workers) { return workers == 1 ? 1 : 2; }
+    /// How many slices a run has for `workers` workers.
+    static int count(int workers) { return workers * per_worker(workers); }
 
-    /// Items of batch k of the run: count(k).
-    template <class Count>
-    RunSlices(std::size_t batches, int workers, Count count)
-        : slices_(workers * per_worker(workers)), starts_(batches + 1, 0) {
-        for (std::size_t k = 0; k < batches; ++k) starts_[k + 1] = starts_[k] + count(k);
+    /// Items of batch k of the run: items_of(k).
+    template <class ItemsOf>
+    RunSlices(std::size_t batches, int workers, ItemsOf items_of)
+        : slices_(count(workers)), starts_(batches + 1, 0) {
+        for (std::size_t k = 0; k < batches; ++k) starts_[k + 1] = starts_[k] + items_of(k);
     }
     /// Calls f(k, begin, end) for each batch k with items [begin, end) in slice s.
     template <class F>
@@ -212,7 +214,7 @@ std::vector<VertexRange> vertex_ranges(ThreadPool& pool, const Scene& scene, Sim
         std::size_t batch;
         VertexRange range;
     };
-    std::vector<std::vector<Part>> parts(static_cast<std::size_t>(pool.size() * RunSlices::per_worker(pool.size())));
+    std::vector<std::vector<Part>> parts(static_cast<std::size_t>(RunSlices::count(pool.size())));
     run_slices(pool, [&](int, int s) {
         slices.for_each_part(s, [&](std::size_t k, std::uint32_t begin, std::uint32_t end) {
             Part& p = parts[static_cast<std::size_t>(s)].emplace_back(Part{k, {}});
@@ -267,7 +269,7 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
     // Worker w owns bands w, w + workers, ... (clear, draw and resolve
     // alike), except where a draw pass lets the workers take bands in turn.
     const int band_count = (fb.height + (1 << band_shift) - 1) >> band_shift;
-    const int slice_count = workers * RunSlices::per_worker(workers);
+    const int slice_count = RunSlices::count(workers);
     local.threads = workers;
 
     std::unique_ptr<FrameArrays> scratch = scratch_cache().take();
