@@ -462,8 +462,8 @@ PixelExplanation explain_pixel(const Scene& scene, const RenderOptions& options,
     ProbeTriangle tri{{scene.indices[base], scene.indices[base + 1], scene.indices[base + 2]}, scene.indices[base + 2]};
     e.provoking = 2;
     // Explicit provoking vertices (see Scene::provoking), as draw_batch() takes them.
-    if (!scene.provoking.empty() && scene.provoking.size() * 3 >= scene.indices.size() && batch.first_index % 3 == 0) {
-        const std::uint32_t pv = scene.provoking[batch.first_index / 3 + e.source.triangle];
+    if (const std::uint32_t* provoking = batch_provoking(scene, batch)) {
+        const std::uint32_t pv = provoking[e.source.triangle];
         if (pv < scene.vertices.size()) tri.provoking = pv;
         e.provoking = -1;
         for (int k = 0; k < 3; ++k)
