@@ -17,18 +17,21 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+/// Where each chain starts and leaves its result, so that none is left out.
+volatile std::uint64_t chain_result = 1;
+
 /// Nanoseconds per step of a chain in which every step waits on the one
 /// before (a 64-bit multiply and an add: the core's arithmetic latency).
-double alu_chain_ns(std::uint64_t& sink) {
+double alu_chain_ns() {
     constexpr long steps = 2'000'000;
-    std::uint64_t a = sink | 1, b = 0x9e3779b97f4a7c15u;
+    std::uint64_t a = chain_result | 1, b = 0x9e3779b97f4a7c15u;
     const auto t0 = Clock::now();
     for (long i = 0; i < steps; ++i) {
         a = a * 6364136223846793005u + b;
         b ^= a >> 29;
     }
     const double s = seconds_since(t0);
-    sink = a ^ b;
+    chain_result = a ^ b;
     return s * 1e9 / steps;
 }
 
@@ -63,10 +66,9 @@ double alu_chain_ns(std::uint64_t& sink) {
 
 HostProbe probe_host() {
     HostProbe probe;
-    std::uint64_t sink = 1;
     double alu = 1e30;
-    for (int k = 0; k < 7; ++k) alu = std::min(alu, alu_chain_ns(sink));
-    probe.alu_ns = alu + static_cast<double>(sink & 1) * 1e-12;  // keeps the chain's result live
+    for (int k = 0; k < 7; ++k) alu = std::min(alu, alu_chain_ns());
+    probe.alu_ns = alu;
 #if defined(__x86_64__)
     if (__builtin_cpu_supports("avx512f")) {
         constexpr std::size_t n = 2048;
