@@ -17,7 +17,9 @@ endif()
 
 option(GLIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GLIM_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
-option(GLIM_BUILD_TESTS "Build the test suite (needs Catch2, OSMesa and libGLU)" ON)
+# CTest's convention: a plain build makes the glim binary only; -DBUILD_TESTING=ON adds the
+# tests and benchmarks, which need Catch2, OSMesa, libGLU and freeglut as references.
+option(BUILD_TESTING "Build the test suite and benchmarks (needs Catch2, OSMesa, libGLU, freeglut)" OFF)
 if(GLIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -27,6 +29,11 @@ include(cmake/Dependencies.cmake)
 
 # Warnings for our own code only (third-party headers are included as SYSTEM).
 set(GLIM_WARNINGS -Wall -Wextra -Wshadow=local -Wno-unused-parameter -Wno-psabi)
+
+# One set of floating-point flags for every target, since every stage computes pixels: float
+# arithmetic is rounded as written (no multiply-add contraction, as C and libGLU round it, and
+# as llvmpipe's results are matched), and math functions never set errno, which nothing reads.
+add_compile_options(-ffp-contract=off -fno-math-errno)
 
 add_subdirectory(grammar)
 add_subdirectory(interpreter)
@@ -38,7 +45,7 @@ if(GLIM_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-if(GLIM_BUILD_TESTS)
+if(BUILD_TESTING)
   enable_testing()
   add_subdirectory(tests)
   add_subdirectory(bench)

@@ -22,8 +22,9 @@ find_package(Threads REQUIRED)
 add_library(glim_deps INTERFACE)
 target_include_directories(glim_deps SYSTEM INTERFACE ${Boost_INCLUDE_DIRS} ${GLM_INCLUDE_DIR} ${STB_INCLUDE_DIR})
 
-if(GLIM_BUILD_TESTS)
+if(BUILD_TESTING)
   glim_require_header(CATCH2_INCLUDE_DIR catch2/catch.hpp catch2)
+  find_package(Catch2 2 CONFIG REQUIRED)  # for catch_discover_tests
   if(NOT PKG_CONFIG_FOUND)
     message(FATAL_ERROR "glim's tests need pkg-config: install the Debian package 'pkg-config'")
   endif()

@@ -1,5 +1,5 @@
 # libFuzzer targets (GLIM_FUZZ=ON; clang only, since libFuzzer is clang's):
-#   CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DGLIM_FUZZ=ON -DGLIM_BUILD_TESTS=OFF
+#   CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DGLIM_FUZZ=ON
 #   cmake --build build-fuzz --target glim_fuzz_script glim_fuzz_gltf
 #   tools/run_fuzzers.sh build-fuzz 600
 # Every glim library is instrumented for coverage and built with ASan and

@@ -26,5 +26,4 @@ target_link_libraries(glim_interp PUBLIC glim_grammar glim_glcontext glim_vertex
 if(TARGET glim_geometry)
   target_link_libraries(glim_interp PUBLIC glim_geometry)
 endif()
-# C's float arithmetic rounds every operation on its own: never fuse a multiply and an add.
-target_compile_options(glim_interp PRIVATE ${GLIM_WARNINGS} -ffp-contract=off)
+target_compile_options(glim_interp PRIVATE ${GLIM_WARNINGS})

@@ -10,6 +10,4 @@ add_library(glim_geometry STATIC
 )
 target_include_directories(glim_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(glim_geometry PUBLIC glim_deps)
-# Bit-identical results with libGLU/freeglut need every float operation
-# rounded on its own: never fuse a multiply and an add.
-target_compile_options(glim_geometry PRIVATE ${GLIM_WARNINGS} -ffp-contract=off)
+target_compile_options(glim_geometry PRIVATE ${GLIM_WARNINGS})

@@ -18,12 +18,7 @@ add_library(glim_render STATIC
 )
 target_include_directories(glim_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(glim_render PUBLIC glim_deps Threads::Threads)
-target_compile_options(glim_render PRIVATE ${GLIM_WARNINGS}
-  # Keep float arithmetic as written (no FMA contraction): results then match
-  # across compilers and flags, and track llvmpipe's rounding more closely.
-  -ffp-contract=off
-  # sqrt and friends as plain instructions; nothing here reads errno.
-  -fno-math-errno)
+target_compile_options(glim_render PRIVATE ${GLIM_WARNINGS})
 
 # PNG encoding (renderer/png.cpp) through libdeflate when present (Debian
 # libdeflate-dev), else the system zlib (zlib1g-dev: ~6x fewer instructions

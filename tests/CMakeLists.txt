@@ -1,5 +1,8 @@
-# Each module's tests are one Catch2 executable named after the module,
-# registered with ctest. Catch2's main is compiled once.
+# Each module's tests are one Catch2 executable named after the module; ctest
+# runs each of its test cases on its own as <executable>.<test case>. A test
+# case that cannot run here prints "SKIPPED: why" (tests/skip.hpp) and ctest
+# reports it skipped. Catch2's main is compiled once.
+include(${Catch2_DIR}/Catch.cmake)
 add_library(glim_catch_main OBJECT catch_main.cpp)
 target_include_directories(glim_catch_main SYSTEM PUBLIC ${CATCH2_INCLUDE_DIR})
 
@@ -13,7 +16,8 @@ function(glim_add_test name)
   target_compile_options(${name} PRIVATE ${GLIM_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     GLIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  catch_discover_tests(${name} TEST_PREFIX "${name}." WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:" LABELS ${name})
 endfunction()
 
 # --- module tests below; each block is owned by the module's author ---

@@ -318,10 +318,7 @@ TEST_CASE("examples/gltf/lit_model.glim draws its three models") {
 
 TEST_CASE("glim export on the command line") {
     const std::filesystem::path glim = std::filesystem::path(GLIM_BINARY_DIR) / "glim";
-    if (!std::filesystem::exists(glim)) {
-        WARN("no glim binary in " << GLIM_BINARY_DIR << ": skipped");
-        return;
-    }
+    REQUIRE(std::filesystem::exists(glim));
     const std::string scene = std::string(GLIM_SOURCE_DIR) + "/tests/gltf/roundtrip_lit.glim";
     const std::string out = (scratch_dir() / "cli_export.glb").string();
     std::filesystem::remove(out);
@@ -344,10 +341,7 @@ TEST_CASE("vertex normals agree with examples/lecture/vertex_normals.glim's own 
     // angle; one viewport each) and passes them to glNormal: an independent
     // reference for compute_corner_normals on the same eye-space triangles.
     const std::string path = std::string(GLIM_SOURCE_DIR) + "/examples/lecture/vertex_normals.glim";
-    if (!std::filesystem::exists(path)) {
-        WARN("no " << path << ": skipped");
-        return;
-    }
+    REQUIRE(std::filesystem::exists(path));
     const render::Scene scene = run(path, test::read_text(path));
     REQUIRE(scene.batches.size() == 3);
     const interp::NormalWeight weights[3] = {interp::NormalWeight::uniform, interp::NormalWeight::area,

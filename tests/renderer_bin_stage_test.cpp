@@ -17,6 +17,7 @@
 
 #include "renderer/pipeline.hpp"
 #include "renderer/render.hpp"
+#include "tests/skip.hpp"
 
 using namespace glim::render;
 
@@ -46,8 +47,7 @@ Binned bin_all(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, i
 
 TEST_CASE("bin_stage bins 16 triangles at a time as it bins one at a time", "[renderer][bin]") {
     if (usable_kernels(SimdKernels::best) != SimdKernels::avx512) {
-        std::printf("[bin_stage] 16-lane binning: none on this CPU\n");
-        return;
+        GLIM_SKIP("the 16-lane binning needs AVX-512, which this CPU lacks");
     }
     std::mt19937 rng(20261218);
     std::uniform_real_distribution<float> unit(-1.0f, 1.0f);

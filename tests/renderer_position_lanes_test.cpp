@@ -16,13 +16,13 @@
 #include "renderer/pipeline.hpp"
 #include "renderer/position_lanes.hpp"
 #include "renderer/render.hpp"
+#include "tests/skip.hpp"
 
 using namespace glim::render;
 
 TEST_CASE("position_lanes computes the vertex stage's positions bit for bit", "[renderer][vertex]") {
     if (usable_kernels(SimdKernels::best) != SimdKernels::avx512) {
-        std::printf("[position_lanes] 16-lane positions: none on this CPU\n");
-        return;
+        GLIM_SKIP("the 16-lane vertex positions need AVX-512, which this CPU lacks");
     }
     std::mt19937 rng(20261218);
     std::uniform_real_distribution<float> unit(-1.0f, 1.0f);

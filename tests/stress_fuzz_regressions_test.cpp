@@ -40,6 +40,7 @@ const fs::path root = GLIM_SOURCE_DIR;
 
 TEST_CASE("fuzzer-found script inputs replay cleanly", "[stress][fuzz]") {
     auto inputs = files_in(root / "fuzz" / "regressions" / "script");
+    REQUIRE_FALSE(inputs.empty());  // a missing corpus must not pass as a clean replay
     for (const fs::path& p : inputs) {
         DYNAMIC_SECTION(p.filename().string()) {
             const std::string bytes = read_bytes(p);
@@ -51,6 +52,7 @@ TEST_CASE("fuzzer-found script inputs replay cleanly", "[stress][fuzz]") {
 
 TEST_CASE("fuzzer-found glTF inputs replay cleanly", "[stress][fuzz]") {
     auto inputs = files_in(root / "fuzz" / "regressions" / "gltf");
+    REQUIRE_FALSE(inputs.empty());  // a missing corpus must not pass as a clean replay
     for (const fs::path& p : inputs) {
         DYNAMIC_SECTION(p.filename().string()) {
             const std::string bytes = read_bytes(p);

@@ -14,6 +14,7 @@
 #include <sys/wait.h>
 
 #include "tests/stress/stress_support.hpp"
+#include "tests/skip.hpp"
 
 namespace fs = std::filesystem;
 
@@ -323,8 +324,7 @@ TEST_CASE("a full disk is a clear I/O error and leaves nothing behind", "[stress
     // A private mount namespace, so nothing leaks if the test dies.
     Exec probe = shell("unshare -rm sh -c \"mount -t tmpfs -o size=16k tmpfs '" + mnt.string() + "'\"", dir);
     if (probe.status != 0) {
-        WARN("cannot mount a tmpfs here (" << probe.err << "); full-disk test skipped");
-        return;
+        GLIM_SKIP(("cannot mount a tmpfs here for the full-disk test: " + probe.err).c_str());
     }
     Exec e = shell("unshare -rm sh -c \"mount -t tmpfs -o size=16k tmpfs '" + mnt.string() + "' && echo old > '" +
                        (mnt / "out.png").string() + "' && '" + glim_bin + "' render '" + (dir / "noise.glim").string() +

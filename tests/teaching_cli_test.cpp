@@ -61,7 +61,7 @@ bool parses(std::vector<std::string> args, std::string* error = nullptr) {
 
 }  // namespace
 
-TEST_CASE("--compare puts labelled panels side by side") {
+TEST_CASE("glim render --compare puts labelled panels side by side") {
     const fs::path dir = temp_dir();
     const fs::path out = dir / "compare.png";
     REQUIRE(run("render " + sphere + " --size 200x150 --compare flat,smooth,phong -o " + out.string()) == 0);
@@ -93,7 +93,7 @@ TEST_CASE("--compare puts labelled panels side by side") {
     CHECK(differ == 0);
 }
 
-TEST_CASE("--wireframe draws edges in its colour only, and hides hidden ones") {
+TEST_CASE("glim render --wireframe draws edges in its colour only, and hides hidden ones") {
     const fs::path dir = temp_dir();
     const fs::path plain = dir / "plain.png", wire = dir / "wire.png", all = dir / "all.png";
     const std::string scene = std::string(GLIM_SOURCE_DIR) + "/examples/lecture/flat_gouraud_phong.glim ";
@@ -116,7 +116,7 @@ TEST_CASE("--wireframe draws edges in its colour only, and hides hidden ones") {
     CHECK(changed_all > changed);  // the back of the spheres shows through
 }
 
-TEST_CASE("--terms writes one image per term next to the output") {
+TEST_CASE("glim render --terms writes one image per term next to the output") {
     const fs::path dir = temp_dir();
     const fs::path out = dir / "t.png";
     for (const char* t : {"ambient", "diffuse", "specular", "emission"}) fs::remove(dir / ("t-" + std::string(t) + ".png"));
@@ -149,7 +149,7 @@ TEST_CASE("explain prints the report and checks its own answer") {
     CHECK(slurp(out).find("outside the 256x256 image") != std::string::npos);
 }
 
-TEST_CASE("--watch renders again when the scene changes and survives errors") {
+TEST_CASE("glim render --watch renders again when the scene changes and survives errors") {
     const fs::path dir = temp_dir();
     const fs::path scene = dir / "watched.glim", out = dir / "watched.png", log = dir / "watch.log";
     fs::remove(out);

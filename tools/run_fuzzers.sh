@@ -2,7 +2,7 @@
 # Runs glim's libFuzzer targets one after the other, each for SECONDS, at the
 # lowest CPU priority and on one core (the machine is shared).
 #
-#   CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DGLIM_FUZZ=ON -DGLIM_BUILD_TESTS=OFF
+#   CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DGLIM_FUZZ=ON
 #   cmake --build build-fuzz --target glim_fuzz_script glim_fuzz_gltf -j1
 #   tools/run_fuzzers.sh build-fuzz 600 [script|gltf ...]
 #

@@ -20,7 +20,7 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=1:strict_strin
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 
 t0=$(date +%s)
-cmake -S "$src" -B "$build" -G Ninja -DGLIM_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+cmake -S "$src" -B "$build" -G Ninja -DGLIM_SANITIZE=ON -DBUILD_TESTING=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
 nice -n 19 cmake --build "$build" -j"$jobs"
 t1=$(date +%s)
 status=0
