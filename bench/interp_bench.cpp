@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "grammar/parse.hpp"
-#include "interpreter/gl_context.hpp"
+#include "gl/gl_context.hpp"
 #include "interpreter/run.hpp"
 #include "renderer/scene.hpp"
 
@@ -70,7 +70,7 @@ bool measure(const char* name, const char* script, Result& r, bool reserve = fal
             scene.vertices.color.reserve(1'000'000);
             scene.indices.reserve(1'000'000);
         }
-        interp::GlContext gl(scene);
+        gl::GlContext gl(scene);
         interp::RunOptions options;
         auto t0 = std::chrono::steady_clock::now();
         interp::RunStatus status = interp::run_program(*program, file, gl, options, sink);

@@ -9,9 +9,7 @@
 #include "cli/file_io.hpp"
 #include "cli/teach_outputs.hpp"
 #include "grammar/diagnostics.hpp"
-#include "grammar/parse.hpp"
-#include "interpreter/gl_context.hpp"
-#include "interpreter/run.hpp"
+#include "interpreter/build_scene.hpp"
 #include "renderer/framebuffer.hpp"
 #include "renderer/render.hpp"
 
@@ -40,31 +38,18 @@ int build_scene(const Options& o, render::Scene& scene, Timings& t) {
         return exit_io;
     }
     SourceFile file(o.scene_path == "-" ? "<stdin>" : o.scene_path, std::move(*text));
+    interp::SceneOptions options;
+    if (o.width) options.window = interp::WindowSize{*o.width, *o.height};
+    options.run.gl_errors = o.gl_errors == GlErrorMode::warn ? interp::GlErrorMode::warn : interp::GlErrorMode::error;
+    options.run.output = &std::cout;  // the script's printf
+    if (o.max_steps) options.run.max_steps = o.max_steps;
     DiagnosticSink sink;
-
-    auto t0 = Clock::now();
-    std::optional<ast::Program> program = parse_program(file, sink);
-    t.parse_ms = ms_since(t0);
-    if (!program) {
-        print_diagnostics(sink, file);
-        return exit_script_error;
-    }
-
-    t0 = Clock::now();
-    interp::GlContext gl(scene);
-    if (o.width) {
-        gl.set_window_size(*o.width, *o.height);
-        gl.lock_window_size();
-    }
-    interp::RunOptions run;
-    run.gl_errors = o.gl_errors == GlErrorMode::warn ? interp::GlErrorMode::warn : interp::GlErrorMode::error;
-    run.output = &std::cout;  // the script's printf
-    run.ignore_window_size = o.width.has_value();
-    if (o.max_steps) run.max_steps = o.max_steps;
-    interp::RunStatus status = interp::run_program(*program, file, gl, run, sink);
-    t.interpret_ms = ms_since(t0);
+    interp::SceneBuild built = interp::build_scene(file, options, sink);
+    t.parse_ms = built.parse_ms;
+    t.interpret_ms = built.interpret_ms;
     print_diagnostics(sink, file);
-    return status == interp::RunStatus::ok ? exit_ok : exit_script_error;
+    scene = std::move(built.scene);
+    return built.ok() ? exit_ok : exit_script_error;
 }
 
 int run_check(const Options& o) {

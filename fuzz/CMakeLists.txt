@@ -12,7 +12,7 @@ endif()
 
 set(GLIM_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
                     -fno-omit-frame-pointer -g)
-foreach(lib glim_grammar glim_interp glim_glcontext glim_vertex_normals glim_geometry glim_gltf glim_render)
+foreach(lib glim_grammar glim_interp glim_gl glim_geometry glim_gltf glim_render)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE ${GLIM_FUZZ_FLAGS})
   endif()

@@ -4,9 +4,7 @@
 #include <optional>
 
 #include "grammar/diagnostics.hpp"
-#include "grammar/parse.hpp"
-#include "interpreter/gl_context.hpp"
-#include "interpreter/run.hpp"
+#include "interpreter/build_scene.hpp"
 #include "renderer/render.hpp"
 
 namespace glim::fuzz {
@@ -43,31 +41,25 @@ Outcome run_script_input(const std::uint8_t* data, std::size_t size) {
     Outcome out;
     SourceFile file("fuzz.glim", std::string(reinterpret_cast<const char*>(data), size));
     DiagnosticSink sink;
-    std::optional<ast::Program> program = parse_program(file, sink);
-    out.parsed = program.has_value();
-    if (!program) {
+    interp::SceneOptions options;
+    options.window = interp::WindowSize{image_side, image_side};
+    options.gl_limits.max_vertices = max_vertices;
+    options.gl_limits.max_image_dimension = 4096;
+    options.run.max_steps = max_steps;
+    options.run.max_call_depth = 64;
+    options.run.max_array_elements = 100'000;
+    options.run.max_memory_cells = 200'000;
+    options.run.max_output_bytes = 4096;
+    options.run.gl_errors = size % 2 ? interp::GlErrorMode::warn : interp::GlErrorMode::error;
+    interp::SceneBuild built = interp::build_scene(file, options, sink);
+    out.parsed = built.parsed;
+    if (!built.parsed) {
         if (sink.error_count() == 0) out.violation = "parse failed without an error";
         else out.violation = check_diagnostics(sink, file);
         return out;
     }
-
-    render::Scene scene;
-    interp::GlLimits limits;
-    limits.max_vertices = max_vertices;
-    limits.max_image_dimension = 4096;
-    interp::GlContext gl(scene, limits);
-    gl.set_window_size(image_side, image_side);
-    gl.lock_window_size();
-    interp::RunOptions options;
-    options.max_steps = max_steps;
-    options.max_call_depth = 64;
-    options.max_array_elements = 100'000;
-    options.max_memory_cells = 200'000;
-    options.max_output_bytes = 4096;
-    options.ignore_window_size = true;
-    options.gl_errors = size % 2 ? interp::GlErrorMode::warn : interp::GlErrorMode::error;
-    interp::RunStatus status = interp::run_program(*program, file, gl, options, sink);
-    out.ran = status == interp::RunStatus::ok;
+    const render::Scene& scene = built.scene;
+    out.ran = built.ok();
     if (std::string v = check_diagnostics(sink, file); !v.empty()) {
         out.violation = v;
         return out;

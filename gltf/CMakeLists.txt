@@ -13,5 +13,5 @@ add_library(glim_gltf STATIC
   gltf_export.cpp
 )
 target_include_directories(glim_gltf PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(glim_gltf PUBLIC glim_glcontext glim_vertex_normals glim_deps PRIVATE TinyGLTF::TinyGLTF)
+target_link_libraries(glim_gltf PUBLIC glim_gl glim_deps PRIVATE TinyGLTF::TinyGLTF)
 target_compile_options(glim_gltf PRIVATE ${GLIM_WARNINGS})

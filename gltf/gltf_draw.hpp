@@ -7,13 +7,13 @@
 #pragma once
 
 #include "gltf/gltf_model.hpp"
-#include "interpreter/gl_context.hpp"
+#include "gl/gl_context.hpp"
 
 namespace glim::gltf {
 
 /// With `materials`, each primitive's glTF material is set as the GL front and
 /// back material by gl_material_from_gltf (gltf_materials.hpp); primitives
 /// without one, and all primitives otherwise, use the current GL material.
-interp::GlStatus draw_model(interp::GlContext& gl, const Model& model, bool materials);
+gl::GlStatus draw_model(gl::GlContext& gl, const Model& model, bool materials);
 
 }  // namespace glim::gltf

@@ -1,12 +1,6 @@
-# interpreter library. The GL state machine is glim_glcontext (gl_context.cmake,
-# the lead's); the GLU/GLUT geometry is glim_geometry (geometry.cmake, the
-# geometry module's). glim_interp is the evaluator and the builtins on top.
-include(${CMAKE_CURRENT_LIST_DIR}/vertex_normals.cmake)
-include(${CMAKE_CURRENT_LIST_DIR}/gl_context.cmake)
-if(EXISTS ${CMAKE_CURRENT_LIST_DIR}/geometry.cmake)
-  include(${CMAKE_CURRENT_LIST_DIR}/geometry.cmake)
-endif()
-
+# glim_interp: the C language of scene scripts. Resolves the AST, evaluates it
+# with C's semantics in a bounds-checked memory, and calls the GL context, the
+# GLU/GLUT geometry and the glTF loader for the builtins.
 add_library(glim_interp STATIC
   types.cpp
   machine.cpp
@@ -18,12 +12,9 @@ add_library(glim_interp STATIC
   builtins_gl.cpp
   builtins_glu_glut.cpp
   builtins_glim.cpp
-  gl_sink_adapter.cpp
   run.cpp
+  build_scene.cpp
 )
 target_include_directories(glim_interp PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(glim_interp PUBLIC glim_grammar glim_glcontext glim_vertex_normals glim_gltf glim_deps)
-if(TARGET glim_geometry)
-  target_link_libraries(glim_interp PUBLIC glim_geometry)
-endif()
+target_link_libraries(glim_interp PUBLIC glim_grammar glim_gl glim_geometry glim_gltf glim_deps)
 target_compile_options(glim_interp PRIVATE ${GLIM_WARNINGS})

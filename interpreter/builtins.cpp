@@ -34,8 +34,8 @@ struct Tables {
             constants.emplace(name, c);
         };
 #define GLIM_ENUM(name, value) add_enum(#name, value);
-#include "interpreter/gl_enum_list.def"
-#include "interpreter/glim_enum_list.def"
+#include "gl/gl_enum_list.def"
+#include "gl/glim_enum_list.def"
 #undef GLIM_ENUM
         // <math.h>'s constants (glibc, XSI): double.
         auto add_double = [&](std::string_view name, double v) {
@@ -169,7 +169,7 @@ void check_room(const BuiltinCall& call, int arg, Ptr p, int n) {
 bool check_finite(Machine& m, const BuiltinCall& call, const double* v, int n) {
     for (int i = 0; i < n; ++i)
         if (!std::isfinite(v[i])) {
-            m.gl_failed(GlStatus{GlError::invalid_value, "glim rejects NaN and infinite values in GL calls"}, call.name,
+            m.gl_failed(gl::GlStatus{gl::GlError::invalid_value, "glim rejects NaN and infinite values in GL calls"}, call.name,
                         call.range);
             return false;
         }

@@ -57,7 +57,7 @@ void read_ubytes(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, std
 /// Checks an output array argument has room for n elements.
 void check_room(const BuiltinCall& call, int arg, Ptr p, int n);
 /// GL accepts NaN and infinity, but glim rejects them at the call (they would poison
-/// every pixel downstream), as GlContext does for the float entry points: a
+/// every pixel downstream), as gl::GlContext does for the float entry points: a
 /// GL_INVALID_VALUE, reported like any GL error. False when the call must be skipped.
 bool check_finite(Machine& m, const BuiltinCall& call, const double* v, int n);
 

@@ -1,11 +1,11 @@
 // The GL 1.x entry points: each converts its arguments as GL specifies for its
-// type suffix and forwards to GlContext, reporting GL errors at the call.
+// type suffix and forwards to gl::GlContext, reporting GL errors at the call.
 #include <cmath>
 
 #include <glm/gtc/type_ptr.hpp>
 
 #include "interpreter/builtins.hpp"
-#include "interpreter/gl_constants.hpp"
+#include "gl/gl_constants.hpp"
 
 namespace glim::interp {
 
@@ -15,7 +15,7 @@ using Args = const Value*;
 using Call = const BuiltinCall&;
 
 inline void at(Machine& m, Call c) { m.set_call_position(c.loc); }
-inline void check(Machine& m, Call c, const GlStatus& s) {
+inline void check(Machine& m, Call c, const gl::GlStatus& s) {
     if (!s) m.gl_failed(s, c.name, c.range);
 }
 inline bool finite(Machine& m, Call c, std::initializer_list<double> v) {
@@ -38,7 +38,7 @@ bool is_material_color(GLenum pname) {
 }
 
 /// Values for a glLight/glMaterial/glLightModel vector form: `count` from GL's table, or
-/// one dummy value for a name GL does not know (GlContext then raises GL_INVALID_ENUM).
+/// one dummy value for a name GL does not know (gl::GlContext then raises GL_INVALID_ENUM).
 int vector_count(int count) { return count > 0 ? count : 1; }
 
 Value enable(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.enable(a[0].u, true)); return {}; }
@@ -54,7 +54,7 @@ Value shade_model(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.shade
 // glLight and glMaterial have one shape: (which light or face, parameter,
 // values); only the setter, the value count and which parameters are colours
 // (integers map to [-1, 1]) differ.
-using ParamSetter = GlStatus (GlContext::*)(GLenum, GLenum, const float*, int);
+using ParamSetter = gl::GlStatus (gl::GlContext::*)(GLenum, GLenum, const float*, int);
 
 template <ParamSetter set>
 Value param_f(Machine& m, Args a, Call c) {
@@ -91,11 +91,11 @@ Value param_iv(Machine& m, Args a, Call c) {
     return {};
 }
 
-Value light_f(Machine& m, Args a, Call c) { return param_f<&GlContext::light>(m, a, c); }
-Value light_i(Machine& m, Args a, Call c) { return param_i<&GlContext::light>(m, a, c); }
-Value light_fv(Machine& m, Args a, Call c) { return param_fv<&GlContext::light, GlContext::light_value_count>(m, a, c); }
+Value light_f(Machine& m, Args a, Call c) { return param_f<&gl::GlContext::light>(m, a, c); }
+Value light_i(Machine& m, Args a, Call c) { return param_i<&gl::GlContext::light>(m, a, c); }
+Value light_fv(Machine& m, Args a, Call c) { return param_fv<&gl::GlContext::light, gl::GlContext::light_value_count>(m, a, c); }
 Value light_iv(Machine& m, Args a, Call c) {
-    return param_iv<&GlContext::light, GlContext::light_value_count, is_light_color>(m, a, c);
+    return param_iv<&gl::GlContext::light, gl::GlContext::light_value_count, is_light_color>(m, a, c);
 }
 
 Value light_model_f(Machine& m, Args a, Call c) {
@@ -111,7 +111,7 @@ Value light_model_i(Machine& m, Args a, Call c) {
 }
 Value light_model_fv(Machine& m, Args a, Call c) {
     at(m, c);
-    const int n = vector_count(GlContext::light_model_value_count(a[0].u));
+    const int n = vector_count(gl::GlContext::light_model_value_count(a[0].u));
     float v[4];
     read_floats(m, c, 1, a[1].p, n, v);
     check(m, c, m.gl.light_model(a[0].u, v, n));
@@ -119,7 +119,7 @@ Value light_model_fv(Machine& m, Args a, Call c) {
 }
 Value light_model_iv(Machine& m, Args a, Call c) {
     at(m, c);
-    const int n = vector_count(GlContext::light_model_value_count(a[0].u));
+    const int n = vector_count(gl::GlContext::light_model_value_count(a[0].u));
     std::int32_t iv[4];
     read_ints(m, c, 1, a[1].p, n, iv);
     float v[4];
@@ -129,13 +129,13 @@ Value light_model_iv(Machine& m, Args a, Call c) {
     return {};
 }
 
-Value material_f(Machine& m, Args a, Call c) { return param_f<&GlContext::material>(m, a, c); }
-Value material_i(Machine& m, Args a, Call c) { return param_i<&GlContext::material>(m, a, c); }
+Value material_f(Machine& m, Args a, Call c) { return param_f<&gl::GlContext::material>(m, a, c); }
+Value material_i(Machine& m, Args a, Call c) { return param_i<&gl::GlContext::material>(m, a, c); }
 Value material_fv(Machine& m, Args a, Call c) {
-    return param_fv<&GlContext::material, GlContext::material_value_count>(m, a, c);
+    return param_fv<&gl::GlContext::material, gl::GlContext::material_value_count>(m, a, c);
 }
 Value material_iv(Machine& m, Args a, Call c) {
-    return param_iv<&GlContext::material, GlContext::material_value_count, is_material_color>(m, a, c);
+    return param_iv<&gl::GlContext::material, gl::GlContext::material_value_count, is_material_color>(m, a, c);
 }
 Value color_material(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.color_material(a[0].u, a[1].u)); return {}; }
 
@@ -356,7 +356,7 @@ Value flush(Machine& m, Args, Call c) {
     at(m, c);
     // glFlush/glFinish are commands too: GL rejects them between glBegin and glEnd.
     if (m.gl.inside_begin_end())
-        check(m, c, GlStatus{GlError::invalid_operation, "not allowed between glBegin and glEnd"});
+        check(m, c, gl::GlStatus{gl::GlError::invalid_operation, "not allowed between glBegin and glEnd"});
     return {};
 }
 Value get_error(Machine& m, Args, Call c) {
@@ -369,7 +369,7 @@ Value hint(Machine& m, Args a, Call c) {
     at(m, c);
     // Hints do not change what glim draws; GL still validates the target and mode.
     if (a[1].u != gl::GL_FASTEST && a[1].u != gl::GL_NICEST && a[1].u != gl::GL_DONT_CARE)
-        check(m, c, GlStatus{GlError::invalid_enum, "mode must be GL_FASTEST, GL_NICEST or GL_DONT_CARE"});
+        check(m, c, gl::GlStatus{gl::GlError::invalid_enum, "mode must be GL_FASTEST, GL_NICEST or GL_DONT_CARE"});
     return {};
 }
 
@@ -386,7 +386,7 @@ Value get_values(Machine& m, Args a, Call c, Store store) {
     at(m, c);
     float v[16];
     int n = 0;
-    GlStatus s = m.gl.get_floats(a[0].u, v, n);
+    gl::GlStatus s = m.gl.get_floats(a[0].u, v, n);
     if (!s) {
         check(m, c, s);
         return {};
@@ -415,7 +415,7 @@ Value get_integerv(Machine& m, Args a, Call c) {
     at(m, c);
     float v[16];
     int n = 0;
-    GlStatus s = m.gl.get_floats(a[0].u, v, n);
+    gl::GlStatus s = m.gl.get_floats(a[0].u, v, n);
     if (!s) {
         check(m, c, s);
         return {};
@@ -429,7 +429,7 @@ Value get_booleanv(Machine& m, Args a, Call c) {
     at(m, c);
     float v[16];
     int n = 0;
-    GlStatus s = m.gl.get_floats(a[0].u, v, n);
+    gl::GlStatus s = m.gl.get_floats(a[0].u, v, n);
     if (!s) {
         check(m, c, s);
         return {};
@@ -443,7 +443,7 @@ Value get_lmv(Machine& m, Args a, Call c) {
     at(m, c);
     float v[16];
     int n = 0;
-    GlStatus s = Light ? m.gl.get_light(a[0].u, a[1].u, v, n) : m.gl.get_material(a[0].u, a[1].u, v, n);
+    gl::GlStatus s = Light ? m.gl.get_light(a[0].u, a[1].u, v, n) : m.gl.get_material(a[0].u, a[1].u, v, n);
     if (!s) {
         check(m, c, s);
         return {};

@@ -6,7 +6,7 @@
 #include "gltf/gltf_draw.hpp"
 #include "gltf/gltf_load.hpp"
 #include "interpreter/builtins.hpp"
-#include "interpreter/gl_constants.hpp"
+#include "gl/gl_constants.hpp"
 
 namespace glim::interp {
 
@@ -18,14 +18,14 @@ using Call = const BuiltinCall&;
 // glimVertexNormals(GLIM_WEIGHT_UNIFORM | GLIM_WEIGHT_AREA | GLIM_WEIGHT_ANGLE), or 0 (GL_NONE) to stop.
 Value vertex_normals(Machine& m, Args a, Call c) {
     m.set_call_position(c.loc);
-    GlStatus s;
+    gl::GlStatus s;
     switch (a[0].u) {
         case 0: s = m.gl.end_normal_group(); break;
-        case gl::GLIM_WEIGHT_UNIFORM: s = m.gl.begin_normal_group(NormalWeight::uniform); break;
-        case gl::GLIM_WEIGHT_AREA: s = m.gl.begin_normal_group(NormalWeight::area); break;
-        case gl::GLIM_WEIGHT_ANGLE: s = m.gl.begin_normal_group(NormalWeight::angle); break;
+        case gl::GLIM_WEIGHT_UNIFORM: s = m.gl.begin_normal_group(geometry::NormalWeight::uniform); break;
+        case gl::GLIM_WEIGHT_AREA: s = m.gl.begin_normal_group(geometry::NormalWeight::area); break;
+        case gl::GLIM_WEIGHT_ANGLE: s = m.gl.begin_normal_group(geometry::NormalWeight::angle); break;
         default:
-            s = GlStatus{GlError::invalid_enum,
+            s = gl::GlStatus{gl::GlError::invalid_enum,
                          "glimVertexNormals takes GLIM_WEIGHT_UNIFORM, GLIM_WEIGHT_AREA, GLIM_WEIGHT_ANGLE or 0"};
     }
     m.check_gl(s, c.name, c.range);

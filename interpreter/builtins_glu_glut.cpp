@@ -1,15 +1,15 @@
 // GLU (matrix helpers and quadrics) and GLUT (window set-up, callbacks, solids).
-// The geometry comes from glu_*/glut_* through a GlSink onto the GlContext; GL
+// The geometry comes from glu_*/glut_* through a geometry::GlSink onto the gl::GlContext; GL
 // errors raised inside it are reported at the GLU/GLUT call.
 #include <string>
 
 #include "interpreter/builtins.hpp"
-#include "interpreter/gl_constants.hpp"
-#include "interpreter/gl_sink_adapter.hpp"
+#include "gl/gl_constants.hpp"
+#include "gl/gl_sink_adapter.hpp"
 #include "interpreter/run.hpp"
-#include "interpreter/glu_matrix.hpp"
-#include "interpreter/glu_quadric.hpp"
-#include "interpreter/glut_shapes.hpp"
+#include "geometry/glu_matrix.hpp"
+#include "geometry/glu_quadric.hpp"
+#include "geometry/glut_shapes.hpp"
 
 namespace glim::interp {
 
@@ -20,7 +20,7 @@ using Call = const BuiltinCall&;
 
 constexpr std::size_t max_quadrics = 100'000;
 
-void finish(Machine& m, Call c, const GlContextSink& sink) {
+void finish(Machine& m, Call c, const gl::GlContextSink& sink) {
     if (!sink.status()) m.gl_failed(sink.status(), c.name, c.range);
 }
 
@@ -32,17 +32,17 @@ QuadricSlot& quadric(Machine& m, Call c, Value h) {
     return q;
 }
 
-const char* glu_error_name(GluStatus s) {
+const char* glu_error_name(geometry::GluStatus s) {
     switch (s) {
-        case GluStatus::invalid_enum: return "GLU_INVALID_ENUM";
-        case GluStatus::invalid_value: return "GLU_INVALID_VALUE";
+        case geometry::GluStatus::invalid_enum: return "GLU_INVALID_ENUM";
+        case geometry::GluStatus::invalid_value: return "GLU_INVALID_VALUE";
         default: return "GLU error";
     }
 }
 
-void check_glu(Machine& m, Call c, GluStatus s, const char* what) {
-    if (s == GluStatus::ok) return;
-    if (s == GluStatus::unsupported_draw_style) {
+void check_glu(Machine& m, Call c, geometry::GluStatus s, const char* what) {
+    if (s == geometry::GluStatus::ok) return;
+    if (s == geometry::GluStatus::unsupported_draw_style) {
         m.glu_failed(std::string(c.name) + ": glim draws only filled quadrics (GLU_FILL); GLU_POINT, GLU_LINE and "
                                            "GLU_SILHOUETTE are not supported",
                      c.range);
@@ -56,8 +56,8 @@ Value perspective(Machine& m, Args a, Call c) {
     m.set_call_position(c.loc);
     double v[4] = {a[0].d, a[1].d, a[2].d, a[3].d};
     if (!check_finite(m, c, v, 4)) return {};
-    GlContextSink sink(m.gl);
-    glu_perspective(sink, a[0].d, a[1].d, a[2].d, a[3].d);
+    gl::GlContextSink sink(m.gl);
+    geometry::glu_perspective(sink, a[0].d, a[1].d, a[2].d, a[3].d);
     finish(m, c, sink);
     return {};
 }
@@ -66,8 +66,8 @@ Value look_at(Machine& m, Args a, Call c) {
     double v[9];
     for (int i = 0; i < 9; ++i) v[i] = a[i].d;
     if (!check_finite(m, c, v, 9)) return {};
-    GlContextSink sink(m.gl);
-    glu_look_at(sink, v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]);
+    gl::GlContextSink sink(m.gl);
+    geometry::glu_look_at(sink, v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]);
     finish(m, c, sink);
     return {};
 }
@@ -75,8 +75,8 @@ Value ortho_2d(Machine& m, Args a, Call c) {
     m.set_call_position(c.loc);
     double v[4] = {a[0].d, a[1].d, a[2].d, a[3].d};
     if (!check_finite(m, c, v, 4)) return {};
-    GlContextSink sink(m.gl);
-    glu_ortho_2d(sink, v[0], v[1], v[2], v[3]);
+    gl::GlContextSink sink(m.gl);
+    geometry::glu_ortho_2d(sink, v[0], v[1], v[2], v[3]);
     finish(m, c, sink);
     return {};
 }
@@ -95,16 +95,16 @@ Value delete_quadric(Machine& m, Args a, Call c) {
     return {};
 }
 Value quadric_normals(Machine& m, Args a, Call c) {
-    check_glu(m, c, glu_quadric_normals(quadric(m, c, a[0]).state, a[1].u), "normals must be GLU_NONE, GLU_FLAT or GLU_SMOOTH");
+    check_glu(m, c, geometry::glu_quadric_normals(quadric(m, c, a[0]).state, a[1].u), "normals must be GLU_NONE, GLU_FLAT or GLU_SMOOTH");
     return {};
 }
 Value quadric_orientation(Machine& m, Args a, Call c) {
-    check_glu(m, c, glu_quadric_orientation(quadric(m, c, a[0]).state, a[1].u),
+    check_glu(m, c, geometry::glu_quadric_orientation(quadric(m, c, a[0]).state, a[1].u),
               "orientation must be GLU_OUTSIDE or GLU_INSIDE");
     return {};
 }
 Value quadric_draw_style(Machine& m, Args a, Call c) {
-    check_glu(m, c, glu_quadric_draw_style(quadric(m, c, a[0]).state, a[1].u),
+    check_glu(m, c, geometry::glu_quadric_draw_style(quadric(m, c, a[0]).state, a[1].u),
               "draw style must be GLU_FILL, GLU_LINE, GLU_POINT or GLU_SILHOUETTE");
     return {};
 }
@@ -113,44 +113,44 @@ Value quadric_texture(Machine& m, Args a, Call c) {
     return {};
 }
 Value sphere(Machine& m, Args a, Call c) {
-    const QuadricState q = quadric(m, c, a[0]).state;
+    const geometry::QuadricState q = quadric(m, c, a[0]).state;
     m.set_call_position(c.loc);
     if (!check_finite(m, c, &a[1].d, 1)) return {};
-    GlContextSink sink(m.gl);
-    GluStatus s = glu_sphere(sink, q, a[1].d, a[2].i, a[3].i);
+    gl::GlContextSink sink(m.gl);
+    geometry::GluStatus s = geometry::glu_sphere(sink, q, a[1].d, a[2].i, a[3].i);
     finish(m, c, sink);
     check_glu(m, c, s, "radius must be >= 0 and slices >= 2, stacks >= 1");
     return {};
 }
 Value cylinder(Machine& m, Args a, Call c) {
-    const QuadricState q = quadric(m, c, a[0]).state;
+    const geometry::QuadricState q = quadric(m, c, a[0]).state;
     m.set_call_position(c.loc);
     double v[3] = {a[1].d, a[2].d, a[3].d};
     if (!check_finite(m, c, v, 3)) return {};
-    GlContextSink sink(m.gl);
-    GluStatus s = glu_cylinder(sink, q, v[0], v[1], v[2], a[4].i, a[5].i);
+    gl::GlContextSink sink(m.gl);
+    geometry::GluStatus s = geometry::glu_cylinder(sink, q, v[0], v[1], v[2], a[4].i, a[5].i);
     finish(m, c, sink);
     check_glu(m, c, s, "radii and height must be >= 0, slices >= 2 and stacks >= 1");
     return {};
 }
 Value disk(Machine& m, Args a, Call c) {
-    const QuadricState q = quadric(m, c, a[0]).state;
+    const geometry::QuadricState q = quadric(m, c, a[0]).state;
     m.set_call_position(c.loc);
     double v[2] = {a[1].d, a[2].d};
     if (!check_finite(m, c, v, 2)) return {};
-    GlContextSink sink(m.gl);
-    GluStatus s = glu_disk(sink, q, v[0], v[1], a[3].i, a[4].i);
+    gl::GlContextSink sink(m.gl);
+    geometry::GluStatus s = geometry::glu_disk(sink, q, v[0], v[1], a[3].i, a[4].i);
     finish(m, c, sink);
     check_glu(m, c, s, "radii must be >= 0 with inner <= outer, slices >= 2 and loops >= 1");
     return {};
 }
 Value partial_disk(Machine& m, Args a, Call c) {
-    const QuadricState q = quadric(m, c, a[0]).state;
+    const geometry::QuadricState q = quadric(m, c, a[0]).state;
     m.set_call_position(c.loc);
     double v[4] = {a[1].d, a[2].d, a[5].d, a[6].d};
     if (!check_finite(m, c, v, 4)) return {};
-    GlContextSink sink(m.gl);
-    GluStatus s = glu_partial_disk(sink, q, v[0], v[1], a[3].i, a[4].i, v[2], v[3]);
+    gl::GlContextSink sink(m.gl);
+    geometry::GluStatus s = geometry::glu_partial_disk(sink, q, v[0], v[1], a[3].i, a[4].i, v[2], v[3]);
     finish(m, c, sink);
     check_glu(m, c, s, "radii must be >= 0 with inner <= outer, slices >= 2 and loops >= 1");
     return {};
@@ -161,7 +161,7 @@ Value nothing(Machine&, Args, Call) { return {}; }
 Value init_window_size(Machine& m, Args a, Call c) {
     if (m.options.ignore_window_size) return {};
     m.set_call_position(c.loc);
-    GlStatus s = m.gl.set_window_size(a[0].i, a[1].i);
+    gl::GlStatus s = m.gl.set_window_size(a[0].i, a[1].i);
     if (!s) m.gl_failed(s, c.name, c.range);
     return {};
 }
@@ -201,7 +201,7 @@ class SolidScope {
         int n = 0;
         m.gl.get_floats(gl::GL_CURRENT_NORMAL, normal_, n);
     }
-    GlSink& sink() { return sink_; }
+    geometry::GlSink& sink() { return sink_; }
     void done() {
         finish(m_, c_, sink_);
         m_.gl.normal(normal_[0], normal_[1], normal_[2]);
@@ -210,57 +210,57 @@ class SolidScope {
   private:
     Machine& m_;
     Call c_;
-    GlContextSink sink_;
+    gl::GlContextSink sink_;
     float normal_[16] = {0, 0, 1};
 };
 
-void check_glut(Machine& m, Call c, GlutStatus s) {
-    if (s != GlutStatus::ok) m.glu_failed(std::string("invalid value in ") + c.name +
+void check_glut(Machine& m, Call c, geometry::GlutStatus s) {
+    if (s != geometry::GlutStatus::ok) m.glu_failed(std::string("invalid value in ") + c.name +
                                                ": counts must be positive and the shape at most 4194304 vertices",
                                            c.range);
 }
 
 Value solid_sphere(Machine& m, Args a, Call c) {
     SolidScope s(m, c);
-    GlutStatus st = glut_solid_sphere(s.sink(), a[0].d, a[1].i, a[2].i);
+    geometry::GlutStatus st = geometry::glut_solid_sphere(s.sink(), a[0].d, a[1].i, a[2].i);
     s.done();
     check_glut(m, c, st);
     return {};
 }
 Value solid_cone(Machine& m, Args a, Call c) {
     SolidScope s(m, c);
-    GlutStatus st = glut_solid_cone(s.sink(), a[0].d, a[1].d, a[2].i, a[3].i);
+    geometry::GlutStatus st = geometry::glut_solid_cone(s.sink(), a[0].d, a[1].d, a[2].i, a[3].i);
     s.done();
     check_glut(m, c, st);
     return {};
 }
 Value solid_cylinder(Machine& m, Args a, Call c) {
     SolidScope s(m, c);
-    GlutStatus st = glut_solid_cylinder(s.sink(), a[0].d, a[1].d, a[2].i, a[3].i);
+    geometry::GlutStatus st = geometry::glut_solid_cylinder(s.sink(), a[0].d, a[1].d, a[2].i, a[3].i);
     s.done();
     check_glut(m, c, st);
     return {};
 }
 Value solid_torus(Machine& m, Args a, Call c) {
     SolidScope s(m, c);
-    GlutStatus st = glut_solid_torus(s.sink(), a[0].d, a[1].d, a[2].i, a[3].i);
+    geometry::GlutStatus st = geometry::glut_solid_torus(s.sink(), a[0].d, a[1].d, a[2].i, a[3].i);
     s.done();
     check_glut(m, c, st);
     return {};
 }
 Value solid_cube(Machine& m, Args a, Call c) {
     SolidScope s(m, c);
-    glut_solid_cube(s.sink(), a[0].d);
+    geometry::glut_solid_cube(s.sink(), a[0].d);
     s.done();
     return {};
 }
 Value solid_teapot(Machine& m, Args a, Call c) {
     SolidScope s(m, c);
-    glut_solid_teapot(s.sink(), m.teapot, a[0].d);
+    geometry::glut_solid_teapot(s.sink(), m.teapot, a[0].d);
     s.done();
     return {};
 }
-template <void (*F)(GlSink&)>
+template <void (*F)(geometry::GlSink&)>
 Value solid_platonic(Machine& m, Args, Call c) {
     SolidScope s(m, c);
     F(s.sink());
@@ -301,10 +301,10 @@ const BuiltinInfo table[] = {
     {"glutSolidTorus", 'v', "ddii", &solid_torus},
     {"glutSolidCube", 'v', "d", &solid_cube},
     {"glutSolidTeapot", 'v', "d", &solid_teapot},
-    {"glutSolidTetrahedron", 'v', "", &solid_platonic<glut_solid_tetrahedron>},
-    {"glutSolidOctahedron", 'v', "", &solid_platonic<glut_solid_octahedron>},
-    {"glutSolidDodecahedron", 'v', "", &solid_platonic<glut_solid_dodecahedron>},
-    {"glutSolidIcosahedron", 'v', "", &solid_platonic<glut_solid_icosahedron>},
+    {"glutSolidTetrahedron", 'v', "", &solid_platonic<geometry::glut_solid_tetrahedron>},
+    {"glutSolidOctahedron", 'v', "", &solid_platonic<geometry::glut_solid_octahedron>},
+    {"glutSolidDodecahedron", 'v', "", &solid_platonic<geometry::glut_solid_dodecahedron>},
+    {"glutSolidIcosahedron", 'v', "", &solid_platonic<geometry::glut_solid_icosahedron>},
 };
 
 }  // namespace

@@ -10,7 +10,7 @@ void throw_error(SourceRange range, std::string message, std::string hint) {
     throw RuntimeError{range, std::move(message), std::move(hint)};
 }
 
-Machine::Machine(GlContext& gl_context, const RunOptions& run_options, DiagnosticSink& diagnostics,
+Machine::Machine(gl::GlContext& gl_context, const RunOptions& run_options, DiagnosticSink& diagnostics,
                  const SourceFile& source)
     : max_steps(run_options.max_steps),
       max_depth(run_options.max_call_depth),
@@ -33,10 +33,10 @@ void Machine::reserve_cells(std::uint64_t top, SourceRange where) {
     mem = memory.data();
 }
 
-void Machine::gl_failed(const GlStatus& status, const char* function, SourceRange where) {
-    // glim's own refusals (GlError::unsupported) are not GL errors: glGetError never sees them.
-    const bool gl_error = status.error != GlError::unsupported;
-    std::string message = gl_error ? std::string(gl_error_name(status.error)) + " in " + function : function;
+void Machine::gl_failed(const gl::GlStatus& status, const char* function, SourceRange where) {
+    // glim's own refusals (gl::GlError::unsupported) are not GL errors: glGetError never sees them.
+    const bool gl_error = status.error != gl::GlError::unsupported;
+    std::string message = gl_error ? std::string(gl::gl_error_name(status.error)) + " in " + function : function;
     if (!status.reason.empty()) message += ": " + std::string(status.reason);
     if (options.gl_errors == GlErrorMode::warn) {
         sink.warning(where, std::move(message));

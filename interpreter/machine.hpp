@@ -10,9 +10,9 @@
 
 #include "grammar/diagnostics.hpp"
 #include "grammar/source.hpp"
-#include "interpreter/gl_context.hpp"
-#include "interpreter/glu_quadric.hpp"
-#include "interpreter/glut_shapes.hpp"
+#include "gl/gl_context.hpp"
+#include "geometry/glu_quadric.hpp"
+#include "geometry/glut_shapes.hpp"
 #include "interpreter/types.hpp"
 
 namespace glim::interp {
@@ -75,12 +75,12 @@ struct Function {
 /// A GLUquadric * handle's object; deleted handles stay so that using one is an error.
 struct QuadricSlot {
     bool alive = true;
-    QuadricState state;
+    geometry::QuadricState state;
 };
 
 class Machine {
   public:
-    Machine(GlContext& gl, const RunOptions& options, DiagnosticSink& sink, const SourceFile& file);
+    Machine(gl::GlContext& gl, const RunOptions& options, DiagnosticSink& sink, const SourceFile& file);
 
     std::vector<Cell> memory;
     Cell* mem = nullptr;  // memory.data(), refreshed whenever memory grows
@@ -93,14 +93,14 @@ class Machine {
     std::uint64_t max_cells;
     Value ret{};
 
-    GlContext& gl;
+    gl::GlContext& gl;
     const RunOptions& options;
     DiagnosticSink& sink;
     const SourceFile& file;
 
     const std::vector<std::unique_ptr<Function>>* functions = nullptr;  // for callbacks by index
     std::vector<QuadricSlot> quadrics;  // handle h is quadrics[h - 1]
-    GlutTeapotCache teapot;
+    geometry::GlutTeapotCache teapot;
     const Function* display_callback = nullptr;
     const Function* reshape_callback = nullptr;
     bool in_main_loop = false;
@@ -131,13 +131,13 @@ class Machine {
 
     /// Reports a GL error at a call: an error (stop) or, in warn mode, a warning
     /// and the error latched for glGetError.
-    void gl_failed(const GlStatus& status, const char* function, SourceRange where);
-    void check_gl(const GlStatus& status, const char* function, SourceRange where) {
+    void gl_failed(const gl::GlStatus& status, const char* function, SourceRange where);
+    void check_gl(const gl::GlStatus& status, const char* function, SourceRange where) {
         if (!status) gl_failed(status, function, where);
     }
     /// A GLU/GLUT failure (not a GL error: glGetError does not see it), reported like one.
     void glu_failed(std::string message, SourceRange where);
-    /// Tells GlContext where the call that is about to run sits.
+    /// Tells gl::GlContext where the call that is about to run sits.
     void set_call_position(SourceLoc loc) { gl.set_source_position(loc.line, loc.column); }
 
   private:

@@ -305,7 +305,7 @@ using BuiltinFn = Value (*)(Machine& m, const Value* args, const BuiltinCall& ca
 struct BuiltinCall final : Expr {
     BuiltinFn fn = nullptr;
     const char* name = nullptr;
-    SourceLoc loc;  // of the call, for GlContext::set_source_position
+    SourceLoc loc;  // of the call, for gl::GlContext::set_source_position
     std::vector<const Expr*> args;
     std::vector<ScalarKind> arg_kinds;  // each argument's kind as passed (printf needs them)
     std::vector<const std::string*> texts;  // string literal arguments by position (else null)

@@ -32,7 +32,7 @@ void run_entry(Machine& m, const ResolvedProgram& rp) {
 
 }  // namespace
 
-RunStatus run_program(const ast::Program& program, const SourceFile& file, GlContext& ctx, const RunOptions& options,
+RunStatus run_program(const ast::Program& program, const SourceFile& file, gl::GlContext& ctx, const RunOptions& options,
                       DiagnosticSink& sink) {
     const std::size_t errors_before = sink.error_count();
     Machine m(ctx, options, sink, file);
@@ -66,12 +66,12 @@ RunStatus run_program(const ast::Program& program, const SourceFile& file, GlCon
         stopped = true;
     }
     if (!stopped) {
-        GlStatus s = ctx.finish_scene();
+        gl::GlStatus s = ctx.finish_scene();
         if (!s) {
             // An open glBegin is the likely cause: point at it when there is one.
             const SourceRange end = ctx.inside_begin_end() && !m.last_begin.empty() ? m.last_begin
                                                                                      : SourceRange{file.size(), file.size()};
-            std::string message = std::string(gl_error_name(s.error)) + " at the end of the program";
+            std::string message = std::string(gl::gl_error_name(s.error)) + " at the end of the program";
             if (!s.reason.empty()) message += ": " + std::string(s.reason);
             if (options.gl_errors == GlErrorMode::warn) sink.warning(end, message);
             else sink.error(end, message);

@@ -1,5 +1,5 @@
 // Running a parsed glim program: resolve it, run its entry point against a
-// GlContext, and report every problem to a DiagnosticSink.
+// gl::GlContext, and report every problem to a DiagnosticSink.
 #pragma once
 
 #include <cstdint>
@@ -8,7 +8,7 @@
 #include "grammar/ast.hpp"
 #include "grammar/diagnostics.hpp"
 #include "grammar/source.hpp"
-#include "interpreter/gl_context.hpp"
+#include "gl/gl_context.hpp"
 
 namespace glim::interp {
 
@@ -42,7 +42,7 @@ enum class RunStatus { ok, error };
 /// Resolves and runs `program` (parsed from `file`) and calls ctx.finish_scene().
 /// Entry point: main() if defined; else init() (if defined) then display(); else the
 /// top-level statements in order. Returns error if any error was reported.
-RunStatus run_program(const ast::Program& program, const SourceFile& file, GlContext& ctx, const RunOptions& options,
+RunStatus run_program(const ast::Program& program, const SourceFile& file, gl::GlContext& ctx, const RunOptions& options,
                       DiagnosticSink& sink);
 
 }  // namespace glim::interp

@@ -23,7 +23,7 @@ endfunction()
 # --- module tests below; each block is owned by the module's author ---
 
 # GL state machine (lead)
-glim_add_test(gl_state_test SOURCES gl_state_test.cpp LIBS glim_glcontext)
+glim_add_test(gl_state_test SOURCES gl_state_test.cpp LIBS glim_gl)
 
 # GLU and GLUT geometry (geometry engineer): compared call for call against
 # libGLU and freeglut, whose GL calls the test executables interpose.
@@ -75,7 +75,7 @@ endif()
 # glTF and vertex normals (glTF engineer): hand-computed normals, GlContext
 # normal groups, the glTF loader against good and bad files, the material rule,
 # and the export round trip rendered and compared.
-glim_add_test(vertex_normals_test SOURCES vertex_normals_test.cpp LIBS glim_glcontext glim_vertex_normals)
+glim_add_test(vertex_normals_test SOURCES vertex_normals_test.cpp LIBS glim_gl)
 glim_add_test(gltf_load_test SOURCES gltf_load_test.cpp LIBS glim_gltf)
 if(TARGET glim_conformance_images)
   find_package(TinyGLTF CONFIG REQUIRED)

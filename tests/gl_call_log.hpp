@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "interpreter/gl_sink.hpp"
+#include "geometry/gl_sink.hpp"
 
 namespace glim::test {
 
@@ -72,10 +72,10 @@ class GlCallLog {
 };
 
 /// A GlSink that appends to a GlCallLog.
-class RecordingSink final : public interp::GlSink {
+class RecordingSink final : public geometry::GlSink {
   public:
     explicit RecordingSink(GlCallLog& log) : log_(log) {}
-    void begin(interp::GLenum mode) override { log_.begin(mode); }
+    void begin(GLenum mode) override { log_.begin(mode); }
     void end() override { log_.end(); }
     void normal(float x, float y, float z) override { log_.floats(GlCall::Kind::normal, {x, y, z}); }
     void vertex(float x, float y, float z) override { log_.floats(GlCall::Kind::vertex, {x, y, z}); }
@@ -212,13 +212,13 @@ inline std::vector<AssembledTriangle> assemble_triangles(const GlCallLog& log)
             break;
         case GlCall::Kind::end: {
             const std::size_t n = prim.size();
-            if (mode == interp::gl_triangles)
+            if (mode == geometry::gl_triangles)
                 for (std::size_t i = 0; i + 2 < n; i += 3) tri(i, i + 1, i + 2);
-            else if (mode == interp::gl_triangle_strip)
+            else if (mode == geometry::gl_triangle_strip)
                 for (std::size_t i = 0; i + 2 < n; ++i) i % 2 == 0 ? tri(i, i + 1, i + 2) : tri(i + 1, i, i + 2);
-            else if (mode == interp::gl_triangle_fan)
+            else if (mode == geometry::gl_triangle_fan)
                 for (std::size_t i = 1; i + 1 < n; ++i) tri(0, i, i + 1);
-            else if (mode == interp::gl_quad_strip)
+            else if (mode == geometry::gl_quad_strip)
                 for (std::size_t i = 0; i + 3 < n; i += 2) {
                     tri(i, i + 1, i + 3, 2);
                     tri(i, i + 3, i + 2, 1);

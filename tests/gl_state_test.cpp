@@ -8,13 +8,13 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "interpreter/gl_constants.hpp"
-#include "interpreter/gl_context.hpp"
+#include "gl/gl_constants.hpp"
+#include "gl/gl_context.hpp"
 #include "renderer/huge_pages.hpp"
 
 using namespace glim;
-using namespace glim::interp;
-using namespace glim::interp::gl;
+using namespace glim::gl;
+using namespace glim::gl;
 
 namespace {
 

@@ -17,7 +17,7 @@
 #include "gltf/gltf_draw.hpp"
 #include "gltf/gltf_load.hpp"
 #include "gltf/gltf_materials.hpp"
-#include "interpreter/gl_constants.hpp"
+#include "gl/gl_constants.hpp"
 
 using namespace glim;
 using namespace glim::gltf;
@@ -428,7 +428,7 @@ TEST_CASE("material rule: GL -> glTF inverts glTF -> GL") {
 // ------------------------------------------------------------------ drawing
 
 TEST_CASE("draw_model: instances under the modelview, computed normals, state restored") {
-    using namespace glim::interp;
+    using namespace glim::gl;
     render::Scene scene;
     GlContext gl(scene);
     REQUIRE(gl.translate(0, 0, -5));
@@ -497,7 +497,7 @@ TEST_CASE("bad files: glim's limits on size, vertices, instances and depth") {
 }
 
 TEST_CASE("draw_model: a mirrored instance keeps computed normals outward") {
-    using namespace glim::interp;
+    using namespace glim::gl;
     render::Scene scene;
     GlContext gl(scene);
     Model cube = load_ok(models + "cube_shared.glb");

@@ -18,7 +18,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "gltf/gltf_export.hpp"
-#include "interpreter/vertex_normals.hpp"
+#include "geometry/vertex_normals.hpp"
 #include "renderer/framebuffer.hpp"
 #include "renderer/render.hpp"
 #include "tests/conformance/compare/image_compare.hpp"
@@ -344,8 +344,8 @@ TEST_CASE("vertex normals agree with examples/lecture/vertex_normals.glim's own 
     REQUIRE(std::filesystem::exists(path));
     const render::Scene scene = run(path, test::read_text(path));
     REQUIRE(scene.batches.size() == 3);
-    const interp::NormalWeight weights[3] = {interp::NormalWeight::uniform, interp::NormalWeight::area,
-                                             interp::NormalWeight::angle};
+    const geometry::NormalWeight weights[3] = {geometry::NormalWeight::uniform, geometry::NormalWeight::area,
+                                             geometry::NormalWeight::angle};
     float apex_x[3] = {};
     for (int mode = 0; mode < 3; ++mode) {
         const render::DrawBatch& b = scene.batches[mode];
@@ -355,9 +355,9 @@ TEST_CASE("vertex normals agree with examples/lecture/vertex_normals.glim's own 
             positions.push_back(glm::vec3(scene.vertices.position_eye[scene.indices[i]]));
             triangles.push_back(static_cast<std::uint32_t>(triangles.size()));
         }
-        interp::VertexNormalOptions options;
+        geometry::VertexNormalOptions options;
         options.weight = weights[mode];
-        const std::vector<glm::vec3> ours = interp::compute_corner_normals(positions, triangles, options);
+        const std::vector<glm::vec3> ours = geometry::compute_corner_normals(positions, triangles, options);
         for (std::size_t c = 0; c < triangles.size(); ++c) {
             const glm::vec3 theirs = scene.vertices.normal_eye[scene.indices[b.first_index + c]];
             INFO("mode " << mode << " corner " << c);

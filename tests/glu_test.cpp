@@ -12,9 +12,9 @@
 #include <cstdio>
 #include <random>
 
-#include "interpreter/glu_enums.hpp"
-#include "interpreter/glu_matrix.hpp"
-#include "interpreter/glu_quadric.hpp"
+#include "geometry/glu_enums.hpp"
+#include "geometry/glu_matrix.hpp"
+#include "geometry/glu_quadric.hpp"
 #include "tests/gl_call_log.hpp"
 
 using glim::test::GlCall;
@@ -61,7 +61,7 @@ namespace {
 
 void GLAPIENTRY record_glu_error(GLenum code) { last_glu_error = code; }
 
-namespace gi = glim::interp;
+namespace gi = glim::geometry;
 
 struct Totals {
     std::size_t runs = 0;

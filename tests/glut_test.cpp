@@ -13,7 +13,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "interpreter/glut_shapes.hpp"
+#include "geometry/glut_shapes.hpp"
 #include "tests/gl_call_log.hpp"
 
 using glim::test::GlCall;
@@ -122,7 +122,7 @@ void glEnd(void) { ++unexpected_calls; }
 
 namespace {
 
-namespace gi = glim::interp;
+namespace gi = glim::geometry;
 
 void initialise_freeglut_flag()
 {
@@ -327,7 +327,7 @@ TEST_CASE("GLUT solids: winding agrees with the normals, closed solids are water
     enum class Expect { closed, open_apex, clockwise };
     struct Case {
         const char* name;
-        void (*draw)(glim::interp::GlSink&);
+        void (*draw)(glim::geometry::GlSink&);
         Expect expect;
     };
     static gi::GlutTeapotCache teapot_cache;

@@ -14,9 +14,9 @@
 
 #include <catch2/catch.hpp>
 
-#include "interpreter/gl_sink.hpp"
-#include "interpreter/glu_quadric.hpp"
-#include "interpreter/glut_shapes.hpp"
+#include "geometry/gl_sink.hpp"
+#include "geometry/glu_quadric.hpp"
+#include "geometry/glut_shapes.hpp"
 #include "tests/script_runner.hpp"
 
 namespace fs = std::filesystem;
@@ -109,16 +109,16 @@ TEST_CASE("every script meets its inline expectations", "[interpreter]") {
 namespace {
 
 /// Records the vertices and normals the geometry emits, for comparison with the Scene.
-struct RecordingSink final : interp::GlSink {
+struct RecordingSink final : geometry::GlSink {
     struct Vertex {
         float p[3], n[3];
     };
     std::vector<Vertex> vertices;
     std::vector<std::array<Vertex, 3>> triangles;  // assembled as glim documents it (provoking vertex last)
-    interp::GLenum mode = 0;
+    GLenum mode = 0;
     std::size_t first = 0;
     float n[3] = {0, 0, 1};
-    void begin(interp::GLenum m) override {
+    void begin(GLenum m) override {
         mode = m;
         first = vertices.size();
     }
@@ -130,13 +130,13 @@ struct RecordingSink final : interp::GlSink {
         auto tri = [&](std::size_t a, std::size_t b, std::size_t c) {
             triangles.push_back({vertices[a], vertices[b], vertices[c]});
         };
-        if (mode == interp::gl_triangles && k % 3 == 2) tri(cur - 2, cur - 1, cur);
-        if (mode == interp::gl_triangle_strip && k >= 2) {
+        if (mode == geometry::gl_triangles && k % 3 == 2) tri(cur - 2, cur - 1, cur);
+        if (mode == geometry::gl_triangle_strip && k >= 2) {
             if (k % 2 == 0) tri(cur - 2, cur - 1, cur);
             else tri(cur - 1, cur - 2, cur);
         }
-        if (mode == interp::gl_triangle_fan && k >= 2) tri(first, cur - 1, cur);
-        if (mode == interp::gl_quad_strip && k >= 3 && k % 2 == 1) {
+        if (mode == geometry::gl_triangle_fan && k >= 2) tri(first, cur - 1, cur);
+        if (mode == geometry::gl_quad_strip && k >= 3 && k % 2 == 1) {
             tri(cur - 3, cur - 2, cur);
             tri(cur - 1, cur - 3, cur);
         }
@@ -160,9 +160,9 @@ test::ScriptResult run_text(const std::string& text, interp::RunOptions options 
 
 TEST_CASE("GLU and GLUT builtins put exactly the geometry's vertices into the Scene", "[interpreter]") {
     RecordingSink want;
-    interp::QuadricState q;
+    geometry::QuadricState q;
     glu_sphere(want, q, 1.5, 12, 6);
-    interp::glut_solid_torus(want, 0.25, 1.0, 6, 8);
+    geometry::glut_solid_torus(want, 0.25, 1.0, 6, 8);
     test::ScriptResult r = run_text(R"(
         void display(void) {
             GLUquadric *q = gluNewQuadric();
@@ -217,12 +217,12 @@ TEST_CASE("printf with no output stream is discarded, and limits are options", "
     auto program = parse_program(file, sink);
     REQUIRE(program);
     render::Scene scene;
-    interp::GlContext gl(scene);
+    gl::GlContext gl(scene);
     interp::RunOptions options;  // output == nullptr
     CHECK(interp::run_program(*program, file, gl, options, sink) == interp::RunStatus::ok);
     options.max_array_elements = 999;
     render::Scene scene2;
-    interp::GlContext gl2(scene2);
+    gl::GlContext gl2(scene2);
     CHECK(interp::run_program(*program, file, gl2, options, sink) == interp::RunStatus::error);
     REQUIRE(sink.error_count() == 1);
     CHECK(sink.diagnostics().back().message == "array size 1000 exceeds the limit of 999 elements");
@@ -235,7 +235,7 @@ TEST_CASE("a million-cell frame is bounded by max_memory_cells", "[interpreter]"
     auto program = parse_program(file, sink);
     REQUIRE(program);
     render::Scene scene;
-    interp::GlContext gl(scene);
+    gl::GlContext gl(scene);
     interp::RunOptions options;
     options.max_memory_cells = 5'000'000;
     CHECK(interp::run_program(*program, file, gl, options, sink) == interp::RunStatus::error);

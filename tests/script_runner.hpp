@@ -9,8 +9,8 @@
 
 #include "grammar/diagnostics.hpp"
 #include "grammar/parse.hpp"
-#include "interpreter/gl_context.hpp"
-#include "interpreter/run.hpp"
+#include "gl/gl_context.hpp"
+#include "interpreter/build_scene.hpp"
 #include "renderer/scene.hpp"
 
 namespace glim::test {
@@ -32,13 +32,13 @@ inline std::string read_text(const std::string& path) {
 
 inline void run_script(const SourceFile& file, ScriptResult& r, interp::RunOptions options = {}) {
     std::ostringstream out;
-    std::optional<ast::Program> program = parse_program(file, r.sink);
-    r.parsed = program.has_value();
-    if (program) {
-        interp::GlContext gl(r.scene);
-        options.output = &out;
-        r.status = interp::run_program(*program, file, gl, options, r.sink);
-    }
+    interp::SceneOptions scene_options;
+    scene_options.run = options;
+    scene_options.run.output = &out;
+    interp::SceneBuild built = interp::build_scene(file, scene_options, r.sink);
+    r.parsed = built.parsed;
+    r.status = built.status;
+    r.scene = std::move(built.scene);
     r.output = out.str();
 }
 

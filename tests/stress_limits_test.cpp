@@ -15,6 +15,7 @@
 
 #include "tests/stress/stress_support.hpp"
 #include "tests/skip.hpp"
+#include "interpreter/build_scene.hpp"
 
 namespace fs = std::filesystem;
 
@@ -27,22 +28,23 @@ struct Outcome {
 };
 
 // Runs `script` as limits.glim with the given interpreter options and GL limits.
-Outcome run(const std::string& script, glim::interp::RunOptions options = {}, glim::interp::GlLimits limits = {}) {
+Outcome run(const std::string& script, glim::interp::RunOptions options = {}, glim::gl::GlLimits limits = {}) {
     Outcome o;
     glim::SourceFile file("limits.glim", script);
     glim::DiagnosticSink sink;
-    auto program = glim::parse_program(file, sink);
-    if (program) {
-        glim::interp::GlContext gl(o.scene, limits);
-        o.ok = glim::interp::run_program(*program, file, gl, options, sink) == glim::interp::RunStatus::ok;
-    }
+    glim::interp::SceneOptions scene_options;
+    scene_options.gl_limits = limits;
+    scene_options.run = options;
+    glim::interp::SceneBuild built = glim::interp::build_scene(file, scene_options, sink);
+    o.ok = built.ok();
+    o.scene = std::move(built.scene);
     o.diagnostics = glim::format_diagnostics(sink, file);
     return o;
 }
 
 // The script fails with an error at `line` whose message contains `what`.
 void expect_error(const std::string& script, int line, const std::string& what, glim::interp::RunOptions options = {},
-                  glim::interp::GlLimits limits = {}) {
+                  glim::gl::GlLimits limits = {}) {
     Outcome o = run(script, options, limits);
     INFO(script << "\n---\n" << o.diagnostics);
     CHECK_FALSE(o.ok);
@@ -131,7 +133,7 @@ TEST_CASE("array sizes and total memory are limited", "[stress][limits]") {
 }
 
 TEST_CASE("vertices in total and per batch are limited", "[stress][limits]") {
-    glim::interp::GlLimits l;
+    glim::gl::GlLimits l;
     l.max_vertices = 1000;
     expect_error("glBegin(GL_TRIANGLES);\nfor (int i = 0; i < 100000; ++i)\n    glVertex3f(0.0f, 0.0f, 0.0f);\nglEnd();\n",
                  3, "vertex limit", {}, l);

@@ -12,8 +12,8 @@
 
 #include "grammar/diagnostics.hpp"
 #include "grammar/parse.hpp"
-#include "interpreter/gl_context.hpp"
-#include "interpreter/run.hpp"
+#include "gl/gl_context.hpp"
+#include "interpreter/build_scene.hpp"
 #include "renderer/scene.hpp"
 
 namespace glim::test {
@@ -37,18 +37,13 @@ inline std::optional<render::Scene> load_scene(const std::string& path, int w, i
     text << in.rdbuf();
     SourceFile file(path, text.str());
     DiagnosticSink sink;
-    std::optional<ast::Program> program = parse_program(file, sink);
-    if (!program) return std::nullopt;
-    render::Scene scene;
-    interp::GlContext gl(scene);
-    gl.set_window_size(w, h);
-    gl.lock_window_size();
-    interp::RunOptions run;
+    interp::SceneOptions options;
+    options.window = interp::WindowSize{w, h};
     std::ostringstream out;
-    run.output = &out;
-    run.ignore_window_size = true;
-    if (interp::run_program(*program, file, gl, run, sink) != interp::RunStatus::ok) return std::nullopt;
-    return scene;
+    options.run.output = &out;
+    interp::SceneBuild built = interp::build_scene(file, options, sink);
+    if (!built.ok()) return std::nullopt;
+    return std::move(built.scene);
 }
 
 inline std::string short_name(const std::string& path) {

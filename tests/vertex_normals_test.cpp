@@ -1,4 +1,4 @@
-// Vertex normals (interpreter/vertex_normals.hpp) against hand-computed normals,
+// Vertex normals (geometry/vertex_normals.hpp) against hand-computed normals,
 // and GlContext's glimVertexNormals groups driven directly.
 #include <catch2/catch.hpp>
 
@@ -8,12 +8,13 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "interpreter/gl_constants.hpp"
-#include "interpreter/gl_context.hpp"
-#include "interpreter/vertex_normals.hpp"
+#include "gl/gl_constants.hpp"
+#include "gl/gl_context.hpp"
+#include "geometry/vertex_normals.hpp"
 
 using namespace glim;
-using namespace glim::interp;
+using namespace glim::gl;
+using namespace glim::geometry;
 using glm::vec3;
 
 namespace {

@@ -10,8 +10,8 @@
 
 #include "grammar/diagnostics.hpp"
 #include "grammar/parse.hpp"
-#include "interpreter/gl_context.hpp"
-#include "interpreter/run.hpp"
+#include "gl/gl_context.hpp"
+#include "interpreter/build_scene.hpp"
 #include "renderer/framebuffer.hpp"
 #include "renderer/render.hpp"
 #include "renderer/scene.hpp"
@@ -30,14 +30,12 @@ inline ScriptRun run_script(const std::string& text, int w, int h, const std::st
     ScriptRun r;
     SourceFile file(name, text);
     DiagnosticSink sink;
-    std::optional<ast::Program> program = parse_program(file, sink);
-    if (program) {
-        interp::GlContext gl(r.scene);
-        gl.set_window_size(w, h);
-        gl.lock_window_size();
-        options.ignore_window_size = true;
-        r.ok = interp::run_program(*program, file, gl, options, sink) == interp::RunStatus::ok;
-    }
+    interp::SceneOptions scene_options;
+    scene_options.window = interp::WindowSize{w, h};
+    scene_options.run = options;
+    interp::SceneBuild built = interp::build_scene(file, scene_options, sink);
+    r.ok = built.ok();
+    r.scene = std::move(built.scene);
     r.diagnostics = format_diagnostics(sink, file);
     return r;
 }

@@ -1,6 +1,6 @@
 /* glim's computed vertex normals (glimVertexNormals, glimCreaseAngle) for the
  * Mesa reference, written from glim's documented rule, independently of
- * glim's code (interpreter/vertex_normals.hpp states the rule):
+ * glim's code (geometry/vertex_normals.hpp states the rule):
  *
  *   glimVertexNormals(weight) opens a group (ending an open one); 0 ends it,
  *   and so does the end of the frame. Corners whose eye-space positions lie

@@ -39,7 +39,7 @@
 /* glim's own enums, with the values the interpreter uses. */
 enum {
 #define GLIM_ENUM(name, value) name = value,
-#include "interpreter/glim_enum_list.def"
+#include "gl/glim_enum_list.def"
 #undef GLIM_ENUM
     glim_ref_enum_end_
 };

@@ -1,4 +1,4 @@
-#include "interpreter/vertex_normals.hpp"
+#include "geometry/vertex_normals.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -9,7 +9,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
-namespace glim::interp {
+namespace glim::geometry {
 
 namespace {
 
@@ -291,4 +291,4 @@ std::vector<glm::vec3> compute_corner_normals(std::span<const glm::vec3> positio
     return result;
 }
 
-}  // namespace glim::interp
+}  // namespace glim::geometry

@@ -9,9 +9,13 @@
 
 #include <cstdint>
 
-namespace glim::interp {
-
+namespace glim {
+/// GL's enum type, as <GL/gl.h> declares it (every stage spells GL's enums with it).
 using GLenum = std::uint32_t;
+}  // namespace glim
+
+namespace glim::geometry {
+
 
 struct GlSink {
     virtual ~GlSink() = default;
@@ -34,4 +38,4 @@ inline constexpr GLenum gl_triangle_strip = 0x0005;
 inline constexpr GLenum gl_triangle_fan = 0x0006;
 inline constexpr GLenum gl_quad_strip = 0x0008;
 
-} // namespace glim::interp
+} // namespace glim::geometry

@@ -7,10 +7,10 @@
 #include <cstdlib>
 #include <numbers>
 
-#include "interpreter/glut_arrays.hpp"
-#include "interpreter/glut_shapes.hpp"
+#include "geometry/glut_arrays.hpp"
+#include "geometry/glut_shapes.hpp"
 
-namespace glim::interp {
+namespace glim::geometry {
 namespace {
 
 using glut_detail::draw_elements;
@@ -230,4 +230,4 @@ GlutStatus glut_solid_torus(GlSink& gl, double inner_radius_d, double outer_radi
     return GlutStatus::ok;
 }
 
-} // namespace glim::interp
+} // namespace glim::geometry

@@ -13,13 +13,17 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "interpreter/vertex_cache.hpp"
-#include "interpreter/vertex_normals.hpp"
+#include "gl/vertex_cache.hpp"
+#include "geometry/vertex_normals.hpp"
 #include "renderer/scene.hpp"
 
-namespace glim::interp {
-
+namespace glim {
+/// GL's enum type, as <GL/gl.h> declares it (every stage spells GL's enums with it).
 using GLenum = std::uint32_t;
+}  // namespace glim
+
+namespace glim::gl {
+
 
 enum class GlError : std::uint32_t {
     none = 0,
@@ -132,11 +136,11 @@ class GlContext {
     // welded by eye-space position across the whole group; ending the group
     // overwrites their Scene normals (duplicating a vertex where a crease gives
     // its corners different normals). Beginning a group ends the open one.
-    GlStatus begin_normal_group(NormalWeight weight);
+    GlStatus begin_normal_group(geometry::NormalWeight weight);
     GlStatus end_normal_group();
     /// glimCreaseAngle: for the open group and later ones; 180 turns creases off.
     GlStatus set_crease_angle(float degrees);
-    const VertexNormalOptions& normal_options() const { return normal_options_; }
+    const geometry::VertexNormalOptions& normal_options() const { return normal_options_; }
     bool normal_group_open() const { return normal_group_open_; }
     /// glimGLTFMaterials: whether glimDrawGLTF applies the file's materials.
     void set_gltf_materials(bool on) { gltf_materials_ = on; }
@@ -199,10 +203,10 @@ class GlContext {
     std::uint32_t line_ = 0, column_ = 0;
 
     // glim extensions.
-    VertexNormalOptions normal_options_;
+    geometry::VertexNormalOptions normal_options_;
     bool normal_group_open_ = false;
     std::uint32_t normal_group_first_vertex_ = 0, normal_group_first_index_ = 0;
     bool gltf_materials_ = false;
 };
 
-}  // namespace glim::interp
+}  // namespace glim::gl

@@ -3,9 +3,9 @@
 // tests check them against the real header).
 #pragma once
 
-#include "interpreter/gl_sink.hpp"
+#include "geometry/gl_sink.hpp"
 
-namespace glim::interp {
+namespace glim::geometry {
 
 // gluQuadricNormals
 inline constexpr GLenum glu_smooth = 100000;
@@ -32,4 +32,4 @@ inline constexpr GLenum glu_error = 100103;
 inline constexpr GLenum glu_false = 0;
 inline constexpr GLenum glu_true = 1;
 
-} // namespace glim::interp
+} // namespace glim::geometry

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "interpreter/gl_sink.hpp"
+#include "geometry/gl_sink.hpp"
 
-namespace glim::interp::glut_detail {
+namespace glim::geometry::glut_detail {
 
 /// Interleaving-free arrays as freeglut builds them: xyz per vertex.
 struct VertexArrays {
@@ -54,4 +54,4 @@ inline void draw_arrays(GlSink& gl, GLenum mode, const VertexArrays& a)
 /// wraps them the same way.
 inline std::uint16_t index16(long long i) { return static_cast<std::uint16_t>(i); }
 
-} // namespace glim::interp::glut_detail
+} // namespace glim::geometry::glut_detail

@@ -1,11 +1,11 @@
 // libGLU's project.c arithmetic, reproduced operation by operation (see
 // glu_matrix.hpp); compiled with -ffp-contract=off like the quadrics.
-#include "interpreter/glu_matrix.hpp"
+#include "geometry/glu_matrix.hpp"
 
 #include <array>
 #include <cmath>
 
-namespace glim::interp {
+namespace glim::geometry {
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
@@ -76,4 +76,4 @@ void glu_ortho_2d(GlSink& gl, double left, double right, double bottom, double t
     gl.ortho(left, right, bottom, top, -1, 1);
 }
 
-} // namespace glim::interp
+} // namespace glim::geometry

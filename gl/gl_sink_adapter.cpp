@@ -1,8 +1,8 @@
-#include "interpreter/gl_sink_adapter.hpp"
+#include "gl/gl_sink_adapter.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
-namespace glim::interp {
+namespace glim::gl {
 
 void GlContextSink::mult_matrix(const double m[16]) {
     // glMultMatrixd: GL keeps float matrices, so the doubles round to float (as Mesa does).
@@ -17,4 +17,4 @@ void GlContextSink::translate(double x, double y, double z) {
     keep(gl_.translate(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)));
 }
 
-}  // namespace glim::interp
+}  // namespace glim::gl

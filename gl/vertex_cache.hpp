@@ -16,7 +16,7 @@
 
 #include "renderer/scene.hpp"
 
-namespace glim::interp {
+namespace glim::gl {
 
 class VertexCache {
   public:
@@ -83,4 +83,4 @@ class VertexCache {
     std::uint32_t set_ = 0;  // first slot of the last find()'s set
 };
 
-}  // namespace glim::interp
+}  // namespace glim::gl

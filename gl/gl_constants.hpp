@@ -5,11 +5,11 @@
 
 #include <cstdint>
 
-namespace glim::interp::gl {
+namespace glim::gl {
 
 #define GLIM_ENUM(name, value) inline constexpr std::uint32_t name = value;
-#include "interpreter/gl_enum_list.def"
-#include "interpreter/glim_enum_list.def"
+#include "gl/gl_enum_list.def"
+#include "gl/glim_enum_list.def"
 #undef GLIM_ENUM
 
-}  // namespace glim::interp::gl
+}  // namespace glim::gl

@@ -4,13 +4,13 @@
 // floats are float products. Each expression below spells out its precision
 // with explicit casts; this file is compiled with -ffp-contract=off so no
 // multiply-add is fused (libGLU's x86-64 build has no FMA either).
-#include "interpreter/glu_quadric.hpp"
+#include "geometry/glu_quadric.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
-namespace glim::interp {
+namespace glim::geometry {
 namespace {
 
 // libGLU sizes its sine/cosine tables with 240 entries and clamps slices
@@ -414,4 +414,4 @@ GluStatus glu_sphere(GlSink& gl, const QuadricState& q, double radius, int slice
     return GluStatus::ok;
 }
 
-} // namespace glim::interp
+} // namespace glim::geometry

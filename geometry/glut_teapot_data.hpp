@@ -9,7 +9,7 @@
 
 #include <array>
 
-namespace glim::interp::glut_detail {
+namespace glim::geometry::glut_detail {
 
 struct TeapotPatch {
     int copies; // 4: rotated into the four quadrants; 2: mirrored across y = 0
@@ -89,4 +89,4 @@ inline constexpr std::array<TeapotPatch, 10> teapot_patches = {{
     }}},
 }};
 
-} // namespace glim::interp::glut_detail
+} // namespace glim::geometry::glut_detail

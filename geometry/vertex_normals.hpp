@@ -17,7 +17,7 @@
 
 #include <glm/vec3.hpp>
 
-namespace glim::interp {
+namespace glim::geometry {
 
 enum class NormalWeight : std::uint8_t { uniform, area, angle };
 
@@ -49,4 +49,4 @@ std::vector<glm::vec3> compute_corner_normals(std::span<const glm::vec3> positio
                                               std::span<const std::uint32_t> triangles,
                                               const VertexNormalOptions& options = {});
 
-}  // namespace glim::interp
+}  // namespace glim::geometry

@@ -1,14 +1,14 @@
-// GlSink onto GlContext: lets the GLU and GLUT geometry (which emits GL calls
-// through GlSink) draw into the state machine. The first GL error is kept for
+// geometry::GlSink onto GlContext: lets the GLU and GLUT geometry (which emits GL calls
+// through geometry::GlSink) draw into the state machine. The first GL error is kept for
 // the builtin that ran the geometry to report at its call.
 #pragma once
 
-#include "interpreter/gl_context.hpp"
-#include "interpreter/gl_sink.hpp"
+#include "gl/gl_context.hpp"
+#include "geometry/gl_sink.hpp"
 
-namespace glim::interp {
+namespace glim::gl {
 
-class GlContextSink final : public GlSink {
+class GlContextSink final : public geometry::GlSink {
   public:
     explicit GlContextSink(GlContext& gl) : gl_(gl) {}
 
@@ -32,4 +32,4 @@ class GlContextSink final : public GlSink {
     GlStatus first_{};
 };
 
-}  // namespace glim::interp
+}  // namespace glim::gl

@@ -10,10 +10,10 @@
 #include <cmath>
 #include <span>
 
-#include "interpreter/glut_arrays.hpp"
-#include "interpreter/glut_shapes.hpp"
+#include "geometry/glut_arrays.hpp"
+#include "geometry/glut_shapes.hpp"
 
-namespace glim::interp {
+namespace glim::geometry {
 namespace {
 
 using glut_detail::VertexArrays;
@@ -187,4 +187,4 @@ void glut_solid_icosahedron(GlSink& gl)
     emit_faces<3>(gl, v, faces, normals, 1.0f);
 }
 
-} // namespace glim::interp
+} // namespace glim::geometry

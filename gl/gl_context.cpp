@@ -1,4 +1,4 @@
-#include "interpreter/gl_context.hpp"
+#include "gl/gl_context.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,11 +6,10 @@
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/mat3x3.hpp>
 
-#include "interpreter/gl_constants.hpp"
+#include "gl/gl_constants.hpp"
 
-namespace glim::interp {
+namespace glim::gl {
 
-using namespace gl;
 
 namespace {
 
@@ -980,4 +979,4 @@ GlStatus GlContext::finish_scene() {
     return end_normal_group();
 }
 
-}  // namespace glim::interp
+}  // namespace glim::gl

@@ -3,9 +3,9 @@
 // and its end replaces their eye-space normals by computed vertex normals.
 #include <cmath>
 
-#include "interpreter/gl_context.hpp"
+#include "gl/gl_context.hpp"
 
-namespace glim::interp {
+namespace glim::gl {
 
 namespace {
 
@@ -22,7 +22,7 @@ bool same_normal(const glm::vec3& a, const glm::vec3& b) {
 
 }  // namespace
 
-GlStatus GlContext::begin_normal_group(NormalWeight weight) {
+GlStatus GlContext::begin_normal_group(geometry::NormalWeight weight) {
     if (inside_begin_end())
         return GlStatus{GlError::invalid_operation, "glimVertexNormals inside glBegin/glEnd"};
     if (GlStatus s = end_normal_group(); !s) return s;
@@ -55,7 +55,7 @@ GlStatus GlContext::end_normal_group() {
     // Every index drawn inside the group refers to a vertex drawn inside it.
     std::vector<std::uint32_t> local(scene_.indices.begin() + normal_group_first_index_, scene_.indices.end());
     for (std::uint32_t& i : local) i -= v0;
-    const std::vector<glm::vec3> corner = compute_corner_normals(positions, local, normal_options_);
+    const std::vector<glm::vec3> corner = geometry::compute_corner_normals(positions, local, normal_options_);
 
     // The first corner of a vertex sets its normal; a corner that needs another
     // normal (across a crease) gets its own copy of the vertex.
@@ -76,4 +76,4 @@ GlStatus GlContext::end_normal_group() {
     return gl_ok;
 }
 
-}  // namespace glim::interp
+}  // namespace glim::gl

@@ -4,9 +4,9 @@
 // glTranslated, gluOrtho2D is glOrtho with near -1 and far 1.
 #pragma once
 
-#include "interpreter/gl_sink.hpp"
+#include "geometry/gl_sink.hpp"
 
-namespace glim::interp {
+namespace glim::geometry {
 
 /// gluPerspective. Like libGLU it emits nothing (and reports no error) when
 /// zFar == zNear, aspect == 0 or sin(fovy/2) == 0.
@@ -20,4 +20,4 @@ void glu_look_at(GlSink& gl, double eye_x, double eye_y, double eye_z, double ce
 /// gluOrtho2D.
 void glu_ortho_2d(GlSink& gl, double left, double right, double bottom, double top);
 
-} // namespace glim::interp
+} // namespace glim::geometry

@@ -7,10 +7,10 @@
 
 #include <cstdint>
 
-#include "interpreter/gl_sink.hpp"
-#include "interpreter/glu_enums.hpp"
+#include "geometry/gl_sink.hpp"
+#include "geometry/glu_enums.hpp"
 
-namespace glim::interp {
+namespace glim::geometry {
 
 /// A GLUquadric's state, with gluNewQuadric's defaults.
 struct QuadricState {
@@ -55,4 +55,4 @@ GluStatus glu_partial_disk(GlSink& gl, const QuadricState& q, double inner_radiu
                            double outer_radius, int slices, int loops, double start_angle,
                            double sweep_angle);
 
-} // namespace glim::interp
+} // namespace glim::geometry

@@ -18,9 +18,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "interpreter/gl_sink.hpp"
+#include "geometry/gl_sink.hpp"
 
-namespace glim::interp {
+namespace glim::geometry {
 
 /// glim refuses counts for which freeglut reads or allocates nonsense
 /// (negative slices and the like) with invalid_value and emits nothing.
@@ -51,4 +51,4 @@ struct GlutTeapotCache {
 /// evaluated on an 8x8 grid and drawn as 2 x 7 x 7 triangles.
 void glut_solid_teapot(GlSink& gl, GlutTeapotCache& cache, double size);
 
-} // namespace glim::interp
+} // namespace glim::geometry

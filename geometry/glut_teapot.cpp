@@ -8,11 +8,11 @@
 // (compiled with -ffp-contract=off).
 #include <cmath>
 
-#include "interpreter/glut_arrays.hpp"
-#include "interpreter/glut_shapes.hpp"
-#include "interpreter/glut_teapot_data.hpp"
+#include "geometry/glut_arrays.hpp"
+#include "geometry/glut_shapes.hpp"
+#include "geometry/glut_teapot_data.hpp"
 
-namespace glim::interp {
+namespace glim::geometry {
 namespace {
 
 using glut_detail::teapot_patches;
@@ -173,4 +173,4 @@ void glut_solid_teapot(GlSink& gl, GlutTeapotCache& cache, double size)
     glut_detail::draw_elements(gl, gl_triangles, a, indices.data(), indices.size());
 }
 
-} // namespace glim::interp
+} // namespace glim::geometry
