@@ -8,10 +8,7 @@
 #include "cli/options.hpp"
 #include "cli/teach_explain.hpp"
 #include "cli/teach_watch.hpp"
-
-#ifndef GLIM_VERSION
-#define GLIM_VERSION "unknown"
-#endif
+#include "cli/version.hpp"
 
 int main(int argc, char** argv) {
     using namespace glim::cli;
@@ -24,7 +21,7 @@ int main(int argc, char** argv) {
     const Options& o = *parsed.options;
     switch (o.command) {
         case Command::help: std::fputs(usage_text(), stdout); return exit_ok;
-        case Command::version: std::printf("glim %s\n", GLIM_VERSION); return exit_ok;
+        case Command::version: std::fputs(version_text().c_str(), stdout); return exit_ok;
         case Command::check: return run_check(o);
         case Command::render: return o.watch ? run_watch(o) : run_render(o);
         case Command::explain: return run_explain(o);
