@@ -14,45 +14,25 @@
 
 #include "renderer/pipeline.hpp"
 #include "renderer/post_lanes.hpp"
+#include "renderer/primitive_assembly.hpp"
 #include "renderer/simd.hpp"
 
 namespace glim::render {
 
 namespace {
 
-/// Homogeneous orientation: det[x y w] of the clip positions has the sign of
-/// the window-space area once w > 0, and stays meaningful for triangles that
-/// cross the eye plane (their clipped pieces all share it).
-inline float homogeneous_det(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c) {
-    return a.x * (b.y * c.w - c.y * b.w) - b.x * (a.y * c.w - c.y * a.w) + c.x * (a.y * b.w - b.y * a.w);
-}
-
-/// Facing and culling of a triangle that needs no clipping, as llvmpipe
-/// decides them: from the float window area, and dropped when snapping
-/// collapses or flips it. Returns false when it cannot draw.
+/// Whether a triangle that needs no clipping can draw: within the
+/// scissor's columns, not degenerate once snapped, and not culled.
 inline bool direct_triangle(const BatchPlan& plan, const PostVertex& A, const PostVertex& B, const PostVertex& C,
                             bool& back, std::int64_t& area) {
-    if (!has_column(A.X, B.X, C.X, plan.scissor.x0, plan.scissor.x1)) return false;
-    const float det = (B.x - A.x) * (C.y - A.y) - (C.x - A.x) * (B.y - A.y);
-    if (!(det != 0.0f)) return false;
-    const bool ccw = det > 0.0f;
-    back = ccw != plan.front_is_ccw;
-    if (back ? plan.cull_back : plan.cull_front) return false;
-    // The differences in 64 bits: exact for any snapped coordinates (those of
-    // the vertex stage lie within the guard band, far inside 32 bits).
-    const std::int64_t ax = A.X, ay = A.Y;
-    area = (B.X - ax) * (C.Y - ay) - (C.X - ax) * (B.Y - ay);
-    return area != 0 && (area > 0) == ccw;
+    return has_column(A.X, B.X, C.X, plan.scissor.x0, plan.scissor.x1) && direct_facing(plan, A, B, C, back, area) &&
+           !culled(plan, back);
 }
 
-/// Facing and culling of a triangle that needs clipping.
+/// Whether a triangle that needs clipping can draw: not degenerate, not culled.
 inline bool clipped_triangle(const BatchPlan& plan, const PostVertex& A, const PostVertex& B, const PostVertex& C,
                              bool& ccw, bool& back) {
-    const float hdet = homogeneous_det(A.clip, B.clip, C.clip);
-    if (!(hdet != 0.0f)) return false;
-    ccw = hdet > 0.0f;
-    back = ccw != plan.front_is_ccw;
-    return !(back ? plan.cull_back : plan.cull_front);
+    return clipped_facing(plan, A.clip, B.clip, C.clip, ccw, back) && !culled(plan, back);
 }
 
 /// Rows a triangle that needs clipping can cover, within the scissor. When

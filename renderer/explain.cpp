@@ -9,6 +9,7 @@
 #include "renderer/clip.hpp"
 #include "renderer/lighting.hpp"
 #include "renderer/pipeline.hpp"
+#include "renderer/primitive_assembly.hpp"
 #include "renderer/raster.hpp"
 #include "renderer/setup.hpp"
 #include "renderer/shaders.hpp"
@@ -309,21 +310,6 @@ struct BarycentricShader {
     RGBA8 shade(const float*) const { return {}; }
 };
 
-template <int N>
-void make_setup_vertex(const PostVertex& pv, const float* var, SetupVertex<N>& sv) {
-    sv.x = pv.x;
-    sv.y = pv.y;
-    sv.z = pv.z;
-    sv.oow = pv.oow;
-    sv.X = pv.X;
-    sv.Y = pv.Y;
-    for (int k = 0; k < N; ++k) sv.var[k] = var[k] * pv.oow;
-}
-
-float homogeneous_det(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c) {
-    return a.x * (b.y * c.w - c.y * b.w) - b.x * (a.y * c.w - c.y * a.w) + c.x * (a.y * b.w - b.y * a.w);
-}
-
 struct ProbeTriangle {
     std::uint32_t i[3];
     std::uint32_t provoking;
@@ -366,13 +352,8 @@ bool probe_triangle(const BatchPlan& plan, Shader& shader, const FrameArrays& ar
     };
 
     if ((A.outcode | B.outcode | C.outcode) == 0) {
-        const float det = (B.x - A.x) * (C.y - A.y) - (C.x - A.x) * (B.y - A.y);
-        if (!(det != 0.0f)) return false;
-        const bool ccw = det > 0.0f;
-        facts.back = ccw != plan.front_is_ccw;
-        const std::int64_t ax = A.X, ay = A.Y;  // as bin_stage: differences in 64 bits
-        const std::int64_t area = (B.X - ax) * (C.Y - ay) - (C.X - ax) * (B.Y - ay);
-        if (area == 0 || (area > 0) != ccw) return false;
+        std::int64_t area = 0;
+        if (!direct_facing(plan, A, B, C, facts.back, area)) return false;
         shader.begin_triangle(tri.provoking, facts.back ? 1 : 0);
         SetupVertex<N> sa, sb, sc;
         float var[N > 0 ? N : 1];
@@ -387,10 +368,8 @@ bool probe_triangle(const BatchPlan& plan, Shader& shader, const FrameArrays& ar
     }
 
     facts.clipped = true;
-    const float hdet = homogeneous_det(A.clip, B.clip, C.clip);
-    if (!(hdet != 0.0f)) return false;
-    const bool ccw = hdet > 0.0f;
-    facts.back = ccw != plan.front_is_ccw;
+    bool ccw = false;
+    if (!clipped_facing(plan, A.clip, B.clip, C.clip, ccw, facts.back)) return false;
     shader.begin_triangle(tri.provoking, facts.back ? 1 : 0);
     ClipVertex<N> buf_a[max_clipped_vertices + 1], buf_b[max_clipped_vertices + 1];
     buf_a[0].clip = A.clip;
@@ -399,22 +378,7 @@ bool probe_triangle(const BatchPlan& plan, Shader& shader, const FrameArrays& ar
     shader.load(tri.i[0], buf_a[0].var);
     shader.load(tri.i[1], buf_a[1].var);
     shader.load(tri.i[2], buf_a[2].var);
-    ClipVertex<N>* poly = nullptr;
-    const int n = clip_polygon(plan.planes, A.outcode | B.outcode | C.outcode, buf_a, buf_b, 3, poly);
-    if (n < 3) return false;
-    SetupVertex<N> sv[max_clipped_vertices];
-    for (int k = 0; k < n; ++k) {
-        PostVertex pv;
-        if (!to_window(poly[k].clip, plan.viewport, pv.x, pv.y, pv.z, pv.oow)) return false;
-        pv.X = static_cast<std::int32_t>(std::lrintf(pv.x * static_cast<float>(subpixel_one)));
-        pv.Y = static_cast<std::int32_t>(std::lrintf(pv.y * static_cast<float>(subpixel_one)));
-        make_setup_vertex(pv, poly[k].var, sv[k]);
-    }
-    for (int k = 1; k + 1 < n; ++k) {
-        const std::int64_t area = fixed_area(sv[0], sv[k], sv[k + 1]);
-        if (area == 0 || (area > 0) != ccw) continue;
-        raster(sv[0], sv[k], sv[k + 1], area);
-    }
+    assemble_clipped<N>(plan, A.outcode | B.outcode | C.outcode, buf_a, buf_b, ccw, raster);
     return probe.hit;
 }
 

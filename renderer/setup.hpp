@@ -13,11 +13,12 @@ namespace glim::render {
 inline constexpr int subpixel_bits = 8;
 inline constexpr std::int64_t subpixel_one = 1 << subpixel_bits;
 
-/// Window position in llvmpipe's snapped form: iround((w - 0.5) * 256), which
-/// puts pixel (i, j)'s centre at (256 i, 256 j). Round half to even as the
-/// SSE conversion Mesa uses.
-inline std::int32_t snap(float window_coord) {
-    return static_cast<std::int32_t>(std::lrintf((window_coord - 0.5f) * static_cast<float>(subpixel_one)));
+/// A window coordinate in llvmpipe's snapped form, iround(x * 256) of the
+/// coordinate already shifted by -0.5 (to_window), which puts pixel (i, j)'s
+/// centre at (256 i, 256 j). Rounds half to even, as the SSE conversion Mesa
+/// uses; position_lanes does the same 16 lanes at a time.
+inline std::int32_t snap(float shifted_window_coord) {
+    return static_cast<std::int32_t>(std::lrintf(shifted_window_coord * static_cast<float>(subpixel_one)));
 }
 
 /// floor(n / d) for d > 0, exact. The quotient comes from a double division

@@ -9,6 +9,7 @@
 
 #include "renderer/pipeline.hpp"
 #include "renderer/position_lanes.hpp"
+#include "renderer/primitive_assembly.hpp"
 #include "renderer/raster_small.hpp"
 #include "renderer/shaders.hpp"
 
@@ -31,8 +32,8 @@ void position_stage(const BatchPlan& plan, const Scene& scene, FrameArrays& arra
             pv.outcode = outcode(plan.planes, pv.clip);
             if (pv.outcode == 0) {
                 if (to_window(pv.clip, plan.viewport, pv.x, pv.y, pv.z, pv.oow)) {
-                    pv.X = static_cast<std::int32_t>(std::lrintf(pv.x * static_cast<float>(subpixel_one)));
-                    pv.Y = static_cast<std::int32_t>(std::lrintf(pv.y * static_cast<float>(subpixel_one)));
+                    pv.X = snap(pv.x);
+                    pv.Y = snap(pv.y);
                 } else {
                     pv.outcode = 1u << 6;  // w == 0: only the clipper may use it (and drops it)
                 }
@@ -118,17 +119,6 @@ template <unsigned F>
                                                                   FrameArrays& arrays, std::uint32_t begin,
                                                                   std::uint32_t end) {
     lighting_stage<F, 16>(plan, scene, arrays, begin, end);
-}
-
-template <int N>
-void make_setup_vertex(const PostVertex& pv, const float* var, SetupVertex<N>& sv) {
-    sv.x = pv.x;
-    sv.y = pv.y;
-    sv.z = pv.z;
-    sv.oow = pv.oow;
-    sv.X = pv.X;
-    sv.Y = pv.Y;
-    for (int k = 0; k < N; ++k) sv.var[k] = var[k] * pv.oow;
 }
 
 template <class Shader, bool DepthTest, int W>
@@ -254,28 +244,14 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx, const BinnedTriangle* b
         shader.load(i0, buf_a[0].var);
         shader.load(i1, buf_a[1].var);
         shader.load(i2, buf_a[2].var);
-        ClipVertex<N>* poly = nullptr;
-        const int n = clip_polygon(plan.planes, A.outcode | B.outcode | C.outcode, buf_a, buf_b, 3, poly);
-        if (n < 3) continue;
-
-        SetupVertex<N> sv[max_clipped_vertices];
-        bool ok = true;
-        for (int k = 0; k < n && ok; ++k) {
-            PostVertex pv;
-            ok = to_window(poly[k].clip, plan.viewport, pv.x, pv.y, pv.z, pv.oow);
-            pv.X = static_cast<std::int32_t>(std::lrintf(pv.x * static_cast<float>(subpixel_one)));
-            pv.Y = static_cast<std::int32_t>(std::lrintf(pv.y * static_cast<float>(subpixel_one)));
-            make_setup_vertex(pv, poly[k].var, sv[k]);
-        }
-        if (!ok) continue;
-        for (int k = 1; k + 1 < n; ++k) {
-            const std::int64_t area = fixed_area(sv[0], sv[k], sv[k + 1]);
-            if (area == 0 || (area > 0) != ccw) continue;
-            int lo, hi;
-            snapped_row_range(sv[0].Y, sv[k].Y, sv[k + 1].Y, lo, hi);
-            if (!ctx.band.touches(std::max(lo, sc.y0), std::min(hi, sc.y1))) continue;
-            setup_and_raster<Shader, DepthTest, W>(sv[0], sv[k], sv[k + 1], area, plan, shader, ctx);
-        }
+        assemble_clipped<N>(plan, A.outcode | B.outcode | C.outcode, buf_a, buf_b, ccw,
+                            [&](const SetupVertex<N>& a, const SetupVertex<N>& b, const SetupVertex<N>& c,
+                                std::int64_t area) {
+                                int lo, hi;
+                                snapped_row_range(a.Y, b.Y, c.Y, lo, hi);
+                                if (!ctx.band.touches(std::max(lo, sc.y0), std::min(hi, sc.y1))) return;
+                                setup_and_raster<Shader, DepthTest, W>(a, b, c, area, plan, shader, ctx);
+                            });
     }
 }
 

@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "renderer/pipeline.hpp"
+#include "renderer/primitive_assembly.hpp"
 
 namespace glim::render {
 
@@ -68,10 +69,6 @@ void draw_line(Framebuffer& fb, const Scissor& sc, const WindowPoint& a, const W
     }
 }
 
-float homogeneous_det(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c) {
-    return a.x * (b.y * c.w - c.y * b.w) - b.x * (a.y * c.w - c.y * a.w) + c.x * (a.y * b.w - b.y * a.w);
-}
-
 }  // namespace
 
 void draw_wireframe(const Scene& scene, const RenderOptions& options, Framebuffer& fb, const WireframeOptions& wire) {
@@ -92,10 +89,8 @@ void draw_wireframe(const Scene& scene, const RenderOptions& options, Framebuffe
             for (int k = 0; k < 3; ++k) clip[k] = st.clip_from_eye * scene.vertices.position_eye[idx[k]];
             // Culling by the homogeneous orientation, which has the sign of
             // the window area wherever the triangle is visible.
-            const float det = homogeneous_det(clip[0], clip[1], clip[2]);
-            if (!(det != 0.0f)) continue;
-            const bool back = (det > 0.0f) != plan.front_is_ccw;
-            if (back ? plan.cull_back : plan.cull_front) continue;
+            bool ccw = false, back = false;
+            if (!clipped_facing(plan, clip[0], clip[1], clip[2], ccw, back) || culled(plan, back)) continue;
             for (int k = 0; k < 3; ++k) {
                 glm::vec4 a = clip[k], b = clip[(k + 1) % 3];
                 if (!clip_segment(plan.planes, a, b)) continue;
