@@ -7,6 +7,7 @@ add_library(glim_render STATIC
   position_lanes.cpp
   raster_deferred.cpp
   render.cpp
+  frame.cpp
   setup_small_batch.cpp
   stages.cpp
   thread_pool.cpp
