@@ -83,8 +83,8 @@ bool write_atomically(const std::string& path, const std::vector<unsigned char>&
     // No fsync: the contract is that a failed run never leaves a partial
     // file or clobbers the old image, which write errors plus the rename
     // give (ext4 reserves blocks at write(), so a full disk fails there).
-    // Durability across a power cut is not asked for, and fsync cost 3 to
-    // 280 ms here, more than the whole render of a small scene.
+    // Durability across a power cut is not asked for, and an fsync can cost
+    // more than rendering a small scene.
     // mkstemp creates 0600; an image is an ordinary user file.
     mode_t mask = ::umask(0);
     ::umask(mask);

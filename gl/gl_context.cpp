@@ -564,18 +564,13 @@ GlStatus GlContext::begin(GLenum mode) {
     return gl_ok;
 }
 
-// Room for vertices is reserved in two steps. Reserving only maps address
-// space, and a page is paid for when first written: a 4 KB page with a fault
-// (~15 us on this VM), an array of 1 MB and more in 2 MB huge pages, each
-// zeroed whole on its first write. So the first draw reserves room for 8k
-// vertices, below the huge-page threshold: the lecture's 1,225 vertices touch
-// about 90 KB in small pages, where a million vertices' reservation (every
-// array in huge pages) had the kernel zero 10 MB, 1.1-2.1 ms of its whole
-// process. A draw that finds any array more than half full reserves for a
-// million at once, as does a vertex or triangle that finds its array full
-// (one draw may hold them all): a copy of at most 8k entries. Grown by
-// doubling from 32k instead, heavy_grid's arrays took 22-25 ms to interpret
-// against 11-13. Beyond a million the vectors grow as usual.
+// Room for vertices is reserved in two steps, because arrays of 1 MB and more
+// go to huge pages that the kernel zeroes whole on their first write: the
+// first draw reserves 8k vertices, so a small scene touches only small pages,
+// and a draw that finds an array more than half full (or a vertex or triangle
+// that finds it full) reserves a million at once, which costs one copy of at
+// most 8k entries instead of the repeated copies of doubling. Beyond a
+// million the vectors grow as usual.
 void GlContext::reserve_vertex_storage() {
     constexpr std::size_t first = std::size_t(1) << 13, second = std::size_t(1) << 20;
     render::VertexArrays& va = scene_.vertices;

@@ -5,10 +5,10 @@ add_library(glim_render STATIC
   lighting.cpp
   png.cpp
   position_lanes.cpp
-  raster_deferred.cpp
+  deferred/small_walk.cpp
   render.cpp
   frame.cpp
-  setup_small_batch.cpp
+  deferred/small_setup.cpp
   stages.cpp
   thread_pool.cpp
   # Teaching tools (glim explain, --terms, --wireframe, --compare): built on

@@ -4,15 +4,14 @@
 // sixteen triangles at a time: the lanes decide the direct ones whose
 // snapped coordinates they hold exactly, and leave the others (triangles to
 // clip, far coordinates) to the one-at-a-time classification, each in its
-// place in the order. One at a time, a triangle of the 8-layer overdraw
-// benchmark took about 65 cycles to bin, a sixth of a layer's cost per
-// triangle.
+// place in the order. Binning is a fixed cost per triangle that every layer
+// of overdraw pays again, which is why it runs in lanes.
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstddef>
 
-#include "renderer/pipeline.hpp"
+#include "renderer/batch_plan.hpp"
 #include "renderer/post_lanes.hpp"
 #include "renderer/primitive_assembly.hpp"
 #include "renderer/simd.hpp"
@@ -168,11 +167,9 @@ struct Wide {
     alignas(64) std::int64_t area[16];
     for (std::uint32_t t = begin; t < end; t += 16) {
         const int n = static_cast<int>(std::min<std::uint32_t>(16, end - t));
-        // The vertices two chunks ahead, a few of each chunk's 48: the
-        // gathers waited on them (heavy_grid's 5.6 MB of PostVertex are
-        // beyond the core's L2, and the other worker wrote half of them),
-        // for a quarter of the stage's samples. Every fifth index cut the
-        // stage's samples by 23%, each of them by 13%, every eighth by 20%.
+        // Every fifth vertex two chunks ahead: a large scene's transformed
+        // vertices lie beyond the core's L2, half of them written by the
+        // other worker, and the gathers would otherwise wait on memory.
         if (end - t > 48) {
             const std::uint32_t* ahead = c.indices + 3 * static_cast<std::size_t>(t + 32);
             for (int w = 0; w < 48; w += 5)

@@ -8,7 +8,7 @@
 
 #include "renderer/clip.hpp"
 #include "renderer/lighting.hpp"
-#include "renderer/pipeline.hpp"
+#include "renderer/batch_plan.hpp"
 #include "renderer/primitive_assembly.hpp"
 #include "renderer/raster.hpp"
 #include "renderer/setup.hpp"

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <mutex>
 
+#include "renderer/deferred/resolve.hpp"
 #include "renderer/run_slices.hpp"
 
 namespace glim::render {

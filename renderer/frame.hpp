@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "renderer/framebuffer.hpp"
-#include "renderer/pipeline.hpp"
+#include "renderer/batch_plan.hpp"
 #include "renderer/render.hpp"
 #include "renderer/scene.hpp"
 #include "renderer/thread_pool.hpp"

@@ -35,12 +35,10 @@ inline std::uint8_t unorm8_from_float(float v) {
 /// groups away modulo 4 KB (k g mod 64 outside [-2, 2] for k = 1..8). A
 /// load whose address agrees below 4 KB with a store still in flight looks
 /// to the CPU as if it depended on that store (it compares those bits
-/// first), so rasterization would wait on its own stores: with pitch 1024,
-/// 8 layers of overdraw at 1024x768 drew 3 times slower than with 1040.
-/// With 1040 (g = 65), the rule before this one, a row's first group still
-/// agrees with the second group of the row walked just before it, which a
-/// walk two groups wide has just stored: bench/walk_bench measures 2.2-2.5
-/// ns a row there against 2.1-2.2 at 1072 (g = 67), what this rule gives.
+/// first), so rasterization would wait on its own stores. The clearance is
+/// two groups because the small-triangle walk is two groups wide: the row it
+/// just stored must not alias the start of the next (bench/walk_bench
+/// measures the pitches).
 inline int plane_pitch(int width) {
     const auto near_4k = [](int groups) {
         for (int k = 1; k <= 8; ++k) {

@@ -1,8 +1,8 @@
 // An allocator for the large, short-lived arrays of a frame (framebuffer
 // planes, vertex arrays, per-vertex and per-pixel scratch). Each first touch
-// of a 4 KB page is a page fault, and on virtual machines like this project's
-// a fault costs ~15 us: touching 8 MB took 31 ms in 4 KB pages and 0.8 ms in
-// transparent huge pages. Arrays of 1 MB and more are therefore allocated
+// of a 4 KB page is a page fault, costly on virtual machines, and a 2 MB huge
+// page takes one fault where small pages take 512. Arrays of 1 MB and more are
+// therefore allocated
 // 2 MB-aligned and marked MADV_HUGEPAGE (Linux; elsewhere, or when the
 // kernel declines, they are plain memory). Smaller ones use malloc.
 #pragma once

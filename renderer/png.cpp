@@ -1,14 +1,10 @@
 // The only translation unit with STB_IMAGE_WRITE_IMPLEMENTATION.
 //
-// Encoding speed matters: for a small scene the PNG is most of the process's
-// run time. stb's defaults (its own deflate at level 8, all five row filters
-// tried on every row) took ~280M instructions for a 512x512 render. With the
-// "up" filter forced on every row, the system zlib at level 1 took ~38M for
-// a file of about the same size (80 KB against 89 KB on
-// examples/lecture/lecture_sphere.glim), and libdeflate at level 1, used
-// when CMake finds it, ~21M for 63 KB (the same filtered bytes, compressed
-// better). Without either, stb's deflate at level 1 with the "none" filter
-// is the fastest of stb's settings.
+// Encoding speed matters because the PNG is most of a small scene's run
+// time: the "up" filter on every row with libdeflate (or zlib) at level 1
+// costs a fraction of stb's defaults and compresses better; without either,
+// stb's deflate at level 1 with the "none" filter is the fastest of stb's
+// settings.
 #include <algorithm>
 #include <cstddef>
 #include <cstdlib>
@@ -18,8 +14,8 @@
 #include "renderer/huge_pages.hpp"
 
 // stb's and zlib's working buffers (the filtered image, the deflate window
-// and output) in huge pages when large: for a 512x512 image their first
-// touches were a third of the encoding time (see huge_pages.hpp).
+// and output) in huge pages when large, since their first touches otherwise
+// cost page faults (see huge_pages.hpp).
 namespace {
 [[maybe_unused]] void* png_realloc(void* p, std::size_t old_size, std::size_t new_size) {
     void* q = glim::render::allocate_block(new_size);

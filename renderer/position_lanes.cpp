@@ -1,8 +1,7 @@
 // position_stage's clip positions, outcodes and window positions for 16
-// vertices at a time. One at a time, a vertex took about 29 cycles (a
-// matrix product, seven plane tests, a division and two conversions in
-// scalar float), about as much as binning its triangle; heavy_grid has
-// 128,000 vertices a frame, the 8-layer overdraw benchmark 17,000.
+// vertices at a time. One at a time, a vertex's matrix product, seven plane
+// tests, division and two conversions cost about as much as binning its
+// triangle, so this stage runs in lanes like the binning.
 //
 // The vertices are read and written as they lie (16-byte positions,
 // 44-byte PostVertex): 4x4 transposes within each 128-bit block turn 16
@@ -13,7 +12,7 @@
 
 #include <algorithm>
 
-#include "renderer/pipeline.hpp"
+#include "renderer/batch_plan.hpp"
 #include "renderer/simd.hpp"
 
 namespace glim::render {

@@ -1,6 +1,6 @@
 // PostVertex fields in AVX-512 lanes, sixteen triangles' vertices at a
 // time: the gathers and the exact integer helpers that the 16-lane bin
-// stage (bin_stage.cpp) and the 16-lane small set-up (setup_small_batch.cpp)
+// stage (bin_stage.cpp) and the 16-lane small set-up (deferred/small_setup.cpp)
 // share. Only code compiled for GLIM_AVX512_INTRINSICS includes it.
 #pragma once
 
@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "renderer/pipeline.hpp"
+#include "renderer/batch_plan.hpp"
 #include "renderer/simd.hpp"
 
 #if defined(GLIM_AVX512_INTRINSICS)

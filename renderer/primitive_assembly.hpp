@@ -11,7 +11,7 @@
 #include <glm/vec4.hpp>
 
 #include "renderer/clip.hpp"
-#include "renderer/pipeline.hpp"
+#include "renderer/batch_plan.hpp"
 #include "renderer/setup.hpp"
 
 namespace glim::render {

@@ -9,7 +9,7 @@
 #include <optional>
 
 #include "renderer/frame.hpp"
-#include "renderer/pipeline.hpp"
+#include "renderer/batch_plan.hpp"
 #include "renderer/shaders.hpp"
 #include "renderer/thread_pool.hpp"
 

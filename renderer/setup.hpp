@@ -150,8 +150,8 @@ struct PlaneBasis {
     /// plane() without its test of the slopes: `probe` gains (dx + dy) * 0,
     /// which stays 0 while both are finite (and their sum is) and is NaN
     /// otherwise. A triangle's planes then take one test of the probe, and
-    /// zero_if_not_finite only when it fails: the tests per plane were 2% of
-    /// the instructions of heavy_grid's Gouraud triangle loop (callgrind).
+    /// zero_if_not_finite only when it fails, since a test per plane would be
+    /// paid for every attribute of every triangle.
     Plane plane_unchecked(float f0, float f1, float f2, float& probe) const {
         const float d1 = f1 - f0, d2 = f2 - f0;
         Plane p;
@@ -321,8 +321,8 @@ struct SmallTriangle {
 /// six roundings of 2^-24 relative put a computed depth (a corner's, as
 /// computed here with the walk's arithmetic, or any other pixel's) within
 /// 2^-18 of the exact one, and corners 2^-10 inside the unit interval
-/// leave room for twice that many times over. Measured: the 8-layer
-/// overdraw frame 1–2% faster.
+/// leave room for twice that many times over. Where this holds, the walk
+/// leaves out the per-pixel clamp that every layer of overdraw would pay.
 inline bool depths_inside_unit(const SmallTriangle& t, int row, int row_end) {
     const float dy_lo = t.z.dy * (static_cast<float>(row) - t.y0);
     const float dy_hi = t.z.dy * (static_cast<float>(row_end - 1) - t.y0);

@@ -11,7 +11,7 @@
 
 #include "renderer/framebuffer.hpp"
 #include "renderer/lighting.hpp"
-#include "renderer/pipeline.hpp"
+#include "renderer/batch_plan.hpp"
 
 namespace glim::render {
 

@@ -7,7 +7,7 @@
 #include <cstring>
 #include <utility>
 
-#include "renderer/pipeline.hpp"
+#include "renderer/batch_plan.hpp"
 #include "renderer/position_lanes.hpp"
 #include "renderer/primitive_assembly.hpp"
 #include "renderer/raster_small.hpp"
@@ -176,9 +176,9 @@ void draw_batch(const BatchPlan& plan, DrawContext& ctx, const BinnedTriangle* b
                     lane_count = static_cast<int>(std::min<std::size_t>(small_setup_lanes, count - entry));
                     plan.small_setup(post, indices, binned + entry, lane_count, plan.scissor, lanes);
                     // The next set-up's vertices, fetched while this one's
-                    // triangles are walked: its gathers waited on them (the
-                    // other worker's vertex stage may have written them),
-                    // for half of the set-up's samples.
+                    // triangles are walked, since the other worker's vertex
+                    // stage may have written them and the gathers would
+                    // otherwise wait on memory.
                     const std::size_t next_end = std::min<std::size_t>(count, entry + 2 * small_setup_lanes);
                     for (std::size_t e = entry + small_setup_lanes; e < next_end; ++e) {
                         const std::uint32_t* next = indices + 3 * static_cast<std::size_t>(binned[e].triangle);

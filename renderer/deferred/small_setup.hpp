@@ -1,8 +1,8 @@
 // setup_small_triangle for sixteen triangles at once, in AVX-512 lanes, for
 // deferred (Phong) shading's walk. A layer of overdraw costs the walk of its
-// pixels and the set-up of its triangles, and set up one at a time, the
-// triangles took two thirds of the triangle loop's samples in the 8-layer
-// overdraw benchmark. The lanes compute exactly what setup_small_triangle
+// pixels and the set-up of its triangles, and small triangles have few
+// pixels, so their set-up dominates unless it runs in lanes. The lanes
+// compute exactly what setup_small_triangle
 // computes: the same integer arithmetic, and the same IEEE float operations
 // in the same order (nothing fused).
 #pragma once

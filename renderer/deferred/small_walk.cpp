@@ -1,9 +1,9 @@
-#include "renderer/raster_deferred.hpp"
+#include "renderer/deferred/small_walk.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "renderer/pipeline.hpp"
+#include "renderer/batch_plan.hpp"
 #include "renderer/simd.hpp"
 
 namespace glim::render {
@@ -17,20 +17,15 @@ namespace {
 /// lanes at a time, as raster_small_triangle evaluates them, with AVX-512
 /// mask registers. A masked load or store touches only its lanes (the
 /// others cannot fault), so a group needs no blend with what the buffers
-/// held and no special case at a row's end. The edge functions need no
-/// division per triangle: a walk of the exact spans by a DDA of the edges
-/// (set up with two divisions per edge) was as fast on the 32-pixel
-/// triangles of the overdraw benchmark and 4% slower on heavy_grid's
-/// few-pixel ones, and the same walk in AVX2 lanes without mask registers
-/// was slower than the general lane rasterizers there (so only AVX-512 has
-/// this walk).
+/// held and no special case at a row's end. Evaluating edge functions over
+/// the box needs no division per triangle, unlike a DDA of the exact spans,
+/// and the walk needs mask registers to beat the general lane rasterizers,
+/// so only AVX-512 has it.
 ///
 /// Groups of 8 lanes (ymm) or 16 (zmm), one walk for both through the
-/// lane types below, picked by cpu_prefers_512bit_vectors(). On AMD's Zen
-/// 5, which executes 512-bit operations at full width, 16 lanes walk a
-/// 32-pixel box in 2 groups a row instead of 4: the frame of the 8 layers
-/// of the overdraw benchmark took 3.97 ms against 4.28 at 2 threads, and
-/// heavy_grid's Phong frame stayed within 1%. Its own target
+/// lane types below, picked by cpu_prefers_512bit_vectors(). On CPUs that
+/// execute 512-bit operations at full width, 16 lanes walk a 32-pixel box in
+/// 2 groups a row instead of 4. Its own target
 /// attribute, not GLIM_TARGET_AVX512: intrinsics need it even in builds
 /// without flatten, and no vector crosses its boundary. Conversions, min
 /// and max are written in their all-lanes masked forms: GCC 12's unmasked

@@ -1,10 +1,10 @@
-#include "renderer/setup_small_batch.hpp"
+#include "renderer/deferred/small_setup.hpp"
 
 #include <algorithm>
 #include <climits>
 #include <cstddef>
 
-#include "renderer/pipeline.hpp"
+#include "renderer/batch_plan.hpp"
 #include "renderer/post_lanes.hpp"
 #include "renderer/simd.hpp"
 

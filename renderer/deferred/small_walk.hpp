@@ -13,7 +13,7 @@
 #include "renderer/raster.hpp"
 #include "renderer/render.hpp"
 #include "renderer/setup.hpp"
-#include "renderer/setup_small_batch.hpp"
+#include "renderer/deferred/small_setup.hpp"
 
 namespace glim::render {
 
