@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "renderer/framebuffer.hpp"
-#include "renderer/raster_deferred.hpp"
+#include "renderer/deferred/small_walk.hpp"
 #include "renderer/setup.hpp"
 
 namespace {

@@ -15,8 +15,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "renderer/pipeline.hpp"
-#include "renderer/raster_deferred.hpp"
+#include "renderer/batch_plan.hpp"
+#include "renderer/deferred/small_walk.hpp"
 #include "renderer/raster_small.hpp"
 
 using namespace glim::render;

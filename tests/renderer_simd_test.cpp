@@ -9,7 +9,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "renderer/pipeline.hpp"
+#include "renderer/batch_plan.hpp"
 #include "renderer/render.hpp"
 #include "tests/teaching_scenes.hpp"
 
