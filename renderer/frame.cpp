@@ -315,8 +315,7 @@ void Frame::draw_band(DrawContext& ctx, int band) {
             const std::uint32_t k = tris[first].plan;
             while (last < tris.size() && tris[last].plan == k) ++last;
             const BatchPlan& plan = *run_[k];
-            ctx.target.depth_func = plan.state->depth_func;
-            ctx.target.depth_write = plan.state->depth_write;
+            ctx.target.ops = fragment_ops_of(*plan.state);
             plan.draw(plan, ctx, tris.data() + first, last - first);
         }
     }

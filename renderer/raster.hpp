@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "renderer/fragment_ops.hpp"
 #include "renderer/framebuffer.hpp"
 #include "renderer/scene.hpp"
 #include "renderer/deferred/records.hpp"
@@ -46,8 +47,7 @@ struct RasterTarget {
     float* depth = nullptr;
     int width = 0;
     int pitch = 0;  // elements from one row to the next, in every plane (Framebuffer::pitch)
-    DepthFunc depth_func = DepthFunc::less;
-    bool depth_write = true;
+    FragmentOps ops;  // the batch's per-fragment operations
     // Per-pixel index into `deferred` (no_deferred when the colour buffer
     // holds the final colour); null when the frame draws no Phong batch.
     std::uint32_t* deferred_ids = nullptr;
@@ -60,38 +60,6 @@ struct RasterCounters {
     std::uint64_t shaded = 0;     // fragments that passed the depth test
     std::uint64_t deferred_shaded = 0;  // Phong lighting evaluations at resolve
 };
-
-/// f(std::integral_constant<DepthFunc, func>{}): a loop that takes the depth
-/// function as a template parameter, chosen once per triangle or span.
-template <class F>
-inline decltype(auto) with_depth_func(DepthFunc func, F&& f) {
-    using D = DepthFunc;
-    switch (func) {
-        case D::never: return f(std::integral_constant<D, D::never>{});
-        case D::less: return f(std::integral_constant<D, D::less>{});
-        case D::equal: return f(std::integral_constant<D, D::equal>{});
-        case D::lequal: return f(std::integral_constant<D, D::lequal>{});
-        case D::greater: return f(std::integral_constant<D, D::greater>{});
-        case D::notequal: return f(std::integral_constant<D, D::notequal>{});
-        case D::gequal: return f(std::integral_constant<D, D::gequal>{});
-        case D::always: break;
-    }
-    return f(std::integral_constant<D, D::always>{});
-}
-
-inline bool depth_passes(DepthFunc f, float z, float stored) {
-    switch (f) {
-        case DepthFunc::never: return false;
-        case DepthFunc::less: return z < stored;
-        case DepthFunc::equal: return z == stored;
-        case DepthFunc::lequal: return z <= stored;
-        case DepthFunc::greater: return z > stored;
-        case DepthFunc::notequal: return z != stored;
-        case DepthFunc::gequal: return z >= stored;
-        case DepthFunc::always: return true;
-    }
-    return false;
-}
 
 /// A row of a set-up triangle as both rasterizers start it: the planes at
 /// the row (z, oow, varyings; x still to add) and the row's buffers.
@@ -184,8 +152,8 @@ void raster_triangle(const TriSetup<Shader::varyings>& t, const Shader& shader, 
         // The span loop works on locals only: colour stores are byte
         // stores, which may alias anything, so every value read through
         // a reference would otherwise be reloaded per pixel.
-        const DepthFunc depth_func = target.depth_func;
-        const bool depth_write = target.depth_write;
+        const DepthFunc depth_func = target.ops.depth_func;
+        const bool depth_write = target.ops.depth_write;
         const float z_dx = t.z.dx, x0 = t.x0;
         const float oow_dx = N > 0 ? t.oow.dx : 0.0f;
         float var_dx[N > 0 ? N : 1];

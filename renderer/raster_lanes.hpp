@@ -13,33 +13,6 @@
 
 namespace glim::render {
 
-template <int W>
-inline simd::I<W> depth_passes_lanes(DepthFunc f, simd::F<W> z, simd::F<W> stored) {
-    const simd::I<W> all = simd::splat<W>(0.0f) == 0.0f;
-    switch (f) {
-        case DepthFunc::never: return ~all;
-        case DepthFunc::less: return z < stored;
-        case DepthFunc::equal: return z == stored;
-        case DepthFunc::lequal: return z <= stored;
-        case DepthFunc::greater: return z > stored;
-        case DepthFunc::notequal: return z != stored;
-        case DepthFunc::gequal: return z >= stored;
-        case DepthFunc::always: return all;
-    }
-    return ~all;
-}
-
-/// depth_passes_lanes for a depth function known at compile time.
-template <DepthFunc Func, int W>
-inline simd::I<W> depth_passes_lanes(simd::F<W> z, simd::F<W> stored) {
-    if constexpr (Func == DepthFunc::never || Func == DepthFunc::always) {
-        const simd::I<W> all = simd::splat<W>(0.0f) == 0.0f;
-        return Func == DepthFunc::always ? all : ~all;
-    } else {
-        return depth_passes_lanes<W>(Func, z, stored);
-    }
-}
-
 /// W consecutive 4-byte values (floats, ids, RGBA8) of a row at `p`; `fits` says all W lie in the
 /// row, otherwise only lanes set in `mask` are read (the rest are 0) and
 /// written, so nothing outside the framebuffer row is touched.
@@ -77,8 +50,8 @@ public:
     using U = simd::U<W>;
 
     LaneShading(const TriSetup<N>& t, const Shader& shader, const RasterTarget& target)
-        : t_(t), shader_(shader), target_(target), depth_func_(target.depth_func),
-          depth_write_(target.depth_write), z_dx_(t.z.dx), x0_(t.x0), oow_dx_(N > 0 ? t.oow.dx : 0.0f) {
+        : t_(t), shader_(shader), target_(target), depth_func_(target.ops.depth_func),
+          depth_write_(target.ops.depth_write), z_dx_(t.z.dx), x0_(t.x0), oow_dx_(N > 0 ? t.oow.dx : 0.0f) {
         static_assert(sizeof(RGBA8) == 4 && std::endian::native == std::endian::little);  // packed as r | g << 8 | ...
         for (int k = 0; k < N; ++k) var_dx_[k] = t.var[k].dx;
     }

@@ -93,8 +93,8 @@ Buffers draw(Path path, const std::vector<TriSetup<2>>& tris, DepthFunc func, bo
     target.depth = b.depth.data();
     target.width = width;
     target.pitch = width;
-    target.depth_func = func;
-    target.depth_write = write;
+    target.ops.depth_func = func;
+    target.ops.depth_write = write;
     target.deferred_ids = b.ids.data();  // a colour store clears the pixel's id
     DeferredArena deferred;
     target.deferred = &deferred;
@@ -380,8 +380,8 @@ WalkResult walk_lanes(const std::vector<SmallLanes>& chunks, DeferredSmallFn wal
     target.depth = r.depth.data();
     target.width = width;
     target.pitch = width;
-    target.depth_func = func;
-    target.depth_write = write;
+    target.ops.depth_func = func;
+    target.ops.depth_write = write;
     target.deferred_ids = r.ids.data();
     DeferredArena arena;
     target.deferred = &arena;

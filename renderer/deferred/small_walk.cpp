@@ -255,10 +255,10 @@ template <class L, class Func>
                                  std::uint32_t id, bool inside_unit, typename L::I& covered, typename L::I& passed) {
     constexpr DepthFunc f = Func::value;
     if constexpr (f == DepthFunc::less || f == DepthFunc::lequal) {
-        if (target.depth_write && inside_unit)
+        if (target.ops.depth_write && inside_unit)
             return walk_box<L, f, true, false>(t, target, row, row_end, id, covered, passed);
     }
-    if (target.depth_write) return walk_box<L, f, true>(t, target, row, row_end, id, covered, passed);
+    if (target.ops.depth_write) return walk_box<L, f, true>(t, target, row, row_end, id, covered, passed);
     walk_box<L, f, false>(t, target, row, row_end, id, covered, passed);
 }
 
@@ -274,7 +274,7 @@ template <class L>
         walk_box<L, DepthFunc::always, false>(t, target, row, row_end, id, covered, passed);
     } else {
         const bool inside_unit = depths_inside_unit(t, row, row_end);
-        with_depth_func(target.depth_func, [&](auto func) {
+        with_depth_func(target.ops.depth_func, [&](auto func) {
             walk_rows<L>(func, t, target, row, row_end, id, inside_unit, covered, passed);
         });
     }
@@ -317,7 +317,7 @@ template <class L>
 void deferred_small_run(const SmallLanes& lanes, int first, int last, const DeferredHeader* faces,
                         std::size_t record_size, const RasterTarget& target, const RowBand& band, bool depth_test,
                         RasterCounters& counters) {
-    with_depth_func(depth_test ? target.depth_func : DepthFunc::always, [&](auto func) {
+    with_depth_func(depth_test ? target.ops.depth_func : DepthFunc::always, [&](auto func) {
         walk_small_run<L>(func, lanes, first, last, faces, record_size, target, band, depth_test, counters);
     });
 }
