@@ -7,6 +7,7 @@ if(NOT TinyGLTF_FOUND)
 endif()
 
 add_library(glim_gltf STATIC
+  gltf_json.cpp
   gltf_load.cpp
   gltf_materials.cpp
   gltf_draw.cpp

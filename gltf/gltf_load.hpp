@@ -16,6 +16,7 @@ struct LoadLimits {
     std::size_t max_vertices = 20'000'000;   // summed over every primitive of the file
     std::size_t max_instances = 1'000'000;   // meshes placed by the node hierarchy
     int max_node_depth = 256;
+    int max_json_depth = 128;  // arrays and objects inside each other, `extras` included
 };
 
 /// The default scene of the file at `path` (scene 0 if the file names none; every

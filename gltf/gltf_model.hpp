@@ -37,7 +37,8 @@ struct PbrMaterial {
     float metallic = 1, roughness = 1;  // glTF's defaults
     glm::vec3 emissive{0, 0, 0};
     /// The exact GL material, when the file was written by `glim export`
-    /// (its "extras": {"glim_gl_material": ...}); it wins over the factors.
+    /// (its "extras": {"glim_gl_material": ...}) or the material is
+    /// KHR_materials_unlit (emission only); it wins over the factors.
     std::optional<render::Material> gl;
 };
 

@@ -10,11 +10,15 @@
 #include <map>
 #include <random>
 
+#include <sys/inotify.h>
+#include <unistd.h>
+
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
 #include "gltf/gltf_draw.hpp"
+#include "gltf/gltf_json.hpp"
 #include "gltf/gltf_load.hpp"
 #include "gltf/gltf_materials.hpp"
 #include "gl/gl_constants.hpp"
@@ -516,4 +520,235 @@ TEST_CASE("draw_model: a mirrored instance keeps computed normals outward") {
         CHECK(glm::dot(glm::cross(p(1) - p(0), p(2) - p(0)), centre) > 0);
         CHECK(glm::dot(scene.vertices.normal_eye[scene.indices[3 * t]], centre) > 0);
     }
+}
+
+// ------------------------------------------------------------------ loading cases (tests/gltf/, make_load_cases.py)
+
+namespace {
+
+const std::string cases = std::string(GLIM_SOURCE_DIR) + "/tests/gltf/";
+
+std::string case_error(const std::string& name) {
+    std::string error;
+    std::optional<Model> m = load_gltf(cases + name, error);
+    if (m) return {};
+    CHECK(error.rfind(cases + name + ": ", 0) == 0);  // every message starts with the file
+    return error;
+}
+
+bool near3(glm::vec3 a, glm::vec3 b, float eps = 1e-6f) { return glm::length(a - b) <= eps; }
+
+}  // namespace
+
+TEST_CASE("extensions: a required one glim lacks is an error, a used one a warning") {
+    CHECK(case_error("requires_draco.gltf") == cases + "requires_draco.gltf: requires extension "
+                                                       "KHR_draco_mesh_compression, which glim does not support");
+    Model m = load_ok(cases + "uses_unsupported.gltf");
+    REQUIRE(m.warnings.size() == 1);
+    CHECK(m.warnings[0] == "uses extensions KHR_texture_transform and KHR_materials_clearcoat, which glim does not "
+                           "support; drawn without them");
+    CHECK(m.instances.size() == 1);
+    // Required twice, and two of them: named once each.
+    const std::string two = triangle_gltf({{"SCENE", R"(0, "extensionsRequired": ["EXT_meshopt_compression", "KHR_draco_mesh_compression", "EXT_meshopt_compression"])"}});
+    CHECK_ERROR("two_required.gltf", two,
+                "requires extensions EXT_meshopt_compression and KHR_draco_mesh_compression, which glim does not support");
+}
+
+TEST_CASE("KHR_mesh_quantization: normalized and integer positions and normals dequantized as the spec says") {
+    Model m = load_ok(cases + "quantized.gltf");
+    CHECK(m.warnings.empty());
+    REQUIRE(m.meshes[0].primitives.size() == 2);
+    const Primitive& a = m.meshes[0].primitives[0];
+    REQUIRE(a.positions.size() == 3);
+    CHECK(a.positions[0] == glm::vec3(0, 0, 0));
+    CHECK(a.positions[1] == glm::vec3(1, 0, 0));                      // 65535 / 65535
+    CHECK(a.positions[2] == glm::vec3(0, 32768.0f / 65535.0f, 1));    // c / 65535
+    REQUIRE(a.normals.size() == 3);
+    CHECK(a.normals[0] == glm::vec3(0, 0, 1));                        // 127 / 127
+    CHECK(a.normals[1] == glm::vec3(0, 0, -1));                       // max(-128 / 127, -1)
+    CHECK(a.normals[2] == glm::vec3(1, 0, 0));
+    const Primitive& b = m.meshes[0].primitives[1];
+    CHECK(b.positions[0] == glm::vec3(-3, 0, 0));                     // SHORT, not normalized: the value
+    CHECK(b.positions[2] == glm::vec3(0, -32768, 2));
+    CHECK(m.instances[0].scene_from_mesh == glm::scale(glm::mat4(1), {2, 2, 2}));
+
+    // The same types without the extension listed: an error that names it.
+    CHECK(contains(case_error("quantized_unlisted.gltf"),
+                   "has component type 5123, which mesh 0 primitive 0 POSITION may have only with "
+                   "KHR_mesh_quantization, and the file does not list it in extensionsUsed"));
+    // Normals must be normalized integers.
+    std::string text = read_file(cases + "quantized.gltf");
+    const std::string normalized_byte = "\"componentType\": 5120,\n   \"normalized\": true";
+    REQUIRE(contains(text, normalized_byte));
+    text.replace(text.find(normalized_byte), normalized_byte.size(), "\"componentType\": 5120");
+    CHECK_ERROR("quantized_plain_normals.gltf", text, "KHR_mesh_quantization allows normals only as normalized BYTE or SHORT");
+}
+
+TEST_CASE("morph targets: the mesh's default weights, and a node's own, applied to POSITION and NORMAL") {
+    Model m = load_ok(cases + "morph.gltf");
+    CHECK(m.warnings.empty());
+    REQUIRE(m.instances.size() == 2);
+    REQUIRE(m.meshes.size() == 2);  // the mesh, and a copy under node 1's weights
+    CHECK(m.instances[0].mesh == 0);
+    CHECK(m.instances[1].mesh == 1);
+    const Primitive& d = m.meshes[0].primitives[0];  // 0.5 * (0, 0, 1) + 0.25 * (2, 0, 0)
+    CHECK(near3(d.positions[0], {0.5f, 0, 0.5f}));
+    CHECK(near3(d.positions[1], {1.5f, 0, 0.5f}));
+    CHECK(near3(d.positions[2], {0.5f, 1, 0.5f}));
+    CHECK(near3(d.normals[0], glm::normalize(glm::vec3(0.5f, 0, 0.5f))));
+    const Primitive& n = m.meshes[1].primitives[0];  // weights [1, 0]
+    CHECK(near3(n.positions[1], {1, 0, 1}));
+    CHECK(near3(n.normals[2], {1, 0, 0}));
+
+    // Weights that do not match the targets: errors with the JSON path.
+    std::string text = read_file(cases + "morph.gltf");
+    std::string bad = text;
+    const std::string node_weights = "[\n    1,\n    0\n   ]";
+    REQUIRE(contains(bad, node_weights));
+    bad.replace(bad.find(node_weights), node_weights.size(), "[1]");
+    CHECK_ERROR("morph_node_weights.gltf", bad, "nodes[1].weights has 1 values, but meshes[0] has 2 morph targets");
+}
+
+TEST_CASE("dropped content: vertex colours and skins each named in one warning per file") {
+    Model m = load_ok(cases + "dropped_content.gltf");
+    REQUIRE(m.warnings.size() == 2);
+    CHECK(m.warnings[0] == "meshes[0].primitives[0] and 1 more primitives have vertex colours (COLOR_0), which glim "
+                           "does not draw; the material or current colour applies");
+    CHECK(m.warnings[1] == "nodes[0] is skinned; glim draws the mesh in its bind pose under the node's transform, "
+                           "without the joints");
+    CHECK(m.instances.size() == 1);
+    // Points and lines in several primitives: one warning too.
+    std::string error;
+    auto lines = load_gltf(write_file("lines2.gltf", triangle_gltf({{"MODE", R"(1}, {"attributes": {"POSITION": 0}, "mode": 3)"}})), error);
+    INFO(error);
+    REQUIRE(lines);
+    REQUIRE(lines->warnings.size() == 1);
+    CHECK(lines->warnings[0] == "meshes[0].primitives[0] and 1 more primitives draw points or lines, which glim does "
+                                "not rasterize; skipped");
+}
+
+TEST_CASE("EXT_mesh_gpu_instancing: one instance per element, in the node's space") {
+    Model m = load_ok(cases + "gpu_instancing.gltf");
+    CHECK(m.warnings.empty());
+    REQUIRE(m.instances.size() == 3);
+    const glm::mat4 node = glm::translate(glm::mat4(1), {0, 0, -1});
+    CHECK(near(m.instances[0].scene_from_mesh, node));
+    CHECK(near(m.instances[1].scene_from_mesh, node * glm::translate(glm::mat4(1), {10, 0, 0}) *
+                                                   glm::scale(glm::mat4(1), {2, 2, 2})));
+    CHECK(near(m.instances[2].scene_from_mesh, node * glm::translate(glm::mat4(1), {0, 10, 0}) *
+                                                   glm::scale(glm::mat4(1), {1, 1, 3})));
+    for (const Instance& i : m.instances) CHECK(i.mesh == 0);
+}
+
+TEST_CASE("KHR_materials_unlit: the base colour as GL emission, nothing for the lights to add") {
+    Model m = load_ok(cases + "unlit.gltf");
+    CHECK(m.warnings.empty());
+    REQUIRE(m.materials.size() == 1);
+    const render::Material gl = gl_material_from_gltf(m.materials[0]);
+    CHECK(gl.emission == glm::vec4(0.2f, 0.4f, 0.6f, 1));
+    CHECK(gl.diffuse == glm::vec4(0, 0, 0, 0.5f));
+    CHECK(gl.ambient == glm::vec4(0, 0, 0, 1));
+    CHECK(gl.specular == glm::vec4(0, 0, 0, 1));
+}
+
+TEST_CASE("glTF 1.0: .gltf with asset.version 1.0 or no asset, and a version 1 .glb") {
+    CHECK(case_error("gltf1.gltf") ==
+          cases + "gltf1.gltf: glTF 1.0 is not supported; convert to 2.0 (asset.version is \"1.0\")");
+    CHECK(case_error("gltf1_no_asset.gltf") == cases + "gltf1_no_asset.gltf: glTF 1.0 is not supported; convert to "
+                                                       "2.0 (the file has no asset.version, which every glTF 2.0 file has)");
+    CHECK(case_error("gltf1.glb") ==
+          cases + "gltf1.glb: glTF 1.0 is not supported; convert to 2.0 (the .glb header says version 1)");
+    CHECK_ERROR("v3.gltf", R"({"asset": {"version": "3.0"}})", "asset.version is \"3.0\"; glim reads glTF 2.0");
+}
+
+TEST_CASE("deep JSON nesting is an error before tinygltf parses it, never a stack overflow") {
+    // 30,000 nested arrays in extras, as in a 60 KB file that crashed render, check and export.
+    const std::string deep = std::string(30000, '[') + std::string(30000, ']');
+    const std::string text = triangle_gltf({{"SCENE", "0, \"extras\": " + deep}});
+    CHECK_ERROR("deep_extras.gltf", text,
+                "the JSON nests arrays and objects more than 128 deep (at line 3, column 152), more than glim's limit");
+    // In a .glb: the JSON chunk is checked too.
+    std::string json = triangle_gltf({{"SCENE", "0, \"extras\": " + deep}});
+    json += std::string((4 - json.size() % 4) % 4, ' ');
+    auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+    const std::string glb = "glTF" + u32(2) + u32(static_cast<std::uint32_t>(20 + json.size())) +
+                            u32(static_cast<std::uint32_t>(json.size())) + u32(0x4E4F534Au) + json;
+    CHECK_ERROR("deep_extras.glb", glb, "the JSON nests arrays and objects more than 128 deep");
+    // Brackets inside strings, after an escaped quote too, are not nesting.
+    const std::string quoted = "\"\\\"" + deep + "\"";
+    CHECK(load_error("deep_string.gltf", triangle_gltf({{"SCENE", "0, \"extras\": " + quoted}})).empty());
+    // Deep but within the limit loads.
+    CHECK(load_error("nested.gltf", triangle_gltf({{"SCENE", "0, \"extras\": " + std::string(100, '[') +
+                                                                 std::string(100, ']')}}))
+              .empty());
+    CHECK(json_too_deep("[[]]", 2) == std::nullopt);
+    CHECK(json_too_deep("[[[]]]", 2) == std::size_t{2});
+    CHECK(json_too_deep(R"(["\\", [[]]])", 2) == std::size_t{8});  // the escaped backslash ends, the string ends
+    CHECK(json_too_deep(R"({"a\"[[[": 1})", 1) == std::nullopt);
+    CHECK_FALSE(parse_json("[[[]]]", 2));
+    REQUIRE(parse_json(R"({"k\u0041": [1, -2.5e3, "x"], "t": true})", 4));
+    const JsonValue doc = *parse_json(R"({"k\u0041": [1, -2.5e3, "x"], "t": true})", 4);
+    REQUIRE(doc.find("kA"));
+    CHECK(doc.find("kA")->items[1].number == -2500);
+    CHECK_FALSE(doc.find("kA")->items[1].integer);
+    CHECK(doc.find("kA")->items[0].integer);
+}
+
+TEST_CASE("integers tinygltf would drop: a negative byteOffset is an error with its JSON path") {
+    CHECK(case_error("negative_offset.gltf") == cases + "negative_offset.gltf: accessors[3].byteOffset is -12, but it "
+                                                        "must be an integer of 0 or more");
+    CHECK_ERROR("fraction.gltf", triangle_gltf({{"POS_OFFSET", "1.5"}}),
+                "accessors[0].byteOffset is 1.5, but it must be an integer of 0 or more");
+    CHECK_ERROR("string_stride.gltf", triangle_gltf({{"VIEW0_STRIDE", R"(, "byteStride": "12")"}}),
+                "bufferViews[0].byteStride is \"12\", but it must be an integer of 0 or more");
+    CHECK_ERROR("negative_index.gltf", triangle_gltf({{"POS", "-1"}}),
+                "meshes[0].primitives[0].attributes.POSITION is -1, but it must be an integer of 0 or more");
+    CHECK_ERROR("negative_child.gltf", triangle_gltf({{"NODES", R"([{"mesh": 0, "children": [-3]}])"}}),
+                "nodes[0].children[0] is -3");
+}
+
+TEST_CASE("buffers naming a directory, a device or a missing file: errors naming the file") {
+    CHECK(case_error("buffer_directory.gltf") == cases + "buffer_directory.gltf: buffers[0].uri \".\" names " + cases +
+                                                         "., which is a directory, not a file");
+    CHECK(contains(case_error("buffer_dev_zero.gltf"), "dev/zero, which is not a regular file (a device, pipe or socket)"));
+    const std::string missing = load_error("missing_buffer.gltf", triangle_gltf({{"URI", "no%20such.bin"}}));
+    CHECK(contains(missing, "buffers[0].uri \"no%20such.bin\" names " + scratch_dir().string() +
+                                "/no such.bin, which does not exist"));
+    write_file("short.bin", triangle_buffer().substr(0, 40));
+    CHECK_ERROR("short_buffer.gltf", triangle_gltf({{"URI", "short.bin"}}), "short.bin, which has 40 bytes, but buffers[0].byteLength is 80");
+    // The model itself as a device or a directory.
+    std::string error;
+    CHECK_FALSE(load_gltf("/dev/zero", error));
+    CHECK(error == "/dev/zero: is not a regular file (a device, pipe or socket)");
+}
+
+TEST_CASE("an empty default scene loads with a warning") {
+    Model m = load_ok(cases + "empty_scene.gltf");
+    REQUIRE(m.warnings.size() == 1);
+    CHECK(m.warnings[0] == "the default scene, scenes[0], has no nodes; nothing is drawn");
+    CHECK(m.instances.empty());
+    std::string error;
+    auto no_mesh = load_gltf(write_file("no_mesh.gltf", triangle_gltf({{"NODES", "[{}]"}})), error);
+    REQUIRE(no_mesh);
+    REQUIRE(no_mesh->warnings.size() == 1);
+    CHECK(no_mesh->warnings[0] == "the default scene, scenes[0], places no meshes; nothing is drawn");
+}
+
+TEST_CASE("images: only the file's buffers are read from disk, never its image files") {
+    // inotify reports every open of the image file; a read by the test itself proves it would.
+    const std::string image = write_file("image.png", std::string(4096, 'x'));
+    write_file("good.bin", triangle_buffer());
+    const std::string text = triangle_gltf(
+        {{"URI", "good.bin"}, {"SCENE", R"(0, "images": [{"uri": "image.png"}], "textures": [{"source": 0}])"}});
+    const std::string path = write_file("with_image.gltf", text);
+    const int fd = inotify_init1(IN_NONBLOCK);
+    REQUIRE(fd >= 0);
+    REQUIRE(inotify_add_watch(fd, image.c_str(), IN_OPEN | IN_ACCESS) >= 0);
+    char events[4096];
+    std::string error;
+    CHECK(load_gltf(path, error));
+    CHECK(read(fd, events, sizeof events) < 0);  // no event: the image was never opened
+    (void)read_file(image);
+    CHECK(read(fd, events, sizeof events) > 0);
+    close(fd);
 }
