@@ -296,6 +296,7 @@ struct If;
 struct For;
 struct While;
 struct DoWhile;
+struct Switch;
 
 struct ExprStmt {
     Expression expr;
@@ -310,12 +311,21 @@ struct Return {
 };
 struct Empty { SourceRange range; };  ///< a lone ';'
 
+/// `case value:`, a label of the enclosing switch's body; the statement it labels follows it
+/// in the body's statement list.
+struct Case {
+    Expression value;
+    SourceRange range;  ///< from 'case' to the ':'
+};
+/// `default:`, like Case.
+struct Default { SourceRange range; };
+
 /// Alternatives in order (which() index): 0 ExprStmt, 1 Declaration, 2 Block, 3 If, 4 For,
-/// 5 While, 6 DoWhile, 7 Break, 8 Continue, 9 Return, 10 Empty.
+/// 5 While, 6 DoWhile, 7 Break, 8 Continue, 9 Return, 10 Empty, 11 Switch, 12 Case, 13 Default.
 struct Statement
     : x3::variant<ExprStmt, Declaration, x3::forward_ast<Block>, x3::forward_ast<If>,
                   x3::forward_ast<For>, x3::forward_ast<While>, x3::forward_ast<DoWhile>, Break,
-                  Continue, Return, Empty> {
+                  Continue, Return, Empty, x3::forward_ast<Switch>, Case, Default> {
     using base_type::base_type;
     using base_type::operator=;
 };
@@ -351,6 +361,13 @@ struct While {
 struct DoWhile {
     Statement body;
     Expression cond;
+    SourceRange range;
+};
+
+/// switch (value) body: the body's case and default labels are Case and Default statements.
+struct Switch {
+    Expression value;
+    Statement body;
     SourceRange range;
 };
 

@@ -215,6 +215,13 @@ public:
     void operator()(const Continue&) const { line("(continue)"); }
     void operator()(const Return& s) const { line(s.value ? "(return " + expr_text(*s.value) + ")" : "(return)"); }
     void operator()(const Empty&) const { line("(empty)"); }
+    void operator()(const Switch& s) const {
+        line("(switch " + expr_text(s.value));
+        child(s.body);
+        out_ += ")";
+    }
+    void operator()(const Case& s) const { line("(case " + expr_text(s.value) + ")"); }
+    void operator()(const Default&) const { line("(default)"); }
 
     void line(const std::string& text) const {
         if (!out_.empty() && out_.back() != '\n') out_ += "\n";

@@ -30,6 +30,9 @@ struct break_class {};
 struct continue_class {};
 struct return_class {};
 struct empty_class {};
+struct switch_class {};
+struct case_class {};
+struct default_class {};
 struct unsupported_class {};
 struct misplaced_directive_class {};
 struct stray_else_class {};
@@ -48,6 +51,9 @@ const x3::rule<break_class, ast::Break> break_stmt = "break statement";
 const x3::rule<continue_class, ast::Continue> continue_stmt = "continue statement";
 const x3::rule<return_class, ast::Return> return_stmt = "return statement";
 const x3::rule<empty_class, ast::Empty> empty_stmt = "';'";
+const x3::rule<switch_class, ast::Switch> switch_stmt = "switch statement";
+const x3::rule<case_class, ast::Case> case_label = "case label";
+const x3::rule<default_class, ast::Default> default_label = "default label";
 const x3::rule<unsupported_class> unsupported = "statement";
 const x3::rule<misplaced_directive_class> misplaced_directive = "statement";
 const x3::rule<stray_else_class> stray_else = "statement";
@@ -67,6 +73,9 @@ const x3::rule<punct_class<10>> close_paren = "')'";
 const x3::rule<punct_class<11>> close_bracket = "']'";
 const x3::rule<punct_class<12>> close_brace = "'}'";
 const x3::rule<punct_class<13>> while_after_do = "'while' after do body";
+const x3::rule<punct_class<14>> open_after_switch = "'(' after 'switch'";
+const x3::rule<punct_class<15>> colon_after_case = "':' after 'case'";
+const x3::rule<punct_class<16>> colon_after_default = "':' after 'default'";
 
 namespace actions {
 
@@ -119,6 +128,7 @@ using ast::DoWhile;
 using ast::For;
 using ast::If;
 using ast::Return;
+using ast::Switch;
 using ast::While;
 
 const auto semi_after_expression_def = x3::lit(';');
@@ -135,6 +145,9 @@ const auto close_paren_def = x3::lit(')');
 const auto close_bracket_def = x3::lit(']');
 const auto close_brace_def = x3::lit('}');
 const auto while_after_do_def = keyword("while");
+const auto open_after_switch_def = x3::lit('(');
+const auto colon_after_case_def = x3::lit(':');
+const auto colon_after_default_def = x3::lit(':');
 
 const auto kw_if = keyword("if");
 const auto kw_else = keyword("else");
@@ -144,6 +157,9 @@ const auto kw_do = keyword("do");
 const auto kw_break = keyword("break");
 const auto kw_continue = keyword("continue");
 const auto kw_return = keyword("return");
+const auto kw_switch = keyword("switch");
+const auto kw_case = keyword("case");
+const auto kw_default = keyword("default");
 
 const auto array_size_def = x3::lit('[') >> -expression[actions::set] > close_bracket;
 
@@ -188,13 +204,20 @@ const auto break_stmt_def = ranged[kw_break > semi_after_break];
 const auto continue_stmt_def = ranged[kw_continue > semi_after_continue];
 const auto return_stmt_def = ranged[kw_return >> -expression[actions::assign<&Return::value>] > semi_after_return];
 const auto empty_stmt_def = ranged[x3::omit[x3::lit(';')]];
+const auto switch_stmt_def = ranged[kw_switch > open_after_switch > expression[actions::assign<&Switch::value>] >
+                             close_paren > deep[statement][actions::assign<&Switch::body>]];
+// C's constant-expression is a conditional expression; the resolver checks that it is constant.
+const auto case_label_def = ranged[kw_case > assignment[actions::assign<&ast::Case::value>] > colon_after_case];
+const auto default_label_def = ranged[kw_default > x3::omit[colon_after_default]];
 
 const auto unsupported_def = x3::raw[word][actions::reject_unsupported];
 const auto misplaced_directive_def = x3::raw[directive_token][actions::reject_directive];
 const auto stray_else_def = x3::raw[kw_else][actions::reject_else];
 
 BOOST_SPIRIT_DEFINE(declarator, array_size, initializer, init_list, expr_stmt, if_stmt, for_stmt, while_stmt,
-                    do_stmt, break_stmt, continue_stmt, return_stmt, empty_stmt, unsupported, misplaced_directive,
+                    do_stmt, break_stmt, continue_stmt, return_stmt, empty_stmt, switch_stmt, case_label,
+                    default_label, open_after_switch, colon_after_case, colon_after_default, unsupported,
+                    misplaced_directive,
                     stray_else, semi_after_expression, semi_after_declaration, semi_after_return, semi_after_break,
                     semi_after_continue, semi_after_do, semi_in_for, open_after_if, open_after_while,
                     open_after_for, close_paren, close_bracket, close_brace, while_after_do)
@@ -219,6 +242,9 @@ const auto statement_def = x3::eps[stmt_rules::actions::reset_expression_budget]
                             | stmt_rules::break_stmt[stmt_rules::actions::set_statement]
                             | stmt_rules::continue_stmt[stmt_rules::actions::set_statement]
                             | stmt_rules::return_stmt[stmt_rules::actions::set_statement]
+                            | stmt_rules::switch_stmt[stmt_rules::actions::set_statement]
+                            | stmt_rules::case_label[stmt_rules::actions::set_statement]
+                            | stmt_rules::default_label[stmt_rules::actions::set_statement]
                             | stmt_rules::empty_stmt[stmt_rules::actions::set_statement]
                             | declaration[stmt_rules::actions::set_statement]
                             | stmt_rules::misplaced_directive

@@ -28,10 +28,10 @@ constexpr std::array<std::string_view, 2> qualifiers{"const", "static"};
 constexpr std::array<std::string_view, 7> rejected_specifiers{"extern", "volatile", "register", "inline",
                                                               "auto",   "restrict", "_Bool"};
 
-constexpr std::array<std::string_view, 11> other_keywords{"if",     "else",   "for",   "while",  "do",    "break",
-                                                          "continue", "return", "sizeof", "_Complex", "_Imaginary"};
-constexpr std::array<std::string_view, 8> unsupported_keywords{"switch", "case",  "default", "goto",
-                                                               "struct", "union", "enum",    "typedef"};
+constexpr std::array<std::string_view, 14> other_keywords{
+    "if", "else", "for", "while", "do", "break", "continue", "return", "switch", "case", "default", "sizeof",
+    "_Complex", "_Imaginary"};
+constexpr std::array<std::string_view, 5> unsupported_keywords{"goto", "struct", "union", "enum", "typedef"};
 
 template <class Array>
 bool contains(const Array& array, std::string_view word) {
@@ -64,7 +64,6 @@ bool is_reserved_word(std::string_view word) {
 }
 
 const char* unsupported_keyword_message(std::string_view word) {
-    if (word == "switch" || word == "case" || word == "default") return "'switch' statements are not supported by glim";
     if (word == "goto") return "'goto' is not supported by glim";
     if (word == "struct" || word == "union") return "structures and unions are not supported by glim";
     if (word == "enum") return "'enum' is not supported by glim";
@@ -73,7 +72,6 @@ const char* unsupported_keyword_message(std::string_view word) {
 }
 
 const char* unsupported_keyword_hint(std::string_view word) {
-    if (word == "switch" || word == "case" || word == "default") return "use an if / else if chain";
     if (word == "goto") return "use a loop with break or continue";
     if (word == "struct" || word == "union") return "use separate variables or arrays";
     if (word == "enum") return "use #define constants";

@@ -412,6 +412,37 @@ Flow Loop::exec(Machine& m) const {
     return Flow::normal;
 }
 
+bool same_integer(Value a, Value b, Rep rep) {
+    switch (rep) {
+        case Rep::i32: return a.i == b.i;
+        case Rep::u32: return a.u == b.u;
+        case Rep::i64: return a.l == b.l;
+        case Rep::u64: return a.ul == b.ul;
+        case Rep::f32:
+        case Rep::f64: break;
+    }
+    return false;
+}
+
+Flow Switch::exec(Machine& m) const {
+    const Value v = value->eval(m);
+    std::uint32_t start = default_index;
+    for (const Label& c : cases) {
+        if (same_integer(v, c.value, rep)) {
+            start = c.index;
+            break;
+        }
+    }
+    if (start == none) return Flow::normal;
+    for (std::size_t i = start; i < body.size(); ++i) {
+        m.tick(body[i]->range);
+        const Flow f = body[i]->exec(m);
+        if (f == Flow::break_) return Flow::normal;
+        if (f != Flow::normal) return f;
+    }
+    return Flow::normal;
+}
+
 Flow InitObject::exec(Machine& m) const {
     m.charge(len, range);
     const std::uint32_t b = local ? m.fp + base : base;

@@ -357,6 +357,25 @@ struct Loop final : Stmt {
     Flow exec(Machine& m) const override;
 };
 
+/// switch: runs the body's statements from the matching case label (or default) on,
+/// falling through the labels after it, until a break.
+struct Switch final : Stmt {
+    static constexpr std::uint32_t none = 0xffffffffu;
+    struct Label {
+        Value value;          // converted to the promoted type of the controlling expression
+        std::uint32_t index;  // the body statement it labels
+    };
+    const Expr* value = nullptr;  // promoted
+    Rep rep = Rep::i32;
+    std::vector<Label> cases;
+    std::uint32_t default_index = none;
+    std::vector<const Stmt*> body;
+    Flow exec(Machine& m) const override;
+};
+
+/// Whether two integer values of representation `rep` are equal.
+bool same_integer(Value a, Value b, Rep rep);
+
 struct Jump final : Stmt {
     Flow flow = Flow::break_;
     Flow exec(Machine&) const override { return flow; }

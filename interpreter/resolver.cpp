@@ -134,6 +134,7 @@ class Resolver {
     Function* function_ = nullptr;
     std::uint32_t* frame_ = nullptr;
     int loop_depth_ = 0;
+    int switch_depth_ = 0;  // break may leave a switch as well as a loop
 
     void report(const RuntimeError& e) {
         // An empty message is a use of a name whose declaration already failed.
@@ -169,6 +170,8 @@ class Resolver {
     const Stmt* guarded(const ast::Statement& s);
     const Stmt* block(const ast::Block& b, bool new_scope);
     const Stmt* substatement(const ast::Statement& s);
+    const Stmt* switch_statement(const ast::Switch& s);
+    Value case_value(const ast::Case& c, ScalarKind k);
     RExpr scalar_or_void(const ast::Expression& e);
 
     // --- expressions ----------------------------------------------------------------
@@ -717,7 +720,8 @@ const Stmt* Resolver::statement(const ast::Statement& st) {
             return n;
         }
         const Stmt* operator()(const ast::Break& s) {
-            if (r.loop_depth_ == 0) throw_error(s.range, "'break' statement not in loop statement");
+            if (r.loop_depth_ == 0 && r.switch_depth_ == 0)
+                throw_error(s.range, "'break' statement not in loop or switch statement");
             auto* n = r.make<Jump>(s.range);
             n->flow = Flow::break_;
             return n;
@@ -753,8 +757,78 @@ const Stmt* Resolver::statement(const ast::Statement& st) {
             return n;
         }
         const Stmt* operator()(const ast::Empty& s) { return r.make<Nop>(s.range); }
+        const Stmt* operator()(const ast::Switch& s) { return r.switch_statement(s); }
+        // The labels directly in a switch's braces are taken by switch_statement; any other
+        // is misplaced.
+        const Stmt* operator()(const ast::Case& s) { misplaced_label(s.range, "case"); }
+        const Stmt* operator()(const ast::Default& s) { misplaced_label(s.range, "default"); }
+        [[noreturn]] void misplaced_label(SourceRange where, const char* word) {
+            if (r.switch_depth_ == 0)
+                throw_error(where, std::string("'") + word + "' statement not in switch statement");
+            throw_error(where, std::string("a '") + word + "' label inside a nested statement of the switch body is not supported by glim",
+                        "put every case label directly inside the switch's braces");
+        }
     };
     return ast::visit(Visitor{*this}, st);
+}
+
+// C99 6.8.4.2: the controlling expression is promoted and every case constant converted to
+// its type; the labels must be distinct and there is at most one default.
+const Stmt* Resolver::switch_statement(const ast::Switch& s) {
+    const RExpr v = expr(s.value);
+    if (!v.type.is_scalar() || !is_integer(v.type.elem))
+        throw_error(v.range, "statement requires expression of integer type ('" + type_name(v.type) + "' invalid)");
+    if (s.body.get().which() != 2)
+        throw_error(range_of(s.body), "a switch body that is not a block is not supported by glim",
+                    "put the switch's statements in braces");
+    const ast::Block& b = ast::unwrap(boost::get<x3::forward_ast<ast::Block>>(s.body.get()));
+    const ScalarKind k = promote(v.type.elem);
+    auto* n = make<Switch>(s.range);
+    n->value = convert(v, k);
+    n->rep = rep_of(k);
+    scopes_.emplace_back();
+    ++switch_depth_;
+    for (std::size_t i = 0; i < b.statements.size(); ++i) {
+        const ast::Statement& st = b.statements[i];
+        const auto index = static_cast<std::uint32_t>(i);
+        try {
+            if (st.get().which() == 12) {
+                const auto& c = boost::get<ast::Case>(st.get());
+                const Value value = case_value(c, k);
+                for (const Switch::Label& other : n->cases)
+                    if (same_integer(other.value, value, n->rep))
+                        throw_error(range_of(c.value), "duplicate case value '" + value_text(value, k) + "'");
+                n->cases.push_back({value, index});
+                n->body.push_back(make<Nop>(c.range));
+                continue;
+            }
+            if (st.get().which() == 13) {
+                const auto& d = boost::get<ast::Default>(st.get());
+                if (n->default_index != Switch::none)
+                    throw_error(d.range, "multiple default labels in one switch");
+                n->default_index = index;
+                n->body.push_back(make<Nop>(d.range));
+                continue;
+            }
+        } catch (const RuntimeError& e) {
+            report(e);
+            n->body.push_back(make<Nop>(range_of(st)));
+            continue;
+        }
+        n->body.push_back(guarded(st));
+    }
+    --switch_depth_;
+    scopes_.pop_back();
+    return n;
+}
+
+Value Resolver::case_value(const ast::Case& c, ScalarKind k) {
+    const RExpr e = expr(c.value);
+    if (!e.constant || !e.type.is_scalar() || !is_integer(e.type.elem))
+        throw_error(e.range, "expression is not an integer constant expression");
+    const auto* folded = dynamic_cast<const Constant*>(convert(e, k));
+    if (!folded) throw_error(e.range, "expression is not an integer constant expression");
+    return folded->value;
 }
 
 const Stmt* Resolver::substatement(const ast::Statement& s) {

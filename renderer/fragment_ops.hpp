@@ -50,34 +50,29 @@ inline decltype(auto) with_depth_func(DepthFunc func, F&& f) {
     return f(std::integral_constant<D, D::always>{});
 }
 
-inline bool depth_passes(DepthFunc f, float z, float stored) {
+/// The depth test (GL 1.x section 4.1.6) of one fragment (Z = float) or of W
+/// lanes (Z = simd::F<W>); `pass` and `fail` are what always and never give.
+template <class Z, class Result>
+inline Result depth_compare(DepthFunc f, Z z, Z stored, Result pass, Result fail) {
     switch (f) {
-        case DepthFunc::never: return false;
+        case DepthFunc::never: return fail;
         case DepthFunc::less: return z < stored;
         case DepthFunc::equal: return z == stored;
         case DepthFunc::lequal: return z <= stored;
         case DepthFunc::greater: return z > stored;
         case DepthFunc::notequal: return z != stored;
         case DepthFunc::gequal: return z >= stored;
-        case DepthFunc::always: return true;
+        case DepthFunc::always: return pass;
     }
-    return false;
+    return fail;
 }
+
+inline bool depth_passes(DepthFunc f, float z, float stored) { return depth_compare(f, z, stored, true, false); }
 
 template <int W>
 inline simd::I<W> depth_passes_lanes(DepthFunc f, simd::F<W> z, simd::F<W> stored) {
     const simd::I<W> all = simd::splat<W>(0.0f) == 0.0f;
-    switch (f) {
-        case DepthFunc::never: return ~all;
-        case DepthFunc::less: return z < stored;
-        case DepthFunc::equal: return z == stored;
-        case DepthFunc::lequal: return z <= stored;
-        case DepthFunc::greater: return z > stored;
-        case DepthFunc::notequal: return z != stored;
-        case DepthFunc::gequal: return z >= stored;
-        case DepthFunc::always: return all;
-    }
-    return ~all;
+    return depth_compare<simd::F<W>, simd::I<W>>(f, z, stored, all, ~all);
 }
 
 /// depth_passes_lanes for a depth function known at compile time.

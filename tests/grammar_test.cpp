@@ -454,6 +454,9 @@ private:
     void statement(const ast::ExprStmt& s) { line("ExprStmt", s.range); Nest n(depth_); expr(s.expr); }
     void statement(const ast::Declaration& d) { decl(d); }
     void statement(const ast::Block& b) { line("Block", b.range); Nest n(depth_); for (const auto& s : b.statements) stmt(s); }
+    void statement(const ast::Switch& s) { line("Switch", s.range); Nest n(depth_); expr(s.value); stmt(s.body); }
+    void statement(const ast::Case& s) { line("Case", s.range); Nest n(depth_); expr(s.value); }
+    void statement(const ast::Default& s) { line("Default", s.range); }
     void statement(const ast::If& s) {
         line("If", s.range);
         Nest n(depth_);
