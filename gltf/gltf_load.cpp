@@ -132,6 +132,20 @@ std::size_t component_size(int component_type) {
     }
 }
 
+const char* component_name(int component_type) {
+    switch (component_type) {
+        case TINYGLTF_COMPONENT_TYPE_BYTE: return "BYTE";
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return "UNSIGNED_BYTE";
+        case TINYGLTF_COMPONENT_TYPE_SHORT: return "SHORT";
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return "UNSIGNED_SHORT";
+        case TINYGLTF_COMPONENT_TYPE_INT: return "INT";
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return "UNSIGNED_INT";
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: return "FLOAT";
+        case TINYGLTF_COMPONENT_TYPE_DOUBLE: return "DOUBLE";
+        default: return "unknown";
+    }
+}
+
 const char* type_name(int type) {
     switch (type) {
         case TINYGLTF_TYPE_SCALAR: return "SCALAR";
@@ -359,7 +373,8 @@ struct MeshReader {
     /// A VEC3 attribute of POSITION or NORMAL, of a primitive (`target` false)
     /// or a morph target, with the component types KHR_mesh_quantization's
     /// tables allow when the file lists it, and only FLOAT otherwise.
-    std::vector<glm::vec3> attribute(int accessor, const std::string& what, bool normal, bool target) {
+    std::vector<glm::vec3> attribute(int accessor, const std::string& what, const std::string& path, bool normal,
+                                     bool target) {
         const std::span<const int> allowed = normal ? std::span<const int>(signed_small)
                                              : target ? std::span<const int>(signed_small)
                                                       : std::span<const int>(any_small);
@@ -367,13 +382,15 @@ struct MeshReader {
             const tinygltf::Accessor& a = m.accessors[accessor];
             const bool quantized_type = std::find(allowed.begin(), allowed.end(), a.componentType) != allowed.end() &&
                                         a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT;
+            const std::string named = json_index("accessors", static_cast<std::size_t>(accessor)) + " (" + path + ")";
+            const char* attribute_name = normal ? "NORMAL" : "POSITION";
             if (quantized_type && !quantization)
-                invalid(item("accessor", accessor) + " (" + what + ") has component type " +
-                        std::to_string(a.componentType) + ", which " + what +
-                        " may have only with KHR_mesh_quantization, and the file does not list it in extensionsUsed");
+                invalid(named + " has component type " + std::to_string(a.componentType) + " (" +
+                        component_name(a.componentType) + "), which " + attribute_name +
+                        " may have only with KHR_mesh_quantization; the file does not list it in extensionsUsed");
             if (quantized_type && normal && !a.normalized)
-                invalid(item("accessor", accessor) + " (" + what + ") has integer components that are not normalized; "
-                        "KHR_mesh_quantization allows normals only as normalized BYTE or SHORT");
+                invalid(named + " has integer components that are not normalized; KHR_mesh_quantization allows "
+                        "normals only as normalized BYTE or SHORT");
         }
         const std::span<const int> usable = quantization ? allowed : std::span<const int>(float_only);
         const std::vector<int> components(usable.begin(), usable.end());
@@ -386,16 +403,16 @@ struct MeshReader {
         Primitive out;
         auto pos = p.attributes.find("POSITION");
         if (pos == p.attributes.end()) invalid(where + " has no POSITION attribute");
-        out.positions = attribute(pos->second, where + " POSITION", false, false);
+        out.positions = attribute(pos->second, where + " POSITION", path + ".attributes.POSITION", false, false);
 
         if (auto nor = p.attributes.find("NORMAL"); nor != p.attributes.end()) {
-            out.normals = attribute(nor->second, where + " NORMAL", true, false);
+            out.normals = attribute(nor->second, where + " NORMAL", path + ".attributes.NORMAL", true, false);
             if (out.normals.size() != out.positions.size())
                 invalid(where + " has " + std::to_string(out.normals.size()) + " normals for " +
                         std::to_string(out.positions.size()) + " positions");
         }
         if (p.attributes.count("COLOR_0")) omissions.colors.add(path);
-        morph(p, where, weights, out);
+        morph(p, where, path, weights, out);
 
         std::vector<std::uint32_t> order;
         if (p.indices >= 0) {
@@ -425,8 +442,8 @@ struct MeshReader {
     /// glTF's morph: each target's POSITION and NORMAL displacements, times
     /// its weight, added to the base in the targets' order; the sums of unit
     /// normals are normalized again, as renderers do after morphing.
-    void morph(const tinygltf::Primitive& p, const std::string& where, const std::vector<double>& weights,
-               Primitive& out) {
+    void morph(const tinygltf::Primitive& p, const std::string& where, const std::string& path,
+               const std::vector<double>& weights, Primitive& out) {
         bool normals_moved = false;
         for (std::size_t t = 0; t < p.targets.size(); ++t) {
             const float w = t < weights.size() ? static_cast<float>(weights[t]) : 0.0f;
@@ -434,7 +451,8 @@ struct MeshReader {
             for (const auto& [name, accessor] : p.targets[t]) {
                 const bool normal = name == "NORMAL";
                 if (name != "POSITION" && !normal) continue;  // TANGENT, TEXCOORD_n, COLOR_n: glim draws neither
-                const std::vector<glm::vec3> d = attribute(accessor, target + " " + name, normal, true);
+                const std::vector<glm::vec3> d = attribute(accessor, target + " " + name,
+                                                           json_index(path + ".targets", t) + "." + name, normal, true);
                 std::vector<glm::vec3>& base = normal ? out.normals : out.positions;
                 if (normal && base.empty()) continue;  // normals are computed from the morphed positions
                 if (d.size() != base.size())
@@ -650,6 +668,9 @@ std::vector<glm::mat4> gpu_instances(const tinygltf::Model& m, const tinygltf::V
         const std::string what = path + ".attributes." + key;
         if (!v.IsInt() || v.GetNumberAsInt() < 0) invalid(what + " is not an accessor index");
         const ElementView view = checked_view(m, v.GetNumberAsInt(), what.c_str(), type, components, max_count);
+        if (view.component_type != TINYGLTF_COMPONENT_TYPE_FLOAT && !view.normalized)
+            invalid(what + " has integer components that are not normalized; rotations may be only normalized "
+                           "BYTE or SHORT");
         if (any && view.count != count)
             invalid(what + " has " + std::to_string(view.count) + " elements, but the other attributes have " +
                     std::to_string(count));
@@ -946,7 +967,8 @@ void check_buffers(const JsonValue& root, const std::string& base_dir, Preflight
             continue;
         }
         const std::string file = buffer_file_path(base_dir, text);
-        const std::string names = path + ".uri \"" + text + "\" names " + file;
+        const std::string names =
+            path + ".uri \"" + text + "\" names " + std::filesystem::path(file).lexically_normal().string();
         std::error_code ec;
         const std::filesystem::file_status st = std::filesystem::status(file, ec);
         if (!std::filesystem::exists(st)) invalid(names + ", which does not exist");
@@ -987,8 +1009,9 @@ Preflight preflight(const std::string& bytes, bool binary, const std::string& ba
         invalid(std::string(unsupported_version) + " (the .glb header says version 1)");
     const std::string_view text = binary ? glb_json(bytes) : std::string_view(bytes);
     if (const std::optional<std::size_t> at = json_too_deep(text, limits.max_json_depth))
-        invalid("the JSON nests arrays and objects more than " + std::to_string(limits.max_json_depth) +
-                " deep (at " + json_position(text, *at) + "), more than glim's limit; no glTF file needs that many");
+        invalid("the JSON nests arrays and objects deeper than glim's limit of " +
+                std::to_string(limits.max_json_depth) + " (at " + json_position(text, *at) +
+                "); no glTF file needs that many");
     Preflight pre;
     const std::optional<JsonValue> root = parse_json(text, limits.max_json_depth);
     if (!root || !root->is_object()) return pre;  // tinygltf says what is wrong with it

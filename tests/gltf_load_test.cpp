@@ -574,8 +574,9 @@ TEST_CASE("KHR_mesh_quantization: normalized and integer positions and normals d
 
     // The same types without the extension listed: an error that names it.
     CHECK(contains(case_error("quantized_unlisted.gltf"),
-                   "has component type 5123, which mesh 0 primitive 0 POSITION may have only with "
-                   "KHR_mesh_quantization, and the file does not list it in extensionsUsed"));
+                   "quantized_unlisted.gltf: accessors[0] (meshes[0].primitives[0].attributes.POSITION) has "
+                   "component type 5123 (UNSIGNED_SHORT), which POSITION may have only with KHR_mesh_quantization; "
+                   "the file does not list it in extensionsUsed"));
     // Normals must be normalized integers.
     std::string text = read_file(cases + "quantized.gltf");
     const std::string normalized_byte = "\"componentType\": 5120,\n   \"normalized\": true";
@@ -666,14 +667,15 @@ TEST_CASE("deep JSON nesting is an error before tinygltf parses it, never a stac
     const std::string deep = std::string(30000, '[') + std::string(30000, ']');
     const std::string text = triangle_gltf({{"SCENE", "0, \"extras\": " + deep}});
     CHECK_ERROR("deep_extras.gltf", text,
-                "the JSON nests arrays and objects more than 128 deep (at line 3, column 152), more than glim's limit");
+                "the JSON nests arrays and objects deeper than glim's limit of 128 (at line 3, column 152); no glTF "
+                "file needs that many");
     // In a .glb: the JSON chunk is checked too.
     std::string json = triangle_gltf({{"SCENE", "0, \"extras\": " + deep}});
     json += std::string((4 - json.size() % 4) % 4, ' ');
     auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
     const std::string glb = "glTF" + u32(2) + u32(static_cast<std::uint32_t>(20 + json.size())) +
                             u32(static_cast<std::uint32_t>(json.size())) + u32(0x4E4F534Au) + json;
-    CHECK_ERROR("deep_extras.glb", glb, "the JSON nests arrays and objects more than 128 deep");
+    CHECK_ERROR("deep_extras.glb", glb, "the JSON nests arrays and objects deeper than glim's limit of 128");
     // Brackets inside strings, after an escaped quote too, are not nesting.
     const std::string quoted = "\"\\\"" + deep + "\"";
     CHECK(load_error("deep_string.gltf", triangle_gltf({{"SCENE", "0, \"extras\": " + quoted}})).empty());
@@ -709,8 +711,8 @@ TEST_CASE("integers tinygltf would drop: a negative byteOffset is an error with 
 
 TEST_CASE("buffers naming a directory, a device or a missing file: errors naming the file") {
     CHECK(case_error("buffer_directory.gltf") == cases + "buffer_directory.gltf: buffers[0].uri \".\" names " + cases +
-                                                         "., which is a directory, not a file");
-    CHECK(contains(case_error("buffer_dev_zero.gltf"), "dev/zero, which is not a regular file (a device, pipe or socket)"));
+                                                         ", which is a directory, not a file");
+    CHECK(contains(case_error("buffer_dev_zero.gltf"), "\" names /dev/zero, which is not a regular file (a device, pipe or socket)"));
     const std::string missing = load_error("missing_buffer.gltf", triangle_gltf({{"URI", "no%20such.bin"}}));
     CHECK(contains(missing, "buffers[0].uri \"no%20such.bin\" names " + scratch_dir().string() +
                                 "/no such.bin, which does not exist"));
