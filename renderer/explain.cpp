@@ -397,35 +397,26 @@ std::optional<PixelExplanation> explain_pixel(const Scene& scene, const RenderOp
     return explain_pixel(scene, options, find_pixel_sources(scene, options), render(scene, options), x, y);
 }
 
-PixelExplanation explain_pixel(const Scene& scene, const RenderOptions& options, const PixelSources& sources,
-                               const Framebuffer& rendered, int x, int y) {
-    PixelExplanation e;
-    e.x = x;
-    e.y = y;
-    e.source = sources.at(x, y);
-    if (x >= 0 && y >= 0 && x < rendered.width && y < rendered.height) e.rendered = rendered.at(x, y);
+namespace {
 
-    if (!e.source.drawn) {
-        for (const Command& c : scene.commands) {
-            if (c.kind != Command::Kind::clear || c.index >= scene.clears.size()) continue;
-            if (!scene.clears[c.index].color) continue;
-            e.cleared = true;
-            e.clear_color = scene.clears[c.index].clear_color;
-        }
-        e.final_color = clamp01(e.clear_color);
-        e.rgba8 = to_rgba8(e.final_color);
-        return e;
+/// The pixel no triangle drew: the last colour clear's colour.
+void explain_background(const Scene& scene, PixelExplanation& e) {
+    for (const Command& c : scene.commands) {
+        if (c.kind != Command::Kind::clear || c.index >= scene.clears.size()) continue;
+        if (!scene.clears[c.index].color) continue;
+        e.cleared = true;
+        e.clear_color = scene.clears[c.index].clear_color;
     }
+    e.final_color = clamp01(e.clear_color);
+    e.rgba8 = to_rgba8(e.final_color);
+}
 
-    const DrawBatch& batch = scene.batches[e.source.batch];
-    BatchPlan plan;
-    if (!plan_batch(scene, batch, options, plan)) return e;  // cannot happen for a drawn pixel
-    const RenderState& st = *plan.state;
-
+/// The triangle that drew the pixel, with its provoking vertex as draw_batch() takes it
+/// (Scene::provoking); sets e.provoking to its corner, or -1 when it lies outside the triangle.
+ProbeTriangle probed_triangle(const Scene& scene, const DrawBatch& batch, PixelExplanation& e) {
     const std::uint32_t base = batch.first_index + 3 * e.source.triangle;
     ProbeTriangle tri{{scene.indices[base], scene.indices[base + 1], scene.indices[base + 2]}, scene.indices[base + 2]};
     e.provoking = 2;
-    // Explicit provoking vertices (see Scene::provoking), as draw_batch() takes them.
     if (const std::uint32_t* provoking = batch_provoking(scene, batch)) {
         const std::uint32_t pv = provoking[e.source.triangle];
         if (pv < scene.vertices.size()) tri.provoking = pv;
@@ -434,15 +425,15 @@ PixelExplanation explain_pixel(const Scene& scene, const RenderOptions& options,
             if (tri.i[k] == tri.provoking) e.provoking = k;
     }
     e.provoking_index = tri.provoking;
+    return tri;
+}
 
-    // The renderer's own vertex stage for the vertices involved.
-    FrameArrays arrays;
+/// The renderer's vertex stage for the triangle's vertices, and their colours with the
+/// same equation the lighting stage evaluates (light_face).
+void run_vertex_stages(const BatchPlan& plan, const Scene& scene, const ProbeTriangle& tri, FrameArrays& arrays) {
     arrays.post.resize(scene.vertices.size());
     arrays.lit[0].resize(scene.vertices.size());
     arrays.lit[1].resize(scene.vertices.size());
-    // Positions from the renderer's vertex stage; the vertex colours with the
-    // same equation the lighting stage evaluates (light_face), for just
-    // these vertices.
     const LightingContext& lc = plan.lighting_context;
     for (std::uint32_t v : {tri.i[0], tri.i[1], tri.i[2], tri.provoking}) {
         plan.vertex_stage(plan, scene, arrays, v, v + 1);
@@ -456,24 +447,19 @@ PixelExplanation explain_pixel(const Scene& scene, const RenderOptions& options,
             arrays.lit[0][v] = arrays.lit[1][v] = unlit_color(c);
         }
     }
+}
 
-    const bool phong = plan.shading == ShadeModel::phong && plan.lighting;
-    e.shading = phong ? ShadeModel::phong : (plan.shading == ShadeModel::flat ? ShadeModel::flat : ShadeModel::smooth);
-    std::vector<RGBA8> scratch(static_cast<std::size_t>(scene.width) * scene.height);
-    ProbeFacts facts;
+/// The lighting of vertex v for `face` (1: the back, with the normal reversed).
+LightingExplanation explain_vertex_lighting(const BatchPlan& plan, const Scene& scene, int face, std::uint32_t v) {
+    if (!plan.lighting) return explain_unlit(scene.vertices.color[v]);
+    const glm::vec3 n = scene.vertices.normal_eye[v] * (face == 1 ? -1.0f : 1.0f);
+    return explain_lighting(*plan.state, plan.lighting_context, face, eye_point(scene.vertices.position_eye[v]), n,
+                            scene.vertices.color[v]);
+}
 
-    // Barycentric weights of the pixel (also for the flat and Phong reports).
-    {
-        BarycentricShader bary{{tri.i[0], tri.i[1], tri.i[2]}};
-        Probe<BarycentricShader> probe;
-        if (run_probe(plan, scene, arrays, tri, x, y, scratch, probe, bary, facts))
-            e.barycentric = glm::vec3(probe.values[0], probe.values[1], probe.values[2]);
-    }
-    e.clipped = facts.clipped;
-    e.back_facing = facts.back;
-    e.depth = facts.depth;
-
-    const int face = plan.lighting && lc.two_side && facts.back ? 1 : 0;
+/// What every pixel of the triangle is told: its vertices in eye and window space and their lighting.
+void explain_vertices(const BatchPlan& plan, const Scene& scene, const ProbeTriangle& tri, const FrameArrays& arrays,
+                      int face, bool phong, PixelExplanation& e) {
     for (int k = 0; k < 3; ++k) {
         VertexExplanation& ve = e.vertices[k];
         const std::uint32_t v = tri.i[k];
@@ -481,62 +467,102 @@ PixelExplanation explain_pixel(const Scene& scene, const RenderOptions& options,
         ve.index = v;
         ve.position_eye = scene.vertices.position_eye[v];
         ve.window = glm::vec3(pv.x + 0.5f, pv.y + 0.5f, pv.z);
-        if (!plan.lighting) {
-            ve.lighting = explain_unlit(scene.vertices.color[v]);
-        } else {
-            const glm::vec3 n = scene.vertices.normal_eye[v] * (face == 1 ? -1.0f : 1.0f);
-            ve.lighting = explain_lighting(st, lc, face, eye_point(ve.position_eye), n, scene.vertices.color[v]);
-            if (!phong) ve.lighting.color = arrays.lit[face][v];  // what the vertex stage stored
-        }
+        ve.lighting = explain_vertex_lighting(plan, scene, face, v);
+        if (plan.lighting && !phong) ve.lighting.color = arrays.lit[face][v];  // what the vertex stage stored
+    }
+}
+
+/// Phong: the equation at the pixel, from the varyings the Phong shader interpolated there.
+template <class Shader>
+void explain_phong_fragment(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, const ProbeTriangle& tri,
+                            int x, int y, std::vector<RGBA8>& scratch, PixelExplanation& e) {
+    Shader shader(plan, scene, arrays);
+    Probe<Shader> probe;
+    ProbeFacts f;
+    if (!run_probe(plan, scene, arrays, tri, x, y, scratch, probe, shader, f)) return;
+    const float* v = probe.values;
+    const glm::vec3 p(v[0], v[1], v[2]);
+    const glm::vec3 n = safe_normalize(glm::vec3(v[3], v[4], v[5])) * (shader.face == 1 ? -1.0f : 1.0f);
+    glm::vec4 c(1.0f);
+    if constexpr (Shader::varyings > 6) c = glm::vec4(v[6], v[7], v[8], v[9]);
+    e.fragment = explain_lighting(*plan.state, plan.lighting_context, shader.face, p, n, c);
+    e.final_color = e.fragment.color;
+    e.rgba8 = probe.color;
+}
+
+/// Flat: the provoking vertex's colour.
+void explain_flat_fragment(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, const ProbeTriangle& tri,
+                           int x, int y, int face, std::vector<RGBA8>& scratch, PixelExplanation& e) {
+    FlatShader shader(plan, scene, arrays);
+    Probe<FlatShader> probe;
+    ProbeFacts f;
+    run_probe(plan, scene, arrays, tri, x, y, scratch, probe, shader, f);
+    e.final_color = arrays.lit[f.back && plan.lighting && plan.lighting_context.two_side ? 1 : 0][tri.provoking];
+    e.rgba8 = probe.color;
+    if (e.provoking < 0) {
+        // A provoking vertex outside the triangle (a split quad): explain it too.
+        e.fragment = explain_vertex_lighting(plan, scene, face, tri.provoking);
+        e.fragment.color = e.final_color;
+    }
+}
+
+/// Gouraud: the vertex colours interpolated at the pixel.
+void explain_gouraud_fragment(const BatchPlan& plan, const Scene& scene, FrameArrays& arrays, const ProbeTriangle& tri,
+                              int x, int y, std::vector<RGBA8>& scratch, PixelExplanation& e) {
+    GouraudShader shader(plan, scene, arrays);
+    Probe<GouraudShader> probe;
+    ProbeFacts f;
+    run_probe(plan, scene, arrays, tri, x, y, scratch, probe, shader, f);
+    e.interpolated = glm::vec4(probe.values[0], probe.values[1], probe.values[2], probe.values[3]);
+    e.final_color = clamp01(e.interpolated);
+    e.rgba8 = probe.color;
+}
+
+}  // namespace
+
+PixelExplanation explain_pixel(const Scene& scene, const RenderOptions& options, const PixelSources& sources,
+                               const Framebuffer& rendered, int x, int y) {
+    PixelExplanation e;
+    e.x = x;
+    e.y = y;
+    e.source = sources.at(x, y);
+    if (x >= 0 && y >= 0 && x < rendered.width && y < rendered.height) e.rendered = rendered.at(x, y);
+    if (!e.source.drawn) {
+        explain_background(scene, e);
+        return e;
     }
 
-    if (phong) {
-        auto shade_phong = [&](auto& shader) {
-            using S = std::decay_t<decltype(shader)>;
-            Probe<S> probe;
-            ProbeFacts f;
-            if (!run_probe(plan, scene, arrays, tri, x, y, scratch, probe, shader, f)) return;
-            const float* v = probe.values;
-            const glm::vec3 p(v[0], v[1], v[2]);
-            const glm::vec3 n = safe_normalize(glm::vec3(v[3], v[4], v[5])) * (shader.face == 1 ? -1.0f : 1.0f);
-            glm::vec4 c(1.0f);
-            if constexpr (S::varyings > 6) c = glm::vec4(v[6], v[7], v[8], v[9]);
-            e.fragment = explain_lighting(st, lc, shader.face, p, n, c);
-            e.final_color = e.fragment.color;
-            e.rgba8 = probe.color;
-        };
-        if (lc.color_material) {
-            PhongShader<lf_all, true> shader(plan, scene, arrays);
-            shade_phong(shader);
-        } else {
-            PhongShader<lf_all, false> shader(plan, scene, arrays);
-            shade_phong(shader);
-        }
-    } else if (e.shading == ShadeModel::flat) {
-        FlatShader shader(plan, scene, arrays);
-        Probe<FlatShader> probe;
-        ProbeFacts f;
-        run_probe(plan, scene, arrays, tri, x, y, scratch, probe, shader, f);
-        e.final_color = arrays.lit[f.back && plan.lighting && lc.two_side ? 1 : 0][tri.provoking];
-        e.rgba8 = probe.color;
-        if (e.provoking < 0) {
-            // A provoking vertex outside the triangle (a split quad): explain it too.
-            const std::uint32_t v = tri.provoking;
-            e.fragment = plan.lighting ? explain_lighting(st, lc, face, eye_point(scene.vertices.position_eye[v]),
-                                                          scene.vertices.normal_eye[v] * (face == 1 ? -1.0f : 1.0f),
-                                                          scene.vertices.color[v])
-                                       : explain_unlit(scene.vertices.color[v]);
-            e.fragment.color = e.final_color;
-        }
-    } else {
-        GouraudShader shader(plan, scene, arrays);
-        Probe<GouraudShader> probe;
-        ProbeFacts f;
-        run_probe(plan, scene, arrays, tri, x, y, scratch, probe, shader, f);
-        e.interpolated = glm::vec4(probe.values[0], probe.values[1], probe.values[2], probe.values[3]);
-        e.final_color = clamp01(e.interpolated);
-        e.rgba8 = probe.color;
-    }
+    const DrawBatch& batch = scene.batches[e.source.batch];
+    BatchPlan plan;
+    if (!plan_batch(scene, batch, options, plan)) return e;  // cannot happen for a drawn pixel
+    const ProbeTriangle tri = probed_triangle(scene, batch, e);
+    FrameArrays arrays;
+    run_vertex_stages(plan, scene, tri, arrays);
+
+    const bool phong = plan.shading == ShadeModel::phong && plan.lighting;
+    e.shading = phong ? ShadeModel::phong : (plan.shading == ShadeModel::flat ? ShadeModel::flat : ShadeModel::smooth);
+    std::vector<RGBA8> scratch(static_cast<std::size_t>(scene.width) * scene.height);
+
+    // Barycentric weights of the pixel (also for the flat and Phong reports).
+    ProbeFacts facts;
+    BarycentricShader bary{{tri.i[0], tri.i[1], tri.i[2]}};
+    Probe<BarycentricShader> probe;
+    if (run_probe(plan, scene, arrays, tri, x, y, scratch, probe, bary, facts))
+        e.barycentric = glm::vec3(probe.values[0], probe.values[1], probe.values[2]);
+    e.clipped = facts.clipped;
+    e.back_facing = facts.back;
+    e.depth = facts.depth;
+
+    const int face = plan.lighting && plan.lighting_context.two_side && facts.back ? 1 : 0;
+    explain_vertices(plan, scene, tri, arrays, face, phong, e);
+    if (phong && plan.lighting_context.color_material)
+        explain_phong_fragment<PhongShader<lf_all, true>>(plan, scene, arrays, tri, x, y, scratch, e);
+    else if (phong)
+        explain_phong_fragment<PhongShader<lf_all, false>>(plan, scene, arrays, tri, x, y, scratch, e);
+    else if (e.shading == ShadeModel::flat)
+        explain_flat_fragment(plan, scene, arrays, tri, x, y, face, scratch, e);
+    else
+        explain_gouraud_fragment(plan, scene, arrays, tri, x, y, scratch, e);
     return e;
 }
 
