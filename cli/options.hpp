@@ -30,6 +30,8 @@ struct Options {
     std::vector<render::ShadeModel> compare;  // --compare
     bool wireframe = false;                   // --wireframe
     bool wireframe_all = false;               // --wireframe=all: ignore depth
+    unsigned normals = 0;                     // --normals: render::NormalKind bits
+    float normal_length = 0;                  // --normal-length L (0: render::default_normal_length)
     bool watch = false;                       // --watch
     int watch_iterations = 0;                 // --watch-iterations N (hidden, for tests): stop after N renders
     std::optional<int> explain_x, explain_y;  // glim explain SCENE X Y

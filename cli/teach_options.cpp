@@ -1,8 +1,11 @@
 #include "cli/teach_options.hpp"
 
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 
 #include "renderer/explain.hpp"
+#include "renderer/normals_overlay.hpp"
 
 namespace glim::cli {
 
@@ -105,6 +108,34 @@ TeachOption parse_teach_option(const std::string& name, bool has_inline_value,
         }
         return TeachOption::ok;
     }
+    if (name == "--normals") {
+        if (!render_only()) return TeachOption::error;
+        o.normals = render::face_normals | render::vertex_normals;
+        // Only the inline form takes a value, as for --wireframe, so that a scene may follow.
+        if (has_inline_value) {
+            if (!take_value(v)) return TeachOption::error;
+            if (v == "face") o.normals = render::face_normals;
+            else if (v == "vertex") o.normals = render::vertex_normals;
+            else if (v != "both") {
+                error = "--normals takes no value, or =face, =vertex or =both (the default)";
+                return TeachOption::error;
+            }
+        }
+        return TeachOption::ok;
+    }
+    if (name == "--normal-length") {
+        if (!render_only() || !value(v)) return TeachOption::error;
+        // strtod accepts what a user types (0.25, 1e-2); the whole text must be the number.
+        char* end = nullptr;
+        const double length = v.empty() ? 0.0 : std::strtod(v.c_str(), &end);
+        if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(length) || !(length > 0.0) || length > 1e6) {
+            error = "--normal-length takes a length in eye-space units, greater than 0 and at most 1e6 ('" + v +
+                    "' is not one)";
+            return TeachOption::error;
+        }
+        o.normal_length = static_cast<float>(length);
+        return TeachOption::ok;
+    }
     if (name == "--watch") {
         if (!render_only()) return TeachOption::error;
         o.watch = true;
@@ -161,6 +192,10 @@ bool validate_teach_options(const Options& o, std::string& error) {
         error = "--watch needs a scene file to watch, not standard input";
         return false;
     }
+    if (o.normal_length > 0.0f && o.normals == 0) {
+        error = "--normal-length needs --normals";
+        return false;
+    }
     if (o.watch_iterations > 0 && !o.watch) {
         error = "--watch-iterations needs --watch";
         return false;
@@ -184,6 +219,11 @@ const char* teach_usage_text() {
            "                          (flat, smooth, phong), e.g. --compare flat,smooth,phong\n"
            "  --wireframe[=all]       draw the edges of the drawn triangles over the image;\n"
            "                          hidden edges stay hidden unless =all\n"
+           "  --normals[=face|vertex|both]\n"
+           "                          draw face normals (magenta, from each triangle's centroid)\n"
+           "                          and vertex normals (green) over the image, depth-tested\n"
+           "  --normal-length L       their length in eye-space units (default: 0.2 x the\n"
+           "                          scene's bounding radius in eye space)\n"
            "  --watch                 render again whenever SCENE changes (Ctrl-C ends)\n"
            "explain options: --size WxH, --shading MODE, --threads N, --gl-errors, --max-steps,\n"
            "  --y-down                Y counts rows from the image's top (default: GL's window\n"

@@ -8,6 +8,7 @@
 #include "cli/file_io.hpp"
 #include "renderer/compose.hpp"
 #include "renderer/explain.hpp"
+#include "renderer/normals_overlay.hpp"
 #include "renderer/wireframe.hpp"
 
 namespace glim::cli {
@@ -23,11 +24,19 @@ const char* shading_label(render::ShadeModel m) {
     return "";
 }
 
+/// The edges first, then the normals, so that a normal is never hidden by an edge it starts on.
 void overlay(const Options& o, const render::Scene& scene, const render::RenderOptions& ro, render::Framebuffer& fb) {
-    if (!o.wireframe) return;
-    render::WireframeOptions wire;
-    wire.honour_depth = !o.wireframe_all;
-    render::draw_wireframe(scene, ro, fb, wire);
+    if (o.wireframe) {
+        render::WireframeOptions wire;
+        wire.honour_depth = !o.wireframe_all;
+        render::draw_wireframe(scene, ro, fb, wire);
+    }
+    if (o.normals != 0) {
+        render::NormalsOptions normals;
+        normals.kinds = o.normals;
+        normals.length = o.normal_length;
+        render::draw_normals(scene, ro, fb, normals);
+    }
 }
 
 }  // namespace

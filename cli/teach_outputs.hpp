@@ -1,6 +1,6 @@
 // render's teaching outputs: --compare (side-by-side shading modes),
-// --wireframe (triangle edges over the image) and --terms (one image per
-// lighting term beside the output).
+// --wireframe (triangle edges over the image), --normals (face and vertex
+// normals over it) and --terms (one image per lighting term beside the output).
 #pragma once
 
 #include "cli/options.hpp"
@@ -12,7 +12,8 @@ namespace glim::cli {
 
 /// Applies the options to `fb`, the render of `scene` under `ro`: with
 /// --compare it becomes the labelled comparison, with --wireframe the edges
-/// are drawn over it; --terms writes OUT-<term>.png next to the output.
+/// and with --normals the normals are drawn over it (over each panel);
+/// --terms writes OUT-<term>.png next to the output.
 /// Returns an exit status (exit_io when a term image cannot be written).
 int apply_teaching_outputs(const Options& o, const render::Scene& scene, const render::RenderOptions& ro,
                            render::Framebuffer& fb);

@@ -11,10 +11,11 @@ add_library(glim_render STATIC
   deferred/small_setup.cpp
   stages.cpp
   thread_pool.cpp
-  # Teaching tools (glim explain, --terms, --wireframe, --compare): built on
-  # the pipeline's public headers, with the same floating-point flags.
+  # Teaching tools (glim explain, --terms, --wireframe, --normals, --compare):
+  # built on the pipeline's public headers, with the same floating-point flags.
   explain.cpp
   wireframe.cpp
+  normals_overlay.cpp
   compose.cpp
 )
 target_include_directories(glim_render PUBLIC ${PROJECT_SOURCE_DIR})

@@ -12,10 +12,6 @@ namespace glim::render {
 
 namespace {
 
-/// Window-space depth tolerance: a line at exactly a triangle's own depth
-/// must pass, and rounding along an edge varies in the last bits.
-constexpr float depth_tolerance = 1e-3f;
-
 /// Clips segment a-b against the plan's clip planes (Liang-Barsky in
 /// homogeneous coordinates); false when nothing is left.
 bool clip_segment(const ClipPlanes& planes, glm::vec4& a, glm::vec4& b) {
@@ -52,7 +48,7 @@ bool window_point(const glm::vec4& clip, const ViewportTransform& xf, WindowPoin
 /// along the major axis, inside the scissor; depth interpolated linearly in
 /// window space (exact for the plane of a triangle).
 void draw_line(Framebuffer& fb, const Scissor& sc, const WindowPoint& a, const WindowPoint& b, bool depth_test,
-               const RGBA8& color) {
+               float depth_tolerance, const RGBA8& color) {
     const float dx = b.x - a.x, dy = b.y - a.y;
     const float len = std::max(std::fabs(dx), std::fabs(dy));
     const int steps = static_cast<int>(std::min(std::ceil(len), 65536.0f));
@@ -70,6 +66,14 @@ void draw_line(Framebuffer& fb, const Scissor& sc, const WindowPoint& a, const W
 }
 
 }  // namespace
+
+void draw_clip_segment(const BatchPlan& plan, Framebuffer& fb, glm::vec4 a, glm::vec4 b, bool depth_test,
+                       float depth_tolerance, const RGBA8& color) {
+    if (!clip_segment(plan.planes, a, b)) return;
+    WindowPoint wa, wb;
+    if (!window_point(a, plan.viewport, wa) || !window_point(b, plan.viewport, wb)) return;
+    draw_line(fb, plan.scissor, wa, wb, depth_test, depth_tolerance, color);
+}
 
 void draw_wireframe(const Scene& scene, const RenderOptions& options, Framebuffer& fb, const WireframeOptions& wire) {
     if (fb.width != scene.width || fb.height != scene.height) return;
@@ -91,13 +95,9 @@ void draw_wireframe(const Scene& scene, const RenderOptions& options, Framebuffe
             // the window area wherever the triangle is visible.
             bool ccw = false, back = false;
             if (!clipped_facing(plan, clip[0], clip[1], clip[2], ccw, back) || culled(plan, back)) continue;
-            for (int k = 0; k < 3; ++k) {
-                glm::vec4 a = clip[k], b = clip[(k + 1) % 3];
-                if (!clip_segment(plan.planes, a, b)) continue;
-                WindowPoint wa, wb;
-                if (!window_point(a, plan.viewport, wa) || !window_point(b, plan.viewport, wb)) continue;
-                draw_line(fb, plan.scissor, wa, wb, depth_test, wire.color);
-            }
+            for (int k = 0; k < 3; ++k)
+                draw_clip_segment(plan, fb, clip[k], clip[(k + 1) % 3], depth_test, wireframe_depth_tolerance,
+                                  wire.color);
         }
     }
 }

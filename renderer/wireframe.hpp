@@ -2,11 +2,20 @@
 // image, to show the tessellation next to the shading it causes.
 #pragma once
 
+#include <glm/vec4.hpp>
+
 #include "renderer/framebuffer.hpp"
 #include "renderer/render.hpp"
 #include "renderer/scene.hpp"
 
 namespace glim::render {
+
+struct BatchPlan;
+
+/// Window-space depth tolerance of --wireframe: a line at exactly a
+/// triangle's own depth must pass, and rounding along an edge varies in the
+/// last bits.
+inline constexpr float wireframe_depth_tolerance = 1e-3f;
 
 struct WireframeOptions {
     /// Honour the depth buffer: an edge pixel is drawn only where it is not
@@ -23,5 +32,14 @@ struct WireframeOptions {
 /// near plane show their visible part.
 void draw_wireframe(const Scene& scene, const RenderOptions& options, Framebuffer& fb,
                     const WireframeOptions& wire = {});
+
+/// Draws the segment between clip positions `a` and `b` as --wireframe draws
+/// an edge: clipped against the plan's clip planes, mapped by its viewport,
+/// one pixel per step along the major axis inside its scissor. With
+/// `depth_test`, a pixel is drawn only where the segment's window depth is
+/// at most the depth buffer's plus `depth_tolerance`. Shared with the normal
+/// overlay (renderer/normals_overlay.hpp) so both project and hide alike.
+void draw_clip_segment(const BatchPlan& plan, Framebuffer& fb, glm::vec4 a, glm::vec4 b, bool depth_test,
+                       float depth_tolerance, const RGBA8& color);
 
 }  // namespace glim::render

@@ -96,6 +96,10 @@ glim_add_test(teaching_examples_test SOURCES teaching_examples_test.cpp LIBS gli
 if(TARGET glim)
   glim_add_test(teaching_cli_test SOURCES teaching_cli_test.cpp LIBS glim_cli_support glim_sphere_reference)
   add_dependencies(teaching_cli_test glim)
+  # --normals on the lecture's tent against hand-computed normals, pixel by pixel.
+  glim_add_test(teaching_normals_test SOURCES teaching_normals_test.cpp
+    LIBS glim_interp glim_render glim_cli_support glim_sphere_reference)
+  add_dependencies(teaching_normals_test glim)
 endif()
 
 # Robustness (robustness engineer): the numerical stress suite, watertight

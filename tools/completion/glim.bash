@@ -95,7 +95,8 @@ _glim()
     local options
     case $command in
         render) options='-o --output --size --shading --threads --repeat --stats --terms --compare
-                         --wireframe --wireframe= --watch --gl-errors --max-steps' ;;
+                         --wireframe --wireframe= --normals --normals= --normal-length --watch
+                         --gl-errors --max-steps' ;;
         check) options='--gl-errors --max-steps' ;;
         export) options='-o --output --size --gl-errors --max-steps' ;;
         explain) options='--size --shading --threads --y-down --gl-errors --max-steps' ;;
@@ -123,13 +124,20 @@ _glim()
             _glim_list 'flat smooth gouraud phong'
             return
             ;;
-        --size | --threads | --repeat | --max-steps)
+        --size | --threads | --repeat | --max-steps | --normal-length)
             return # a number or WxH: nothing to offer
             ;;
         --wireframe)
             # Only "--wireframe=VALUE" takes a value: after "--wireframe " comes the next argument.
             if [[ $split == true ]]; then
                 COMPREPLY=($(compgen -W 'all depth' -- "$cur"))
+                return
+            fi
+            ;;
+        --normals)
+            # As --wireframe: only "--normals=VALUE" takes a value.
+            if [[ $split == true ]]; then
+                COMPREPLY=($(compgen -W 'face vertex both' -- "$cur"))
                 return
             fi
             ;;
