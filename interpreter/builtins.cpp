@@ -36,7 +36,14 @@ struct Tables {
 #define GLIM_ENUM(name, value) add_enum(#name, value);
 #include "gl/gl_enum_list.def"
 #include "gl/glim_enum_list.def"
+#include "gl/glut_enum_list.def"
 #undef GLIM_ENUM
+        // <stdlib.h>'s and <stddef.h>'s: int constants. NULL is 0 because glim has no void *; it is
+        // accepted where a callback or strtol's endptr is expected.
+        add_enum("NULL", 0);
+        add_enum("EXIT_SUCCESS", 0);
+        add_enum("EXIT_FAILURE", 1);
+        add_enum("RAND_MAX", 2147483647);
         // <math.h>'s constants (glibc, XSI): double.
         auto add_double = [&](std::string_view name, double v) {
             ConstantInfo c{};
@@ -87,6 +94,22 @@ void read_cells(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, T* o
 
 }  // namespace
 
+const CallbackType* builtin_callback_type(char c) {
+    using K = ScalarKind;
+    static constexpr K none[1] = {K::i32};
+    static constexpr K i1[] = {K::i32};
+    static constexpr K i2[] = {K::i32, K::i32};
+    static constexpr K key[] = {K::u8, K::i32, K::i32};
+    static constexpr K i4[] = {K::i32, K::i32, K::i32, K::i32};
+    static constexpr K i3[] = {K::i32, K::i32, K::i32};
+    static const CallbackType types[] = {
+        {std::span<const K>(none, 0), "void"}, {i1, "int"},  {i2, "int, int"},
+        {key, "unsigned char, int, int"},       {i4, "int, int, int, int"}, {i3, "int, int, int"},
+    };
+    if (c < '0' || c > '5') return nullptr;
+    return &types[c - '0'];
+}
+
 const BuiltinInfo* find_builtin(std::string_view name) {
     const auto& t = tables().builtins;
     auto it = t.find(name);
@@ -123,9 +146,15 @@ const char* builtin_param_type(char c) {
         case 's': return "const char *";
         case 'q': return "GLUquadric *";
         case 'v': return "char **";
+        case 'l': return "long";
+        case 'S': return "FILE *";
+        case 'n': return "char **";
         case '0': return "void (*)(void)";
+        case '1': return "void (*)(int)";
         case '2': return "void (*)(int, int)";
         case '3': return "void (*)(unsigned char, int, int)";
+        case '4': return "void (*)(int, int, int, int)";
+        case '5': return "void (*)(int, int, int)";
         case '.': return "...";
     }
     return "?";

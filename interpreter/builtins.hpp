@@ -14,16 +14,28 @@ namespace glim::interp {
 ///   f float   d double   i int   u unsigned (GLuint, GLbitfield)   e GLenum   b GLboolean/GLubyte
 ///   F const GLfloat *   D const GLdouble *   I const GLint *   B const GLubyte *
 ///   G GLfloat * (written)   H GLint * (written)   K GLboolean * (written)   W GLdouble * (written)
-///   s string literal   q GLUquadric *   v char **argv (of main)
-///   0 a callback void(void)   2 a callback void(int, int)   3 a callback void(unsigned char, int, int)
-///   . any number of further arguments (printf)
-/// The return type is one of v (void) i u e b f d q.
+///   l long   s string literal   q GLUquadric *   v char **argv (of main)
+///   S a stdio stream: the names stdout or stderr   n char ** that must be NULL (strtol's endptr)
+///   a GLUT callback, which may also be NULL (see builtin_callback_type):
+///     0 void(void)   1 void(int)   2 void(int, int)   3 void(unsigned char, int, int)
+///     4 void(int, int, int, int)   5 void(int, int, int)
+///   . any number of further arguments (printf; the parameter before it is the format)
+/// The return type is one of v (void) i l u e b f d q.
 struct BuiltinInfo {
     const char* name;
     char ret;
     const char* params;
     BuiltinFn fn;
 };
+
+/// The C function type a callback parameter character stands for, which the resolver
+/// checks the passed function against.
+struct CallbackType {
+    std::span<const ScalarKind> params;
+    const char* params_spelling;  // "int, int" or "void"
+};
+/// Null when `c` is not a callback character.
+const CallbackType* builtin_callback_type(char c);
 
 const BuiltinInfo* find_builtin(std::string_view name);
 /// Every builtin, for "did you mean".

@@ -1,8 +1,13 @@
-// <math.h> and abs(): each runs the C library's function at the precision of its
-// C prototype (sinf in float, sin in double), so results match a C build bit for bit.
+// <math.h> and <stdlib.h>: each math function runs the C library's at the precision of its
+// C prototype (sinf in float, sin in double), so results match a C build bit for bit; the
+// stdlib functions are C's with every undefined case (abs(INT_MIN), atoi out of range) an error.
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <string>
+
+#include "interpreter/run.hpp"
 
 #include "interpreter/builtins.hpp"
 
@@ -84,6 +89,63 @@ Value abs_int(Machine&, const Value* a, const BuiltinCall& call) {
     return make_int(a[0].i < 0 ? -a[0].i : a[0].i);
 }
 
+Value abs_long(Machine&, const Value* a, const BuiltinCall& call) {
+    if (a[0].l == std::numeric_limits<std::int64_t>::min())
+        throw_error(call.range, std::string(call.name) + "(-9223372036854775808) cannot be represented in type 'long'");
+    Value v;
+    v.l = a[0].l < 0 ? -a[0].l : a[0].l;
+    return v;
+}
+
+// --- <stdlib.h> ---
+Value exit_program(Machine&, const Value*, const BuiltinCall&) { throw ProgramExit{}; }
+Value abort_program(Machine&, const Value*, const BuiltinCall& call) {
+    throw_error(call.range, "the program called abort()", "abort ends a C program abnormally (SIGABRT)");
+}
+
+/// strtol on a string literal: the value and whether it is out of long's range.
+long parse_long(const std::string& text, int base, bool& overflow) {
+    errno = 0;
+    const long v = std::strtol(text.c_str(), nullptr, base);
+    overflow = errno == ERANGE;
+    return v;
+}
+Value atoi_builtin(Machine&, const Value*, const BuiltinCall& call) {
+    bool overflow = false;
+    const long v = parse_long(*call.texts[0], 10, overflow);
+    // atoi of a value int cannot hold is undefined in C (glibc truncates strtol's result).
+    if (overflow || v < std::numeric_limits<std::int32_t>::min() || v > std::numeric_limits<std::int32_t>::max())
+        throw_error(call.args[0]->range,
+                    "atoi(\"" + *call.texts[0] + "\"): the value cannot be represented in type 'int'");
+    return make_int(static_cast<std::int32_t>(v));
+}
+Value atol_builtin(Machine&, const Value*, const BuiltinCall& call) {
+    bool overflow = false;
+    Value v;
+    v.l = parse_long(*call.texts[0], 10, overflow);
+    if (overflow)
+        throw_error(call.args[0]->range, std::string(call.name) + "(\"" + *call.texts[0] +
+                                             "\"): the value cannot be represented in type 'long'");
+    return v;
+}
+Value strtol_builtin(Machine&, const Value* a, const BuiltinCall& call) {
+    // Defined for every input: out of range gives LONG_MIN or LONG_MAX, a bad base 0.
+    bool overflow = false;
+    Value v;
+    v.l = parse_long(*call.texts[0], a[2].i, overflow);
+    return v;
+}
+Value atof_builtin(Machine&, const Value*, const BuiltinCall& call) {
+    Value v;
+    v.d = std::strtod(call.texts[0]->c_str(), nullptr);
+    return v;
+}
+Value rand_builtin(Machine& m, const Value*, const BuiltinCall&) { return make_int(m.random.next()); }
+Value srand_builtin(Machine& m, const Value* a, const BuiltinCall&) {
+    m.random.seed(a[0].u);
+    return {};
+}
+
 const BuiltinInfo table[] = {
     {"sqrt", 'd', "d", &d1<c_sqrt>},     {"sin", 'd', "d", &d1<c_sin>},       {"cos", 'd', "d", &d1<c_cos>},
     {"tan", 'd', "d", &d1<c_tan>},       {"asin", 'd', "d", &d1<c_asin>},     {"acos", 'd', "d", &d1<c_acos>},
@@ -100,6 +162,18 @@ const BuiltinInfo table[] = {
     {"powf", 'f', "ff", &f2<c_powf>},    {"fmodf", 'f', "ff", &f2<c_fmodf>},  {"fminf", 'f', "ff", &f2<c_fminf>},
     {"fmaxf", 'f', "ff", &f2<c_fmaxf>},  {"hypotf", 'f', "ff", &f2<c_hypotf>},
     {"abs", 'i', "i", &abs_int},
+    {"labs", 'l', "l", &abs_long},
+    {"llabs", 'l', "l", &abs_long},
+    {"exit", 'v', "i", &exit_program},
+    {"abort", 'v', "", &abort_program},
+    {"atoi", 'i', "s", &atoi_builtin},
+    {"atol", 'l', "s", &atol_builtin},
+    {"atoll", 'l', "s", &atol_builtin},
+    {"atof", 'd', "s", &atof_builtin},
+    {"strtod", 'd', "sn", &atof_builtin},
+    {"strtol", 'l', "sni", &strtol_builtin},
+    {"rand", 'i', "", &rand_builtin},
+    {"srand", 'v', "u", &srand_builtin},
 };
 
 }  // namespace

@@ -1,4 +1,5 @@
-// printf: the resolver has checked the format against the arguments' types, so
+// printf, fprintf to stdout or stderr, puts, fputs, putchar, fflush: the resolver has
+// checked the format against the arguments' types, so
 // here each conversion is handed to the C library's snprintf with its own spec,
 // which makes the output identical to the same program built as C.
 #include <cstdio>
@@ -26,18 +27,21 @@ void append(std::string& out, const char* spec, auto value) {
     out.append(big.data(), static_cast<std::size_t>(n));
 }
 
-void emit(Machine& m, const BuiltinCall& call, const std::string& text) {
+/// Writes to the script's stdout (stream 1) or stderr (2); both count against the output limit.
+void emit(Machine& m, const BuiltinCall& call, const std::string& text, int stream = 1) {
     m.output_bytes += text.size();
     if (m.output_bytes > m.options.max_output_bytes)
         throw_error(call.range, "output limit of " + std::to_string(m.options.max_output_bytes) + " bytes exceeded",
                     "the limit is RunOptions::max_output_bytes");
-    if (m.options.output) m.options.output->write(text.data(), static_cast<std::streamsize>(text.size()));
+    std::ostream* out = stream == 2 ? m.options.error_output : m.options.output;
+    if (out) out->write(text.data(), static_cast<std::streamsize>(text.size()));
 }
 
-Value printf_builtin(Machine& m, const Value* args, const BuiltinCall& call) {
-    const std::string& fmt = *call.texts[0];
+/// The text of a printf-family call whose format is argument `format`.
+std::string format_text(const Value* args, const BuiltinCall& call, std::size_t format) {
+    const std::string& fmt = *call.texts[format];
     std::string out;
-    std::size_t next = 1;
+    std::size_t next = format + 1;
     for (std::size_t i = 0; i < fmt.size(); ++i) {
         if (fmt[i] != '%') {
             out += fmt[i];
@@ -67,7 +71,18 @@ Value printf_builtin(Machine& m, const Value* args, const BuiltinCall& call) {
             }
         }
     }
+    return out;
+}
+
+Value printf_builtin(Machine& m, const Value* args, const BuiltinCall& call) {
+    const std::string out = format_text(args, call, 0);
     emit(m, call, out);
+    return make_int(static_cast<std::int32_t>(out.size()));
+}
+
+Value fprintf_builtin(Machine& m, const Value* args, const BuiltinCall& call) {
+    const std::string out = format_text(args, call, 1);
+    emit(m, call, out, args[0].i);
     return make_int(static_cast<std::int32_t>(out.size()));
 }
 
@@ -76,9 +91,30 @@ Value puts_builtin(Machine& m, const Value*, const BuiltinCall& call) {
     return make_int(static_cast<std::int32_t>(call.texts[0]->size() + 1));
 }
 
+Value fputs_builtin(Machine& m, const Value* args, const BuiltinCall& call) {
+    emit(m, call, *call.texts[0], args[1].i);
+    return make_int(1);  // glibc's "a nonnegative number" on success
+}
+
+Value putchar_builtin(Machine& m, const Value* args, const BuiltinCall& call) {
+    const auto c = static_cast<unsigned char>(args[0].i);
+    emit(m, call, std::string(1, static_cast<char>(c)));
+    return make_int(c);
+}
+
+Value fflush_builtin(Machine& m, const Value* args, const BuiltinCall&) {
+    std::ostream* out = args[0].i == 2 ? m.options.error_output : m.options.output;
+    if (out) out->flush();
+    return make_int(0);
+}
+
 const BuiltinInfo table[] = {
     {"printf", 'i', "s.", &printf_builtin},
     {"puts", 'i', "s", &puts_builtin},
+    {"fprintf", 'i', "Ss.", &fprintf_builtin},
+    {"fputs", 'i', "sS", &fputs_builtin},
+    {"putchar", 'i', "i", &putchar_builtin},
+    {"fflush", 'i', "S", &fflush_builtin},
 };
 
 }  // namespace

@@ -78,6 +78,105 @@ struct QuadricSlot {
     geometry::QuadricState state;
 };
 
+/// A GLUT menu made by glutCreateMenu: its callback and entries, kept for the event loop.
+struct GlutMenuItem {
+    std::string label;
+    int value = 0;         // the value passed to the callback, or the submenu's id
+    bool submenu = false;
+};
+struct GlutMenu {
+    const Function* callback = nullptr;
+    std::vector<GlutMenuItem> items;
+    bool alive = true;
+};
+
+/// A glutTimerFunc registration: `callback(value)` is due at `due_ms` on the virtual clock.
+struct GlutTimer {
+    std::uint64_t due_ms = 0;
+    const Function* callback = nullptr;
+    int value = 0;
+};
+
+/// Everything a GLUT program registered or set, in the run state, so that an event loop can
+/// replay it; glim's first-frame run uses display, reshape and visibility/window status.
+struct GlutState {
+    // Callbacks of the window (glim has one) and the global ones (idle, menu status).
+    const Function* display = nullptr;
+    const Function* reshape = nullptr;
+    const Function* keyboard = nullptr;
+    const Function* keyboard_up = nullptr;
+    const Function* special = nullptr;
+    const Function* special_up = nullptr;
+    const Function* mouse = nullptr;
+    const Function* mouse_wheel = nullptr;
+    const Function* motion = nullptr;
+    const Function* passive_motion = nullptr;
+    const Function* entry = nullptr;
+    const Function* visibility = nullptr;     // freeglut shares one slot between these two:
+    const Function* window_status = nullptr;  // registering one clears the other
+    const Function* position = nullptr;
+    const Function* close = nullptr;
+    const Function* idle = nullptr;
+    const Function* menu_state = nullptr;   // void(int status)
+    const Function* menu_status = nullptr;  // void(int status, int x, int y)
+    std::vector<GlutTimer> timers;          // in registration order
+    std::vector<GlutMenu> menus;            // menu id k is menus[k - 1]
+    int current_menu = 0;
+    int attached_menu[3] = {0, 0, 0};       // per GLUT_LEFT/MIDDLE/RIGHT_BUTTON
+    // glutInit* state, with freeglut's defaults.
+    bool initialized = false;
+    std::uint32_t display_mode = 0x10;      // GLUT_RGBA | GLUT_SINGLE | GLUT_DEPTH
+    int init_x = -1, init_y = -1;
+    int init_width = 300, init_height = 300;
+    // The window (glim renders one).
+    int window = 0;                         // its id once created (1), else 0
+    int current_window = 0;
+    int window_x = 0, window_y = 0;
+    std::string title, icon_title;
+    int cursor = 0;                         // GLUT_CURSOR_INHERIT is set at creation
+    bool full_screen = false;
+    bool shown = true;
+    bool ignore_key_repeat = false;
+    int key_repeat = 1;                     // GLUT_KEY_REPEAT_ON
+    bool redisplay = false;                 // glutPostRedisplay since the last display
+    bool leave_main_loop = false;
+    int pending_width = 0, pending_height = 0;  // glutReshapeWindow inside the main loop
+    // The virtual clock in milliseconds: 0 during the first frame, so output is deterministic.
+    std::uint64_t elapsed_ms = 0;
+    bool warned_modifiers = false;
+};
+
+/// glibc's random(): the TYPE_3 additive feedback generator rand() uses, seeded by srand as
+/// glibc seeds it (31 words, the separation 3, 310 outputs discarded), so the sequence matches.
+struct GlibcRandom {
+    std::uint32_t r[31];
+    int front = 3, rear = 0;
+    GlibcRandom() { seed(1); }
+    void seed(std::uint32_t s) {
+        if (s == 0) s = 1;
+        r[0] = s;
+        std::int32_t word = static_cast<std::int32_t>(s);
+        for (int i = 1; i < 31; ++i) {
+            // 16807 * word % 2147483647 without overflow (Schrage), as glibc computes it.
+            const std::int64_t hi = word / 127773, lo = word % 127773;
+            std::int64_t w = 16807 * lo - 2836 * hi;
+            if (w < 0) w += 2147483647;
+            word = static_cast<std::int32_t>(w);
+            r[i] = static_cast<std::uint32_t>(word);
+        }
+        front = 3;
+        rear = 0;
+        for (int i = 0; i < 310; ++i) next();
+    }
+    std::int32_t next() {
+        r[front] += r[rear];
+        const std::int32_t result = static_cast<std::int32_t>(r[front] >> 1);
+        front = front == 30 ? 0 : front + 1;
+        rear = rear == 30 ? 0 : rear + 1;
+        return result;
+    }
+};
+
 class Machine {
   public:
     Machine(gl::GlContext& gl, const RunOptions& options, DiagnosticSink& sink, const SourceFile& file);
@@ -101,8 +200,8 @@ class Machine {
     const std::vector<std::unique_ptr<Function>>* functions = nullptr;  // for callbacks by index
     std::vector<QuadricSlot> quadrics;  // handle h is quadrics[h - 1]
     geometry::GlutTeapotCache teapot;
-    const Function* display_callback = nullptr;
-    const Function* reshape_callback = nullptr;
+    GlutState glut;
+    GlibcRandom random;
     bool in_main_loop = false;
     SourceRange last_begin;  // the latest glBegin call, cited if the script never closes it
 

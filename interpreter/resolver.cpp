@@ -80,6 +80,7 @@ Type builtin_param_as_type(char c) {
         case 'f': return Type::scalar(ScalarKind::f32);
         case 'd': return Type::scalar(ScalarKind::f64);
         case 'i': return Type::scalar(ScalarKind::i32);
+        case 'l': return Type::scalar(ScalarKind::i64);
         case 'u':
         case 'e': return Type::scalar(ScalarKind::u32);
         case 'b': return Type::scalar(ScalarKind::u8);
@@ -196,7 +197,9 @@ class Resolver {
     RExpr constant(Value v, ScalarKind k, SourceRange r);
     RExpr arith(ArithOp op, const RExpr& l, const RExpr& r, SourceRange where, SourceRange op_range,
                 const char* spelling);
-    void check_printf(const BuiltinCall& call, const ast::Call& c, const std::vector<RExpr>& args);
+    void check_printf(const BuiltinCall& call, const ast::Call& c, const std::vector<RExpr>& args, std::size_t format);
+    bool is_null_constant(const RExpr& e);
+    RExpr stream(const ast::Expression& e, const BuiltinInfo& b);
     [[noreturn]] void undeclared(const std::string& name, SourceRange where);
 
     template <class T>
@@ -1424,6 +1427,26 @@ RExpr Resolver::call(const ast::Call& c) {
     undeclared(name, c.callee.range);
 }
 
+bool Resolver::is_null_constant(const RExpr& e) {
+    if (!e.constant || !e.type.is_scalar() || !is_integer(e.type.elem)) return false;
+    const auto* v = dynamic_cast<const Constant*>(fold(convert(e, ScalarKind::i64)));
+    return v && v->value.l == 0;
+}
+
+RExpr Resolver::stream(const ast::Expression& e, const BuiltinInfo& b) {
+    // stdio's streams are not objects in glim: the names stdout and stderr stand for them.
+    if (e.get().which() == 4) {
+        const auto& id = boost::get<ast::Identifier>(e.get());
+        if (id.name == "stdout" || id.name == "stderr")
+            return constant(make_int(id.name == "stdout" ? 1 : 2), ScalarKind::i32, id.range);
+        if (id.name == "stdin")
+            throw_error(id.range, std::string(b.name) + " writes only to stdout or stderr in glim (there is no stdin)",
+                        builtin_prototype(b));
+    }
+    const RExpr a = expr(e);
+    throw_error(a.range, std::string(b.name) + " writes only to stdout or stderr in glim", builtin_prototype(b));
+}
+
 RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
     const std::string_view params = b.params;
     const bool variadic = !params.empty() && params.back() == '.';
@@ -1442,8 +1465,8 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
     n->loc = m_.file.loc_of(c.range.begin);
     std::vector<RExpr> args;
     for (std::size_t i = 0; i < c.args.size(); ++i) {
-        RExpr a = expr(c.args[i]);
         const char p = i < fixed ? params[i] : '.';
+        RExpr a = p == 'S' ? stream(c.args[i], b) : expr(c.args[i]);
         auto mismatch = [&]() {
             throw_error(a.range, "passing '" + type_name(a.type) + "' to parameter " + std::to_string(i + 1) +
                                      " of type '" + builtin_param_type(p) + "' of " + b.name,
@@ -1452,7 +1475,7 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
         const Expr* node = nullptr;
         ScalarKind kind = a.type.elem;
         switch (p) {
-            case 'f': case 'd': case 'i': case 'u': case 'e': case 'b': {
+            case 'f': case 'd': case 'i': case 'l': case 'u': case 'e': case 'b': {
                 if (!a.type.is_scalar()) mismatch();
                 Type t = builtin_param_as_type(p);
                 node = convert(a, t.elem);
@@ -1488,20 +1511,18 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
                 if (a.type.shape != Type::Shape::argv) mismatch();
                 node = a.node;
                 break;
-            case '0': case '2': case '3': {
-                if (a.cat != Cat::function)
-                    throw_error(a.range, std::string(b.name) + " expects the name of a function");
-                const Function& f = *out_.functions[a.function];
-                const std::size_t want = static_cast<std::size_t>(p - '0');
-                if (f.params.size() != want || !f.return_type.is_void())
-                    throw_error(a.range, std::string(b.name) + " expects a function 'void " + f.name + "(" +
-                                             (want == 0 ? "void" : want == 2 ? "int, int" : "unsigned char, int, int") +
-                                             ")'");
-                if (!f.defined) throw_error(a.range, "function '" + f.name + "' is declared but never defined");
-                n->function_arg = a.function;
+            case 'S':
+                node = a.node;
+                kind = ScalarKind::i32;
+                break;
+            case 'n':
+                // strtol's and strtod's char **endptr: glim has no char * objects yet, so only NULL.
+                if (!is_null_constant(a))
+                    throw_error(a.range, std::string(b.name) + " accepts only NULL for parameter " +
+                                             std::to_string(i + 1) + " in glim (there are no char * variables yet)",
+                                builtin_prototype(b));
                 node = make<Constant>(a.range);
                 break;
-            }
             case '.': {
                 if (a.cat == Cat::string) {
                     // A string (a literal or a choice between literals): evaluates to its address.
@@ -1518,13 +1539,41 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
                 node = convert(a, kind);
                 break;
             }
-            default: mismatch();
+            default: {
+                const CallbackType* cb = builtin_callback_type(p);
+                if (!cb) mismatch();
+                node = make<Constant>(a.range);
+                if (a.cat != Cat::function) {
+                    // NULL unregisters a callback, as GLUT allows; function_arg stays -1.
+                    if (!is_null_constant(a))
+                        throw_error(a.range, std::string(b.name) + " expects the name of a function",
+                                    std::string("a function 'void f(") + cb->params_spelling + ")', or NULL");
+                    break;
+                }
+                const Function& f = *out_.functions[a.function];
+                // C's compatible function types: same parameter types (qualifiers aside), void result.
+                bool same = f.return_type.is_void() && f.params.size() == cb->params.size();
+                for (std::size_t k = 0; same && k < f.params.size(); ++k)
+                    same = f.params[k].is_scalar() && f.params[k].elem == cb->params[k];
+                if (!same) {
+                    std::string declared = type_name(f.return_type) + " " + f.name + "(";
+                    for (std::size_t k = 0; k < f.params.size(); ++k)
+                        declared += (k ? ", " : "") + type_name(f.params[k]);
+                    declared += f.params.empty() ? "void)" : ")";
+                    throw_error(a.range, std::string(b.name) + " expects a function 'void " + f.name + "(" +
+                                             cb->params_spelling + ")'",
+                                "'" + f.name + "' is declared as '" + declared + "'");
+                }
+                if (!f.defined) throw_error(a.range, "function '" + f.name + "' is declared but never defined");
+                n->function_arg = a.function;
+                break;
+            }
         }
         n->args.push_back(node);
         n->arg_kinds.push_back(kind);
         args.push_back(a);
     }
-    if (b.params[0] == 's' && variadic) check_printf(*n, c, args);
+    if (variadic && fixed >= 1 && params[fixed - 1] == 's') check_printf(*n, c, args, fixed - 1);
     RExpr r;
     r.node = n;
     r.type = builtin_return_type(b.ret);
@@ -1532,10 +1581,11 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
     return r;
 }
 
-void Resolver::check_printf(const BuiltinCall& call, const ast::Call& c, const std::vector<RExpr>& args) {
-    const std::string& fmt = *call.texts[0];
-    std::size_t next = 1;
-    const SourceRange fr = args[0].range;
+void Resolver::check_printf(const BuiltinCall& call, const ast::Call& c, const std::vector<RExpr>& args,
+                            std::size_t format) {
+    const std::string& fmt = *call.texts[format];
+    std::size_t next = format + 1;
+    const SourceRange fr = args[format].range;
     for (std::size_t i = 0; i < fmt.size(); ++i) {
         if (fmt[i] != '%') continue;
         ++i;

@@ -3,7 +3,7 @@
 #pragma once
 
 #include <cstdint>
-#include <iosfwd>
+#include <iostream>
 
 #include "grammar/ast.hpp"
 #include "grammar/diagnostics.hpp"
@@ -20,6 +20,9 @@ enum class GlErrorMode : std::uint8_t {
 struct RunOptions {
     /// Where printf writes; null discards the output.
     std::ostream* output = nullptr;
+    /// Where fprintf(stderr, ...) writes: the process's standard error unless the caller
+    /// redirects it; null discards it.
+    std::ostream* error_output = &std::cerr;
     GlErrorMode gl_errors = GlErrorMode::error;
     /// Statements plus loop iterations a run may execute (clearing, filling or
     /// allocating 16 cells of memory counts as one more).
