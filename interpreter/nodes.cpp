@@ -412,6 +412,16 @@ Flow Loop::exec(Machine& m) const {
     return Flow::normal;
 }
 
+Value ArgvElement::eval(Machine& m) const {
+    const std::int64_t i = index->eval(m).l;
+    if (i != 0)
+        throw_error(range, "argv[" + std::to_string(i) + "] is past main's arguments: glim runs the program with argc = 1",
+                    "argv[0] is the script's file name; there are no command-line arguments");
+    Value v{};
+    v.ul = reinterpret_cast<std::uintptr_t>(argv0);
+    return v;
+}
+
 bool same_integer(Value a, Value b, Rep rep) {
     switch (rep) {
         case Rep::i32: return a.i == b.i;

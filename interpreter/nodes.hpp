@@ -108,6 +108,14 @@ struct Constant final : Expr {
     Value eval(Machine&) const override { return value; }
 };
 
+/// argv[i] of main's argv: glim runs main with argc = 1, so argv[0], the script's name, is
+/// the only string; any other index is an error when it is evaluated.
+struct ArgvElement final : Expr {
+    const Expr* index = nullptr;  // converted to long
+    const std::string* argv0 = nullptr;
+    Value eval(Machine& m) const override;
+};
+
 struct LocalVar final : LValue {
     std::uint32_t slot = 0;
     std::uint32_t address(Machine& m) const override { return m.fp + slot; }

@@ -187,6 +187,7 @@ class Resolver {
     RExpr builtin_call(const ast::Call& c, const BuiltinInfo& b);
     RExpr index(const ast::Index& ix);
     RExpr element(const RExpr& base, const RExpr& idx, SourceRange where);
+    RExpr argv_element(const RExpr& idx, SourceRange where);
     RExpr size_of(const ast::SizeOf& s);
 
     const Expr* convert(const RExpr& e, ScalarKind to);
@@ -1130,10 +1131,39 @@ RExpr Resolver::element(const RExpr& base, const RExpr& idx, SourceRange where) 
 
 RExpr Resolver::index(const ast::Index& ix) {
     RExpr base = expr(ix.base);
+    if (base.type.shape == Type::Shape::argv) return argv_element(expr(ix.index), ix.range);
     if (!base.type.is_indexable())
         throw_error(range_of(ix.base), "subscripted value of type '" + type_name(base.type) + "' is not an array or pointer");
     RExpr i = expr(ix.index);
     return element(base, i, ix.range);
+}
+
+// argv[0] is a string like a literal (glutCreateWindow(argv[0]) names the window after the
+// script); any other index is checked when it runs, since `if (argc > 1) ... argv[1]` is
+// valid C that never reads it.
+RExpr Resolver::argv_element(const RExpr& idx, SourceRange where) {
+    if (!idx.type.is_scalar() || !is_integer(idx.type.elem))
+        throw_error(idx.range, "array subscript is not an integer");
+    if (out_.argv0.empty()) out_.argv0 = m_.file.name();
+    RExpr e;
+    e.cat = Cat::string;
+    e.type = Type::opaque(Type::Shape::string);
+    e.range = where;
+    const auto* folded = idx.constant ? dynamic_cast<const Constant*>(convert(idx, ScalarKind::i64)) : nullptr;
+    if (folded && folded->value.l == 0) {
+        Value v{};
+        v.ul = reinterpret_cast<std::uintptr_t>(&out_.argv0);
+        auto* c = make<Constant>(where);
+        c->value = v;
+        e.node = c;
+        e.text = &out_.argv0;
+        return e;
+    }
+    auto* n = make<ArgvElement>(where);
+    n->index = convert(idx, ScalarKind::i64);
+    n->argv0 = &out_.argv0;
+    e.node = n;
+    return e;
 }
 
 RExpr Resolver::cast(const ast::Cast& c) {
@@ -1498,7 +1528,7 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
             }
             case 's':
                 if (a.cat != Cat::string) mismatch();
-                if (!a.text) throw_error(a.range, std::string(b.name) + " needs a string literal here");
+                if (!a.text) throw_error(a.range, std::string(b.name) + " needs a string literal or argv[0] here");
                 n->texts.resize(c.args.size(), nullptr);
                 n->texts[i] = a.text;
                 node = make<Constant>(a.range);

@@ -31,6 +31,8 @@ struct ResolvedProgram {
     const Function* main = nullptr;
     const Function* init = nullptr;
     const Function* display = nullptr;
+    /// main's argv[0]: the script's file name (main runs with argc = 1).
+    std::string argv0;
 };
 
 /// Resolves `program`; reports every error found (one per statement) and returns
