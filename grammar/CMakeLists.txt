@@ -15,6 +15,8 @@ add_library(glim_grammar STATIC
   expression.cpp
   statement.cpp
   program.cpp
+  conditional.cpp
+  if_expression.cpp
   directive.cpp
   parse.cpp
 )

@@ -2,9 +2,12 @@
 // failures turned into diagnostics.
 #include "grammar/parse.hpp"
 
+#include "grammar/conditional.hpp"
+
 #include <algorithm>
 #include <new>
 
+#include "grammar/conditional.hpp"
 #include "grammar/config.hpp"
 #include "grammar/lexer.hpp"
 #include "grammar/program.hpp"
@@ -140,8 +143,13 @@ void report(const PendingError& error, const TokenTable& tokens, DiagnosticSink&
 
 }  // namespace
 
-std::optional<ast::Program> parse_program(const SourceFile& file, DiagnosticSink& sink) {
+std::optional<ast::Program> parse_program(const SourceFile& script, DiagnosticSink& sink) {
     try {
+        // Conditional inclusion first; the groups it skips are blanked, so every offset into
+        // `file` is the same offset into `script`.
+        std::optional<std::string> selected = grammar::select_groups(script, sink);
+        if (!selected) return std::nullopt;
+        const SourceFile file(script.name(), std::move(*selected));
         TokenTable tokens;
         if (!grammar::lex(file, sink, tokens, max_nesting_depth)) return std::nullopt;
 
