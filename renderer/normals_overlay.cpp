@@ -102,30 +102,19 @@ NormalsCounts draw_normals(const Scene& scene, const RenderOptions& options, Fra
     std::vector<DrawnTriangle> faces;
     std::uint32_t batch_number = 0;
 
-    for (const Command& cmd : scene.commands) {
-        if (cmd.kind != Command::Kind::draw || cmd.index >= scene.batches.size()) continue;
-        const DrawBatch& batch = scene.batches[cmd.index];
-        BatchPlan plan;
-        if (!plan_batch(scene, batch, options, plan)) continue;
+    for_each_drawn_batch(scene, options, [&](const BatchPlan& plan) {
         ++batch_number;
         const RenderState& st = *plan.state;
         const bool depth_test = normals.honour_depth && plan.depth_test;
         touched.clear();
         faces.clear();
-        const std::uint32_t* idx = scene.indices.data() + batch.first_index;
-        for (std::uint32_t t = 0; t < batch.index_count / 3; ++t, idx += 3) {
-            if (idx[0] >= vcount || idx[1] >= vcount || idx[2] >= vcount) continue;
-            glm::vec4 clip[3];
-            for (int k = 0; k < 3; ++k) clip[k] = st.clip_from_eye * scene.vertices.position_eye[idx[k]];
-            // The wireframe's test of which triangles the render drew.
-            bool ccw = false, back = false;
-            if (!clipped_facing(plan, clip[0], clip[1], clip[2], ccw, back) || culled(plan, back)) continue;
+        for_each_drawn_triangle(scene, plan, [&](const std::uint32_t* idx, const glm::vec4* clip) {
             const float slope = depth_test ? depth_slope(clip, plan.viewport) : 0.0f;
             DrawnTriangle tri{{}, slope};
             bool points = true;
             for (int k = 0; k < 3; ++k) points = eye_point(scene.vertices.position_eye[idx[k]], tri.p[k]) && points;
             if (points && (normals.kinds & face_normals)) faces.push_back(tri);
-            if (!(normals.kinds & vertex_normals)) continue;
+            if (!(normals.kinds & vertex_normals)) return;
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t v = idx[k];
                 if (stamp[v] != batch_number) {
@@ -136,7 +125,7 @@ NormalsCounts draw_normals(const Scene& scene, const RenderOptions& options, Fra
                     vertex_slope[v] = std::max(vertex_slope[v], slope);
                 }
             }
-        }
+        });
         auto segment = [&](const glm::vec3& foot, const glm::vec3& n, float slope, const RGBA8& color) {
             const glm::vec4 a = st.clip_from_eye * glm::vec4(foot, 1.0f);
             const glm::vec4 b = st.clip_from_eye * glm::vec4(foot + length * n, 1.0f);
@@ -155,7 +144,7 @@ NormalsCounts draw_normals(const Scene& scene, const RenderOptions& options, Fra
             segment(centroid, n, tri.slope, normals.face_color);
             ++counts.face_segments;
         }
-    }
+    });
     return counts;
 }
 

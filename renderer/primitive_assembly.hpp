@@ -92,4 +92,33 @@ void assemble_clipped(const BatchPlan& plan, std::uint32_t outcodes, ClipVertex<
     }
 }
 
+/// Plans each batch the render draws, in command order, and calls f(plan): the teaching
+/// overlays' view of the scene (wireframe, normals).
+template <class F>
+void for_each_drawn_batch(const Scene& scene, const RenderOptions& options, F&& f) {
+    for (const Command& cmd : scene.commands) {
+        if (cmd.kind != Command::Kind::draw || cmd.index >= scene.batches.size()) continue;
+        BatchPlan plan;
+        if (plan_batch(scene, scene.batches[cmd.index], options, plan)) f(plan);
+    }
+}
+
+/// Calls f(indices, clip) for each triangle of the plan's batch that the render rasterizes:
+/// its three vertex indices (within the vertex arrays) and clip positions, when it is not
+/// degenerate and not culled by the homogeneous orientation, which has the sign of the
+/// window area wherever the triangle is visible.
+template <class F>
+void for_each_drawn_triangle(const Scene& scene, const BatchPlan& plan, F&& f) {
+    const std::size_t vcount = scene.vertices.size();
+    const std::uint32_t* idx = scene.indices.data() + plan.batch->first_index;
+    for (std::uint32_t t = 0; t < plan.batch->index_count / 3; ++t, idx += 3) {
+        if (idx[0] >= vcount || idx[1] >= vcount || idx[2] >= vcount) continue;
+        glm::vec4 clip[3];
+        for (int k = 0; k < 3; ++k) clip[k] = plan.state->clip_from_eye * scene.vertices.position_eye[idx[k]];
+        bool ccw = false, back = false;
+        if (!clipped_facing(plan, clip[0], clip[1], clip[2], ccw, back) || culled(plan, back)) continue;
+        f(idx, clip);
+    }
+}
+
 }  // namespace glim::render

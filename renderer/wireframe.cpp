@@ -79,27 +79,14 @@ void draw_wireframe(const Scene& scene, const RenderOptions& options, Framebuffe
     if (fb.width != scene.width || fb.height != scene.height) return;
     const std::size_t vcount = scene.vertices.size();
     if (scene.vertices.normal_eye.size() != vcount || scene.vertices.color.size() != vcount) return;
-    for (const Command& cmd : scene.commands) {
-        if (cmd.kind != Command::Kind::draw || cmd.index >= scene.batches.size()) continue;
-        const DrawBatch& batch = scene.batches[cmd.index];
-        BatchPlan plan;
-        if (!plan_batch(scene, batch, options, plan)) continue;
-        const RenderState& st = *plan.state;
+    for_each_drawn_batch(scene, options, [&](const BatchPlan& plan) {
         const bool depth_test = wire.honour_depth && plan.depth_test;
-        const std::uint32_t* idx = scene.indices.data() + batch.first_index;
-        for (std::uint32_t t = 0; t < batch.index_count / 3; ++t, idx += 3) {
-            if (idx[0] >= vcount || idx[1] >= vcount || idx[2] >= vcount) continue;
-            glm::vec4 clip[3];
-            for (int k = 0; k < 3; ++k) clip[k] = st.clip_from_eye * scene.vertices.position_eye[idx[k]];
-            // Culling by the homogeneous orientation, which has the sign of
-            // the window area wherever the triangle is visible.
-            bool ccw = false, back = false;
-            if (!clipped_facing(plan, clip[0], clip[1], clip[2], ccw, back) || culled(plan, back)) continue;
+        for_each_drawn_triangle(scene, plan, [&](const std::uint32_t*, const glm::vec4* clip) {
             for (int k = 0; k < 3; ++k)
                 draw_clip_segment(plan, fb, clip[k], clip[(k + 1) % 3], depth_test, wireframe_depth_tolerance,
                                   wire.color);
-        }
-    }
+        });
+    });
 }
 
 }  // namespace glim::render
