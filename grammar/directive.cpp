@@ -28,6 +28,19 @@ const char* skip_blanks(const char* p, const char* last) {
     }
 }
 
+// The headers whose declarations glim builds in (GL, GLU, GLUT and the C library); a
+// quoted #include of any other file is the script's own header, which glim cannot read yet.
+bool is_built_in_header(std::string_view h) {
+    static constexpr std::string_view built_in[] = {
+        "GL/gl.h",    "GL/glu.h",  "GL/glut.h",   "GL/freeglut.h", "GL/freeglut_std.h", "GL/freeglut_ext.h",
+        "GL/glext.h", "GLUT/glut.h", "OpenGL/gl.h", "OpenGL/glu.h", "stdio.h", "stdlib.h", "string.h",
+        "math.h",     "time.h",    "stdbool.h",   "stddef.h",      "stdint.h",          "limits.h",
+        "float.h",    "ctype.h",   "assert.h"};
+    for (std::string_view b : built_in)
+        if (h == b) return true;
+    return false;
+}
+
 // True if only blanks and comments remain.
 bool at_end(const char* p, const char* last) {
     p = skip_blanks(p, last);
@@ -63,7 +76,13 @@ ast::TopLevel parse_directive(ParseState& st, const char* first, const char* las
         if (header_end >= last) {
             throw SyntaxError{st.range(p, p + 1), std::string("missing terminating ") + close + " in #include"};
         }
-        return ast::TopLevel(ast::Include{std::string(header_begin, header_end), close == '>', whole});
+        const std::string header(header_begin, header_end);
+        if (close == '"' && !is_built_in_header(header)) {
+            throw SyntaxError{st.range(p, header_end + 1),
+                              "glim does not read a script's own headers yet: \"" + header + "\"",
+                              "paste what the script needs from it into the script"};
+        }
+        return ast::TopLevel(ast::Include{header, close == '>', whole});
     }
     if (name == "define") {
         p = skip_blanks(p, last);

@@ -85,16 +85,7 @@ cause() {
                 gl*|GL_*) echo "GL: $id" ;;
                 *) echo "undeclared $id" ;;
             esac ;;
-        *"expected "*)
-            # glim skips a local #include it cannot read without a word, so
-            # a parse error in a program that includes its own header is
-            # that header's declarations missing
-            inc=$(sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$file" | head -n 1)
-            if [ -n "$inc" ]; then
-                echo "#include \"$inc\" skipped"
-            else
-                echo "parse error"
-            fi ;;
+        *"expected "*) echo "parse error" ;;
         timeout*) echo "timeout" ;;
         signal*) echo "crash ($msg)" ;;
         *) echo "$msg" | cut -c 1-60 ;;
@@ -189,10 +180,7 @@ awk -F '\t' '$2 != "runs" { n[$3]++ } END { for (c in n) printf "%d\t%s\n", n[c]
         echo "| $(md "$c") | $n |"
     done
 echo
-echo "Where a cause reads \`#include \"X\" skipped\`, glim passed over the"
-echo "program's own header without a word, and the error shown is the first use"
-echo "of what that header declares. \`argv[0] (char **)\` is, in this corpus,"
-echo "\`glutCreateWindow(argv[0])\`. \"Further causes\" are the other errors glim"
+echo "\"Further causes\" are the other errors glim"
 echo "reported in the same run; glim stops at the first parse error, so"
 echo "they are a lower bound."
 echo
