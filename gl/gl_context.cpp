@@ -590,6 +590,17 @@ void GlContext::reserve_vertex_storage() {
     scene_.provoking.reserve(n);
 }
 
+// GL 1.x section 2.10: glRect is exactly Begin(POLYGON), the four corners counterclockwise
+// from (x1, y1) when x1 < x2 and y1 < y2, then End; inside Begin/End it is an error.
+GlStatus GlContext::rect(float x1, float y1, float x2, float y2) {
+    if (inside_begin_end()) return fail(GlError::invalid_operation, "glRect inside glBegin/glEnd");
+    if (GlStatus s = begin(GL_POLYGON); !s) return s;
+    const float corners[4][2] = {{x1, y1}, {x2, y1}, {x2, y2}, {x1, y2}};
+    for (const auto& c : corners)
+        if (GlStatus s = vertex(c[0], c[1], 0.0f, 1.0f); !s) return s;
+    return end();
+}
+
 GlStatus GlContext::end() {
     if (primitive_mode_ == no_primitive) return fail(GlError::invalid_operation, "glEnd without glBegin");
     if (primitive_mode_ == GL_QUADS) resplit_clipped_quads();

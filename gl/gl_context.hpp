@@ -83,6 +83,8 @@ class GlContext {
     GlStatus vertex(float x, float y, float z, float w);
     GlStatus begin(GLenum mode);
     GlStatus end();
+    /// glRect: the polygon (x1, y1), (x2, y1), (x2, y2), (x1, y2) at z = 0.
+    GlStatus rect(float x1, float y1, float x2, float y2);
     bool inside_begin_end() const { return primitive_mode_ != no_primitive; }
 
     GlStatus matrix_mode(GLenum mode);

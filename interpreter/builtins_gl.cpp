@@ -254,6 +254,33 @@ Value begin(Machine& m, Args a, Call c) {
     return {};
 }
 Value end(Machine& m, Args, Call c) { at(m, c); check(m, c, m.gl.end()); return {}; }
+Value rect(Machine& m, Call c, float x1, float y1, float x2, float y2) {
+    at(m, c);
+    check(m, c, m.gl.rect(x1, y1, x2, y2));
+    return {};
+}
+Value rectf(Machine& m, Args a, Call c) { return rect(m, c, a[0].f, a[1].f, a[2].f, a[3].f); }
+Value rectd(Machine& m, Args a, Call c) {
+    return rect(m, c, static_cast<float>(a[0].d), static_cast<float>(a[1].d), static_cast<float>(a[2].d),
+                static_cast<float>(a[3].d));
+}
+Value recti(Machine& m, Args a, Call c) {
+    return rect(m, c, static_cast<float>(a[0].i), static_cast<float>(a[1].i), static_cast<float>(a[2].i),
+                static_cast<float>(a[3].i));
+}
+Value rectfv(Machine& m, Args a, Call c) {
+    float v1[2], v2[2];
+    read_floats(m, c, 0, a[0].p, 2, v1);
+    read_floats(m, c, 1, a[1].p, 2, v2);
+    return rect(m, c, v1[0], v1[1], v2[0], v2[1]);
+}
+Value rectdv(Machine& m, Args a, Call c) {
+    double v1[2], v2[2];
+    read_doubles(m, c, 0, a[0].p, 2, v1);
+    read_doubles(m, c, 1, a[1].p, 2, v2);
+    return rect(m, c, static_cast<float>(v1[0]), static_cast<float>(v1[1]), static_cast<float>(v2[0]),
+                static_cast<float>(v2[1]));
+}
 
 // --- matrices ---
 Value matrix_mode(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.matrix_mode(a[0].u)); return {}; }
@@ -510,6 +537,11 @@ const BuiltinInfo table[] = {
     {"glVertex4dv", 'v', "D", &vertex_dv<4>},
     {"glBegin", 'v', "e", &begin},
     {"glEnd", 'v', "", &end},
+    {"glRectf", 'v', "ffff", &rectf},
+    {"glRectd", 'v', "dddd", &rectd},
+    {"glRecti", 'v', "iiii", &recti},
+    {"glRectfv", 'v', "FF", &rectfv},
+    {"glRectdv", 'v', "DD", &rectdv},
     {"glMatrixMode", 'v', "e", &matrix_mode},
     {"glLoadIdentity", 'v', "", &load_identity},
     {"glPushMatrix", 'v', "", &push_matrix},
