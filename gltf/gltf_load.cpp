@@ -1036,6 +1036,21 @@ std::string first_line(const std::string& s) {
     return line;
 }
 
+/// Runs f; the loader's own errors (Invalid) and exhausted memory become `error`, named
+/// after the file. Returns whether f completed.
+template <class F>
+bool reporting_invalid(const std::string& name, std::string& error, F&& f) {
+    try {
+        f();
+        return true;
+    } catch (const Invalid& e) {
+        error = name + ": " + e.reason;
+    } catch (const std::bad_alloc&) {
+        error = name + ": out of memory";
+    }
+    return false;
+}
+
 }  // namespace
 
 std::optional<Model> load_gltf_bytes(const std::string& name, const std::string& bytes, const std::string& base_dir,
@@ -1046,15 +1061,7 @@ std::optional<Model> load_gltf_bytes(const std::string& name, const std::string&
     }
     const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
     Preflight pre;
-    try {
-        pre = preflight(bytes, binary, base_dir, limits);
-    } catch (const Invalid& e) {
-        error = name + ": " + e.reason;
-        return std::nullopt;
-    } catch (const std::bad_alloc&) {
-        error = name + ": out of memory";
-        return std::nullopt;
-    }
+    if (!reporting_invalid(name, error, [&] { pre = preflight(bytes, binary, base_dir, limits); })) return std::nullopt;
     tinygltf::TinyGLTF loader;
     FsContext fs_ctx{limits.max_file_bytes, pre.buffer_paths};
     loader.SetFsCallbacks({&fs_exists, &fs_expand, &fs_read, &fs_write, &fs_ctx});
@@ -1079,20 +1086,15 @@ std::optional<Model> load_gltf_bytes(const std::string& name, const std::string&
     }
     Model out;
     out.warnings = pre.warnings;
-    try {
+    const bool converted = reporting_invalid(name, error, [&] {
         convert_materials(model, out);
         Omissions omissions;
         MeshReader reader{model, limits, pre.quantization, limits.max_vertices, omissions};
         convert_meshes(reader, out);
         convert_scene(model, out, limits, reader);
         omissions.report(out);
-    } catch (const Invalid& e) {
-        error = name + ": " + e.reason;
-        return std::nullopt;
-    } catch (const std::bad_alloc&) {
-        error = name + ": out of memory";
-        return std::nullopt;
-    }
+    });
+    if (!converted) return std::nullopt;
     return out;
 }
 
