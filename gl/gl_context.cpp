@@ -84,8 +84,25 @@ GlStatus GlContext::outside_begin_end(const char* what) const {
 
 // ---------------------------------------------------------------- enables
 
+namespace {
+
+/// The evaluator enables (GL 1.x section 5.1): GL_AUTO_NORMAL and each map's, as bit numbers.
+/// They affect only the evaluator commands, so enabling one changes no image by itself.
+int evaluator_enable_bit(GLenum cap) {
+    if (cap == GL_AUTO_NORMAL) return 0;
+    if (cap >= GL_MAP1_COLOR_4 && cap <= GL_MAP1_VERTEX_4) return 1 + static_cast<int>(cap - GL_MAP1_COLOR_4);
+    if (cap >= GL_MAP2_COLOR_4 && cap <= GL_MAP2_VERTEX_4) return 10 + static_cast<int>(cap - GL_MAP2_COLOR_4);
+    return -1;
+}
+
+}  // namespace
+
 GlStatus GlContext::enable(GLenum cap, bool on) {
     if (auto s = outside_begin_end("glEnable"); !s) return s;
+    if (int bit = evaluator_enable_bit(cap); bit >= 0) {
+        evaluator_enables_ = on ? evaluator_enables_ | (1u << bit) : evaluator_enables_ & ~(1u << bit);
+        return gl_ok;
+    }
     if (int i = light_number(cap); i >= 0) {
         state_.lights[i].enabled = on;
         state_changed();
@@ -108,7 +125,7 @@ GlStatus GlContext::enable(GLenum cap, bool on) {
         case GL_TEXTURE_2D: case GL_TEXTURE_1D: case GL_BLEND: case GL_FOG: case GL_ALPHA_TEST:
         case GL_SCISSOR_TEST: case GL_STENCIL_TEST: case GL_POLYGON_SMOOTH: case GL_LINE_SMOOTH:
         case GL_POINT_SMOOTH: case GL_POLYGON_OFFSET_FILL: case GL_POLYGON_STIPPLE:
-        case GL_LINE_STIPPLE: case GL_COLOR_LOGIC_OP: case GL_AUTO_NORMAL: case GL_CLIP_PLANE0:
+        case GL_LINE_STIPPLE: case GL_COLOR_LOGIC_OP: case GL_CLIP_PLANE0:
         case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T:
             if (!on) return gl_ok;  // disabling what glim never does is exact
             return fail(GlError::unsupported, "this capability is valid GL but glim does not implement it");
@@ -119,6 +136,10 @@ GlStatus GlContext::enable(GLenum cap, bool on) {
 }
 
 GlStatus GlContext::is_enabled(GLenum cap, bool& out) const {
+    if (int bit = evaluator_enable_bit(cap); bit >= 0) {
+        out = (evaluator_enables_ >> bit) & 1u;
+        return gl_ok;
+    }
     if (int i = light_number(cap); i >= 0) {
         out = state_.lights[i].enabled;
         return gl_ok;
@@ -134,7 +155,7 @@ GlStatus GlContext::is_enabled(GLenum cap, bool& out) const {
         case GL_TEXTURE_2D: case GL_TEXTURE_1D: case GL_BLEND: case GL_FOG: case GL_ALPHA_TEST:
         case GL_SCISSOR_TEST: case GL_STENCIL_TEST: case GL_POLYGON_SMOOTH: case GL_LINE_SMOOTH:
         case GL_POINT_SMOOTH: case GL_POLYGON_OFFSET_FILL: case GL_POLYGON_STIPPLE:
-        case GL_LINE_STIPPLE: case GL_COLOR_LOGIC_OP: case GL_AUTO_NORMAL: case GL_CLIP_PLANE0:
+        case GL_LINE_STIPPLE: case GL_COLOR_LOGIC_OP: case GL_CLIP_PLANE0:
         case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T:
             out = false;
             return gl_ok;

@@ -187,6 +187,7 @@ class GlContext {
     render::RenderState state_;
     bool state_dirty_ = true;
     bool normalize_ = false, rescale_normal_ = false;
+    std::uint32_t evaluator_enables_ = 0;  // GL_AUTO_NORMAL and the GL_MAP1_*/GL_MAP2_* enables
     GLenum color_material_face_, color_material_mode_;
     float clear_color_[4] = {0, 0, 0, 0};
     float clear_depth_ = 1;

@@ -202,6 +202,7 @@ class Resolver {
     bool is_null_constant(const RExpr& e);
     RExpr stream(const ast::Expression& e, const BuiltinInfo& b);
     [[noreturn]] void undeclared(const std::string& name, SourceRange where);
+    std::string replacement_text(const ast::Define& d) const;
 
     template <class T>
     T* make(SourceRange r) {
@@ -1129,6 +1130,35 @@ RExpr Resolver::element(const RExpr& base, const RExpr& idx, SourceRange where) 
     return r;
 }
 
+// A #define's replacement list with each run of white space as one space (C99 6.10.3p1:
+// two lists are identical when their tokens and the presence of white space between them are).
+std::string Resolver::replacement_text(const ast::Define& d) const {
+    // Everything after the macro's name on its line; comments count as white space.
+    const std::string_view text =
+        m_.file.text().substr(d.name.range.end, d.range.end > d.name.range.end ? d.range.end - d.name.range.end : 0);
+    std::string out;
+    auto space = [&] {
+        if (!out.empty() && out.back() != ' ') out += ' ';
+    };
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == '/' && i + 1 < text.size() && text[i + 1] == '*') {
+            const std::size_t close = text.find("*/", i + 2);
+            i = close == std::string_view::npos ? text.size() : close + 1;
+            space();
+        } else if (c == '/' && i + 1 < text.size() && text[i + 1] == '/') {
+            break;
+        } else if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v' || c == '\\') {
+            space();
+        } else {
+            out += c;
+        }
+    }
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    if (!out.empty() && out.front() == ' ') out.erase(0, 1);
+    return out;
+}
+
 RExpr Resolver::index(const ast::Index& ix) {
     RExpr base = expr(ix.base);
     if (base.type.shape == Type::Shape::argv) return argv_element(expr(ix.index), ix.range);
@@ -1740,7 +1770,12 @@ bool Resolver::run(const ast::Program& program) {
                 }
                 case 4: {
                     const auto& d = boost::get<ast::Define>(item.get());
-                    if (defines_.count(d.name.name)) throw_error(d.name.range, "'" + d.name.name + "' macro redefined");
+                    if (const auto it = defines_.find(d.name.name); it != defines_.end()) {
+                        // C99 6.10.3p2: a redefinition must repeat the replacement list exactly.
+                        if (replacement_text(*it->second) == replacement_text(d)) break;
+                        throw_error(d.name.range, "'" + d.name.name + "' macro redefined",
+                                    "a macro may be defined again only with the same replacement list");
+                    }
                     defines_[d.name.name] = &d;
                     break;
                 }

@@ -85,6 +85,30 @@ TEST_CASE("defaults follow the GL 1.x specification", "[gl_state]") {
     }
 }
 
+TEST_CASE("the evaluator enables are GL 1.0 state: accepted, queried, and no new batch", "[gl_state]") {
+    // Mesa accepts them (bezmesh.c enables GL_MAP2_VERTEX_3 and GL_AUTO_NORMAL in init); they
+    // change only what the evaluator commands draw.
+    Fixture f;
+    const std::size_t states = f.scene.states.size();
+    for (GLenum cap : {GL_AUTO_NORMAL, GL_MAP1_COLOR_4, GL_MAP1_VERTEX_4, GL_MAP2_VERTEX_3, GL_MAP2_TEXTURE_COORD_2}) {
+        bool on = true;
+        REQUIRE(f.gl.is_enabled(cap, on));
+        CHECK_FALSE(on);
+        REQUIRE(f.gl.enable(cap, true));
+        REQUIRE(f.gl.is_enabled(cap, on));
+        CHECK(on);
+    }
+    REQUIRE(f.gl.enable(GL_MAP2_VERTEX_3, false));
+    bool on = true;
+    REQUIRE(f.gl.is_enabled(GL_MAP2_VERTEX_3, on));
+    CHECK_FALSE(on);
+    REQUIRE(f.gl.is_enabled(GL_AUTO_NORMAL, on));
+    CHECK(on);
+    CHECK(f.scene.states.size() == states);
+    // Between them in the enum space lie query-only names, which stay errors.
+    CHECK_FALSE(f.gl.enable(GL_MAP1_GRID_DOMAIN, true));
+}
+
 TEST_CASE("matrix operations compose like GL (post-multiplication)", "[gl_state]") {
     Fixture f;
     REQUIRE(f.gl.translate(1, 2, 3));
