@@ -27,6 +27,10 @@ struct function_body_class {};
 struct close_paren_class {};
 struct close_bracket_class {};
 struct unsupported_top_class {};
+struct prototypes_class {};
+struct prototype_head_class {};
+struct prototype_tail_class {};
+struct semi_after_prototypes_class {};
 
 const x3::rule<top_item_class, ast::TopLevel> top_item = "declaration or statement";
 const x3::rule<directive_class, ast::TopLevel> directive = "preprocessor directive";
@@ -38,6 +42,10 @@ const x3::rule<function_body_class, std::optional<ast::Block>> function_body = "
 const x3::rule<close_paren_class> close_paren = "')'";
 const x3::rule<close_bracket_class> close_bracket = "']'";
 const x3::rule<unsupported_top_class> unsupported_top = "declaration";
+const x3::rule<prototypes_class, std::vector<ast::FunctionDef>> prototypes = "function prototypes";
+const x3::rule<prototype_head_class, ast::FunctionDef> prototype_head = "function prototype";
+const x3::rule<prototype_tail_class, ast::FunctionDef> prototype_tail = "function prototype";
+const x3::rule<semi_after_prototypes_class> semi_after_prototypes = "';' after the prototypes";
 
 namespace actions {
 
@@ -67,6 +75,35 @@ inline auto make_function = [](auto& ctx) {
     fn.name = std::move(boost::fusion::at_c<2>(attr));
     fn.params = std::move(boost::fusion::at_c<3>(attr));
     fn.body = std::move(boost::fusion::at_c<4>(attr));
+};
+
+inline auto make_prototype = [](auto& ctx) {
+    auto& attr = x3::_attr(ctx);
+    auto& fn = x3::_val(ctx);
+    fn.return_type = std::move(boost::fusion::at_c<0>(attr));
+    fn.return_pointer_depth = boost::fusion::at_c<1>(attr);
+    fn.name = std::move(boost::fusion::at_c<2>(attr));
+    fn.params = std::move(boost::fusion::at_c<3>(attr));
+};
+
+inline auto make_prototype_tail = [](auto& ctx) {
+    auto& attr = x3::_attr(ctx);
+    auto& fn = x3::_val(ctx);
+    fn.return_pointer_depth = boost::fusion::at_c<0>(attr);
+    fn.name = std::move(boost::fusion::at_c<1>(attr));
+    fn.params = std::move(boost::fusion::at_c<2>(attr));
+};
+
+// Every prototype of a list shares the first one's type specifiers (static, the return type).
+inline auto push_prototype = [](auto& ctx) {
+    auto& list = x3::_val(ctx);
+    ast::FunctionDef fn = std::move(x3::_attr(ctx));
+    if (!list.empty()) fn.return_type = list.front().return_type;
+    list.push_back(std::move(fn));
+};
+
+inline auto push_prototypes = [](auto& ctx) {
+    for (ast::FunctionDef& fn : x3::_attr(ctx)) x3::_val(ctx).items.push_back(ast::TopLevel(std::move(fn)));
 };
 
 inline auto make_directive = [](auto& ctx) {
@@ -115,6 +152,17 @@ const auto function_body_def = block[actions::set] | x3::lit(';');
 const auto function_def_def =
     ranged[(type_spec >> stars >> identifier >> x3::lit('(') > params > close_paren > function_body)[actions::make_function]];
 
+// `static void a(void), b(int);`: a declaration of several functions is a list of prototypes.
+// The head backtracks until its ',' so that a lone prototype or a definition is function_def's.
+const auto semi_after_prototypes_def = x3::lit(';');
+const auto prototype_head_def =
+    ranged[(type_spec >> stars >> identifier >> x3::lit('(') >> params >> close_paren)[actions::make_prototype]];
+const auto prototype_tail_def =
+    ranged[(stars >> identifier >> x3::lit('(') > params > close_paren)[actions::make_prototype_tail]];
+const auto prototypes_def = prototype_head[actions::push_prototype] >> x3::lit(',') >
+                            prototype_tail[actions::push_prototype] >>
+                            *(x3::lit(',') > prototype_tail[actions::push_prototype]) > semi_after_prototypes;
+
 // Order matters: a line starting with a type word followed by `name (` is a function; other
 // type-word lines are global declarations; everything else is a top-level statement.
 const auto top_item_def = x3::eps[actions::reset_expression_budget] >> (directive[actions::set]
@@ -123,10 +171,12 @@ const auto top_item_def = x3::eps[actions::reset_expression_budget] >> (directiv
                         | declaration[actions::set_top]
                         | statement[actions::set_top]);
 
-const auto program_def = *(((!x3::eoi) > top_item)[actions::push_item]);
+const auto program_def =
+    *((!x3::eoi) > (prototypes[actions::push_prototypes] | top_item[actions::push_item]));
 
 BOOST_SPIRIT_DEFINE(top_item, directive, function_def, params, param, param_array_size, function_body, close_paren,
-                    close_bracket, unsupported_top)
+                    close_bracket, unsupported_top, prototypes, prototype_head, prototype_tail,
+                    semi_after_prototypes)
 
 }  // namespace program_rules
 
