@@ -67,24 +67,21 @@ inline auto set_param_name = [](auto& ctx) {
     x3::_val(ctx).name_range = id.range;
 };
 
-inline auto make_function = [](auto& ctx) {
-    auto& attr = x3::_attr(ctx);
-    auto& fn = x3::_val(ctx);
+/// The signature of `type *name(params)` from the first four attributes of its sequence.
+template <class Attr>
+void set_signature(ast::FunctionDef& fn, Attr& attr) {
     fn.return_type = std::move(boost::fusion::at_c<0>(attr));
     fn.return_pointer_depth = boost::fusion::at_c<1>(attr);
     fn.name = std::move(boost::fusion::at_c<2>(attr));
     fn.params = std::move(boost::fusion::at_c<3>(attr));
-    fn.body = std::move(boost::fusion::at_c<4>(attr));
+}
+
+inline auto make_function = [](auto& ctx) {
+    set_signature(x3::_val(ctx), x3::_attr(ctx));
+    x3::_val(ctx).body = std::move(boost::fusion::at_c<4>(x3::_attr(ctx)));
 };
 
-inline auto make_prototype = [](auto& ctx) {
-    auto& attr = x3::_attr(ctx);
-    auto& fn = x3::_val(ctx);
-    fn.return_type = std::move(boost::fusion::at_c<0>(attr));
-    fn.return_pointer_depth = boost::fusion::at_c<1>(attr);
-    fn.name = std::move(boost::fusion::at_c<2>(attr));
-    fn.params = std::move(boost::fusion::at_c<3>(attr));
-};
+inline auto make_prototype = [](auto& ctx) { set_signature(x3::_val(ctx), x3::_attr(ctx)); };
 
 inline auto make_prototype_tail = [](auto& ctx) {
     auto& attr = x3::_attr(ctx);
