@@ -174,3 +174,16 @@ add_custom_target(conformance DEPENDS conformance_references)
 if(TARGET glim)
   add_dependencies(conformance glim)
 endif()
+
+# Mesa deviations that a scene cannot show through the harness (which works around them):
+# each program draws with raw OSMesa and passes while Mesa still deviates from the
+# specification, so that docs/accuracy.md is revisited when Mesa changes.
+foreach(deviation color_material_enable)
+  add_executable(glim_mesa_deviation_${deviation} deviations/${deviation}.c)
+  set_target_properties(glim_mesa_deviation_${deviation} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+  target_include_directories(glim_mesa_deviation_${deviation} SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
+  target_link_libraries(glim_mesa_deviation_${deviation} PRIVATE ${OSMESA_LINK_LIBRARIES})
+  add_test(NAME conformance_mesa_deviation.${deviation} COMMAND glim_mesa_deviation_${deviation})
+  set_tests_properties(conformance_mesa_deviation.${deviation} PROPERTIES SKIP_RETURN_CODE 77
+                       LABELS conformance_selfcheck)
+endforeach()
