@@ -96,6 +96,34 @@ void append_lighting(std::string& out, const render::LightingExplanation& l, con
                   l.separate_specular ? " (specular apart)" : "", v4(l.color).c_str());
 }
 
+/// A pixel drawn by a point or line: its vertices' colours and the fragment.
+void append_primitive(std::string& out, const render::Scene& scene, const render::PixelExplanation& e,
+                      const std::string& scene_name, const std::string& source) {
+    const bool line = e.source.kind == render::SourceKind::line;
+    const render::PrimitiveBatch& b = line ? scene.line_batches[e.source.batch] : scene.point_batches[e.source.batch];
+    out += format("drawn by %s batch %u (%u %s), %s %u, made by the call at %s:%u:%u:\n", line ? "line" : "point",
+                  e.source.batch, b.count, line ? "lines" : "points", line ? "line" : "point", e.source.element,
+                  scene_name.c_str(), b.source_line, b.source_column);
+    out += format("    %.*s\n", static_cast<int>(line_of(source, b.source_line).size()),
+                  line_of(source, b.source_line).data());
+    out += format("shading: %s (points and lines take the front colour); depth %.7g\n", shading_name(e.shading),
+                  e.depth);
+    for (int k = 0; k < e.vertex_count; ++k) {
+        const render::VertexExplanation& v = e.vertices[k];
+        out += format("  v%d #%u eye %s -> window %s%s\n", k, v.index, v4(v.position_eye).c_str(), v3(v.window).c_str(),
+                      line && k == 1 ? "  (provoking vertex)" : "");
+        if (e.shading != render::ShadeModel::phong || !line) append_lighting(out, v.lighting, "    ");
+    }
+    if (line && e.shading == render::ShadeModel::phong) {
+        out += "the lighting equation at the pixel (interpolated position, renormalized normal):\n";
+        append_lighting(out, e.fragment, "  ");
+    } else if (line && e.shading == render::ShadeModel::flat) {
+        out += "flat shading: the whole line has v1's colour\n";
+    } else if (line) {
+        out += format("interpolated along the line's major axis (perspective-correct): %s\n", v4(e.interpolated).c_str());
+    }
+}
+
 }  // namespace
 
 std::string format_explanation(const render::Scene& scene, const render::PixelExplanation& e,
@@ -112,9 +140,17 @@ std::string format_explanation(const render::Scene& scene, const render::PixelEx
                       e.rgba8 == e.rendered ? " (match)" : " (MISMATCH)");
         return out;
     }
+    if (e.source.kind != render::SourceKind::triangle) {
+        append_primitive(out, scene, e, scene_name, source);
+        out += format("fragment colour %s -> 8 bits (x 255, rounded to nearest even) %s\n", v4(e.final_color).c_str(),
+                      rgba(e.rgba8).c_str());
+        out += format("rendered pixel: %s%s\n", rgba(e.rendered).c_str(),
+                      e.rgba8 == e.rendered ? " (match)" : " (MISMATCH)");
+        return out;
+    }
     const render::DrawBatch& b = scene.batches[e.source.batch];
     out += format("drawn by batch %u (%u triangles), triangle %u, made by the call at %s:%u:%u:\n", e.source.batch,
-                  b.index_count / 3, e.source.triangle, scene_name.c_str(), b.source_line, b.source_column);
+                  b.index_count / 3, e.source.element, scene_name.c_str(), b.source_line, b.source_column);
     out += format("    %.*s\n", static_cast<int>(line_of(source, b.source_line).size()),
                   line_of(source, b.source_line).data());
     out += format("shading: %s; %s-facing%s; depth %.7g\n", shading_name(e.shading), e.back_facing ? "back" : "front",

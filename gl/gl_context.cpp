@@ -112,6 +112,7 @@ GlStatus GlContext::enable(GLenum cap, bool on) {
         case GL_LIGHTING: state_.lighting = on; break;
         case GL_DEPTH_TEST: state_.depth_test = on; break;
         case GL_CULL_FACE: state_.cull = on; break;
+        case GL_LINE_STIPPLE: state_.line_stipple = on; break;
         case GL_NORMALIZE: normalize_ = on; n_eye_valid_ = false; return gl_ok;
         case GL_RESCALE_NORMAL: rescale_normal_ = on; n_eye_valid_ = false; return gl_ok;
         case GL_COLOR_MATERIAL:
@@ -125,7 +126,7 @@ GlStatus GlContext::enable(GLenum cap, bool on) {
         case GL_TEXTURE_2D: case GL_TEXTURE_1D: case GL_BLEND: case GL_FOG: case GL_ALPHA_TEST:
         case GL_SCISSOR_TEST: case GL_STENCIL_TEST: case GL_POLYGON_SMOOTH: case GL_LINE_SMOOTH:
         case GL_POINT_SMOOTH: case GL_POLYGON_OFFSET_FILL: case GL_POLYGON_STIPPLE:
-        case GL_LINE_STIPPLE: case GL_COLOR_LOGIC_OP: case GL_CLIP_PLANE0:
+        case GL_COLOR_LOGIC_OP: case GL_CLIP_PLANE0:
         case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T:
             if (!on) return gl_ok;  // disabling what glim never does is exact
             return fail(GlError::unsupported, "this capability is valid GL but glim does not implement it");
@@ -148,6 +149,7 @@ GlStatus GlContext::is_enabled(GLenum cap, bool& out) const {
         case GL_LIGHTING: out = state_.lighting; return gl_ok;
         case GL_DEPTH_TEST: out = state_.depth_test; return gl_ok;
         case GL_CULL_FACE: out = state_.cull; return gl_ok;
+        case GL_LINE_STIPPLE: out = state_.line_stipple; return gl_ok;
         case GL_NORMALIZE: out = normalize_; return gl_ok;
         case GL_RESCALE_NORMAL: out = rescale_normal_; return gl_ok;
         case GL_COLOR_MATERIAL: out = state_.color_material; return gl_ok;
@@ -155,7 +157,7 @@ GlStatus GlContext::is_enabled(GLenum cap, bool& out) const {
         case GL_TEXTURE_2D: case GL_TEXTURE_1D: case GL_BLEND: case GL_FOG: case GL_ALPHA_TEST:
         case GL_SCISSOR_TEST: case GL_STENCIL_TEST: case GL_POLYGON_SMOOTH: case GL_LINE_SMOOTH:
         case GL_POINT_SMOOTH: case GL_POLYGON_OFFSET_FILL: case GL_POLYGON_STIPPLE:
-        case GL_LINE_STIPPLE: case GL_COLOR_LOGIC_OP: case GL_CLIP_PLANE0:
+        case GL_COLOR_LOGIC_OP: case GL_CLIP_PLANE0:
         case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T:
             out = false;
             return gl_ok;
@@ -527,7 +529,15 @@ GlStatus GlContext::vertex(float x, float y, float z, float w) {
             // Fan from v0; v0 provokes, so it goes last: (v_i, v_i+1, v0).
             if (k >= 2) emit_triangle(back(1), cur, f);
             break;
-        default: break;  // points and lines draw nothing (no line rasterizer)
+        case GL_POINTS: emit_point(cur); break;
+        case GL_LINES:
+            if (k % 2 == 1) emit_line(back(1), cur, true);
+            break;
+        case GL_LINE_STRIP:
+        case GL_LINE_LOOP:
+            if (k >= 1) emit_line(back(1), cur, k == 1);
+            break;
+        default: break;
     }
     return gl_ok;
 }
@@ -554,14 +564,24 @@ GlStatus GlContext::begin(GLenum mode) {
     switch (mode) {
         case GL_TRIANGLES: case GL_TRIANGLE_STRIP: case GL_TRIANGLE_FAN: case GL_QUADS:
         case GL_QUAD_STRIP: case GL_POLYGON:
+            begin_triangle_batch();
             break;
-        case GL_POINTS: case GL_LINES: case GL_LINE_STRIP: case GL_LINE_LOOP:
-            return fail(GlError::unsupported, "glim rasterizes polygons only; points and lines are not implemented");
+        case GL_LINES: case GL_LINE_STRIP: case GL_LINE_LOOP:
+            begin_primitive_batch(render::Command::Kind::lines);
+            break;
+        case GL_POINTS: begin_primitive_batch(render::Command::Kind::points); break;
         default: return fail(GlError::invalid_enum, "not a glBegin primitive mode");
     }
-    std::uint32_t state = current_state_index();
-    // Consecutive glBegin/glEnd pairs from one call site under one state share
-    // a batch, so helper functions that draw one triangle each stay cheap.
+    reserve_vertex_storage();
+    primitive_mode_ = mode;
+    primitive_count_ = 0;
+    return gl_ok;
+}
+
+// Consecutive glBegin/glEnd pairs from one call site under one state share
+// a batch, so helper functions that draw one triangle (or line) each stay cheap.
+void GlContext::begin_triangle_batch() {
+    const std::uint32_t state = current_state_index();
     bool extend = false;
     if (!scene_.commands.empty() && scene_.commands.back().kind == render::Command::Kind::draw) {
         const render::DrawBatch& last = scene_.batches[scene_.commands.back().index];
@@ -579,10 +599,42 @@ GlStatus GlContext::begin(GLenum mode) {
         vertex_cache_.clear();
     }
     batch_index_ = scene_.commands.back().index;
-    reserve_vertex_storage();
-    primitive_mode_ = mode;
-    primitive_count_ = 0;
-    return gl_ok;
+}
+
+void GlContext::begin_primitive_batch(render::Command::Kind kind) {
+    const bool lines = kind == render::Command::Kind::lines;
+    std::vector<render::PrimitiveBatch>& batches = lines ? scene_.line_batches : scene_.point_batches;
+    const std::size_t used = lines ? scene_.line_flags.size() : scene_.point_indices.size();
+    const std::uint32_t state = current_state_index();
+    bool extend = false;
+    if (!scene_.commands.empty() && scene_.commands.back().kind == kind) {
+        const render::PrimitiveBatch& last = batches[scene_.commands.back().index];
+        extend = last.state == state && last.source_line == line_ && last.source_column == column_ &&
+                 last.first + last.count == used;
+    }
+    if (!extend) {
+        render::PrimitiveBatch b;
+        b.state = state;
+        b.first = static_cast<std::uint32_t>(used);
+        b.source_line = line_;
+        b.source_column = column_;
+        batches.push_back(b);
+        scene_.commands.push_back({kind, static_cast<std::uint32_t>(batches.size() - 1)});
+        vertex_cache_.clear();
+    }
+    batch_index_ = scene_.commands.back().index;
+}
+
+void GlContext::emit_line(std::uint32_t a, std::uint32_t b, bool restarts_stipple) {
+    scene_.line_indices.push_back(a);
+    scene_.line_indices.push_back(b);
+    scene_.line_flags.push_back(restarts_stipple ? render::line_restarts_stipple : 0);
+    ++scene_.line_batches[batch_index_].count;
+}
+
+void GlContext::emit_point(std::uint32_t a) {
+    scene_.point_indices.push_back(a);
+    ++scene_.point_batches[batch_index_].count;
 }
 
 // Room for vertices is reserved in two steps, because arrays of 1 MB and more
@@ -625,6 +677,9 @@ GlStatus GlContext::rect(float x1, float y1, float x2, float y2) {
 GlStatus GlContext::end() {
     if (primitive_mode_ == no_primitive) return fail(GlError::invalid_operation, "glEnd without glBegin");
     if (primitive_mode_ == GL_QUADS) resplit_clipped_quads();
+    // The loop's closing segment runs from the last vertex back to the first.
+    if (primitive_mode_ == GL_LINE_LOOP && primitive_count_ >= 2)
+        emit_line(recent_[(primitive_count_ - 1) & 3u], primitive_first_, false);
     primitive_mode_ = no_primitive;
     return gl_ok;
 }
@@ -908,6 +963,34 @@ GlStatus GlContext::depth_range(double n, double f) {
     return gl_ok;
 }
 
+// GL 1.x sections 3.3 and 3.4: sizes are kept as set (glGet returns them);
+// the rasterizers round and clamp them as llvmpipe does.
+GlStatus GlContext::point_size(float size) {
+    if (auto s = outside_begin_end("glPointSize"); !s) return s;
+    if (!std::isfinite(size)) return fail(GlError::invalid_value, non_finite_reason);
+    if (size <= 0) return fail(GlError::invalid_value, "glPointSize takes a size greater than 0");
+    state_.point_size = size;
+    state_changed();
+    return gl_ok;
+}
+
+GlStatus GlContext::line_width(float width) {
+    if (auto s = outside_begin_end("glLineWidth"); !s) return s;
+    if (!std::isfinite(width)) return fail(GlError::invalid_value, non_finite_reason);
+    if (width <= 0) return fail(GlError::invalid_value, "glLineWidth takes a width greater than 0");
+    state_.line_width = width;
+    state_changed();
+    return gl_ok;
+}
+
+GlStatus GlContext::line_stipple(std::int32_t factor, std::uint16_t pattern) {
+    if (auto s = outside_begin_end("glLineStipple"); !s) return s;
+    state_.line_stipple_factor = std::clamp(factor, 1, 256);
+    state_.line_stipple_pattern = pattern;
+    state_changed();
+    return gl_ok;
+}
+
 GlStatus GlContext::cull_face(GLenum mode) {
     if (auto s = outside_begin_end("glCullFace"); !s) return s;
     switch (mode) {
@@ -961,6 +1044,10 @@ GlStatus GlContext::get_floats(GLenum pname, float* out, int& count) const {
         case GL_VIEWPORT: put({float(vp.x), float(vp.y), float(vp.width), float(vp.height)}); break;
         case GL_MAX_VIEWPORT_DIMS: put({float(limits_.max_image_dimension), float(limits_.max_image_dimension)}); break;
         case GL_DEPTH_RANGE: put({state_.depth_near, state_.depth_far}); break;
+        case GL_POINT_SIZE: put({state_.point_size}); break;
+        case GL_LINE_WIDTH: put({state_.line_width}); break;
+        case GL_LINE_STIPPLE_PATTERN: put({float(state_.line_stipple_pattern)}); break;
+        case GL_LINE_STIPPLE_REPEAT: put({float(state_.line_stipple_factor)}); break;
         case GL_COLOR_CLEAR_VALUE: put({clear_color_[0], clear_color_[1], clear_color_[2], clear_color_[3]}); break;
         case GL_DEPTH_CLEAR_VALUE: put({clear_depth_}); break;
         case GL_DEPTH_FUNC: put({float(depth_func_enum())}); break;

@@ -106,6 +106,9 @@ class GlContext {
     GlStatus depth_func(GLenum func);
     GlStatus depth_mask(bool on);
     GlStatus depth_range(double n, double f);
+    GlStatus point_size(float size);
+    GlStatus line_width(float width);
+    GlStatus line_stipple(std::int32_t factor, std::uint16_t pattern);
     GlStatus cull_face(GLenum mode);
     GlStatus front_face(GLenum mode);
 
@@ -162,6 +165,10 @@ class GlContext {
     void state_changed() { state_dirty_ = true; }
     std::uint32_t current_state_index();
     void emit_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
+    void begin_triangle_batch();
+    void begin_primitive_batch(render::Command::Kind kind);
+    void emit_line(std::uint32_t a, std::uint32_t b, bool restarts_stipple);
+    void emit_point(std::uint32_t a);
     void resplit_clipped_quads();
     void apply_color_material();
     const glm::mat3& normal_from_object();

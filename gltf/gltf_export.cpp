@@ -79,6 +79,10 @@ class Builder {
     tinygltf::Model build() {
         const render::RenderState* last = nullptr;
         for (const render::Command& c : scene_.commands) {
+            if (c.kind == render::Command::Kind::lines || c.kind == render::Command::Kind::points) {
+                note("points and lines are not exported yet (glTF has POINTS and LINES modes; glim writes triangles only)");
+                continue;
+            }
             if (c.kind != render::Command::Kind::draw) continue;
             const render::DrawBatch& b = scene_.batches[c.index];
             if (b.index_count == 0) continue;

@@ -377,6 +377,14 @@ Value depth_range(Machine& m, Args a, Call c) {
     check(m, c, m.gl.depth_range(a[0].d, a[1].d));
     return {};
 }
+Value point_size(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.point_size(a[0].f)); return {}; }
+Value line_width(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.line_width(a[0].f)); return {}; }
+// The pattern is a GLushort: C converts the argument modulo 2^16.
+Value line_stipple(Machine& m, Args a, Call c) {
+    at(m, c);
+    check(m, c, m.gl.line_stipple(a[0].i, static_cast<std::uint16_t>(a[1].u & 0xFFFFu)));
+    return {};
+}
 Value cull_face(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.cull_face(a[0].u)); return {}; }
 Value front_face(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.front_face(a[0].u)); return {}; }
 Value flush(Machine& m, Args, Call c) {
@@ -566,6 +574,9 @@ const BuiltinInfo table[] = {
     {"glDepthMask", 'v', "b", &depth_mask},
     {"glDepthRange", 'v', "dd", &depth_range},
     {"glCullFace", 'v', "e", &cull_face},
+    {"glPointSize", 'v', "f", &point_size},
+    {"glLineWidth", 'v', "f", &line_width},
+    {"glLineStipple", 'v', "iu", &line_stipple},
     {"glFrontFace", 'v', "e", &front_face},
     {"glFlush", 'v', "", &flush},
     {"glFinish", 'v', "", &flush},

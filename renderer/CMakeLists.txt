@@ -8,12 +8,16 @@ add_library(glim_render STATIC
   deferred/small_walk.cpp
   render.cpp
   frame.cpp
+  frame_primitives.cpp
+  line_raster.cpp
+  primitive_pass.cpp
   deferred/small_setup.cpp
   stages.cpp
   thread_pool.cpp
   # Teaching tools (glim explain, --terms, --wireframe, --normals, --compare):
   # built on the pipeline's public headers, with the same floating-point flags.
   explain.cpp
+  explain_primitives.cpp
   wireframe.cpp
   normals_overlay.cpp
   compose.cpp

@@ -97,6 +97,10 @@ void select_stages(BatchPlan& plan);
 /// the batch draws nothing. Public so that teaching tools (renderer/explain,
 /// renderer/wireframe) rebuild the very plan that drew a pixel.
 struct RenderOptions;
+/// The pixels a state may draw (its viewport within the window) and its
+/// window transform; false when no pixel is left.
+bool plan_window(const Scene& scene, const RenderState& state, Scissor& scissor, ViewportTransform& xf);
+
 /// `range`, where given, is the batch's whole widen_vertex_range (render()
 /// computes every batch's at once, in parallel).
 bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions& options, BatchPlan& plan,

@@ -74,11 +74,84 @@ PixelSource PixelSources::at(int x, int y) const {
     if (it == ranges.begin()) return src;
     --it;
     src.drawn = true;
+    src.kind = it->kind;
     src.command = it->command;
     src.batch = it->batch;
-    src.triangle = id - it->first_id;
+    src.element = id - it->first_id;
     return src;
 }
+
+namespace {
+
+glm::vec4 id_color(std::uint32_t id) {
+    return {byte_float(id), byte_float(id >> 8), byte_float(id >> 16), byte_float(id >> 24)};
+}
+
+/// A vertex of the id scene: the source's position (or the origin for an
+/// index past the arrays: a w = 0 vertex is dropped like a bad index).
+std::uint32_t add_id_vertex(const Scene& scene, std::uint32_t v, const glm::vec4& color, Scene& ids) {
+    const std::uint32_t index = static_cast<std::uint32_t>(ids.vertices.size());
+    ids.vertices.position_eye.push_back(v < scene.vertices.size() ? scene.vertices.position_eye[v] : glm::vec4(0.0f));
+    ids.vertices.normal_eye.push_back(glm::vec3(0, 0, 1));
+    ids.vertices.color.push_back(color);
+    return index;
+}
+
+bool add_triangle_ids(const Scene& scene, std::uint32_t ci, Scene& ids, std::uint32_t& next_id, PixelSources& out) {
+    const Command& cmd = scene.commands[ci];
+    if (cmd.index >= scene.batches.size()) return true;
+    const DrawBatch& b = scene.batches[cmd.index];
+    if (b.first_index > scene.indices.size() || b.index_count > scene.indices.size() - b.first_index) return true;
+    const std::uint32_t tris = b.index_count / 3;
+    if (static_cast<std::uint64_t>(next_id) + tris >= no_triangle_id) return false;
+    out.ranges.push_back({next_id, ci, cmd.index, SourceKind::triangle});
+    DrawBatch nb = b;
+    nb.first_index = static_cast<std::uint32_t>(ids.indices.size());
+    nb.index_count = tris * 3;
+    for (std::uint32_t t = 0; t < tris; ++t, ++next_id)
+        for (int k = 0; k < 3; ++k)
+            ids.indices.push_back(add_id_vertex(scene, scene.indices[b.first_index + 3 * t + k], id_color(next_id), ids));
+    ids.batches.push_back(nb);
+    ids.commands.push_back({Command::Kind::draw, static_cast<std::uint32_t>(ids.batches.size() - 1)});
+    return true;
+}
+
+bool add_line_ids(const Scene& scene, std::uint32_t ci, Scene& ids, std::uint32_t& next_id, PixelSources& out) {
+    const Command& cmd = scene.commands[ci];
+    if (cmd.index >= scene.line_batches.size() || scene.line_indices.size() != 2 * scene.line_flags.size()) return true;
+    const PrimitiveBatch& b = scene.line_batches[cmd.index];
+    if (b.first > scene.line_flags.size() || b.count > scene.line_flags.size() - b.first) return true;
+    if (static_cast<std::uint64_t>(next_id) + b.count >= no_triangle_id) return false;
+    out.ranges.push_back({next_id, ci, cmd.index, SourceKind::line});
+    PrimitiveBatch nb = b;
+    nb.first = static_cast<std::uint32_t>(ids.line_flags.size());
+    for (std::uint32_t k = b.first; k < b.first + b.count; ++k, ++next_id) {
+        for (int e = 0; e < 2; ++e)
+            ids.line_indices.push_back(add_id_vertex(scene, scene.line_indices[2 * std::size_t{k} + e], id_color(next_id), ids));
+        ids.line_flags.push_back(scene.line_flags[k]);
+    }
+    ids.line_batches.push_back(nb);
+    ids.commands.push_back({Command::Kind::lines, static_cast<std::uint32_t>(ids.line_batches.size() - 1)});
+    return true;
+}
+
+bool add_point_ids(const Scene& scene, std::uint32_t ci, Scene& ids, std::uint32_t& next_id, PixelSources& out) {
+    const Command& cmd = scene.commands[ci];
+    if (cmd.index >= scene.point_batches.size()) return true;
+    const PrimitiveBatch& b = scene.point_batches[cmd.index];
+    if (b.first > scene.point_indices.size() || b.count > scene.point_indices.size() - b.first) return true;
+    if (static_cast<std::uint64_t>(next_id) + b.count >= no_triangle_id) return false;
+    out.ranges.push_back({next_id, ci, cmd.index, SourceKind::point});
+    PrimitiveBatch nb = b;
+    nb.first = static_cast<std::uint32_t>(ids.point_indices.size());
+    for (std::uint32_t k = b.first; k < b.first + b.count; ++k, ++next_id)
+        ids.point_indices.push_back(add_id_vertex(scene, scene.point_indices[k], id_color(next_id), ids));
+    ids.point_batches.push_back(nb);
+    ids.commands.push_back({Command::Kind::points, static_cast<std::uint32_t>(ids.point_batches.size() - 1)});
+    return true;
+}
+
+}  // namespace
 
 PixelSources find_pixel_sources(const Scene& scene, const RenderOptions& options) {
     PixelSources out;
@@ -93,40 +166,19 @@ PixelSources find_pixel_sources(const Scene& scene, const RenderOptions& options
     ids.clears = scene.clears;
     for (ClearOp& c : ids.clears) c.clear_color = glm::vec4(1.0f);  // all bytes 255: no_triangle_id
 
-    // Every triangle gets three vertices of its own whose colour spells its
-    // number in RGBA bytes; flat shading writes exactly that colour.
-    const std::size_t vcount = scene.vertices.size();
+    // Every primitive gets vertices of its own whose colour spells its number
+    // in RGBA bytes; flat shading writes exactly that colour.
     std::uint32_t next_id = 0;
     for (std::uint32_t ci = 0; ci < scene.commands.size(); ++ci) {
         const Command& cmd = scene.commands[ci];
-        if (cmd.kind == Command::Kind::clear) {
-            ids.commands.push_back(cmd);
-            continue;
+        bool room = true;
+        switch (cmd.kind) {
+            case Command::Kind::clear: ids.commands.push_back(cmd); break;
+            case Command::Kind::draw: room = add_triangle_ids(scene, ci, ids, next_id, out); break;
+            case Command::Kind::lines: room = add_line_ids(scene, ci, ids, next_id, out); break;
+            case Command::Kind::points: room = add_point_ids(scene, ci, ids, next_id, out); break;
         }
-        if (cmd.index >= scene.batches.size()) continue;
-        const DrawBatch& b = scene.batches[cmd.index];
-        if (b.first_index > scene.indices.size() || b.index_count > scene.indices.size() - b.first_index) continue;
-        const std::uint32_t tris = b.index_count / 3;
-        if (static_cast<std::uint64_t>(next_id) + tris >= no_triangle_id) break;
-        out.ranges.push_back({next_id, ci, cmd.index});
-        DrawBatch nb = b;
-        nb.first_index = static_cast<std::uint32_t>(ids.indices.size());
-        nb.index_count = tris * 3;
-        for (std::uint32_t t = 0; t < tris; ++t, ++next_id) {
-            const glm::vec4 color(byte_float(next_id), byte_float(next_id >> 8), byte_float(next_id >> 16),
-                                  byte_float(next_id >> 24));
-            for (int k = 0; k < 3; ++k) {
-                const std::uint32_t v = scene.indices[b.first_index + 3 * t + k];
-                // Indices past the arrays make the renderer skip the
-                // triangle; a w = 0 vertex is dropped the same way.
-                ids.indices.push_back(static_cast<std::uint32_t>(ids.vertices.size()));
-                ids.vertices.position_eye.push_back(v < vcount ? scene.vertices.position_eye[v] : glm::vec4(0.0f));
-                ids.vertices.normal_eye.push_back(glm::vec3(0, 0, 1));
-                ids.vertices.color.push_back(color);
-            }
-        }
-        ids.batches.push_back(nb);
-        ids.commands.push_back({Command::Kind::draw, static_cast<std::uint32_t>(ids.batches.size() - 1)});
+        if (!room) break;
     }
 
     RenderOptions id_options = options;
@@ -167,6 +219,8 @@ void material_for(const LightingContext& lc, int face, const glm::vec4& vertex_c
         }
     }
 }
+
+}  // namespace
 
 /// Every term of the equation at eye point p with normal n (already negated
 /// for a two-sided back face), following light_face() step by step; `color`
@@ -276,6 +330,8 @@ LightingExplanation explain_unlit(const glm::vec4& vertex_color) {
     e.color = unlit_color(vertex_color);
     return e;
 }
+
+namespace {
 
 // ---- one triangle at one pixel, as draw_batch() rasterizes it ---------------
 
@@ -414,11 +470,11 @@ void explain_background(const Scene& scene, PixelExplanation& e) {
 /// The triangle that drew the pixel, with its provoking vertex as draw_batch() takes it
 /// (Scene::provoking); sets e.provoking to its corner, or -1 when it lies outside the triangle.
 ProbeTriangle probed_triangle(const Scene& scene, const DrawBatch& batch, PixelExplanation& e) {
-    const std::uint32_t base = batch.first_index + 3 * e.source.triangle;
+    const std::uint32_t base = batch.first_index + 3 * e.source.element;
     ProbeTriangle tri{{scene.indices[base], scene.indices[base + 1], scene.indices[base + 2]}, scene.indices[base + 2]};
     e.provoking = 2;
     if (const std::uint32_t* provoking = batch_provoking(scene, batch)) {
-        const std::uint32_t pv = provoking[e.source.triangle];
+        const std::uint32_t pv = provoking[e.source.element];
         if (pv < scene.vertices.size()) tri.provoking = pv;
         e.provoking = -1;
         for (int k = 0; k < 3; ++k)
@@ -532,6 +588,10 @@ PixelExplanation explain_pixel(const Scene& scene, const RenderOptions& options,
         return e;
     }
 
+    if (e.source.kind != SourceKind::triangle) {
+        explain_primitive_pixel(scene, options, e);
+        return e;
+    }
     const DrawBatch& batch = scene.batches[e.source.batch];
     BatchPlan plan;
     if (!plan_batch(scene, batch, options, plan)) return e;  // cannot happen for a drawn pixel

@@ -17,6 +17,8 @@
 
 namespace glim::render {
 
+struct LightingContext;
+
 // ---- lighting terms -------------------------------------------------------
 
 /// The terms of GL's lighting equation, as bits.
@@ -50,11 +52,15 @@ Scene scene_with_terms(const Scene& scene, unsigned keep);
 
 // ---- which triangle drew a pixel ------------------------------------------
 
+/// What kind of primitive drew a pixel.
+enum class SourceKind : std::uint8_t { triangle, line, point };
+
 struct PixelSource {
     bool drawn = false;            // false: the pixel shows a clear (or GL's initial 0)
+    SourceKind kind = SourceKind::triangle;
     std::uint32_t command = 0;     // index into Scene::commands of the draw
-    std::uint32_t batch = 0;       // index into Scene::batches
-    std::uint32_t triangle = 0;    // within the batch
+    std::uint32_t batch = 0;       // into Scene::batches, line_batches or point_batches
+    std::uint32_t element = 0;     // the triangle, line or point within the batch
 };
 
 /// Which triangle each pixel shows, for a whole frame.
@@ -63,6 +69,7 @@ struct PixelSources {
     std::vector<std::uint32_t> ids;  // per pixel, row 0 at the bottom; no_triangle_id for none
     struct Range {
         std::uint32_t first_id, command, batch;
+        SourceKind kind;
     };
     std::vector<Range> ranges;  // one per draw command, by first id
     PixelSource at(int x, int y) const;
@@ -70,7 +77,7 @@ struct PixelSources {
 inline constexpr std::uint32_t no_triangle_id = 0xffffffffu;
 
 /// Finds the fragment that is visible at every pixel by rendering the
-/// scene's geometry with each triangle's number as its flat colour: same
+/// scene's geometry with each primitive's number as its flat colour: same
 /// positions, states, depth and culling, so the same fragments win the depth
 /// test. One render, whatever the scene's shading.
 PixelSources find_pixel_sources(const Scene& scene, const RenderOptions& options);
@@ -126,6 +133,7 @@ struct PixelExplanation {
     ShadeModel shading = ShadeModel::smooth;
     bool clipped = false;           // the triangle was clipped (pieces rasterized)
     bool back_facing = false;
+    int vertex_count = 3;           // 2 for a line, 1 for a point
     VertexExplanation vertices[3];
     int provoking = 2;              // which of the three flat shading takes
     std::uint32_t provoking_index = 0;
@@ -140,9 +148,20 @@ struct PixelExplanation {
     bool cleared = false;
 };
 
+/// Every term of the lighting equation at eye point p with normal n (negated
+/// already for a two-sided back face); `color` is light_face's result.
+LightingExplanation explain_lighting(const RenderState& st, const LightingContext& lc, int face, glm::vec3 p,
+                                     glm::vec3 n, const glm::vec4& vertex_color);
+/// Lighting disabled: the vertex colour, clamped.
+LightingExplanation explain_unlit(const glm::vec4& vertex_color);
+
 /// Explains window pixel (x, y) (row 0 at the bottom); nullopt when (x, y)
 /// is outside the image. Renders the scene twice (sources and the image).
 std::optional<PixelExplanation> explain_pixel(const Scene& scene, const RenderOptions& options, int x, int y);
+
+/// The part of explain_pixel for a pixel a point or line drew (e.source says
+/// which): its vertices, the colour along the line and the fragment.
+void explain_primitive_pixel(const Scene& scene, const RenderOptions& options, PixelExplanation& e);
 
 /// The same with the frame's sources and render already at hand (for many
 /// pixels of one frame); (x, y) must be inside the image.

@@ -40,6 +40,10 @@ class Frame {
     void clear(const ClearOp& op);
     /// Draws scene.batches[index] (after the run so far, in order).
     void draw(std::uint32_t index);
+    /// Draws scene.line_batches[index] or point_batches[index] after
+    /// everything drawn so far (primitive_pass.hpp, line_raster.hpp).
+    void draw_lines(std::uint32_t index);
+    void draw_points(std::uint32_t index);
     /// Draws the last run, carries out a trailing clear, shades the deferred
     /// pixels, and returns the frame's counts.
     RenderStats finish();
@@ -53,6 +57,11 @@ class Frame {
     void draw_band(DrawContext& ctx, int band);
     void clear_now();
     void resolve();
+    /// Finishes everything before a point or line batch: they write colour
+    /// directly, so no earlier pixel may still wait for its shading.
+    void settle();
+    template <class Setup, class RowFn>
+    void draw_setups(const std::vector<Setup>& setups, const PrimitiveBatch& batch, RowFn&& row);
 
     const Scene& scene_;
     Framebuffer& fb_;

@@ -35,6 +35,25 @@ void widen_vertex_range(const Scene& scene, const DrawBatch& batch, std::uint32_
         index_range(provoking + first, last - first, vcount, range.lo, range.hi);
 }
 
+bool plan_window(const Scene& scene, const RenderState& st, Scissor& scissor, ViewportTransform& xf) {
+    const Viewport& vp = st.viewport;
+    if (vp.width <= 0 || vp.height <= 0) return false;
+    scissor.x0 = std::max(vp.x, 0);
+    scissor.y0 = std::max(vp.y, 0);
+    scissor.x1 = static_cast<int>(std::min<long long>(static_cast<long long>(vp.x) + vp.width, scene.width) - 1);
+    scissor.y1 = static_cast<int>(std::min<long long>(static_cast<long long>(vp.y) + vp.height, scene.height) - 1);
+    if (scissor.x0 > scissor.x1 || scissor.y0 > scissor.y1) return false;
+
+    xf.sx = static_cast<float>(vp.width) * 0.5f;
+    xf.tx = static_cast<float>(vp.x) + xf.sx;
+    xf.sy = static_cast<float>(vp.height) * 0.5f;
+    xf.ty = static_cast<float>(vp.y) + xf.sy;
+    const float n = std::clamp(st.depth_near, 0.0f, 1.0f), f = std::clamp(st.depth_far, 0.0f, 1.0f);
+    xf.sz = (f - n) * 0.5f;
+    xf.tz = (f + n) * 0.5f;
+    return true;
+}
+
 bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions& options, BatchPlan& plan,
                 const VertexRange* range) {
     if (batch.state >= scene.states.size()) return false;
@@ -48,22 +67,8 @@ bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions&
     plan.kernels = usable_kernels(options.kernels);
     if (plan.lighting) plan.lighting_context = prepare_lighting(st);
 
-    const Viewport& vp = st.viewport;
-    if (vp.width <= 0 || vp.height <= 0) return false;
-    plan.scissor.x0 = std::max(vp.x, 0);
-    plan.scissor.y0 = std::max(vp.y, 0);
-    plan.scissor.x1 = static_cast<int>(std::min<long long>(static_cast<long long>(vp.x) + vp.width, scene.width) - 1);
-    plan.scissor.y1 = static_cast<int>(std::min<long long>(static_cast<long long>(vp.y) + vp.height, scene.height) - 1);
-    if (plan.scissor.x0 > plan.scissor.x1 || plan.scissor.y0 > plan.scissor.y1) return false;
-
-    ViewportTransform& xf = plan.viewport;
-    xf.sx = static_cast<float>(vp.width) * 0.5f;
-    xf.tx = static_cast<float>(vp.x) + xf.sx;
-    xf.sy = static_cast<float>(vp.height) * 0.5f;
-    xf.ty = static_cast<float>(vp.y) + xf.sy;
-    const float n = std::clamp(st.depth_near, 0.0f, 1.0f), f = std::clamp(st.depth_far, 0.0f, 1.0f);
-    xf.sz = (f - n) * 0.5f;
-    xf.tz = (f + n) * 0.5f;
+    if (!plan_window(scene, st, plan.scissor, plan.viewport)) return false;
+    const ViewportTransform& xf = plan.viewport;
 
     // Side planes at the guard band, in NDC: x_ndc = (x_window - tx) / sx.
     const float gx0 = (static_cast<float>(plan.scissor.x0) - guard_band_pixels - xf.tx) / xf.sx;
@@ -142,10 +147,13 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
     }
     Frame frame(scene, fb, options, stats);
     for (const Command& cmd : scene.commands) {
-        if (cmd.kind == Command::Kind::clear) {
-            if (cmd.index < scene.clears.size()) frame.clear(scene.clears[cmd.index]);
-        } else {
-            frame.draw(cmd.index);
+        switch (cmd.kind) {
+            case Command::Kind::clear:
+                if (cmd.index < scene.clears.size()) frame.clear(scene.clears[cmd.index]);
+                break;
+            case Command::Kind::draw: frame.draw(cmd.index); break;
+            case Command::Kind::lines: frame.draw_lines(cmd.index); break;
+            case Command::Kind::points: frame.draw_points(cmd.index); break;
         }
     }
     const RenderStats counts = frame.finish();

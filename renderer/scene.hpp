@@ -79,6 +79,13 @@ struct RenderState {
     bool color_material = false;
     bool color_material_front = true, color_material_back = true;
     ColorMaterialMode color_material_mode = ColorMaterialMode::ambient_and_diffuse;
+
+    // Points and lines (GL 1.x sections 3.3 and 3.4), as set; the rasterizers round them.
+    float point_size = 1;
+    float line_width = 1;
+    bool line_stipple = false;
+    std::int32_t line_stipple_factor = 1;   // clamped to [1, 256] by glLineStipple
+    std::uint16_t line_stipple_pattern = 0xFFFF;
 };
 
 /// Vertex data as structure of arrays, in eye space. Normals are final eye
@@ -103,6 +110,22 @@ struct DrawBatch {
     std::uint32_t source_column = 0;
 };
 
+/// Points and line segments: a run of them sharing one RenderState, like a
+/// DrawBatch of triangles. A line's indices are (start, end) in
+/// Scene::line_indices, its end provokes (GL 1.x table 2.2 for every line
+/// primitive); a point is one index in Scene::point_indices.
+struct PrimitiveBatch {
+    std::uint32_t state = 0;
+    std::uint32_t first = 0;  // first line or point
+    std::uint32_t count = 0;  // lines or points
+    std::uint32_t source_line = 0;
+    std::uint32_t source_column = 0;
+};
+
+/// Per line: whether the stipple counter restarts at it (each GL_LINES
+/// segment, and the first segment of a strip or loop; GL 1.x section 3.4.2).
+enum LineFlag : std::uint8_t { line_restarts_stipple = 1 };
+
 struct ClearOp {
     bool color = false, depth = false;
     glm::vec4 clear_color{0, 0, 0, 0};
@@ -111,8 +134,8 @@ struct ClearOp {
 
 /// Clears and draws in the order the script issued them.
 struct Command {
-    enum class Kind : std::uint8_t { clear, draw } kind;
-    std::uint32_t index;  // into Scene::clears or Scene::batches
+    enum class Kind : std::uint8_t { clear, draw, lines, points } kind;
+    std::uint32_t index;  // into Scene::clears, batches, line_batches or point_batches
 };
 
 struct Scene {
@@ -129,6 +152,12 @@ struct Scene {
     std::vector<DrawBatch> batches;
     std::vector<ClearOp> clears;
     std::vector<Command> commands;
+
+    HugeVector<std::uint32_t> line_indices;  // 2 per line
+    HugeVector<std::uint8_t> line_flags;     // 1 per line (LineFlag bits)
+    std::vector<PrimitiveBatch> line_batches;
+    HugeVector<std::uint32_t> point_indices;  // 1 per point
+    std::vector<PrimitiveBatch> point_batches;
 
     std::size_t triangle_count() const { return indices.size() / 3; }
 };

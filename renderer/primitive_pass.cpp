@@ -1,0 +1,205 @@
+#include "renderer/primitive_pass.hpp"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "renderer/batch_plan.hpp"
+#include "renderer/render.hpp"
+#include "renderer/shaders.hpp"
+
+namespace glim::render {
+
+namespace {
+
+/// A vertex after the per-vertex operations: clip position and front colour.
+struct LitClipVertex {
+    glm::vec4 clip;
+    glm::vec4 color;  // lit, or the vertex colour when lit per pixel
+    glm::vec3 eye, normal;
+};
+
+LitClipVertex shade_vertex(const Scene& scene, const PrimitivePlan& plan, std::uint32_t v) {
+    const VertexArrays& va = scene.vertices;
+    LitClipVertex out;
+    out.clip = plan.state->clip_from_eye * va.position_eye[v];
+    out.eye = eye_point(va.position_eye[v]);
+    out.normal = va.normal_eye[v];
+    // Points and lines take the front colour (GL 1.x section 2.13.1).
+    if (plan.per_pixel) out.color = va.color[v];
+    else if (plan.lighting) out.color = light_face<lf_all>(plan.lighting_context, 0, out.eye, out.normal, va.color[v]);
+    else out.color = unlit_color(va.color[v]);
+    return out;
+}
+
+/// The view volume's planes: dot(plane, clip) >= 0 inside. Lines are cut at
+/// them exactly (no guard band), as Mesa's draw module clips lines.
+constexpr glm::vec4 view_volume[] = {
+    {0, 0, 1, 1}, {0, 0, -1, 1}, {1, 0, 0, 1}, {-1, 0, 0, 1}, {0, 1, 0, 1}, {0, -1, 0, 1},
+};
+
+bool inside_view_volume(const glm::vec4& c) {
+    for (const glm::vec4& p : view_volume)
+        if (!(glm::dot(p, c) >= 0.0f)) return false;
+    return true;
+}
+
+/// Liang-Barsky in homogeneous coordinates; the new ends take the colour
+/// interpolated in clip space. False when nothing is left.
+bool clip_segment(LitClipVertex& a, LitClipVertex& b) {
+    float t0 = 0.0f, t1 = 1.0f;
+    for (const glm::vec4& p : view_volume) {
+        const float da = glm::dot(p, a.clip), db = glm::dot(p, b.clip);
+        if (da < 0.0f && db < 0.0f) return false;
+        if (da >= 0.0f && db >= 0.0f) continue;
+        const float t = da / (da - db);  // opposite signs: da - db != 0
+        if (da < 0.0f) t0 = std::max(t0, t);
+        else t1 = std::min(t1, t);
+        if (t0 > t1) return false;
+    }
+    const LitClipVertex a0 = a;
+    const auto at = [&](float t) {
+        return LitClipVertex{a0.clip + t * (b.clip - a0.clip), a0.color + t * (b.color - a0.color),
+                             a0.eye + t * (b.eye - a0.eye), a0.normal + t * (b.normal - a0.normal)};
+    };
+    if (t1 < 1.0f) b = at(t1);
+    if (t0 > 0.0f) a = at(t0);
+    return true;
+}
+
+/// Window coordinates (not shifted); false for positions no raster can take.
+bool to_primitive_vertex(const LitClipVertex& c, const ViewportTransform& xf, PrimitiveVertex& v) {
+    if (!(c.clip.w > 0.0f)) return false;
+    v.oow = 1.0f / c.clip.w;
+    v.x = c.clip.x * v.oow * xf.sx + xf.tx;
+    v.y = c.clip.y * v.oow * xf.sy + xf.ty;
+    v.z = c.clip.z * v.oow * xf.sz + xf.tz;
+    v.color = c.color;
+    v.eye = c.eye;
+    v.normal = c.normal;
+    constexpr float limit = 1 << 24;
+    return std::fabs(v.x) < limit && std::fabs(v.y) < limit && std::isfinite(v.z) && std::isfinite(v.oow);
+}
+
+PrimitiveVertex lerp(const PrimitiveVertex& a, const PrimitiveVertex& b, float t) {
+    return {a.x + t * (b.x - a.x),          a.y + t * (b.y - a.y),
+            a.z + t * (b.z - a.z),          a.oow + t * (b.oow - a.oow),
+            a.color + t * (b.color - a.color), a.eye + t * (b.eye - a.eye),
+            a.normal + t * (b.normal - a.normal)};
+}
+
+/// Line stipple: the segment is cut in window space into its "on" runs, one
+/// pattern bit per pixel step along the longer axis, counting on from the
+/// previous segment of a strip or loop; each run is set up as a segment of
+/// its own (with its own diamond-exit ends) and attributes lerped in window
+/// space, as Mesa's draw module stipples.
+class Stippler {
+  public:
+    Stippler(const RenderState& st) : factor_(static_cast<unsigned>(st.line_stipple_factor)),
+                                      pattern_(st.line_stipple_pattern) {}
+
+    void restart() { counter_ = 0; }
+
+    template <class Emit>
+    void segment(const PrimitiveVertex& a, const PrimitiveVertex& b, bool restart, Emit&& emit) {
+        if (restart) counter_ = 0;
+        const float length = std::max(std::fabs(b.x - a.x), std::fabs(b.y - a.y));
+        const unsigned steps = std::isfinite(length) ? static_cast<unsigned>(std::ceil(length)) : 0u;
+        bool on = false;
+        float start = 0;
+        for (unsigned i = 0; i < steps; ++i) {
+            const bool bit = (pattern_ >> (((counter_ + i) / factor_) & 15u)) & 1u;
+            if (bit == on) continue;
+            if (on) emit(lerp(a, b, start / length), lerp(a, b, static_cast<float>(i) / length));
+            else start = static_cast<float>(i);
+            on = bit;
+        }
+        if (on && start < length) emit(lerp(a, b, start / length), b);
+        counter_ += steps;
+    }
+
+  private:
+    unsigned factor_;
+    std::uint16_t pattern_;
+    unsigned counter_ = 0;
+};
+
+}  // namespace
+
+bool plan_primitives(const Scene& scene, const PrimitiveBatch& batch, const RenderOptions& options,
+                     PrimitivePlan& plan) {
+    if (batch.state >= scene.states.size()) return false;
+    const RenderState& st = scene.states[batch.state];
+    plan.state = &st;
+    if (!plan_window(scene, st, plan.scissor, plan.viewport)) return false;
+    plan.lighting = st.lighting;
+    if (plan.lighting) plan.lighting_context = prepare_lighting(st);
+    const ShadeModel shading = options.shading_override.value_or(st.shade_model);
+    plan.flat = shading == ShadeModel::flat;
+    plan.per_pixel = plan.lighting && shading == ShadeModel::phong;
+    plan.fb_height = scene.height;
+    return true;
+}
+
+void setup_line_batch(const Scene& scene, const PrimitiveBatch& batch, const PrimitivePlan& plan,
+                      std::vector<LineSetup>& out, std::vector<std::uint32_t>* sources) {
+    const std::size_t lines = scene.line_flags.size();
+    if (scene.line_indices.size() != 2 * lines || batch.first > lines || batch.count > lines - batch.first) return;
+    const std::uint32_t vcount = static_cast<std::uint32_t>(scene.vertices.size());
+    const int width = line_pixel_width(plan.state->line_width);
+    Stippler stippler(*plan.state);
+    std::uint32_t k = batch.first;
+    const auto emit = [&](const PrimitiveVertex& a, const PrimitiveVertex& b) {
+        LineSetup s;
+        if (!setup_line(a, b, width, plan.flat, plan.per_pixel, plan.fb_height, plan.scissor, s)) return;
+        out.push_back(s);
+        if (sources) sources->push_back(k - batch.first);
+    };
+    for (; k < batch.first + batch.count; ++k) {
+        const std::uint32_t ia = scene.line_indices[2 * std::size_t{k}], ib = scene.line_indices[2 * std::size_t{k} + 1];
+        if (ia >= vcount || ib >= vcount) continue;
+        LitClipVertex a = shade_vertex(scene, plan, ia), b = shade_vertex(scene, plan, ib);
+        // Flat shading: the end provokes, also for the ends clipping makes.
+        if (plan.flat) a.color = b.color;
+        const bool restart = scene.line_flags[k] & line_restarts_stipple;
+        PrimitiveVertex wa, wb;
+        if (!clip_segment(a, b) || !to_primitive_vertex(a, plan.viewport, wa) ||
+            !to_primitive_vertex(b, plan.viewport, wb)) {
+            if (restart) stippler.restart();
+            continue;
+        }
+        if (plan.state->line_stipple) stippler.segment(wa, wb, restart, emit);
+        else emit(wa, wb);
+    }
+}
+
+void setup_point_batch(const Scene& scene, const PrimitiveBatch& batch, const PrimitivePlan& plan,
+                       std::vector<PointSetup>& out, std::vector<std::uint32_t>* sources) {
+    const std::size_t points = scene.point_indices.size();
+    if (batch.first > points || batch.count > points - batch.first) return;
+    const std::uint32_t vcount = static_cast<std::uint32_t>(scene.vertices.size());
+    const int size = point_pixel_size(plan.state->point_size);
+    for (std::uint32_t k = batch.first; k < batch.first + batch.count; ++k) {
+        const std::uint32_t i = scene.point_indices[k];
+        if (i >= vcount) continue;
+        const LitClipVertex c = shade_vertex(scene, plan, i);
+        PrimitiveVertex v;
+        PointSetup p;
+        if (!inside_view_volume(c.clip) || !to_primitive_vertex(c, plan.viewport, v)) continue;
+        // Per pixel, every fragment of a point has the vertex's position and normal.
+        if (plan.per_pixel) v.color = light_face<lf_all>(plan.lighting_context, 0, v.eye, safe_normalize(v.normal), v.color);
+        if (!setup_point(v, size, plan.scissor, p)) continue;
+        out.push_back(p);
+        if (sources) sources->push_back(k - batch.first);
+    }
+}
+
+glm::vec4 line_fragment_color(const LineSetup& s, const PrimitivePlan& plan, int m) {
+    const glm::vec4 color = s.color_at(m);
+    if (!s.per_pixel) return color;
+    glm::vec3 eye, normal;
+    s.surface_at(m, eye, normal);
+    return light_face<lf_all>(plan.lighting_context, 0, eye, safe_normalize(normal), color);
+}
+
+}  // namespace glim::render

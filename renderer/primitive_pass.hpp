@@ -1,0 +1,51 @@
+// Points and lines from a Scene's PrimitiveBatch to set-ups ready for raster:
+// per-vertex operations (clip position, lighting of the front face),
+// clipping (GL 1.x section 2.12: a line is cut at the view volume, a point
+// is dropped when it lies outside), the window transform, line stipple
+// (section 3.4.2), and set-up (line_raster.hpp).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "renderer/line_raster.hpp"
+#include "renderer/lighting.hpp"
+#include "renderer/post_vertex.hpp"
+#include "renderer/scene.hpp"
+
+namespace glim::render {
+
+struct RenderOptions;
+
+/// What a batch of points or lines needs from its state.
+struct PrimitivePlan {
+    const RenderState* state = nullptr;
+    Scissor scissor;
+    ViewportTransform viewport;
+    bool lighting = false;
+    LightingContext lighting_context;
+    bool flat = false;
+    bool per_pixel = false;  // lit under GL_PHONG_WIN: lighting per fragment, as for polygons
+    int fb_height = 0;
+};
+
+/// False when the batch can draw nothing (bad state index, empty viewport).
+bool plan_primitives(const Scene& scene, const PrimitiveBatch& batch, const RenderOptions& options,
+                     PrimitivePlan& plan);
+
+/// The set-ups of a line batch's segments (stippled segments become their
+/// "on" runs), in order; `sources`, when given, receives each one's line
+/// number within the batch.
+void setup_line_batch(const Scene& scene, const PrimitiveBatch& batch, const PrimitivePlan& plan,
+                      std::vector<LineSetup>& out, std::vector<std::uint32_t>* sources = nullptr);
+
+/// The set-ups of a point batch's points, in order (`sources` as above).
+void setup_point_batch(const Scene& scene, const PrimitiveBatch& batch, const PrimitivePlan& plan,
+                       std::vector<PointSetup>& out, std::vector<std::uint32_t>* sources = nullptr);
+
+/// A line fragment's colour at major coordinate m (line_raster.hpp): the
+/// colour ramp, or under GL_PHONG_WIN the lighting equation at the pixel's
+/// interpolated eye position and renormalized normal.
+glm::vec4 line_fragment_color(const LineSetup& s, const PrimitivePlan& plan, int m);
+
+}  // namespace glim::render
