@@ -96,31 +96,48 @@ void append_lighting(std::string& out, const render::LightingExplanation& l, con
                   l.separate_specular ? " (specular apart)" : "", v4(l.color).c_str());
 }
 
-/// A pixel drawn by a point or line: its vertices' colours and the fragment.
+/// A pixel drawn by a point or line (or, under glPolygonMode, a triangle's
+/// edge or vertex): where it comes from, its vertices' colours and the fragment.
 void append_primitive(std::string& out, const render::Scene& scene, const render::PixelExplanation& e,
                       const std::string& scene_name, const std::string& source) {
-    const bool line = e.source.kind == render::SourceKind::line;
-    const render::PrimitiveBatch& b = line ? scene.line_batches[e.source.batch] : scene.point_batches[e.source.batch];
-    out += format("drawn by %s batch %u (%u %s), %s %u, made by the call at %s:%u:%u:\n", line ? "line" : "point",
-                  e.source.batch, b.count, line ? "lines" : "points", line ? "line" : "point", e.source.element,
-                  scene_name.c_str(), b.source_line, b.source_column);
-    out += format("    %.*s\n", static_cast<int>(line_of(source, b.source_line).size()),
-                  line_of(source, b.source_line).data());
-    out += format("shading: %s (points and lines take the front colour); depth %.7g\n", shading_name(e.shading),
-                  e.depth);
+    const bool line = e.vertex_count == 2;
+    std::uint32_t call_line = 0, call_column = 0;
+    if (e.source.kind == render::SourceKind::triangle) {
+        const render::DrawBatch& b = scene.batches[e.source.batch];
+        call_line = b.source_line;
+        call_column = b.source_column;
+        out += format("drawn by batch %u (%u triangles), triangle %u, as %s (glPolygonMode, %s face): ", e.source.batch,
+                      b.index_count / 3, e.source.element, line ? "an outline" : "points", e.back_facing ? "back" : "front");
+        if (line) out += format("its edge from vertex %d to vertex %d", e.unfilled_edge, (e.unfilled_edge + 1) % 3);
+        else out += format("its vertex %d", e.unfilled_edge);
+        out += format(", made by the call at %s:%u:%u:\n", scene_name.c_str(), call_line, call_column);
+    } else {
+        const bool is_line = e.source.kind == render::SourceKind::line;
+        const render::PrimitiveBatch& b = is_line ? scene.line_batches[e.source.batch] : scene.point_batches[e.source.batch];
+        call_line = b.source_line;
+        call_column = b.source_column;
+        out += format("drawn by %s batch %u (%u %s), %s %u, made by the call at %s:%u:%u:\n", is_line ? "line" : "point",
+                      e.source.batch, b.count, is_line ? "lines" : "points", is_line ? "line" : "point",
+                      e.source.element, scene_name.c_str(), call_line, call_column);
+    }
+    out += format("    %.*s\n", static_cast<int>(line_of(source, call_line).size()), line_of(source, call_line).data());
+    out += format("shading: %s (points and lines take the %s colour); depth %.7g\n", shading_name(e.shading),
+                  e.back_facing ? "back face's" : "front", e.depth);
     for (int k = 0; k < e.vertex_count; ++k) {
         const render::VertexExplanation& v = e.vertices[k];
         out += format("  v%d #%u eye %s -> window %s%s\n", k, v.index, v4(v.position_eye).c_str(), v3(v.window).c_str(),
-                      line && k == 1 ? "  (provoking vertex)" : "");
+                      line && k == 1 && e.source.kind == render::SourceKind::line ? "  (provoking vertex)" : "");
         if (e.shading != render::ShadeModel::phong || !line) append_lighting(out, v.lighting, "    ");
     }
     if (line && e.shading == render::ShadeModel::phong) {
         out += "the lighting equation at the pixel (interpolated position, renormalized normal):\n";
         append_lighting(out, e.fragment, "  ");
     } else if (line && e.shading == render::ShadeModel::flat) {
-        out += "flat shading: the whole line has v1's colour\n";
+        out += format("flat shading: the whole %s has the provoking vertex's colour %s\n",
+                      e.source.kind == render::SourceKind::line ? "line" : "outline", v4(e.interpolated).c_str());
     } else if (line) {
-        out += format("interpolated along the line's major axis (perspective-correct): %s\n", v4(e.interpolated).c_str());
+        out += format("interpolated along the line's major axis (perspective-correct, weights %.6g and %.6g): %s\n",
+                      e.barycentric[0], e.barycentric[1], v4(e.interpolated).c_str());
     }
 }
 
@@ -140,7 +157,7 @@ std::string format_explanation(const render::Scene& scene, const render::PixelEx
                       e.rgba8 == e.rendered ? " (match)" : " (MISMATCH)");
         return out;
     }
-    if (e.source.kind != render::SourceKind::triangle) {
+    if (e.source.kind != render::SourceKind::triangle || e.unfilled_edge >= 0) {
         append_primitive(out, scene, e, scene_name, source);
         out += format("fragment colour %s -> 8 bits (x 255, rounded to nearest even) %s\n", v4(e.final_color).c_str(),
                       rgba(e.rgba8).c_str());

@@ -492,42 +492,53 @@ GlStatus GlContext::vertex(float x, float y, float z, float w) {
     // Scene index of the primitive's vertex k - j.
     const std::uint32_t k = primitive_count_++;
     recent_[k & 3u] = cur;
-    if (k == 0) primitive_first_ = cur;
+    recent_edge_[k & 3u] = current_edge_flag_;
+    if (k == 0) {
+        primitive_first_ = cur;
+        first_edge_ = current_edge_flag_;
+    }
     const std::uint32_t f = primitive_first_;
     auto back = [&](std::uint32_t j) { return recent_[(k - j) & 3u]; };
+    // Edge flags (GL 1.x section 2.6.2): an edge of an independent triangle,
+    // a quad or a polygon is a boundary edge when the flag of the vertex it
+    // starts from was set; strips and fans have only boundary edges. Bit j of
+    // a triangle's flags is its edge from vertex j to vertex j + 1.
+    auto flag = [&](std::uint32_t j, std::uint8_t bit) { return recent_edge_[(k - j) & 3u] ? bit : std::uint8_t{0}; };
+    constexpr std::uint8_t e0 = 1, e1 = 2, e2 = 4, all = 7;
     switch (primitive_mode_) {
         case GL_TRIANGLES:
-            if (k % 3 == 2) emit_triangle(back(2), back(1), cur);
+            if (k % 3 == 2) emit_triangle(back(2), back(1), cur, flag(2, e0) | flag(1, e1) | flag(0, e2));
             break;
         case GL_TRIANGLE_STRIP:
             if (k >= 2) {
                 // Odd triangles swap their first two vertices to keep the winding.
-                if ((k - 2) % 2 == 0) emit_triangle(back(2), back(1), cur);
-                else emit_triangle(back(1), back(2), cur);
+                if ((k - 2) % 2 == 0) emit_triangle(back(2), back(1), cur, all);
+                else emit_triangle(back(1), back(2), cur, all);
             }
             break;
         case GL_TRIANGLE_FAN:
-            if (k >= 2) emit_triangle(f, back(1), cur);
+            if (k >= 2) emit_triangle(f, back(1), cur, all);
             break;
         case GL_QUADS:
             // Quad (v0 v1 v2 v3) -> (v0 v1 v2) (v0 v2 v3), the diagonal llvmpipe
             // interpolates along; both are provoked by v3 (Scene::provoking).
             if (k % 4 == 3) {
-                emit_triangle(back(3), back(2), back(1));
+                emit_triangle(back(3), back(2), back(1), flag(3, e0) | flag(2, e1));
                 scene_.provoking.back() = cur;
-                emit_triangle(back(3), back(1), cur);
+                emit_triangle(back(3), back(1), cur, flag(1, e1) | flag(0, e2));
             }
             break;
         case GL_QUAD_STRIP:
             // Quad i is (2i, 2i+1, 2i+3, 2i+2) in polygon order; provoking 2i+3.
             if (k >= 3 && k % 2 == 1) {
-                emit_triangle(back(3), back(2), cur);
-                emit_triangle(back(1), back(3), cur);
+                emit_triangle(back(3), back(2), cur, e0 | e1);
+                emit_triangle(back(1), back(3), cur, e0 | e2);
             }
             break;
         case GL_POLYGON:
-            // Fan from v0; v0 provokes, so it goes last: (v_i, v_i+1, v0).
-            if (k >= 2) emit_triangle(back(1), cur, f);
+            // Fan from v0; v0 provokes, so it goes last: (v_i, v_i+1, v0). The
+            // edge back to v0 is the polygon's only on its last triangle (end()).
+            if (k >= 2) emit_triangle(back(1), cur, f, flag(1, e0) | (k == 2 && first_edge_ ? e2 : 0));
             break;
         case GL_POINTS: emit_point(cur); break;
         case GL_LINES:
@@ -542,12 +553,13 @@ GlStatus GlContext::vertex(float x, float y, float z, float w) {
     return gl_ok;
 }
 
-void GlContext::emit_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+void GlContext::emit_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint8_t edges) {
     if (scene_.indices.capacity() - scene_.indices.size() < 3) reserve_vertex_storage();
     scene_.indices.push_back(a);
     scene_.indices.push_back(b);
     scene_.indices.push_back(c);
     scene_.provoking.push_back(c);
+    scene_.edge_flags.push_back(edges);
     scene_.batches[batch_index_].index_count += 3;
 }
 
@@ -661,6 +673,7 @@ void GlContext::reserve_vertex_storage() {
     va.color.reserve(n);
     scene_.indices.reserve(3 * n);
     scene_.provoking.reserve(n);
+    scene_.edge_flags.reserve(n);
 }
 
 // GL 1.x section 2.10: glRect is exactly Begin(POLYGON), the four corners counterclockwise
@@ -677,6 +690,8 @@ GlStatus GlContext::rect(float x1, float y1, float x2, float y2) {
 GlStatus GlContext::end() {
     if (primitive_mode_ == no_primitive) return fail(GlError::invalid_operation, "glEnd without glBegin");
     if (primitive_mode_ == GL_QUADS) resplit_clipped_quads();
+    if (primitive_mode_ == GL_POLYGON && primitive_count_ >= 3 && recent_edge_[(primitive_count_ - 1) & 3u])
+        scene_.edge_flags.back() |= 2;  // the last triangle's (v_n-1, v0) edge closes the polygon
     // The loop's closing segment runs from the last vertex back to the first.
     if (primitive_mode_ == GL_LINE_LOOP && primitive_count_ >= 2)
         emit_line(recent_[(primitive_count_ - 1) & 3u], primitive_first_, false);
@@ -701,10 +716,16 @@ void GlContext::resplit_clipped_quads() {
         clipped = !(c.z >= -c.w && c.z <= c.w);
     }
     if (!clipped) return;
-    for (std::uint32_t q = 0; q < quads; ++q, tri += 6) {
+    std::uint8_t* edges = scene_.edge_flags.data() + scene_.edge_flags.size() - 2 * static_cast<std::size_t>(quads);
+    for (std::uint32_t q = 0; q < quads; ++q, tri += 6, edges += 2) {
         const std::uint32_t v0 = tri[0], v1 = tri[1], v2 = tri[2], v3 = tri[5];
         tri[0] = v0; tri[1] = v1; tri[2] = v3;
         tri[3] = v1; tri[4] = v2; tri[5] = v3;
+        // The quad's edges 0-1, 1-2, 2-3, 3-0, now in (v0 v1 v3) and (v1 v2 v3).
+        const std::uint8_t e01 = edges[0] & 1, e12 = (edges[0] >> 1) & 1, e23 = (edges[1] >> 1) & 1,
+                           e30 = (edges[1] >> 2) & 1;
+        edges[0] = static_cast<std::uint8_t>(e01 | e30 << 2);
+        edges[1] = static_cast<std::uint8_t>(e12 | e23 << 1);
     }
     for (std::size_t t = scene_.provoking.size() - 2 * static_cast<std::size_t>(quads); t < scene_.provoking.size(); ++t)
         scene_.provoking[t] = scene_.indices[3 * t + 2];
@@ -991,6 +1012,29 @@ GlStatus GlContext::line_stipple(std::int32_t factor, std::uint16_t pattern) {
     return gl_ok;
 }
 
+GlStatus GlContext::polygon_mode(GLenum face, GLenum mode) {
+    if (auto s = outside_begin_end("glPolygonMode"); !s) return s;
+    render::PolygonMode m;
+    switch (mode) {
+        case GL_POINT: m = render::PolygonMode::point; break;
+        case GL_LINE: m = render::PolygonMode::line; break;
+        case GL_FILL: m = render::PolygonMode::fill; break;
+        default: return fail(GlError::invalid_enum, "glPolygonMode takes GL_POINT, GL_LINE or GL_FILL");
+    }
+    if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK)
+        return fail(GlError::invalid_enum, "glPolygonMode takes GL_FRONT, GL_BACK or GL_FRONT_AND_BACK");
+    if (face != GL_BACK) state_.polygon_mode_front = m;
+    if (face != GL_FRONT) state_.polygon_mode_back = m;
+    state_changed();
+    return gl_ok;
+}
+
+// Allowed between glBegin and glEnd: it is a vertex attribute.
+GlStatus GlContext::edge_flag(bool on) {
+    current_edge_flag_ = on;
+    return gl_ok;
+}
+
 GlStatus GlContext::cull_face(GLenum mode) {
     if (auto s = outside_begin_end("glCullFace"); !s) return s;
     switch (mode) {
@@ -1046,6 +1090,14 @@ GlStatus GlContext::get_floats(GLenum pname, float* out, int& count) const {
         case GL_DEPTH_RANGE: put({state_.depth_near, state_.depth_far}); break;
         case GL_POINT_SIZE: put({state_.point_size}); break;
         case GL_LINE_WIDTH: put({state_.line_width}); break;
+        case GL_POLYGON_MODE: {
+            const auto mode_enum = [](render::PolygonMode m) {
+                return float(m == render::PolygonMode::point ? GL_POINT : m == render::PolygonMode::line ? GL_LINE : GL_FILL);
+            };
+            put({mode_enum(state_.polygon_mode_front), mode_enum(state_.polygon_mode_back)});
+            break;
+        }
+        case GL_EDGE_FLAG: put({current_edge_flag_ ? 1.0f : 0.0f}); break;
         case GL_LINE_STIPPLE_PATTERN: put({float(state_.line_stipple_pattern)}); break;
         case GL_LINE_STIPPLE_REPEAT: put({float(state_.line_stipple_factor)}); break;
         case GL_COLOR_CLEAR_VALUE: put({clear_color_[0], clear_color_[1], clear_color_[2], clear_color_[3]}); break;

@@ -106,6 +106,8 @@ class GlContext {
     GlStatus depth_func(GLenum func);
     GlStatus depth_mask(bool on);
     GlStatus depth_range(double n, double f);
+    GlStatus polygon_mode(GLenum face, GLenum mode);
+    GlStatus edge_flag(bool on);
     GlStatus point_size(float size);
     GlStatus line_width(float width);
     GlStatus line_stipple(std::int32_t factor, std::uint16_t pattern);
@@ -164,7 +166,7 @@ class GlContext {
     void matrix_changed();
     void state_changed() { state_dirty_ = true; }
     std::uint32_t current_state_index();
-    void emit_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
+    void emit_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint8_t edges);
     void begin_triangle_batch();
     void begin_primitive_batch(render::Command::Kind kind);
     void emit_line(std::uint32_t a, std::uint32_t b, bool restarts_stipple);
@@ -206,6 +208,9 @@ class GlContext {
     std::uint32_t primitive_first_ = 0;  // Scene index of this glBegin's first vertex
     std::uint32_t primitive_count_ = 0;  // vertices so far
     std::uint32_t recent_[4] = {};       // Scene indices of its last four vertices
+    bool recent_edge_[4] = {};           // and their edge flags
+    bool first_edge_ = true;             // the first vertex's edge flag
+    bool current_edge_flag_ = true;      // glEdgeFlag
     VertexCache vertex_cache_;           // shares equal vertices within the batch
     std::size_t submitted_vertices_ = 0; // glVertex calls so far, against GlLimits::max_vertices
     std::uint32_t batch_index_ = 0;      // the batch this glBegin appends to

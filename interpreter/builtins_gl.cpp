@@ -377,6 +377,8 @@ Value depth_range(Machine& m, Args a, Call c) {
     check(m, c, m.gl.depth_range(a[0].d, a[1].d));
     return {};
 }
+Value polygon_mode(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.polygon_mode(a[0].u, a[1].u)); return {}; }
+Value edge_flag(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.edge_flag(a[0].i != 0)); return {}; }
 Value point_size(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.point_size(a[0].f)); return {}; }
 Value line_width(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.line_width(a[0].f)); return {}; }
 // The pattern is a GLushort: C converts the argument modulo 2^16.
@@ -574,6 +576,8 @@ const BuiltinInfo table[] = {
     {"glDepthMask", 'v', "b", &depth_mask},
     {"glDepthRange", 'v', "dd", &depth_range},
     {"glCullFace", 'v', "e", &cull_face},
+    {"glPolygonMode", 'v', "ee", &polygon_mode},
+    {"glEdgeFlag", 'v', "b", &edge_flag},
     {"glPointSize", 'v', "f", &point_size},
     {"glLineWidth", 'v', "f", &line_width},
     {"glLineStipple", 'v', "iu", &line_stipple},

@@ -108,9 +108,12 @@ bool add_triangle_ids(const Scene& scene, std::uint32_t ci, Scene& ids, std::uin
     DrawBatch nb = b;
     nb.first_index = static_cast<std::uint32_t>(ids.indices.size());
     nb.index_count = tris * 3;
-    for (std::uint32_t t = 0; t < tris; ++t, ++next_id)
+    const bool has_flags = scene.edge_flags.size() * 3 == scene.indices.size();
+    for (std::uint32_t t = 0; t < tris; ++t, ++next_id) {
         for (int k = 0; k < 3; ++k)
             ids.indices.push_back(add_id_vertex(scene, scene.indices[b.first_index + 3 * t + k], id_color(next_id), ids));
+        ids.edge_flags.push_back(has_flags ? scene.edge_flags[b.first_index / 3 + t] : std::uint8_t{7});
+    }
     ids.batches.push_back(nb);
     ids.commands.push_back({Command::Kind::draw, static_cast<std::uint32_t>(ids.batches.size() - 1)});
     return true;
@@ -595,6 +598,7 @@ PixelExplanation explain_pixel(const Scene& scene, const RenderOptions& options,
     const DrawBatch& batch = scene.batches[e.source.batch];
     BatchPlan plan;
     if (!plan_batch(scene, batch, options, plan)) return e;  // cannot happen for a drawn pixel
+    if (explain_unfilled_pixel(scene, options, plan, e)) return e;
     const ProbeTriangle tri = probed_triangle(scene, batch, e);
     FrameArrays arrays;
     run_vertex_stages(plan, scene, tri, arrays);

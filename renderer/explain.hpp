@@ -134,6 +134,7 @@ struct PixelExplanation {
     bool clipped = false;           // the triangle was clipped (pieces rasterized)
     bool back_facing = false;
     int vertex_count = 3;           // 2 for a line, 1 for a point
+    int unfilled_edge = -1;         // glPolygonMode: the triangle's edge (from vertex k) or vertex that drew it
     VertexExplanation vertices[3];
     int provoking = 2;              // which of the three flat shading takes
     std::uint32_t provoking_index = 0;
@@ -162,6 +163,13 @@ std::optional<PixelExplanation> explain_pixel(const Scene& scene, const RenderOp
 /// The part of explain_pixel for a pixel a point or line drew (e.source says
 /// which): its vertices, the colour along the line and the fragment.
 void explain_primitive_pixel(const Scene& scene, const RenderOptions& options, PixelExplanation& e);
+
+struct BatchPlan;
+/// For a triangle of a batch under glPolygonMode GL_LINE or GL_POINT: when
+/// one of its edges or vertices drew the pixel, explains it as that line or
+/// point and returns true.
+bool explain_unfilled_pixel(const Scene& scene, const RenderOptions& options, const BatchPlan& tri_plan,
+                            PixelExplanation& e);
 
 /// The same with the frame's sources and render already at hand (for many
 /// pixels of one frame); (x, y) must be inside the image.

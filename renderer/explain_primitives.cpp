@@ -10,7 +10,8 @@ namespace glim::render {
 
 namespace {
 
-void explain_vertex(const Scene& scene, const PrimitivePlan& plan, std::uint32_t v, VertexExplanation& ve) {
+void explain_vertex(const Scene& scene, const PrimitivePlan& plan, std::uint32_t v, VertexExplanation& ve,
+                    int face = 0) {
     const VertexArrays& va = scene.vertices;
     ve.index = v;
     ve.position_eye = va.position_eye[v];
@@ -19,8 +20,9 @@ void explain_vertex(const Scene& scene, const PrimitivePlan& plan, std::uint32_t
         const ViewportTransform& xf = plan.viewport;
         ve.window = {clip.x / clip.w * xf.sx + xf.tx, clip.y / clip.w * xf.sy + xf.ty, clip.z / clip.w * xf.sz + xf.tz};
     }
-    ve.lighting = plan.lighting ? explain_lighting(*plan.state, plan.lighting_context, 0,
-                                                   eye_point(va.position_eye[v]), va.normal_eye[v], va.color[v])
+    const glm::vec3 n = face == 1 ? -va.normal_eye[v] : va.normal_eye[v];
+    ve.lighting = plan.lighting ? explain_lighting(*plan.state, plan.lighting_context, face,
+                                                   eye_point(va.position_eye[v]), n, va.color[v])
                                 : explain_unlit(va.color[v]);
 }
 
@@ -48,32 +50,40 @@ glm::vec3 line_weights(const Scene& scene, const PrimitivePlan& plan, const Pixe
     return {1.0f - w, w, 0.0f};
 }
 
+bool covers(const LineSetup& s, int x, int y) {
+    if (y < s.row_lo || y > s.row_hi) return false;
+    int lo, hi;
+    line_row_span(s, y, lo, hi);
+    return x >= lo && x <= hi;
+}
+
+/// The fragment of set-up `s` at the pixel, as the frame draws it.
+void explain_line_fragment(const Scene& scene, const PrimitivePlan& plan, const LineSetup& s, PixelExplanation& e) {
+    const int m = s.x_major ? e.x : e.y;
+    for (int k = 0; k < 2; ++k)
+        e.clipped = e.clipped ||
+                    !in_view_volume(plan.state->clip_from_eye * scene.vertices.position_eye[e.vertices[k].index]);
+    if (!e.clipped) e.barycentric = line_weights(scene, plan, e, s.x_major, m);
+    e.depth = s.depth_at(m);
+    e.interpolated = s.color_at(m);
+    if (s.per_pixel) {
+        glm::vec3 eye, normal;
+        s.surface_at(m, eye, normal);
+        e.fragment = explain_lighting(*plan.state, plan.lighting_context, s.face, eye, safe_normalize(normal),
+                                      e.interpolated);
+    }
+    finish(e, line_fragment_color(s, plan, m));
+}
+
 /// The last of the line's set-ups (a stippled line has several) covering the pixel.
 void explain_line(const Scene& scene, const PrimitivePlan& plan, const PrimitiveBatch& batch, PixelExplanation& e) {
     std::vector<LineSetup> setups;
     std::vector<std::uint32_t> sources;
     setup_line_batch(scene, batch, plan, setups, &sources);
     const LineSetup* hit = nullptr;
-    for (std::size_t k = 0; k < setups.size(); ++k) {
-        if (sources[k] != e.source.element || e.y < setups[k].row_lo || e.y > setups[k].row_hi) continue;
-        int lo, hi;
-        line_row_span(setups[k], e.y, lo, hi);
-        if (e.x >= lo && e.x <= hi) hit = &setups[k];
-    }
-    if (!hit) return;
-    const int m = hit->x_major ? e.x : e.y;
-    for (int k = 0; k < 2; ++k)
-        e.clipped = e.clipped ||
-                    !in_view_volume(plan.state->clip_from_eye * scene.vertices.position_eye[e.vertices[k].index]);
-    if (!e.clipped) e.barycentric = line_weights(scene, plan, e, hit->x_major, m);
-    e.depth = hit->depth_at(m);
-    e.interpolated = hit->color_at(m);
-    if (hit->per_pixel) {
-        glm::vec3 eye, normal;
-        hit->surface_at(m, eye, normal);
-        e.fragment = explain_lighting(*plan.state, plan.lighting_context, 0, eye, safe_normalize(normal), e.interpolated);
-    }
-    finish(e, line_fragment_color(*hit, plan, m));
+    for (std::size_t k = 0; k < setups.size(); ++k)
+        if (sources[k] == e.source.element && covers(setups[k], e.x, e.y)) hit = &setups[k];
+    if (hit) explain_line_fragment(scene, plan, *hit, e);
 }
 
 void explain_point(const Scene& scene, const PrimitivePlan& plan, const PrimitiveBatch& batch, PixelExplanation& e) {
@@ -97,7 +107,7 @@ void explain_primitive_pixel(const Scene& scene, const RenderOptions& options, P
     if (e.source.batch >= batches.size()) return;
     const PrimitiveBatch& batch = batches[e.source.batch];
     PrimitivePlan plan;
-    if (!plan_primitives(scene, batch, options, plan)) return;
+    if (!plan_primitives(scene, batch.state, options, plan)) return;
     e.shading = plan.per_pixel ? ShadeModel::phong : plan.flat ? ShadeModel::flat : ShadeModel::smooth;
     e.vertex_count = line ? 2 : 1;
     const std::size_t first = static_cast<std::size_t>(batch.first) + e.source.element;
@@ -109,6 +119,53 @@ void explain_primitive_pixel(const Scene& scene, const RenderOptions& options, P
     e.provoking_index = e.vertices[e.provoking].index;
     if (line) explain_line(scene, plan, batch, e);
     else explain_point(scene, plan, batch, e);
+}
+
+bool explain_unfilled_pixel(const Scene& scene, const RenderOptions& options, const BatchPlan& tri_plan,
+                            PixelExplanation& e) {
+    const RenderState& st = *tri_plan.state;
+    if (st.polygon_mode_front == PolygonMode::fill && st.polygon_mode_back == PolygonMode::fill) return false;
+    PrimitivePlan plan;
+    if (!plan_primitives(scene, tri_plan.batch->state, options, plan)) return false;
+    std::vector<LineSetup> lines;
+    std::vector<PointSetup> points;
+    UnfilledSources sources;
+    setup_unfilled_batch(scene, tri_plan, plan, lines, points, &sources);
+    // The frame draws a batch's outlines, then its points: the last to cover the pixel shows.
+    int line = -1, point = -1;
+    for (std::size_t k = 0; k < lines.size(); ++k)
+        if (sources.lines[k] / 4 == e.source.element && covers(lines[k], e.x, e.y)) line = static_cast<int>(k);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        const PointSetup& p = points[k];
+        if (sources.points[k] / 4 == e.source.element && e.x >= p.col_lo && e.x <= p.col_hi && e.y >= p.row_lo &&
+            e.y <= p.row_hi)
+            point = static_cast<int>(k);
+    }
+    if (line < 0 && point < 0) return false;
+    const std::uint32_t* idx = scene.indices.data() + tri_plan.batch->first_index + 3 * std::size_t{e.source.element};
+    e.shading = plan.per_pixel ? ShadeModel::phong : plan.flat ? ShadeModel::flat : ShadeModel::smooth;
+    if (point >= 0) {
+        const int k = static_cast<int>(sources.points[static_cast<std::size_t>(point)] % 4);
+        const int face = points[static_cast<std::size_t>(point)].face;
+        e.unfilled_edge = k;
+        e.vertex_count = 1;
+        e.back_facing = face == 1;
+        explain_vertex(scene, plan, idx[k], e.vertices[0], face);
+        e.depth = points[static_cast<std::size_t>(point)].z;
+        e.interpolated = points[static_cast<std::size_t>(point)].color;
+        e.barycentric = {1.0f, 0.0f, 0.0f};
+        finish(e, e.interpolated);
+        return true;
+    }
+    const LineSetup& s = lines[static_cast<std::size_t>(line)];
+    const int k = static_cast<int>(sources.lines[static_cast<std::size_t>(line)] % 4);
+    e.unfilled_edge = k;
+    e.vertex_count = 2;
+    e.back_facing = s.face == 1;
+    explain_vertex(scene, plan, idx[k], e.vertices[0], s.face);
+    explain_vertex(scene, plan, idx[(k + 1) % 3], e.vertices[1], s.face);
+    explain_line_fragment(scene, plan, s, e);
+    return true;
 }
 
 }  // namespace glim::render

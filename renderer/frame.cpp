@@ -171,7 +171,22 @@ void Frame::draw(std::uint32_t index) {
         }
     }
     if (run_.size() == BinnedTriangle::max_plans) flush_run(false);
-    run_.push_back(&plan);
+    // glPolygonMode: the filled faces go through the triangle passes, the
+    // others are drawn as edges or vertices once the run so far is drawn.
+    const RenderState& st = *plan.state;
+    const bool front_fill = st.polygon_mode_front == PolygonMode::fill;
+    const bool back_fill = st.polygon_mode_back == PolygonMode::fill;
+    if (front_fill && back_fill) {
+        run_.push_back(&plan);
+        return;
+    }
+    if (front_fill || back_fill) {
+        BatchPlan& filled = plans_.emplace_back(plan);
+        filled.cull_front = filled.cull_front || !front_fill;
+        filled.cull_back = filled.cull_back || !back_fill;
+        run_.push_back(&filled);
+    }
+    draw_unfilled(plan);
 }
 
 RenderStats Frame::finish() {

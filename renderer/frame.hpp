@@ -21,12 +21,15 @@
 #include <vector>
 
 #include "renderer/framebuffer.hpp"
+#include "renderer/line_raster.hpp"
 #include "renderer/batch_plan.hpp"
 #include "renderer/render.hpp"
 #include "renderer/scene.hpp"
 #include "renderer/thread_pool.hpp"
 
 namespace glim::render {
+
+struct PrimitivePlan;
 
 class Frame {
   public:
@@ -61,7 +64,11 @@ class Frame {
     /// directly, so no earlier pixel may still wait for its shading.
     void settle();
     template <class Setup, class RowFn>
-    void draw_setups(const std::vector<Setup>& setups, const PrimitiveBatch& batch, RowFn&& row);
+    void draw_setups(const std::vector<Setup>& setups, const RenderState& state, RowFn&& row);
+    void draw_line_setups(const std::vector<LineSetup>& setups, const PrimitivePlan& plan);
+    void draw_point_setups(const std::vector<PointSetup>& setups, const PrimitivePlan& plan);
+    /// The faces of a triangle batch that glPolygonMode draws as lines or points.
+    void draw_unfilled(const BatchPlan& tri_plan);
 
     const Scene& scene_;
     Framebuffer& fb_;

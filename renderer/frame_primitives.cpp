@@ -35,9 +35,8 @@ void Frame::settle() {
 }
 
 template <class Setup, class RowFn>
-void Frame::draw_setups(const std::vector<Setup>& setups, const PrimitiveBatch& batch, RowFn&& row) {
+void Frame::draw_setups(const std::vector<Setup>& setups, const RenderState& st, RowFn&& row) {
     if (setups.empty()) return;
-    const RenderState& st = scene_.states[batch.state];
     const FragmentOps ops = fragment_ops_of(st);
     pool_.run([&](int w) {
         for (int band = w; band < band_count_; band += workers_) {
@@ -54,11 +53,15 @@ void Frame::draw_lines(std::uint32_t index) {
     if (index >= scene_.line_batches.size()) return;
     const PrimitiveBatch& batch = scene_.line_batches[index];
     PrimitivePlan plan;
-    if (!plan_primitives(scene_, batch, options_, plan)) return;
+    if (!plan_primitives(scene_, batch.state, options_, plan)) return;
     settle();
     std::vector<LineSetup> setups;
     setup_line_batch(scene_, batch, plan, setups);
-    draw_setups(setups, batch, [&](const LineSetup& s, int j, const FragmentOps& ops, bool depth_test) {
+    draw_line_setups(setups, plan);
+}
+
+void Frame::draw_line_setups(const std::vector<LineSetup>& setups, const PrimitivePlan& plan) {
+    draw_setups(setups, *plan.state, [&](const LineSetup& s, int j, const FragmentOps& ops, bool depth_test) {
         int lo, hi;
         line_row_span(s, j, lo, hi);
         for (int i = lo; i <= hi; ++i) {
@@ -72,13 +75,28 @@ void Frame::draw_points(std::uint32_t index) {
     if (index >= scene_.point_batches.size()) return;
     const PrimitiveBatch& batch = scene_.point_batches[index];
     PrimitivePlan plan;
-    if (!plan_primitives(scene_, batch, options_, plan)) return;
+    if (!plan_primitives(scene_, batch.state, options_, plan)) return;
     settle();
     std::vector<PointSetup> setups;
     setup_point_batch(scene_, batch, plan, setups);
-    draw_setups(setups, batch, [&](const PointSetup& p, int j, const FragmentOps& ops, bool depth_test) {
+    draw_point_setups(setups, plan);
+}
+
+void Frame::draw_point_setups(const std::vector<PointSetup>& setups, const PrimitivePlan& plan) {
+    draw_setups(setups, *plan.state, [&](const PointSetup& p, int j, const FragmentOps& ops, bool depth_test) {
         for (int i = p.col_lo; i <= p.col_hi; ++i) write_fragment(fb_, ops, depth_test, i, j, p.z, p.color);
     });
+}
+
+void Frame::draw_unfilled(const BatchPlan& tri_plan) {
+    PrimitivePlan plan;
+    if (!plan_primitives(scene_, tri_plan.batch->state, options_, plan)) return;
+    settle();
+    std::vector<LineSetup> lines;
+    std::vector<PointSetup> points;
+    setup_unfilled_batch(scene_, tri_plan, plan, lines, points);
+    draw_line_setups(lines, plan);
+    draw_point_setups(points, plan);
 }
 
 }  // namespace glim::render

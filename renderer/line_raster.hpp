@@ -44,6 +44,7 @@ struct LineSetup {
     bool flat = false;
     glm::vec4 flat_color{0};
     bool per_pixel = false;  // with eye position and normal ramps (/ w)
+    int face = 0;            // the material lit per pixel: 1 for a two-sided polygon's back
     glm::vec3 eye_w{0}, deye_w{0}, normal_w{0}, dnormal_w{0};
 
     /// The attributes at the centre of pixel column or row m (the major axis).
@@ -68,6 +69,7 @@ struct PointSetup {
     int col_lo = 0, col_hi = -1, row_lo = 0, row_hi = -1;
     float z = 0;
     glm::vec4 color{0};  // every fragment's: a point's attributes are its vertex's
+    int face = 0;        // 1: a vertex of a two-sided polygon's back face (glPolygonMode)
 };
 
 bool setup_point(const PrimitiveVertex& v, int size, const Scissor& scissor, PointSetup& out);

@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include "renderer/batch_plan.hpp"
+#include "renderer/primitive_assembly.hpp"
 #include "renderer/render.hpp"
 #include "renderer/shaders.hpp"
 
@@ -126,10 +127,9 @@ class Stippler {
 
 }  // namespace
 
-bool plan_primitives(const Scene& scene, const PrimitiveBatch& batch, const RenderOptions& options,
-                     PrimitivePlan& plan) {
-    if (batch.state >= scene.states.size()) return false;
-    const RenderState& st = scene.states[batch.state];
+bool plan_primitives(const Scene& scene, std::uint32_t state, const RenderOptions& options, PrimitivePlan& plan) {
+    if (state >= scene.states.size()) return false;
+    const RenderState& st = scene.states[state];
     plan.state = &st;
     if (!plan_window(scene, st, plan.scissor, plan.viewport)) return false;
     plan.lighting = st.lighting;
@@ -199,7 +199,90 @@ glm::vec4 line_fragment_color(const LineSetup& s, const PrimitivePlan& plan, int
     if (!s.per_pixel) return color;
     glm::vec3 eye, normal;
     s.surface_at(m, eye, normal);
-    return light_face<lf_all>(plan.lighting_context, 0, eye, safe_normalize(normal), color);
+    return light_face<lf_all>(plan.lighting_context, s.face, eye, safe_normalize(normal), color);
+}
+
+namespace {
+
+/// A triangle's vertex as an unfilled polygon draws it: lit for the
+/// triangle's face (per pixel: the vertex colour and the face's normal).
+LitClipVertex shade_face_vertex(const Scene& scene, const PrimitivePlan& plan, std::uint32_t v, int face) {
+    const VertexArrays& va = scene.vertices;
+    LitClipVertex out;
+    out.clip = plan.state->clip_from_eye * va.position_eye[v];
+    out.eye = eye_point(va.position_eye[v]);
+    out.normal = face == 1 ? -va.normal_eye[v] : va.normal_eye[v];
+    if (plan.per_pixel) out.color = va.color[v];
+    else if (plan.lighting) out.color = light_face<lf_all>(plan.lighting_context, face, out.eye, out.normal, va.color[v]);
+    else out.color = unlit_color(va.color[v]);
+    return out;
+}
+
+void unfilled_edges(const PrimitivePlan& plan, const LitClipVertex* v, std::uint8_t edges, int face,
+                    std::vector<LineSetup>& lines, std::uint32_t source, std::vector<std::uint32_t>* sources) {
+    const int width = line_pixel_width(plan.state->line_width);
+    for (int e : {2, 0, 1}) {
+        if (!(edges >> e & 1)) continue;
+        LitClipVertex a = v[e], b = v[(e + 1) % 3];
+        PrimitiveVertex wa, wb;
+        if (!clip_segment(a, b) || !to_primitive_vertex(a, plan.viewport, wa) ||
+            !to_primitive_vertex(b, plan.viewport, wb))
+            continue;
+        LineSetup s;
+        // Flat: the colours are already the provoking vertex's.
+        if (!setup_line(wa, wb, width, false, plan.per_pixel, plan.fb_height, plan.scissor, s)) continue;
+        s.face = face;
+        lines.push_back(s);
+        if (sources) sources->push_back(source + static_cast<std::uint32_t>(e));
+    }
+}
+
+void unfilled_points(const PrimitivePlan& plan, const LitClipVertex* v, std::uint8_t edges, int face,
+                     std::vector<PointSetup>& points, std::uint32_t source, std::vector<std::uint32_t>* sources) {
+    const int size = point_pixel_size(plan.state->point_size);
+    for (int k = 0; k < 3; ++k) {
+        if (!(edges >> k & 1) && !(edges >> ((k + 2) % 3) & 1)) continue;  // a vertex of no polygon edge
+        PrimitiveVertex w;
+        PointSetup p;
+        if (!inside_view_volume(v[k].clip) || !to_primitive_vertex(v[k], plan.viewport, w)) continue;
+        if (plan.per_pixel) w.color = light_face<lf_all>(plan.lighting_context, face, w.eye, safe_normalize(w.normal), w.color);
+        if (!setup_point(w, size, plan.scissor, p)) continue;
+        p.face = face;
+        points.push_back(p);
+        if (sources) sources->push_back(source + static_cast<std::uint32_t>(k));
+    }
+}
+
+}  // namespace
+
+void setup_unfilled_batch(const Scene& scene, const BatchPlan& tri_plan, const PrimitivePlan& plan,
+                          std::vector<LineSetup>& lines, std::vector<PointSetup>& points, UnfilledSources* sources) {
+    const DrawBatch& batch = *tri_plan.batch;
+    const std::size_t vcount = scene.vertices.size();
+    const bool has_flags = scene.edge_flags.size() * 3 == scene.indices.size();
+    const std::uint32_t* provoking = batch_provoking(scene, batch);
+    const RenderState& st = *plan.state;
+    for (std::uint32_t t = 0; t < batch.index_count / 3; ++t) {
+        const std::size_t first = std::size_t{batch.first_index} + 3 * std::size_t{t};
+        const std::uint32_t* idx = scene.indices.data() + first;
+        if (idx[0] >= vcount || idx[1] >= vcount || idx[2] >= vcount) continue;
+        LitClipVertex v[3];
+        for (int k = 0; k < 3; ++k) v[k].clip = st.clip_from_eye * scene.vertices.position_eye[idx[k]];
+        bool ccw = false, back = false;
+        if (!clipped_facing(tri_plan, v[0].clip, v[1].clip, v[2].clip, ccw, back) || culled(tri_plan, back)) continue;
+        const PolygonMode mode = back ? st.polygon_mode_back : st.polygon_mode_front;
+        if (mode == PolygonMode::fill) continue;
+        const int face = plan.lighting && plan.lighting_context.two_side && back ? 1 : 0;
+        for (int k = 0; k < 3; ++k) v[k] = shade_face_vertex(scene, plan, idx[k], face);
+        if (plan.flat) {
+            const std::uint32_t pv = provoking ? provoking[t] : idx[2];
+            const glm::vec4 c = pv < vcount ? shade_face_vertex(scene, plan, pv, face).color : v[2].color;
+            for (LitClipVertex& x : v) x.color = c;
+        }
+        const std::uint8_t edges = has_flags ? scene.edge_flags[first / 3] : 7;
+        if (mode == PolygonMode::line) unfilled_edges(plan, v, edges, face, lines, 4 * t, sources ? &sources->lines : nullptr);
+        else unfilled_points(plan, v, edges, face, points, 4 * t, sources ? &sources->points : nullptr);
+    }
 }
 
 }  // namespace glim::render

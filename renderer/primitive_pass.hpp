@@ -30,8 +30,22 @@ struct PrimitivePlan {
 };
 
 /// False when the batch can draw nothing (bad state index, empty viewport).
-bool plan_primitives(const Scene& scene, const PrimitiveBatch& batch, const RenderOptions& options,
-                     PrimitivePlan& plan);
+bool plan_primitives(const Scene& scene, std::uint32_t state, const RenderOptions& options, PrimitivePlan& plan);
+
+struct BatchPlan;
+/// Polygons drawn as outlines or vertices (glPolygonMode GL_LINE, GL_POINT):
+/// for each triangle of the triangle batch `tri_plan` plans whose facing is
+/// not filled and not culled, the set-ups of its polygon edges (from vertex
+/// k to k + 1 for each set edge flag, the last edge first, as Mesa's draw
+/// module emits them) or of its vertices, lit for its face.
+/// `sources`, when given, receives for each line 4 t + k (triangle t's
+/// edge from vertex k) and for each point 4 t + k (its vertex k).
+struct UnfilledSources {
+    std::vector<std::uint32_t> lines, points;
+};
+void setup_unfilled_batch(const Scene& scene, const BatchPlan& tri_plan, const PrimitivePlan& plan,
+                          std::vector<LineSetup>& lines, std::vector<PointSetup>& points,
+                          UnfilledSources* sources = nullptr);
 
 /// The set-ups of a line batch's segments (stippled segments become their
 /// "on" runs), in order; `sources`, when given, receives each one's line

@@ -19,6 +19,7 @@ enum class ShadeModel : std::uint8_t { flat, smooth, phong };
 enum class DepthFunc : std::uint8_t { never, less, equal, lequal, greater, notequal, gequal, always };
 enum class CullMode : std::uint8_t { front, back, front_and_back };
 enum class FrontFace : std::uint8_t { ccw, cw };
+enum class PolygonMode : std::uint8_t { point, line, fill };  // glPolygonMode, per face
 enum class SpecularModel : std::uint8_t { halfway, reflection };  // GL's Blinn H, or Phong's R.V
 
 /// Which material parameters follow the vertex colour (glColorMaterial mode).
@@ -79,6 +80,8 @@ struct RenderState {
     bool color_material = false;
     bool color_material_front = true, color_material_back = true;
     ColorMaterialMode color_material_mode = ColorMaterialMode::ambient_and_diffuse;
+
+    PolygonMode polygon_mode_front = PolygonMode::fill, polygon_mode_back = PolygonMode::fill;
 
     // Points and lines (GL 1.x sections 3.3 and 3.4), as set; the rasterizers round them.
     float point_size = 1;
@@ -149,6 +152,12 @@ struct Scene {
     /// by v3; this keeps that split exact under smooth shading. Empty: the
     /// provoking vertex is always the third.
     HugeVector<std::uint32_t> provoking;
+    /// Optional, one entry per triangle: which of its edges (bit k: from its
+    /// vertex k to vertex k + 1 mod 3) are edges of the polygon it came from,
+    /// for glPolygonMode GL_LINE and GL_POINT (GL 1.x section 2.6.2: quads'
+    /// and polygons' inner diagonals are not, nor edges after glEdgeFlag(0)).
+    /// Empty: every edge is.
+    HugeVector<std::uint8_t> edge_flags;
     std::vector<DrawBatch> batches;
     std::vector<ClearOp> clears;
     std::vector<Command> commands;
