@@ -111,8 +111,41 @@ std::optional<double> time_process(const Config& c, const fs::path& scene, const
     return median(t);
 }
 
+struct Mode {
+    const char* name;
+    std::string extra;
+    const char* target;
+    std::vector<double> ms, ratio, ratio_with_interp;
+};
+
+/// One scene against its Mesa reference program: llvmpipe and each glim mode take turns.
+void compare_scene(const Config& c, const char* name, const char* reference, std::vector<Mode> modes,
+                   const std::string& size, int rounds) {
+    const fs::path scene = fs::path(GLIM_SOURCE_DIR) / "bench/scenes" / (std::string(name) + ".glim");
+    std::vector<double> llvm_ms;
+    for (int round = 0; round < rounds; ++round) {
+        const auto llvm = time_llvmpipe(c, reference, size);
+        if (!llvm) break;
+        llvm_ms.push_back(*llvm);
+        for (Mode& m : modes) {
+            const auto g = time_glim(c, scene, size, m.extra);
+            if (!g) continue;
+            m.ms.push_back(g->render_ms);
+            m.ratio.push_back(g->render_ms / *llvm);
+            m.ratio_with_interp.push_back((g->render_ms + g->interpret_ms) / *llvm);
+        }
+    }
+    for (const Mode& m : modes) {
+        if (llvm_ms.size() != static_cast<std::size_t>(rounds) || m.ms.size() != llvm_ms.size()) {
+            std::printf("%-22s %-10s %-10s   (failed)\n", name, size.c_str(), m.name);
+            continue;
+        }
+        std::printf("%-22s %-10s %-10s %10.1f %12.1f %9.2fx %15.2fx   target <= %s\n", name, size.c_str(), m.name,
+                    median(m.ms), median(llvm_ms), median(m.ratio), median(m.ratio_with_interp), m.target);
+    }
+}
+
 void versus_llvmpipe(const Config& c) {
-    const fs::path grid = fs::path(GLIM_SOURCE_DIR) / "bench/scenes/heavy_grid.glim";
     const std::string size = c.quick ? "960x540" : "1920x1080";
     // llvmpipe, glim Gouraud and glim Phong take turns, three rounds: the
     // host's load changes from minute to minute, and a ratio of two frames
@@ -126,34 +159,11 @@ void versus_llvmpipe(const Config& c) {
                 "ms: medians over the rounds; ratios: medians of each round's ratio.\n\n");
     std::printf("%-22s %-10s %-10s %10s %12s %10s %16s\n", "scene", "size", "mode", "glim ms", "llvmpipe ms", "ratio",
                 "ratio with interp");
-    struct Mode {
-        const char* name;
-        std::string extra;
-        const char* target;
-        std::vector<double> ms, ratio, ratio_with_interp;
-    };
-    Mode modes[] = {{"gouraud", "", "0.5x", {}, {}, {}}, {"phong", "--shading phong", "0.75x", {}, {}, {}}};
-    std::vector<double> llvm_ms;
-    for (int round = 0; round < rounds; ++round) {
-        const auto llvm = time_llvmpipe(c, "glim_bench_ref_heavy_grid", size);
-        if (!llvm) break;
-        llvm_ms.push_back(*llvm);
-        for (Mode& m : modes) {
-            const auto g = time_glim(c, grid, size, m.extra);
-            if (!g) continue;
-            m.ms.push_back(g->render_ms);
-            m.ratio.push_back(g->render_ms / *llvm);
-            m.ratio_with_interp.push_back((g->render_ms + g->interpret_ms) / *llvm);
-        }
-    }
-    for (const Mode& m : modes) {
-        if (llvm_ms.size() != static_cast<std::size_t>(rounds) || m.ms.size() != llvm_ms.size()) {
-            std::printf("%-22s %-10s %-10s   (failed)\n", "heavy_grid", size.c_str(), m.name);
-            continue;
-        }
-        std::printf("%-22s %-10s %-10s %10.1f %12.1f %9.2fx %15.2fx   target <= %s\n", "heavy_grid", size.c_str(),
-                    m.name, median(m.ms), median(llvm_ms), median(m.ratio), median(m.ratio_with_interp), m.target);
-    }
+    compare_scene(c, "heavy_grid", "glim_bench_ref_heavy_grid",
+                  {{"gouraud", "", "0.5x", {}, {}, {}}, {"phong", "--shading phong", "0.75x", {}, {}, {}}}, size, rounds);
+    // The wireframe of the same grid (glPolygonMode GL_LINE): issue 24's target.
+    compare_scene(c, "heavy_grid_wire", "glim_bench_ref_heavy_grid_wire", {{"gouraud", "", "0.5x", {}, {}, {}}}, size,
+                  rounds);
 
     const fs::path lecture = fs::path(GLIM_SOURCE_DIR) / "examples/lecture/lecture_sphere.glim";
     if (auto p = time_process(c, lecture, "512x512", c.quick ? 5 : 11))

@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -63,10 +64,16 @@ class Frame {
     /// Finishes everything before a point or line batch: they write colour
     /// directly, so no earlier pixel may still wait for its shading.
     void settle();
-    template <class Setup, class RowFn>
-    void draw_setups(const std::vector<Setup>& setups, const RenderState& state, RowFn&& row);
-    void draw_line_setups(const std::vector<LineSetup>& setups, const PrimitivePlan& plan);
-    void draw_point_setups(const std::vector<PointSetup>& setups, const PrimitivePlan& plan);
+    template <class Setup, class SetupFn, class RowFn>
+    void draw_sliced(std::vector<SetupSlice<Setup>>& parts, std::uint32_t count, bool in_order,
+                     const RenderState& state, SetupFn&& setup, RowFn&& row);
+    void light_primitive_vertices(PrimitivePlan& plan, std::uint32_t begin, std::uint32_t end);
+    /// Sets up `count` lines (points) with setup(begin, end, out) and draws them;
+    /// `in_order`: one slice (the stipple count runs across the whole batch).
+    void draw_line_setups(const PrimitivePlan& plan, std::uint32_t count, bool in_order,
+                          const std::function<void(std::uint32_t, std::uint32_t, std::vector<LineSetup>&)>& setup);
+    void draw_point_setups(const PrimitivePlan& plan, std::uint32_t count, bool in_order,
+                           const std::function<void(std::uint32_t, std::uint32_t, std::vector<PointSetup>&)>& setup);
     /// The faces of a triangle batch that glPolygonMode draws as lines or points.
     void draw_unfilled(const BatchPlan& tri_plan);
 

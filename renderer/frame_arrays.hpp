@@ -12,6 +12,7 @@
 
 #include "renderer/cpu.hpp"
 #include "renderer/huge_pages.hpp"
+#include "renderer/line_raster.hpp"
 #include "renderer/post_vertex.hpp"
 #include "renderer/raster.hpp"
 #include "renderer/scene.hpp"
@@ -38,6 +39,15 @@ struct alignas(cache_line) Bin {
 };
 
 /// Scratch buffers of the frame, indexed by scene vertex index.
+/// Point or line set-ups of one slice of a batch and, per band of rows, the
+/// indices of those that touch it (frame_primitives.cpp).
+template <class Setup>
+struct SetupSlice {
+    std::vector<Setup> setups;
+    std::vector<std::vector<std::uint32_t>> bins;
+    void bin(int band_count);
+};
+
 struct FrameArrays {
     HugeVector<PostVertex> post;
     // Per vertex: 1 when a triangle that can draw uses it (set concurrently,
@@ -49,6 +59,8 @@ struct FrameArrays {
     bool deferred_ids_clean = false;  // every entry is no_deferred (true after a complete frame)
     std::vector<DeferredArena> deferred;    // per worker
     std::vector<Bin> bins;  // [slice * band count + band]
+    std::vector<SetupSlice<LineSetup>> line_slices;    // points and lines: per slice
+    std::vector<SetupSlice<PointSetup>> point_slices;
 };
 
 /// What one worker needs to draw a batch (and its counters).

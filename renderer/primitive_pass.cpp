@@ -20,16 +20,25 @@ struct LitClipVertex {
     glm::vec3 eye, normal;
 };
 
+/// Vertex v's colour for `face`: lit (once, by light_vertices, when the plan
+/// has them), or unlit, or the vertex colour when lit per pixel. Points and
+/// lines take the front colour (GL 1.x section 2.13.1).
+glm::vec4 vertex_color(const Scene& scene, const PrimitivePlan& plan, std::uint32_t v, int face) {
+    const VertexArrays& va = scene.vertices;
+    if (plan.per_pixel) return va.color[v];
+    if (plan.lit[face]) return plan.lit[face][v];
+    if (!plan.lighting) return unlit_color(va.color[v]);
+    const glm::vec3 n = face == 1 ? -va.normal_eye[v] : va.normal_eye[v];
+    return light_face<lf_all>(plan.lighting_context, face, eye_point(va.position_eye[v]), n, va.color[v]);
+}
+
 LitClipVertex shade_vertex(const Scene& scene, const PrimitivePlan& plan, std::uint32_t v) {
     const VertexArrays& va = scene.vertices;
     LitClipVertex out;
     out.clip = plan.state->clip_from_eye * va.position_eye[v];
     out.eye = eye_point(va.position_eye[v]);
     out.normal = va.normal_eye[v];
-    // Points and lines take the front colour (GL 1.x section 2.13.1).
-    if (plan.per_pixel) out.color = va.color[v];
-    else if (plan.lighting) out.color = light_face<lf_all>(plan.lighting_context, 0, out.eye, out.normal, va.color[v]);
-    else out.color = unlit_color(va.color[v]);
+    out.color = vertex_color(scene, plan, v, 0);
     return out;
 }
 
@@ -141,21 +150,31 @@ bool plan_primitives(const Scene& scene, std::uint32_t state, const RenderOption
     return true;
 }
 
+void light_vertices(const Scene& scene, const PrimitivePlan& plan, std::uint32_t begin, std::uint32_t end,
+                    glm::vec4* lit0, glm::vec4* lit1) {
+    const bool two_side = plan.lighting && plan.lighting_context.two_side;
+    for (std::uint32_t v = begin; v < end; ++v) {
+        lit0[v] = vertex_color(scene, plan, v, 0);
+        if (two_side) lit1[v] = vertex_color(scene, plan, v, 1);
+    }
+}
+
 void setup_line_batch(const Scene& scene, const PrimitiveBatch& batch, const PrimitivePlan& plan,
-                      std::vector<LineSetup>& out, std::vector<std::uint32_t>* sources) {
+                      std::vector<LineSetup>& out, std::vector<std::uint32_t>* sources, std::uint32_t begin,
+                      std::uint32_t end) {
     const std::size_t lines = scene.line_flags.size();
     if (scene.line_indices.size() != 2 * lines || batch.first > lines || batch.count > lines - batch.first) return;
     const std::uint32_t vcount = static_cast<std::uint32_t>(scene.vertices.size());
     const int width = line_pixel_width(plan.state->line_width);
     Stippler stippler(*plan.state);
-    std::uint32_t k = batch.first;
+    std::uint32_t k = batch.first + std::min(begin, batch.count);
     const auto emit = [&](const PrimitiveVertex& a, const PrimitiveVertex& b) {
         LineSetup s;
         if (!setup_line(a, b, width, plan.flat, plan.per_pixel, plan.fb_height, plan.scissor, s)) return;
         out.push_back(s);
         if (sources) sources->push_back(k - batch.first);
     };
-    for (; k < batch.first + batch.count; ++k) {
+    for (; k < batch.first + std::min(end, batch.count); ++k) {
         const std::uint32_t ia = scene.line_indices[2 * std::size_t{k}], ib = scene.line_indices[2 * std::size_t{k} + 1];
         if (ia >= vcount || ib >= vcount) continue;
         LitClipVertex a = shade_vertex(scene, plan, ia), b = shade_vertex(scene, plan, ib);
@@ -174,12 +193,13 @@ void setup_line_batch(const Scene& scene, const PrimitiveBatch& batch, const Pri
 }
 
 void setup_point_batch(const Scene& scene, const PrimitiveBatch& batch, const PrimitivePlan& plan,
-                       std::vector<PointSetup>& out, std::vector<std::uint32_t>* sources) {
+                       std::vector<PointSetup>& out, std::vector<std::uint32_t>* sources, std::uint32_t begin,
+                       std::uint32_t end) {
     const std::size_t points = scene.point_indices.size();
     if (batch.first > points || batch.count > points - batch.first) return;
     const std::uint32_t vcount = static_cast<std::uint32_t>(scene.vertices.size());
     const int size = point_pixel_size(plan.state->point_size);
-    for (std::uint32_t k = batch.first; k < batch.first + batch.count; ++k) {
+    for (std::uint32_t k = batch.first + std::min(begin, batch.count); k < batch.first + std::min(end, batch.count); ++k) {
         const std::uint32_t i = scene.point_indices[k];
         if (i >= vcount) continue;
         const LitClipVertex c = shade_vertex(scene, plan, i);
@@ -212,9 +232,7 @@ LitClipVertex shade_face_vertex(const Scene& scene, const PrimitivePlan& plan, s
     out.clip = plan.state->clip_from_eye * va.position_eye[v];
     out.eye = eye_point(va.position_eye[v]);
     out.normal = face == 1 ? -va.normal_eye[v] : va.normal_eye[v];
-    if (plan.per_pixel) out.color = va.color[v];
-    else if (plan.lighting) out.color = light_face<lf_all>(plan.lighting_context, face, out.eye, out.normal, va.color[v]);
-    else out.color = unlit_color(va.color[v]);
+    out.color = vertex_color(scene, plan, v, face);
     return out;
 }
 
@@ -256,13 +274,14 @@ void unfilled_points(const PrimitivePlan& plan, const LitClipVertex* v, std::uin
 }  // namespace
 
 void setup_unfilled_batch(const Scene& scene, const BatchPlan& tri_plan, const PrimitivePlan& plan,
-                          std::vector<LineSetup>& lines, std::vector<PointSetup>& points, UnfilledSources* sources) {
+                          std::vector<LineSetup>& lines, std::vector<PointSetup>& points, UnfilledSources* sources,
+                          std::uint32_t begin, std::uint32_t end) {
     const DrawBatch& batch = *tri_plan.batch;
     const std::size_t vcount = scene.vertices.size();
     const bool has_flags = scene.edge_flags.size() * 3 == scene.indices.size();
     const std::uint32_t* provoking = batch_provoking(scene, batch);
     const RenderState& st = *plan.state;
-    for (std::uint32_t t = 0; t < batch.index_count / 3; ++t) {
+    for (std::uint32_t t = begin; t < std::min(end, batch.index_count / 3); ++t) {
         const std::size_t first = std::size_t{batch.first_index} + 3 * std::size_t{t};
         const std::uint32_t* idx = scene.indices.data() + first;
         if (idx[0] >= vcount || idx[1] >= vcount || idx[2] >= vcount) continue;
@@ -276,7 +295,7 @@ void setup_unfilled_batch(const Scene& scene, const BatchPlan& tri_plan, const P
         for (int k = 0; k < 3; ++k) v[k] = shade_face_vertex(scene, plan, idx[k], face);
         if (plan.flat) {
             const std::uint32_t pv = provoking ? provoking[t] : idx[2];
-            const glm::vec4 c = pv < vcount ? shade_face_vertex(scene, plan, pv, face).color : v[2].color;
+            const glm::vec4 c = pv < vcount ? vertex_color(scene, plan, pv, face) : v[2].color;
             for (LitClipVertex& x : v) x.color = c;
         }
         const std::uint8_t edges = has_flags ? scene.edge_flags[first / 3] : 7;

@@ -27,7 +27,16 @@ struct PrimitivePlan {
     bool flat = false;
     bool per_pixel = false;  // lit under GL_PHONG_WIN: lighting per fragment, as for polygons
     int fb_height = 0;
+    /// When set, the vertices' colours lit for the front and back face
+    /// (light_vertices), instead of lighting each use of a vertex again.
+    const glm::vec4* lit[2] = {nullptr, nullptr};
 };
+
+/// The colours vertices [begin, end) have in points and lines of the plan's
+/// state: lit for the front face into lit0 and, with two-sided lighting, for
+/// the back face into lit1 (else lit1 is not written).
+void light_vertices(const Scene& scene, const PrimitivePlan& plan, std::uint32_t begin, std::uint32_t end,
+                    glm::vec4* lit0, glm::vec4* lit1);
 
 /// False when the batch can draw nothing (bad state index, empty viewport).
 bool plan_primitives(const Scene& scene, std::uint32_t state, const RenderOptions& options, PrimitivePlan& plan);
@@ -45,17 +54,21 @@ struct UnfilledSources {
 };
 void setup_unfilled_batch(const Scene& scene, const BatchPlan& tri_plan, const PrimitivePlan& plan,
                           std::vector<LineSetup>& lines, std::vector<PointSetup>& points,
-                          UnfilledSources* sources = nullptr);
+                          UnfilledSources* sources = nullptr, std::uint32_t begin = 0, std::uint32_t end = ~0u);
 
 /// The set-ups of a line batch's segments (stippled segments become their
 /// "on" runs), in order; `sources`, when given, receives each one's line
 /// number within the batch.
+/// [begin, end) limit the work to those lines (points, triangles) of the
+/// batch; the stipple count of a stippled batch must start at line 0.
 void setup_line_batch(const Scene& scene, const PrimitiveBatch& batch, const PrimitivePlan& plan,
-                      std::vector<LineSetup>& out, std::vector<std::uint32_t>* sources = nullptr);
+                      std::vector<LineSetup>& out, std::vector<std::uint32_t>* sources = nullptr,
+                      std::uint32_t begin = 0, std::uint32_t end = ~0u);
 
 /// The set-ups of a point batch's points, in order (`sources` as above).
 void setup_point_batch(const Scene& scene, const PrimitiveBatch& batch, const PrimitivePlan& plan,
-                       std::vector<PointSetup>& out, std::vector<std::uint32_t>* sources = nullptr);
+                       std::vector<PointSetup>& out, std::vector<std::uint32_t>* sources = nullptr,
+                       std::uint32_t begin = 0, std::uint32_t end = ~0u);
 
 /// A line fragment's colour at major coordinate m (line_raster.hpp): the
 /// colour ramp, or under GL_PHONG_WIN the lighting equation at the pixel's
