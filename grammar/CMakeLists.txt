@@ -15,7 +15,10 @@ add_library(glim_grammar STATIC
   expression.cpp
   statement.cpp
   program.cpp
-  conditional.cpp
+  source_map.cpp
+  pp_lexer.cpp
+  macro_table.cpp
+  preprocessor.cpp
   if_expression.cpp
   directive.cpp
   parse.cpp

@@ -13,6 +13,7 @@
 // move unless the Program is copied or moved.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <type_traits>
 #include <string>
@@ -431,6 +432,9 @@ struct TopLevel : x3::variant<FunctionDef, Declaration, Statement, Include, Defi
 /// A whole script, items in source order.
 struct Program {
     std::vector<TopLevel> items;
+    /// The preprocessor's translation unit: the text every range of the program indexes (the
+    /// script's own text where no macro or #include changed it). Pass it to the interpreter.
+    std::shared_ptr<const SourceFile> unit;
 };
 
 }  // namespace glim::ast

@@ -3,9 +3,20 @@
 #include <algorithm>
 #include <vector>
 
+#include "grammar/source_map.hpp"
+
 namespace glim {
 
+void DiagnosticSink::set_source_map(std::shared_ptr<const SourceMap> map) { map_ = std::move(map); }
+
 void DiagnosticSink::report(Diagnostic diagnostic) {
+    if (map_ && !diagnostic.file) {
+        std::vector<Diagnostic> mapped = map_->translate(diagnostic);
+        if (diagnostic.severity == Severity::error) ++error_count_;
+        if (diagnostic.severity == Severity::warning) ++warning_count_;
+        for (Diagnostic& d : mapped) diagnostics_.push_back(std::move(d));
+        return;
+    }
     if (diagnostic.severity == Severity::error) ++error_count_;
     if (diagnostic.severity == Severity::warning) ++warning_count_;
     diagnostics_.push_back(std::move(diagnostic));
@@ -80,7 +91,8 @@ std::string expand_tabs(std::string_view line) {
 
 }  // namespace
 
-std::string format_diagnostic(const Diagnostic& diagnostic, const SourceFile& file) {
+std::string format_diagnostic(const Diagnostic& diagnostic, const SourceFile& script) {
+    const SourceFile& file = diagnostic.file ? *diagnostic.file : script;
     SourceLoc loc = file.loc_of(diagnostic.range.begin);
     std::string out = file.name() + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.column) +
                       ": " + severity_name(diagnostic.severity) + ": " + diagnostic.message + "\n";

@@ -2,6 +2,7 @@
 // Diagnostics shared by every phase: collected in a sink, printed gcc/clang style.
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -12,6 +13,8 @@
 
 namespace glim {
 
+class SourceMap;
+
 enum class Severity { error, warning, note };
 
 /// One message about a range of the source. An empty range puts a lone caret at range.begin.
@@ -20,11 +23,18 @@ struct Diagnostic {
     SourceRange range;
     std::string message;
     std::string hint;  ///< printed as "hint: ..." after the caret line when not empty
+    /// The file the range indexes when it is not the script (a header); null: the script.
+    std::shared_ptr<const SourceFile> file = {};
 };
 
 /// Collects diagnostics in the order reported; nothing is printed here.
 class DiagnosticSink {
 public:
+    /// From now on, ranges reported without a file index the preprocessor's translation unit:
+    /// they are taken back to the text they were spelled in (with the notes of the macro
+    /// expansions and #includes on the way). parse_program installs it; null removes it.
+    void set_source_map(std::shared_ptr<const SourceMap> map);
+
     void report(Diagnostic diagnostic);
     void report(Severity severity, SourceRange range, std::string message, std::string hint = {});
     void error(SourceRange range, std::string message, std::string hint = {});
@@ -38,13 +48,14 @@ public:
 
 private:
     std::vector<Diagnostic> diagnostics_;
+    std::shared_ptr<const SourceMap> map_;
     std::size_t error_count_ = 0;
     std::size_t warning_count_ = 0;
 };
 
 const char* severity_name(Severity severity);
 
-/// Formats one diagnostic, ending with a newline:
+/// Formats one diagnostic (in `file`, or in diagnostic.file when set), ending with a newline:
 ///   scene.glim:12:5: error: message
 ///       <source line, tabs expanded to 8 columns>
 ///       ^~~~~~

@@ -1,15 +1,13 @@
-// parse_program: the lexer pre-scan, then the X3 program rule in the one context type, then
-// failures turned into diagnostics.
+// parse_program: the preprocessor, the lexer pre-scan, then the X3 program rule in the one
+// context type, then failures turned into diagnostics.
 #include "grammar/parse.hpp"
-
-#include "grammar/conditional.hpp"
 
 #include <algorithm>
 #include <new>
 
-#include "grammar/conditional.hpp"
 #include "grammar/config.hpp"
 #include "grammar/lexer.hpp"
+#include "grammar/preprocessor.hpp"
 #include "grammar/program.hpp"
 #include "grammar/type_words.hpp"
 
@@ -145,11 +143,14 @@ void report(const PendingError& error, const TokenTable& tokens, DiagnosticSink&
 
 std::optional<ast::Program> parse_program(const SourceFile& script, DiagnosticSink& sink) {
     try {
-        // Conditional inclusion first; the groups it skips are blanked, so every offset into
-        // `file` is the same offset into `script`.
-        std::optional<std::string> selected = grammar::select_groups(script, sink);
-        if (!selected) return std::nullopt;
-        const SourceFile file(script.name(), std::move(*selected));
+        // The preprocessor first. From then on every range indexes its translation unit, and the
+        // sink takes each diagnostic back to the text it was spelled in.
+        sink.set_source_map(nullptr);
+        std::optional<grammar::Preprocessed> pp = grammar::preprocess(script, script.folder(), sink);
+        if (!pp) return std::nullopt;
+        sink.set_source_map(pp->map);
+        auto unit = std::make_shared<const SourceFile>(script.name(), std::move(pp->text), pp->map);
+        const SourceFile& file = *unit;
         TokenTable tokens;
         if (!grammar::lex(file, sink, tokens, max_nesting_depth)) return std::nullopt;
 
@@ -185,6 +186,7 @@ std::optional<ast::Program> parse_program(const SourceFile& script, DiagnosticSi
             for (const Diagnostic& d : tokens.bracket_errors) sink.report(d);
             return std::nullopt;
         }
+        program.unit = std::move(unit);
         return program;
     } catch (const std::bad_alloc&) {
         sink.error({0, 0}, "out of memory while parsing");

@@ -1,6 +1,9 @@
 #include "grammar/source.hpp"
 
 #include <algorithm>
+#include <filesystem>
+
+#include "grammar/source_map.hpp"
 
 namespace glim {
 
@@ -17,7 +20,20 @@ SourceFile::SourceFile(std::string name, std::string text)
     }
 }
 
+SourceFile::SourceFile(std::string name, std::string text, std::shared_ptr<const SourceMap> map)
+    : SourceFile(std::move(name), std::move(text)) {
+    map_ = std::move(map);
+}
+
+std::string SourceFile::folder() const {
+    if (!folder_.empty()) return folder_;
+    if (name_.starts_with("<")) return ".";  // <stdin>: the current folder
+    const std::filesystem::path parent = std::filesystem::path(name_).parent_path();
+    return parent.empty() ? "." : parent.string();
+}
+
 SourceLoc SourceFile::loc_of(std::uint32_t offset) const {
+    if (map_) return map_->script_loc(offset);
     offset = std::min(offset, size());
     auto next = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
     auto line = static_cast<std::uint32_t>(next - line_starts_.begin());  // >= 1: starts[0] == 0

@@ -32,7 +32,8 @@ SceneBuild build_scene(const SourceFile& file, const SceneOptions& options, Diag
         gl.set_window_size(options.window->width, options.window->height);
         gl.lock_window_size();
     }
-    out.status = run_program(*program, file, gl, run, sink);
+    // The program's ranges index the preprocessor's output, which maps them back to `file`.
+    out.status = run_program(*program, program->unit ? *program->unit : file, gl, run, sink);
     out.interpret_ms = ms_since(t0);
     return out;
 }

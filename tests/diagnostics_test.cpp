@@ -25,6 +25,7 @@ TEST_CASE("bad scripts produce their golden diagnostics", "[diagnostics]") {
     const bool update = std::getenv("GLIM_UPDATE_GOLDEN") != nullptr;
     for (const fs::path& path : files) {
         SourceFile file(path.filename().string(), test::read_text(path.string()));
+        file.set_folder(path.parent_path().string());  // its #include "x.h" files are beside it
         test::ScriptResult r;
         interp::RunOptions options;
         // Budgets small enough that the limit scripts fail fast.

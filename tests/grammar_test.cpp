@@ -545,7 +545,9 @@ TEST_CASE("golden: the source range of every node kind", "[grammar][range][golde
     SourceFile file("all_nodes.glim", text);
     auto program = parse_program(file, sink);
     REQUIRE(program);
-    std::string dumped = RangeDumper(text).program(*program);
+    // Ranges index the preprocessor's output (the text with N expanded and directives blank).
+    const std::string unit(program->unit->text());
+    std::string dumped = RangeDumper(unit).program(*program);
     if (std::getenv("GLIM_UPDATE_GOLDENS") != nullptr) std::ofstream(golden, std::ios::binary) << dumped;
     CHECK(dumped == read_file(golden));
 }

@@ -85,6 +85,7 @@ TEST_CASE("every script meets its inline expectations", "[interpreter]") {
     for (const fs::path& path : files) {
         const std::string rel = fs::relative(path, fs::path(GLIM_SOURCE_DIR) / "tests" / "scripts").string();
         SourceFile file(rel, test::read_text(path.string()));
+        file.set_folder(path.parent_path().string());
         const Expectations want = parse_expectations(std::string(file.text()));
         test::ScriptResult r;
         test::run_script(file, r, want.options);

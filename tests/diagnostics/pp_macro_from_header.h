@@ -1,0 +1,1 @@
+#define SCALE(v) ((v) * undefined_factor)

@@ -1,0 +1,3 @@
+#pragma once
+#define TRIANGLE_SIDES 3
+#define SQUARE_SIDES 4
