@@ -1,6 +1,7 @@
 #include "fuzz/fuzz_entry.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <optional>
 
 #include "grammar/diagnostics.hpp"
@@ -40,6 +41,9 @@ std::string check_framebuffer(const render::Framebuffer& fb) {
 Outcome run_script_input(const std::uint8_t* data, std::size_t size) {
     Outcome out;
     SourceFile file("fuzz.glim", std::string(reinterpret_cast<const char*>(data), size));
+    // An #include "x.h" must not depend on the folder the fuzzer runs in: headers come from a
+    // folder that does not exist, so every one is "not found".
+    file.set_folder((std::filesystem::temp_directory_path() / "glim-fuzz-has-no-headers").string());
     DiagnosticSink sink;
     interp::SceneOptions options;
     options.window = interp::WindowSize{image_side, image_side};

@@ -123,13 +123,13 @@ private:
         std::size_t begin = pos_;
         char c = text_[pos_];
         if (c == '#') {
-            if (line_has_token_) {
-                ++pos_;
-                fail({static_cast<std::uint32_t>(begin), pos32()}, "stray '#' in program",
-                     "a preprocessor directive must be the first thing on its line");
-                return;
-            }
-            scan_directive();
+            // The preprocessor has carried out every directive, so a '#' here is in the middle
+            // of a line or was made by a macro expansion: neither is a directive (C99 6.10.3.4p3).
+            ++pos_;
+            fail({static_cast<std::uint32_t>(begin), pos32()}, "stray '#' in program",
+                 line_has_token_ ? "a preprocessor directive must be the first thing on its line"
+                                 : "a '#' that a macro expansion makes is not a directive");
+            return;
         } else if (is_ident_start(c)) {
             while (pos_ < text_.size() && is_ident_char(text_[pos_])) ++pos_;
             push(TokenKind::word, begin);
@@ -263,41 +263,6 @@ private:
             }
         }
         ++pos_;
-    }
-
-    // A directive runs to the end of its line, backslash continuations and comments included.
-    void scan_directive() {
-        std::size_t begin = pos_;
-        while (pos_ < text_.size()) {
-            char c = text_[pos_];
-            if (c == '\\' && (peek(1) == '\n' || (peek(1) == '\r'))) {
-                pos_ += 2;
-                if (text_[pos_ - 1] == '\r' && peek() == '\n') ++pos_;
-            } else if (c == '\n' || c == '\r') {
-                break;
-            } else if (c == '/' && peek(1) == '*') {
-                if (!skip_block_comment()) return;
-            } else if (c == '/' && peek(1) == '/') {
-                skip_line_comment();
-            } else if (c == '"' || c == '\'') {
-                // Quotes in #include/#define must close on the line; #error text is free-form,
-                // so an unclosed quote there is left for the parser to reject as a directive.
-                std::size_t save = pos_;
-                ++pos_;
-                while (pos_ < text_.size() && text_[pos_] != c && text_[pos_] != '\n' && text_[pos_] != '\r') {
-                    pos_ += (text_[pos_] == '\\' && pos_ + 1 < text_.size()) ? 2 : 1;
-                }
-                if (pos_ < text_.size() && text_[pos_] == c) {
-                    ++pos_;
-                } else {
-                    pos_ = std::max(pos_, save + 1);
-                }
-            } else {
-                ++pos_;
-            }
-        }
-        push(TokenKind::directive, begin);
-        line_has_token_ = false;
     }
 
     std::string_view text_;

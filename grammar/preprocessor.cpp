@@ -505,6 +505,17 @@ private:
                 ++i;
                 continue;
             }
+            if (b.is("##") && i > 0 && i + 1 < n && m.variadic && out.back().is(",") &&
+                m.param_of[i + 1] == static_cast<int>(m.params.size()) - 1) {
+                // gcc's `, ## __VA_ARGS__`, which programs built with gcc rely on: the comma
+                // goes when there are no variable arguments, and nothing is pasted otherwise.
+                const std::vector<PpToken>& rest = args[m.param_of[i + 1]];
+                if (rest.empty()) out.pop_back();
+                for (const PpToken& t : rest) out.push_back(t);
+                if (!rest.empty()) out[out.size() - rest.size()].space_before = true;
+                ++i;
+                continue;
+            }
             if (b.is("##") && i > 0 && i + 1 < n) {
                 std::vector<PpToken> rhs;
                 if (m.param_of[i + 1] >= 0) rhs = args[m.param_of[i + 1]];

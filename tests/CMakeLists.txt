@@ -63,6 +63,7 @@ glim_add_test(diagnostics_test SOURCES diagnostics_test.cpp LIBS glim_interp)
 # grammar: golden AST dumps and syntax errors (tests/grammar/*.glim + *.expect), diagnostics
 # formatting, nearest_name, source ranges, robustness. GLIM_UPDATE_GOLDENS=1 rewrites the goldens.
 glim_add_test(grammar_test SOURCES grammar_test.cpp LIBS glim_grammar)
+glim_add_test(preprocessor_test SOURCES preprocessor_test.cpp LIBS glim_grammar)
 # The C-semantics scripts' expectations, checked against the same files compiled as C by gcc.
 find_program(GLIM_GCC gcc)
 if(GLIM_GCC)

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "tests/stress/stress_support.hpp"
 #include "tests/skip.hpp"
@@ -234,6 +235,50 @@ TEST_CASE("deep nesting in the source is an error, not a stack overflow", "[stre
     std::string unary = "int x = " + std::string(10000, '-') + "1;\n";
     o = run(unary);
     CHECK_FALSE(o.ok);
+}
+
+TEST_CASE("adversarial macros stop at a limit of the preprocessor, never hang", "[stress][limits][preprocessor]") {
+    // Each macro doubles the one before: 2^40 tokens if nothing stopped it.
+    std::string doubling = "#define D0 x x\n";
+    for (int i = 1; i <= 40; ++i)
+        doubling += "#define D" + std::to_string(i) + " D" + std::to_string(i - 1) + " D" + std::to_string(i - 1) + "\n";
+    doubling += "int main(void) { D40; return 0; }\n";
+    expect_error(doubling, 42, "tokens");
+    // Macro calls nested 100000 deep in their arguments: each level re-reads the levels inside
+    // it, so the token budget or the nesting limit stops it.
+    std::string nested = "#define F(x) (x + 1)\nint y = ";
+    for (int i = 0; i < 100000; ++i) nested += "F(";
+    nested += "0" + std::string(100000, ')') + ";\n";
+    expect_error(nested, 2, "glim's limit");
+    std::string nested_short = "#define F(x) (x + 1)\nint y = ";
+    for (int i = 0; i < 1000; ++i) nested_short += "F(";
+    nested_short += "0" + std::string(1000, ')') + ";\n";
+    expect_error(nested_short, 2, "nest deeper than glim's limit of 128");
+    // 100000-deep parentheses in one argument: the preprocessor copies them, the grammar's
+    // bracket limit reports them.
+    std::string parens = "#define ID(x) x\nint z = ID(" + std::string(100000, '(') + "1" + std::string(100000, ')') + ");\n";
+    expect_error(parens, 2, "nested too deeply");
+    // Macros that name each other, or themselves, end (C99 6.10.3.4p2).
+    Outcome o = run("int A = 0, B = 0;\nint f(int v) { return v; }\n#define A B + 1\n#define B A * 2\n"
+                    "#define f(x) f(x) + x\nint main(void) { return A + B + f(1); }\n");
+    INFO(o.diagnostics);
+    CHECK(o.ok);
+    // An unterminated call at the top of a long file reads to the end once.
+    std::string open_call = "#define G(x) x\nint w = G(1";
+    for (int i = 0; i < 200000; ++i) open_call += ", 2";
+    expect_error(open_call + "\n", 2, "unterminated argument list");
+    // A header that includes itself stops at the include depth.
+    const fs::path dir = fs::temp_directory_path() / ("glim_pp_stress_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    std::ofstream(dir / "self.h") << "#include \"self.h\"\n";
+    glim::SourceFile file((dir / "main.glim").string(), "#include \"self.h\"\nint main(void) { return 0; }\n");
+    glim::DiagnosticSink sink;
+    glim::interp::SceneBuild built = glim::interp::build_scene(file, {}, sink);
+    const std::string text = glim::format_diagnostics(sink, file);
+    INFO(text);
+    CHECK_FALSE(built.ok());
+    CHECK(text.find("#include nested deeper than glim's limit") != std::string::npos);
+    fs::remove_all(dir);
 }
 
 // ------------------------------------------------------ the real binary
