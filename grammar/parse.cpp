@@ -9,6 +9,7 @@
 #include "grammar/lexer.hpp"
 #include "grammar/preprocessor.hpp"
 #include "grammar/program.hpp"
+#include "grammar/source_map.hpp"
 #include "grammar/type_words.hpp"
 
 namespace glim {
@@ -134,6 +135,23 @@ PendingError expectation_error(std::uint32_t where, const std::string& which, co
     return pending;
 }
 
+// `N(3)` where N is an object-like macro: the parser sees the macro's value followed by '(',
+// and the user needs to hear why.
+void hint_object_like_call(PendingError& error, std::uint32_t where, const TokenTable& tokens, std::string_view text,
+                           const SourceMap& map) {
+    const grammar::Token* paren = tokens.at_or_after(where);
+    if (error.diagnostics.empty() || !error.diagnostics.front().hint.empty() || paren == nullptr ||
+        paren == tokens.tokens.data() || spelling(*paren, text) != "(")
+        return;
+    const Origin o = map.origin_of((paren - 1)->range.begin);
+    if (o.expansion == 0 || o.expansion > map.expansions.size()) return;
+    const Expansion& x = map.expansions[o.expansion - 1];
+    if (x.function_like || map.origin_of(paren->range.begin).expansion != x.call.expansion) return;
+    const std::string& name = map.macro_names[x.macro];
+    error.diagnostics.front().hint = "'" + name + "' is a macro without parameters (#define " + name +
+                                     " ...): the parentheses after it are not its arguments";
+}
+
 void report(const PendingError& error, const TokenTable& tokens, DiagnosticSink& sink) {
     bool brackets_first = !tokens.bracket_errors.empty() && tokens.bracket_error_at <= error.at;
     for (const Diagnostic& d : brackets_first ? tokens.bracket_errors : error.diagnostics) sink.report(d);
@@ -167,7 +185,9 @@ std::optional<ast::Program> parse_program(const SourceFile& script, DiagnosticSi
             bool ok = x3::phrase_parse(first, st.end, x3::with<grammar::state_tag>(std::ref(st))[grammar::program],
                                        grammar::skipper, program);
             if (st.failed) {
-                report(expectation_error(st.failure_where, st.failure_which, tokens, file.text()), tokens, sink);
+                PendingError error = expectation_error(st.failure_where, st.failure_which, tokens, file.text());
+                hint_object_like_call(error, st.failure_where, tokens, file.text(), *pp->map);
+                report(error, tokens, sink);
                 return std::nullopt;
             }
             if (!ok || first != st.end) {

@@ -124,6 +124,7 @@ public:
             load_predefined();
             open(0, folder_, display_folder_of(script_.name()));
             top_level();
+            map_->script_macros.assign(script_macros_.begin(), script_macros_.end());
         } catch (const PpError& e) {
             report(Severity::error, e);
             return std::nullopt;
@@ -159,6 +160,7 @@ private:
         // one of them can show its definition like any other.
         auto file = std::make_shared<SourceFile>("<built-in>", predefined_text());
         const auto index = static_cast<std::uint32_t>(map_->files.size());
+        builtin_file = index;
         map_->files.push_back(file);
         map_->included_from.emplace_back();
         PpLexer lexer(file->text(), index);
@@ -485,6 +487,7 @@ private:
         x.macro = macro_id(m.name);
         x.definition = m.at;
         x.call = call.origin;
+        x.function_like = m.function_like;
         x.call_last = close.origin.file == call.origin.file && close.origin.expansion == call.origin.expansion
                           ? last_char(close)
                           : last_char(call);
@@ -813,6 +816,7 @@ private:
             e.notes.push_back({it->second.at, static_cast<std::uint32_t>(m.name.size()), "previous definition is here"});
             throw e;
         }
+        if (m.at.file != builtin_file) script_macros_.insert(m.name);
         macros_[m.name] = std::move(m);
     }
 
@@ -992,6 +996,8 @@ private:
     HideSets hides_;
     std::deque<std::string> arena_;
     std::set<std::uint32_t> once_;
+    std::set<std::string> script_macros_;
+    std::uint32_t builtin_file = 1;
     std::unordered_map<std::uint32_t, fs::path> paths_;
     std::uint64_t expansion_tokens_ = 0;
     std::uint64_t argument_tokens_ = 0;

@@ -103,10 +103,10 @@ std::vector<Diagnostic> SourceMap::describe(Severity severity, Origin first, Ori
         if (i >= shown_calls && i + 1 < calls.size()) continue;
         const Expansion& x = *calls[i];
         const auto length = static_cast<std::uint32_t>(macro_names[x.macro].size());
-        std::string message = "in expansion of macro '" + macro_names[x.macro] + "'";
+        std::string note = "in expansion of macro '" + macro_names[x.macro] + "'";
         if (i + 1 == calls.size() && calls.size() > shown_calls + 1)
-            message += " (through " + std::to_string(calls.size() - shown_calls - 1) + " more macros)";
-        out.push_back({Severity::note, {x.call.offset, x.call.offset + length}, std::move(message), "",
+            note += " (through " + std::to_string(calls.size() - shown_calls - 1) + " more macros)";
+        out.push_back({Severity::note, {x.call.offset, x.call.offset + length}, std::move(note), "",
                        file_pointer(x.call.file)});
         first = x.call;
     }
@@ -122,10 +122,10 @@ std::vector<Diagnostic> SourceMap::describe(Severity severity, Origin first, Ori
     constexpr std::size_t shown = 3;
     for (std::size_t i = 0; i < chain.size(); ++i) {
         if (i >= shown && i + 1 < chain.size()) continue;
-        std::string message = "in file included from here";
+        std::string note = "in file included from here";
         if (i + 1 == chain.size() && chain.size() > shown + 1)
-            message += " (through " + std::to_string(chain.size() - shown - 1) + " more #include levels)";
-        out.push_back({Severity::note, {chain[i].offset, chain[i].offset}, std::move(message), "", file_pointer(chain[i].file)});
+            note += " (through " + std::to_string(chain.size() - shown - 1) + " more #include levels)";
+        out.push_back({Severity::note, {chain[i].offset, chain[i].offset}, std::move(note), "", file_pointer(chain[i].file)});
     }
     return out;
 }

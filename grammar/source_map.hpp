@@ -32,6 +32,7 @@ struct Expansion {
     Origin definition;        ///< the macro's name in its #define
     Origin call;              ///< the macro's name where it was invoked
     Origin call_last;         ///< the last character of the invocation (the name or its ')')
+    bool function_like = false;
 };
 
 /// A run of the translation unit's text spelled contiguously at `origin` (exact), or a token
@@ -51,6 +52,9 @@ public:
     /// for the predefined macros).
     std::vector<std::optional<Origin>> included_from;
     std::vector<std::string> macro_names;
+    /// The macros the script and its headers define (not the predefined ones), sorted: names a
+    /// "did you mean" hint may offer.
+    std::vector<std::string> script_macros;
     std::vector<Expansion> expansions;  ///< expansion number n is expansions[n - 1]
     std::vector<MapPiece> pieces;       ///< in order of `out`, not overlapping
 

@@ -7,6 +7,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "grammar/source_map.hpp"
 #include "interpreter/builtins.hpp"
 
 namespace glim::interp {
@@ -326,6 +327,8 @@ void Resolver::undeclared(const std::string& name, SourceRange where) {
     for (const auto& scope : scopes_)
         for (const auto& [n, s] : scope) nearest.consider(n);
     for (const auto& [n, d] : defines_) nearest.consider(n);
+    if (const auto& map = m_.file.map())  // the preprocessor's macros, which expand before this
+        for (const std::string& n : map->script_macros) nearest.consider(n);
     for (const auto& [n, i] : function_index_) nearest.consider(n);
     for (std::string_view n : all_constant_names()) nearest.consider(n);
     for (const BuiltinInfo* b : all_builtins()) nearest.consider(b->name);
