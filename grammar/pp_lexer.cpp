@@ -103,7 +103,7 @@ PpToken PpLexer::next() {
     } else {
         t.kind = PpKind::other;
         for (std::string_view p : punctuators) {
-            if (rest.starts_with(p)) {
+            if (p.front() == c && rest.starts_with(p)) {
                 pos_ += p.size();
                 t.kind = PpKind::punct;
                 break;
