@@ -13,8 +13,11 @@ namespace glim {
 /// input is reported as an error instead of exhausting the stack.
 inline constexpr unsigned max_nesting_depth = 256;
 
-/// Parses a whole script. On a syntax error reports it (with notes) to `sink` and returns
-/// nullopt; the parser stops at the first error. Never throws for any input.
+/// Preprocesses and parses a whole script (its own headers are read from file.folder()). On an
+/// error reports it (with notes) to `sink` and returns nullopt; it stops at the first error.
+/// Never throws for any input. The program's ranges index program.unit, the preprocessor's
+/// translation unit: run it with that file, and format the sink's diagnostics with `file`
+/// (the sink has been given the map between the two).
 std::optional<ast::Program> parse_program(const SourceFile& file, DiagnosticSink& sink);
 
 }  // namespace glim
