@@ -33,6 +33,9 @@ struct GlSink {
 };
 
 // Primitive modes the geometry emits (values as in GL/gl.h).
+inline constexpr GLenum gl_lines = 0x0001;
+inline constexpr GLenum gl_line_loop = 0x0002;
+inline constexpr GLenum gl_line_strip = 0x0003;
 inline constexpr GLenum gl_triangles = 0x0004;
 inline constexpr GLenum gl_triangle_strip = 0x0005;
 inline constexpr GLenum gl_triangle_fan = 0x0006;

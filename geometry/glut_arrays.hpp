@@ -10,6 +10,9 @@
 
 namespace glim::geometry::glut_detail {
 
+/// More vertices than this would be a script exhausting memory, not a shape.
+inline constexpr long long max_vertices = 1LL << 22;
+
 /// Interleaving-free arrays as freeglut builds them: xyz per vertex.
 struct VertexArrays {
     std::vector<float> positions;

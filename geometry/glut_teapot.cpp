@@ -1,5 +1,6 @@
-// glutSolidTeapot as freeglut 3.4 builds it: each bicubic Bezier patch is
-// evaluated in float on an 8x8 grid of (u, v) in steps of 1/7, its normal is
+// glutSolidTeapot and glutWireTeapot as freeglut 3.4 builds them: each
+// bicubic Bezier patch is evaluated in float on an 8x8 grid of (u, v) in
+// steps of 1/7 (10x10 in steps of 1/9 for the wire teapot), its normal is
 // the normalised cross product of the two partial derivatives, and the
 // evaluated grid is copied into the other quadrants (or mirrored) by
 // swapping and negating coordinates. Newell's z-up data is turned to GLUT's
@@ -18,18 +19,21 @@ namespace {
 using glut_detail::teapot_patches;
 using glut_detail::VertexArrays;
 
-constexpr int grid = 8; // samples per patch side (freeglut's GLUT_SOLID_N_SUBDIV)
-constexpr int grid_points = grid * grid;
+// Samples per patch side (freeglut's GLUT_SOLID_N_SUBDIV, GLUT_WIRE_N_SUBDIV).
+constexpr int solid_grid = 8;
+constexpr int wire_grid = 10;
 constexpr int patch_count = 6 * 4 + 4 * 2;
 // freeglut lowers Newell's teapot by 1.575 (not 1.5) to centre it vertically.
 constexpr float z_offset = 1.575f;
 
-using Bern = std::array<std::array<float, 4>, grid>;
+using Bern = std::vector<std::array<float, 4>>;
 
 /// Cubic Bernstein polynomials B_i(x) and their derivatives at the grid
 /// samples, with freeglut's float expressions.
-void bernstein_tables(Bern& b0, Bern& b1)
+void bernstein_tables(int grid, Bern& b0, Bern& b1)
 {
+    b0.assign(static_cast<std::size_t>(grid), {});
+    b1.assign(static_cast<std::size_t>(grid), {});
     for (int s = 0; s < grid; ++s) {
         const float x = static_cast<float>(s) / (grid - 1.0f);
         const float inv = 1.0f - x;
@@ -49,7 +53,7 @@ void bernstein_tables(Bern& b0, Bern& b1)
 using ControlPoints = std::array<std::array<std::array<float, 3>, 4>, 4>;
 
 /// Evaluates one patch into `pos` (and `nrm` if not null), grid_points xyz each.
-void evaluate_patch(const ControlPoints& cp, const Bern& b0, const Bern& b1, float* pos, float* nrm)
+void evaluate_patch(const ControlPoints& cp, const Bern& b0, const Bern& b1, int grid, float* pos, float* nrm)
 {
     for (int u = 0, o = 0; u < grid; ++u)
         for (int v = 0; v < grid; ++v, o += 3) {
@@ -82,9 +86,9 @@ void evaluate_patch(const ControlPoints& cp, const Bern& b0, const Bern& b1, flo
 /// Writes the copies of a just-evaluated patch that follow it in `vals`:
 /// three quarter turns about y, or the mirror image across z = 0 with the
 /// rows reversed (to keep the winding).
-void replicate(int copies, float* vals)
+void replicate(int copies, int grid, float* vals)
 {
-    constexpr int n = grid_points * 3;
+    const int n = grid * grid * 3;
     if (copies == 4) {
         for (int o = 0; o < n; o += 3) {
             const float x = vals[o], y = vals[o + 1], z = vals[o + 2];
@@ -108,18 +112,18 @@ void replicate(int copies, float* vals)
     }
 }
 
-} // namespace
-
-void glut_solid_teapot(GlSink& gl, GlutTeapotCache& cache, double size)
+/// Evaluates all patches on a grid x grid lattice into `a.positions` and,
+/// at the first call for this grid (`has_normals` false), into `normals`,
+/// which `a.normals` then copies.
+void evaluate_teapot(int grid, float scale, bool& has_normals, std::vector<float>& normals, VertexArrays& a)
 {
-    const float scale = static_cast<float>(size);
-    Bern b0{}, b1{};
-    bernstein_tables(b0, b1);
+    const int grid_points = grid * grid;
+    Bern b0, b1;
+    bernstein_tables(grid, b0, b1);
 
-    VertexArrays a;
     a.positions.assign(static_cast<std::size_t>(patch_count) * grid_points * 3, 0.0f);
-    const bool need_normals = !cache.has_normals;
-    if (need_normals) cache.normals.assign(a.positions.size(), 0.0f);
+    const bool need_normals = !has_normals;
+    if (need_normals) normals.assign(a.positions.size(), 0.0f);
 
     std::size_t o = 0;
     for (std::size_t p = 0; p < teapot_patches.size(); ++p) {
@@ -130,8 +134,8 @@ void glut_solid_teapot(GlSink& gl, GlutTeapotCache& cache, double size)
             const auto& c = patch.points[i];
             cp[i / 4][i % 4] = {c[0] * scale / 2.0f, (c[2] - z_offset) * scale / 2.0f, -c[1] * scale / 2.0f};
         }
-        float* nrm = need_normals ? cache.normals.data() + o : nullptr;
-        evaluate_patch(cp, b0, b1, a.positions.data() + o, nrm);
+        float* nrm = need_normals ? normals.data() + o : nullptr;
+        evaluate_patch(cp, b0, b1, grid, a.positions.data() + o, nrm);
         if (nrm && (p == 3 || p == 5)) {
             // The lid's knob top and the bottom's centre row collapse to one
             // point where the derivative cross product vanishes: freeglut sets
@@ -142,12 +146,22 @@ void glut_solid_teapot(GlSink& gl, GlutTeapotCache& cache, double size)
                 nrm[k + 2] = 0.0f;
             }
         }
-        replicate(patch.copies, a.positions.data() + o);
-        if (nrm) replicate(patch.copies, nrm);
+        replicate(patch.copies, grid, a.positions.data() + o);
+        if (nrm) replicate(patch.copies, grid, nrm);
         o += static_cast<std::size_t>(patch.copies) * grid_points * 3;
     }
-    cache.has_normals = true;
-    a.normals = cache.normals;
+    has_normals = true;
+    a.normals = normals;
+}
+
+} // namespace
+
+void glut_solid_teapot(GlSink& gl, GlutTeapotCache& cache, double size)
+{
+    constexpr int grid = solid_grid;
+    constexpr int grid_points = grid * grid;
+    VertexArrays a;
+    evaluate_teapot(grid, static_cast<float>(size), cache.has_normals, cache.normals, a);
 
     // Texture coordinates (u, v) = (row, column) / 7 on every patch.
     a.tex_coords.resize(static_cast<std::size_t>(patch_count) * grid_points * 2);
@@ -171,6 +185,25 @@ void glut_solid_teapot(GlSink& gl, GlutTeapotCache& cache, double size)
                     indices.push_back(static_cast<std::uint16_t>(i));
             }
     glut_detail::draw_elements(gl, gl_triangles, a, indices.data(), indices.size());
+}
+
+void glut_wire_teapot(GlSink& gl, GlutTeapotCache& cache, double size)
+{
+    constexpr int grid = wire_grid;
+    constexpr int grid_points = grid * grid;
+    VertexArrays a;
+    evaluate_teapot(grid, static_cast<float>(size), cache.has_wire_normals, cache.wire_normals, a);
+
+    // Every patch's columns (u varies), then every patch's rows (v varies).
+    std::vector<std::uint16_t> indices;
+    indices.reserve(static_cast<std::size_t>(patch_count) * grid_points * 2);
+    for (int pc = 0; pc < patch_count; ++pc)
+        for (int c = 0; c < grid; ++c)
+            for (int r = 0; r < grid; ++r) indices.push_back(static_cast<std::uint16_t>(pc * grid_points + r * grid + c));
+    for (int pc = 0; pc < patch_count; ++pc)
+        for (int i = 0; i < grid_points; ++i) indices.push_back(static_cast<std::uint16_t>(pc * grid_points + i));
+    for (std::size_t k = 0; k < indices.size(); k += grid)
+        glut_detail::draw_elements(gl, gl_line_strip, a, indices.data() + k, grid);
 }
 
 } // namespace glim::geometry

@@ -543,11 +543,12 @@ Value main_loop(Machine& m, Args, Call c) {
 }
 
 // --- GLUT solids ---
-/// freeglut draws from vertex arrays, which leave GL's current normal unchanged;
-/// the immediate-mode stream sets it, so it is put back afterwards.
-class SolidScope {
+/// freeglut draws its solids and wire shapes from vertex arrays, which leave GL's
+/// current normal unchanged; the immediate-mode stream sets it, so it is put back
+/// afterwards.
+class ShapeScope {
   public:
-    SolidScope(Machine& m, Call c) : m_(m), c_(c), sink_(m.gl) {
+    ShapeScope(Machine& m, Call c) : m_(m), c_(c), sink_(m.gl) {
         m.set_call_position(c.loc);
         int n = 0;
         m.gl.get_floats(gl::GL_CURRENT_NORMAL, normal_, n);
@@ -571,51 +572,54 @@ void check_glut(Machine& m, Call c, geometry::GlutStatus s) {
                                            c.range);
 }
 
-Value solid_sphere(Machine& m, Args a, Call c) {
-    SolidScope s(m, c);
-    geometry::GlutStatus st = geometry::glut_solid_sphere(s.sink(), a[0].d, a[1].i, a[2].i);
+template <geometry::GlutStatus (*F)(geometry::GlSink&, double, int, int)>
+Value round_shape(Machine& m, Args a, Call c) {  // sphere(radius, slices, stacks)
+    ShapeScope s(m, c);
+    geometry::GlutStatus st = F(s.sink(), a[0].d, a[1].i, a[2].i);
     s.done();
     check_glut(m, c, st);
     return {};
 }
-Value solid_cone(Machine& m, Args a, Call c) {
-    SolidScope s(m, c);
-    geometry::GlutStatus st = geometry::glut_solid_cone(s.sink(), a[0].d, a[1].d, a[2].i, a[3].i);
+template <geometry::GlutStatus (*F)(geometry::GlSink&, double, double, int, int)>
+Value round_shape2(Machine& m, Args a, Call c) {  // cone, cylinder, torus: two sizes, two counts
+    ShapeScope s(m, c);
+    geometry::GlutStatus st = F(s.sink(), a[0].d, a[1].d, a[2].i, a[3].i);
     s.done();
     check_glut(m, c, st);
     return {};
 }
-Value solid_cylinder(Machine& m, Args a, Call c) {
-    SolidScope s(m, c);
-    geometry::GlutStatus st = geometry::glut_solid_cylinder(s.sink(), a[0].d, a[1].d, a[2].i, a[3].i);
-    s.done();
-    check_glut(m, c, st);
-    return {};
-}
-Value solid_torus(Machine& m, Args a, Call c) {
-    SolidScope s(m, c);
-    geometry::GlutStatus st = geometry::glut_solid_torus(s.sink(), a[0].d, a[1].d, a[2].i, a[3].i);
-    s.done();
-    check_glut(m, c, st);
-    return {};
-}
-Value solid_cube(Machine& m, Args a, Call c) {
-    SolidScope s(m, c);
-    geometry::glut_solid_cube(s.sink(), a[0].d);
+template <void (*F)(geometry::GlSink&, double)>
+Value cube(Machine& m, Args a, Call c) {
+    ShapeScope s(m, c);
+    F(s.sink(), a[0].d);
     s.done();
     return {};
 }
-Value solid_teapot(Machine& m, Args a, Call c) {
-    SolidScope s(m, c);
-    geometry::glut_solid_teapot(s.sink(), m.teapot, a[0].d);
+template <void (*F)(geometry::GlSink&, geometry::GlutTeapotCache&, double)>
+Value teapot(Machine& m, Args a, Call c) {
+    ShapeScope s(m, c);
+    F(s.sink(), m.teapot, a[0].d);
     s.done();
     return {};
 }
 template <void (*F)(geometry::GlSink&)>
-Value solid_platonic(Machine& m, Args, Call c) {
-    SolidScope s(m, c);
+Value polyhedron(Machine& m, Args, Call c) {
+    ShapeScope s(m, c);
     F(s.sink());
     s.done();
+    return {};
+}
+template <geometry::GlutStatus (*F)(geometry::GlSink&, int, const double*, double)>
+Value sponge(Machine& m, Args a, Call c) {
+    double offset[3];
+    read_doubles(m, c, 1, a[1].p, 3, offset);
+    ShapeScope s(m, c);
+    geometry::GlutStatus st = F(s.sink(), a[0].i, offset, a[2].d);
+    s.done();
+    if (st != geometry::GlutStatus::ok)
+        m.glu_failed(std::string("invalid value in ") + c.name +
+                         ": at most 9 levels (4^levels tetrahedra, at most 4194304 vertices)",
+                     c.range);
     return {};
 }
 
@@ -693,16 +697,30 @@ const BuiltinInfo table[] = {
     {"glutSwapBuffers", 'v', "", &nothing},
     {"glutPostRedisplay", 'v', "", &post_redisplay},
     {"glutPostWindowRedisplay", 'v', "i", &post_window_redisplay},
-    {"glutSolidSphere", 'v', "dii", &solid_sphere},
-    {"glutSolidCone", 'v', "ddii", &solid_cone},
-    {"glutSolidCylinder", 'v', "ddii", &solid_cylinder},
-    {"glutSolidTorus", 'v', "ddii", &solid_torus},
-    {"glutSolidCube", 'v', "d", &solid_cube},
-    {"glutSolidTeapot", 'v', "d", &solid_teapot},
-    {"glutSolidTetrahedron", 'v', "", &solid_platonic<geometry::glut_solid_tetrahedron>},
-    {"glutSolidOctahedron", 'v', "", &solid_platonic<geometry::glut_solid_octahedron>},
-    {"glutSolidDodecahedron", 'v', "", &solid_platonic<geometry::glut_solid_dodecahedron>},
-    {"glutSolidIcosahedron", 'v', "", &solid_platonic<geometry::glut_solid_icosahedron>},
+    {"glutSolidSphere", 'v', "dii", &round_shape<geometry::glut_solid_sphere>},
+    {"glutWireSphere", 'v', "dii", &round_shape<geometry::glut_wire_sphere>},
+    {"glutSolidCone", 'v', "ddii", &round_shape2<geometry::glut_solid_cone>},
+    {"glutWireCone", 'v', "ddii", &round_shape2<geometry::glut_wire_cone>},
+    {"glutSolidCylinder", 'v', "ddii", &round_shape2<geometry::glut_solid_cylinder>},
+    {"glutWireCylinder", 'v', "ddii", &round_shape2<geometry::glut_wire_cylinder>},
+    {"glutSolidTorus", 'v', "ddii", &round_shape2<geometry::glut_solid_torus>},
+    {"glutWireTorus", 'v', "ddii", &round_shape2<geometry::glut_wire_torus>},
+    {"glutSolidCube", 'v', "d", &cube<geometry::glut_solid_cube>},
+    {"glutWireCube", 'v', "d", &cube<geometry::glut_wire_cube>},
+    {"glutSolidTeapot", 'v', "d", &teapot<geometry::glut_solid_teapot>},
+    {"glutWireTeapot", 'v', "d", &teapot<geometry::glut_wire_teapot>},
+    {"glutSolidTetrahedron", 'v', "", &polyhedron<geometry::glut_solid_tetrahedron>},
+    {"glutWireTetrahedron", 'v', "", &polyhedron<geometry::glut_wire_tetrahedron>},
+    {"glutSolidOctahedron", 'v', "", &polyhedron<geometry::glut_solid_octahedron>},
+    {"glutWireOctahedron", 'v', "", &polyhedron<geometry::glut_wire_octahedron>},
+    {"glutSolidDodecahedron", 'v', "", &polyhedron<geometry::glut_solid_dodecahedron>},
+    {"glutWireDodecahedron", 'v', "", &polyhedron<geometry::glut_wire_dodecahedron>},
+    {"glutSolidIcosahedron", 'v', "", &polyhedron<geometry::glut_solid_icosahedron>},
+    {"glutWireIcosahedron", 'v', "", &polyhedron<geometry::glut_wire_icosahedron>},
+    {"glutSolidRhombicDodecahedron", 'v', "", &polyhedron<geometry::glut_solid_rhombic_dodecahedron>},
+    {"glutWireRhombicDodecahedron", 'v', "", &polyhedron<geometry::glut_wire_rhombic_dodecahedron>},
+    {"glutSolidSierpinskiSponge", 'v', "iDd", &sponge<geometry::glut_solid_sierpinski_sponge>},
+    {"glutWireSierpinskiSponge", 'v', "iDd", &sponge<geometry::glut_wire_sierpinski_sponge>},
 };
 
 }  // namespace

@@ -306,6 +306,135 @@ TEST_CASE("glutSolidTeapot matches freeglut bit for bit, including its normal ca
     report("glutSolidTeapot", totals);
 }
 
+TEST_CASE("the wire sphere, cone, cylinder and torus match freeglut bit for bit")
+{
+    Totals sphere_totals, cone_totals, cylinder_totals, torus_totals;
+    const double radii[] = {1.0, 0.5, 2.75, 1e-3, 0.0, -1.0, 1.0 / 3.0};
+    int r = 0;
+    for (int slices : counts)
+        for (int stacks : {0, 1, 2, 3, 4, 5, 7, 8, 16, 17, 32, 64}) {
+            const double radius = radii[r++ % std::size(radii)];
+            char what[96];
+            std::snprintf(what, sizeof what, "glutWireSphere(%g, %d, %d)", radius, slices, stacks);
+            check_same(
+                what, [&] { glutWireSphere(radius, slices, stacks); },
+                [&](glim::test::RecordingSink& s) { CHECK(gi::glut_wire_sphere(s, radius, slices, stacks) == gi::GlutStatus::ok); },
+                sphere_totals);
+        }
+    const double shapes[][2] = {{1, 2}, {0.5, 0.5}, {2, 0.25}, {1, 0}, {0, 1}, {1.7, 3.3}, {-1, 1}};
+    for (const auto& sh : shapes)
+        for (int slices : counts)
+            for (int stacks : {0, 1, 2, 3, 5, 8, 16, 33}) {
+                char what[96];
+                std::snprintf(what, sizeof what, "glutWireCone(%g, %g, %d, %d)", sh[0], sh[1], slices, stacks);
+                check_same(
+                    what, [&] { glutWireCone(sh[0], sh[1], slices, stacks); },
+                    [&](glim::test::RecordingSink& s) { gi::glut_wire_cone(s, sh[0], sh[1], slices, stacks); },
+                    cone_totals);
+                std::snprintf(what, sizeof what, "glutWireCylinder(%g, %g, %d, %d)", sh[0], sh[1], slices, stacks);
+                check_same(
+                    what, [&] { glutWireCylinder(sh[0], sh[1], slices, stacks); },
+                    [&](glim::test::RecordingSink& s) { gi::glut_wire_cylinder(s, sh[0], sh[1], slices, stacks); },
+                    cylinder_totals);
+            }
+    const double tori[][2] = {{0.25, 1}, {0.5, 0.5}, {1, 0.25}, {0.1, 3}, {0, 1}};
+    for (const auto& rr : tori)
+        for (int sides : {0, 1, 2, 3, 4, 5, 8, 12, 16, 31, 64})
+            for (int rings : {1, 2, 3, 4, 7, 8, 16, 30, 64}) {
+                char what[96];
+                std::snprintf(what, sizeof what, "glutWireTorus(%g, %g, %d, %d)", rr[0], rr[1], sides, rings);
+                check_same(
+                    what, [&] { glutWireTorus(rr[0], rr[1], sides, rings); },
+                    [&](glim::test::RecordingSink& s) { gi::glut_wire_torus(s, rr[0], rr[1], sides, rings); },
+                    torus_totals);
+            }
+    // Over 65535 vertices: the 16-bit indices wrap in the wire shapes too.
+    check_same(
+        "glutWireSphere(1, 300, 300)", [&] { glutWireSphere(1, 300, 300); },
+        [&](glim::test::RecordingSink& s) { gi::glut_wire_sphere(s, 1, 300, 300); }, sphere_totals);
+    check_same(
+        "glutWireTorus(0.2, 1, 300, 300)", [&] { glutWireTorus(0.2, 1, 300, 300); },
+        [&](glim::test::RecordingSink& s) { gi::glut_wire_torus(s, 0.2, 1, 300, 300); }, torus_totals);
+    // A sphere of 4 slices and 3 stacks: 4 meridian strips of 4 vertices, then
+    // 2 ring loops of 4 (begin and end around each).
+    check_same(
+        "glutWireSphere(1, 4, 3)", [] { glutWireSphere(1, 4, 3); },
+        [](glim::test::RecordingSink& s) { gi::glut_wire_sphere(s, 1, 4, 3); }, sphere_totals);
+    CHECK(reference_log.calls.size() == 4 * (2 + 4 * 2) + 2 * (2 + 4 * 2));
+    REQUIRE_FALSE(reference_log.calls.empty());
+    CHECK(reference_log.calls.front().kind == GlCall::Kind::begin);
+    report("glutWireSphere", sphere_totals);
+    report("glutWireCone", cone_totals);
+    report("glutWireCylinder", cylinder_totals);
+    report("glutWireTorus", torus_totals);
+}
+
+TEST_CASE("the wire cube and polyhedra, the rhombic dodecahedron and the sponge match freeglut bit for bit")
+{
+    Totals totals;
+    for (double size : {1.0, 0.5, 2.25, 1.0 / 3.0, 0.0, -1.5})
+        check_same(
+            "glutWireCube", [&] { glutWireCube(size); },
+            [&](glim::test::RecordingSink& s) { gi::glut_wire_cube(s, size); }, totals);
+    // One loop per face: 6 x (begin, 4 x (normal, vertex), end).
+    CHECK(reference_log.calls.size() == 6 * (2 + 4 * 2));
+    check_same("glutWireTetrahedron", [] { glutWireTetrahedron(); },
+               [](glim::test::RecordingSink& s) { gi::glut_wire_tetrahedron(s); }, totals);
+    check_same("glutWireOctahedron", [] { glutWireOctahedron(); },
+               [](glim::test::RecordingSink& s) { gi::glut_wire_octahedron(s); }, totals);
+    check_same("glutWireDodecahedron", [] { glutWireDodecahedron(); },
+               [](glim::test::RecordingSink& s) { gi::glut_wire_dodecahedron(s); }, totals);
+    check_same("glutWireIcosahedron", [] { glutWireIcosahedron(); },
+               [](glim::test::RecordingSink& s) { gi::glut_wire_icosahedron(s); }, totals);
+    check_same("glutSolidRhombicDodecahedron", [] { glutSolidRhombicDodecahedron(); },
+               [](glim::test::RecordingSink& s) { gi::glut_solid_rhombic_dodecahedron(s); }, totals);
+    check_same("glutWireRhombicDodecahedron", [] { glutWireRhombicDodecahedron(); },
+               [](glim::test::RecordingSink& s) { gi::glut_wire_rhombic_dodecahedron(s); }, totals);
+    double offsets[][3] = {{0, 0, 0}, {0.25, -1.5, 3.0}, {1.0 / 3.0, 0.1, -0.7}};
+    for (auto& offset : offsets)
+        for (int levels : {-1, 0, 1, 2, 3, 5})
+            for (double scale : {1.0, 0.3, 2.5}) {
+                char what[96];
+                std::snprintf(what, sizeof what, "Sierpinski sponge (%d, {%g, %g, %g}, %g)", levels, offset[0],
+                              offset[1], offset[2], scale);
+                check_same(
+                    what, [&] { glutSolidSierpinskiSponge(levels, offset, scale); },
+                    [&](glim::test::RecordingSink& s) {
+                        CHECK(gi::glut_solid_sierpinski_sponge(s, levels, offset, scale) == gi::GlutStatus::ok);
+                    },
+                    totals);
+                check_same(
+                    what, [&] { glutWireSierpinskiSponge(levels, offset, scale); },
+                    [&](glim::test::RecordingSink& s) {
+                        CHECK(gi::glut_wire_sierpinski_sponge(s, levels, offset, scale) == gi::GlutStatus::ok);
+                    },
+                    totals);
+            }
+    // 4^5 tetrahedra x 4 faces, each a loop of 3.
+    CHECK(reference_log.calls.size() == 1024 * 4 * (2 + 3 * 2));
+    report("wire polyhedra", totals);
+}
+
+TEST_CASE("glutWireTeapot matches freeglut bit for bit, including its own normal cache")
+{
+    // freeglut's wire teapot keeps normals apart from the solid one's, from
+    // its first call's size; only this test case draws wire teapots.
+    Totals totals;
+    gi::GlutTeapotCache cache;
+    for (double size : {0.75, 1.0, 0.5, 2.0, 0.75, 3.3, 1e-2}) {
+        char what[64];
+        std::snprintf(what, sizeof what, "glutWireTeapot(%g)", size);
+        check_same(
+            what, [&] { glutWireTeapot(size); },
+            [&](glim::test::RecordingSink& s) { gi::glut_wire_teapot(s, cache, size); }, totals);
+        CHECK_FALSE(has_nan(reference_log));
+    }
+    CHECK_FALSE(cache.has_normals);
+    // 32 patches x 2 directions x 10 strips of 10 vertices (normal, vertex).
+    CHECK(reference_log.calls.size() == 32 * 2 * 10 * (2 + 10 * 2));
+    report("glutWireTeapot", totals);
+}
+
 TEST_CASE("counts freeglut cannot handle are refused")
 {
     GlCallLog log;
@@ -315,6 +444,13 @@ TEST_CASE("counts freeglut cannot handle are refused")
     CHECK(gi::glut_solid_cylinder(sink, 1, 1, -4, 8) == gi::GlutStatus::invalid_value);
     CHECK(gi::glut_solid_sphere(sink, 1, 1 << 20, 1 << 20) == gi::GlutStatus::invalid_value);
     CHECK(gi::glut_solid_torus(sink, 1, 2, 1 << 16, 1 << 16) == gi::GlutStatus::invalid_value);
+    CHECK(gi::glut_wire_sphere(sink, 1, -4, 8) == gi::GlutStatus::invalid_value);
+    CHECK(gi::glut_wire_cone(sink, 1, 1, -4, 8) == gi::GlutStatus::invalid_value);
+    CHECK(gi::glut_wire_cylinder(sink, 1, 1, -4, 8) == gi::GlutStatus::invalid_value);
+    CHECK(gi::glut_wire_torus(sink, 1, 2, 1 << 16, 1 << 16) == gi::GlutStatus::invalid_value);
+    const double origin[3] = {0, 0, 0};
+    CHECK(gi::glut_wire_sierpinski_sponge(sink, 10, origin, 1) == gi::GlutStatus::invalid_value);
+    CHECK(gi::glut_solid_sierpinski_sponge(sink, 1000, origin, 1) == gi::GlutStatus::invalid_value);
     CHECK(log.calls.empty());
     // Counts freeglut ignores draw nothing and are not errors.
     CHECK(gi::glut_solid_sphere(sink, 1, 8, 1) == gi::GlutStatus::ok);
@@ -341,6 +477,7 @@ TEST_CASE("GLUT solids: winding agrees with the normals, closed solids are water
         {"octahedron", [](gi::GlSink& s) { gi::glut_solid_octahedron(s); }, Expect::closed},
         {"dodecahedron", [](gi::GlSink& s) { gi::glut_solid_dodecahedron(s); }, Expect::closed},
         {"icosahedron", [](gi::GlSink& s) { gi::glut_solid_icosahedron(s); }, Expect::closed},
+        {"rhombic dodecahedron", [](gi::GlSink& s) { gi::glut_solid_rhombic_dodecahedron(s); }, Expect::closed},
         {"teapot", [](gi::GlSink& s) { gi::glut_solid_teapot(s, teapot_cache, 1); }, Expect::clockwise},
     };
     for (const Case& c : cases) {
