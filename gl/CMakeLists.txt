@@ -3,7 +3,9 @@
 # vertex attributes and the per-batch render state. Needs neither the grammar
 # nor the language, so the GL state tests and the glTF loader use it alone.
 add_library(glim_gl STATIC
+  display_list.cpp
   gl_context.cpp
+  gl_context_lists.cpp
   gl_context_normals.cpp
   gl_sink_adapter.cpp)
 target_include_directories(glim_gl PUBLIC ${PROJECT_SOURCE_DIR})

@@ -59,7 +59,8 @@ GlContext::GlContext(render::Scene& scene, GlLimits limits)
       projection_{glm::mat4(1.0f)},
       texture_{glm::mat4(1.0f)},
       color_material_face_(GL_FRONT_AND_BACK),
-      color_material_mode_(GL_AMBIENT_AND_DIFFUSE) {
+      color_material_mode_(GL_AMBIENT_AND_DIFFUSE),
+      lists_(limits.max_list_words) {
     // GL's defaults that differ from the zero-initialised render::Light.
     state_.lights[0].diffuse = {1, 1, 1, 1};
     state_.lights[0].specular = {1, 1, 1, 1};
@@ -98,6 +99,7 @@ int evaluator_enable_bit(GLenum cap) {
 }  // namespace
 
 GlStatus GlContext::enable(GLenum cap, bool on) {
+    if (GlStatus s; compiled_only(s, on ? ListOp::enable : ListOp::disable, cap)) return s;
     if (auto s = outside_begin_end("glEnable"); !s) return s;
     if (int bit = evaluator_enable_bit(cap); bit >= 0) {
         evaluator_enables_ = on ? evaluator_enables_ | (1u << bit) : evaluator_enables_ & ~(1u << bit);
@@ -166,6 +168,7 @@ GlStatus GlContext::is_enabled(GLenum cap, bool& out) const {
 }
 
 GlStatus GlContext::shade_model(GLenum mode) {
+    if (GlStatus s; compiled_only(s, ListOp::shade_model, mode)) return s;
     if (auto s = outside_begin_end("glShadeModel"); !s) return s;
     switch (mode) {
         case GL_FLAT: state_.shade_model = render::ShadeModel::flat; break;
@@ -190,6 +193,7 @@ int GlContext::light_value_count(GLenum pname) {
 }
 
 GlStatus GlContext::light(GLenum light, GLenum pname, const float* v, int count) {
+    if (GlStatus s; compiled_only(s, ListOp::light, light, pname, ListFloats{v, count})) return s;
     if (auto s = outside_begin_end("glLight"); !s) return s;
     int i = light_number(light);
     if (i < 0) return fail(GlError::invalid_enum, "the light must be GL_LIGHT0 ... GL_LIGHT7");
@@ -267,6 +271,7 @@ int GlContext::light_model_value_count(GLenum pname) {
 }
 
 GlStatus GlContext::light_model(GLenum pname, const float* v, int count) {
+    if (GlStatus s; compiled_only(s, ListOp::light_model, pname, ListFloats{v, count})) return s;
     if (auto s = outside_begin_end("glLightModel"); !s) return s;
     int needed = light_model_value_count(pname);
     if (needed == 0) return fail(GlError::invalid_enum, "not a glLightModel parameter");
@@ -334,6 +339,7 @@ void set_material_color(render::Material& m, unsigned bits, glm::vec4 c) {
 }  // namespace
 
 GlStatus GlContext::material(GLenum face, GLenum pname, const float* v, int count) {
+    if (GlStatus s; compiled_only(s, ListOp::material, face, pname, ListFloats{v, count})) return s;
     if (primitive_mode_ != no_primitive)
         return fail(GlError::unsupported,
                     "glim does not support glMaterial between glBegin and glEnd; use GL_COLOR_MATERIAL for per-vertex colour");
@@ -380,6 +386,7 @@ GlStatus GlContext::get_material(GLenum face, GLenum pname, float* out, int& cou
 }
 
 GlStatus GlContext::color_material(GLenum face, GLenum mode) {
+    if (GlStatus s; compiled_only(s, ListOp::color_material, face, mode)) return s;
     if (auto s = outside_begin_end("glColorMaterial"); !s) return s;
     bool front, back;
     if (!face_flags(face, front, back)) return fail(GlError::invalid_enum, "the face must be GL_FRONT, GL_BACK or GL_FRONT_AND_BACK");
@@ -413,6 +420,7 @@ void GlContext::apply_color_material() {
 // ---------------------------------------------------------------- vertices
 
 GlStatus GlContext::color(float r, float g, float b, float a) {
+    if (GlStatus s; compiled_only(s, ListOp::color, r, g, b, a)) return s;
     float v[4] = {r, g, b, a};
     if (!all_finite(v, 4)) return fail(GlError::invalid_value, non_finite_reason);
     current_color_ = {r, g, b, a};
@@ -424,6 +432,7 @@ GlStatus GlContext::color(float r, float g, float b, float a) {
 }
 
 GlStatus GlContext::normal(float x, float y, float z) {
+    if (GlStatus s; compiled_only(s, ListOp::normal, x, y, z)) return s;
     float v[3] = {x, y, z};
     if (!all_finite(v, 3)) return fail(GlError::invalid_value, non_finite_reason);
     current_normal_ = {x, y, z};
@@ -452,6 +461,7 @@ const glm::mat3& GlContext::normal_from_object() {
 }
 
 GlStatus GlContext::vertex(float x, float y, float z, float w) {
+    if (GlStatus s; compiled_only(s, ListOp::vertex, x, y, z, w)) return s;
     float v[4] = {x, y, z, w};
     if (!all_finite(v, 4)) return fail(GlError::invalid_value, non_finite_reason);
     if (primitive_mode_ == no_primitive)
@@ -572,6 +582,7 @@ std::uint32_t GlContext::current_state_index() {
 }
 
 GlStatus GlContext::begin(GLenum mode) {
+    if (GlStatus s; compiled_only(s, ListOp::begin, mode)) return s;
     if (primitive_mode_ != no_primitive) return fail(GlError::invalid_operation, "glBegin inside glBegin/glEnd");
     switch (mode) {
         case GL_TRIANGLES: case GL_TRIANGLE_STRIP: case GL_TRIANGLE_FAN: case GL_QUADS:
@@ -679,6 +690,8 @@ void GlContext::reserve_vertex_storage() {
 // GL 1.x section 2.10: glRect is exactly Begin(POLYGON), the four corners counterclockwise
 // from (x1, y1) when x1 < x2 and y1 < y2, then End; inside Begin/End it is an error.
 GlStatus GlContext::rect(float x1, float y1, float x2, float y2) {
+    if (GlStatus s; compiled_only(s, ListOp::rect, x1, y1, x2, y2)) return s;
+    ListQuiet quiet(lists_);
     if (inside_begin_end()) return fail(GlError::invalid_operation, "glRect inside glBegin/glEnd");
     if (GlStatus s = begin(GL_POLYGON); !s) return s;
     const float corners[4][2] = {{x1, y1}, {x2, y1}, {x2, y2}, {x1, y2}};
@@ -688,6 +701,7 @@ GlStatus GlContext::rect(float x1, float y1, float x2, float y2) {
 }
 
 GlStatus GlContext::end() {
+    if (GlStatus s; compiled_only(s, ListOp::end)) return s;
     if (primitive_mode_ == no_primitive) return fail(GlError::invalid_operation, "glEnd without glBegin");
     if (primitive_mode_ == GL_QUADS) resplit_clipped_quads();
     if (primitive_mode_ == GL_POLYGON && primitive_count_ >= 3 && recent_edge_[(primitive_count_ - 1) & 3u])
@@ -757,6 +771,7 @@ void GlContext::matrix_changed() {
 }
 
 GlStatus GlContext::matrix_mode(GLenum mode) {
+    if (GlStatus s; compiled_only(s, ListOp::matrix_mode, mode)) return s;
     if (auto s = outside_begin_end("glMatrixMode"); !s) return s;
     if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE)
         return fail(GlError::invalid_enum, "glMatrixMode takes GL_MODELVIEW, GL_PROJECTION or GL_TEXTURE");
@@ -764,9 +779,14 @@ GlStatus GlContext::matrix_mode(GLenum mode) {
     return gl_ok;
 }
 
-GlStatus GlContext::load_identity() { return load_matrix(glm::mat4(1.0f)); }
+GlStatus GlContext::load_identity() {
+    if (GlStatus s; compiled_only(s, ListOp::load_identity)) return s;
+    ListQuiet quiet(lists_);
+    return load_matrix(glm::mat4(1.0f));
+}
 
 GlStatus GlContext::push_matrix() {
+    if (GlStatus s; compiled_only(s, ListOp::push_matrix)) return s;
     if (auto s = outside_begin_end("glPushMatrix"); !s) return s;
     auto& stack = current_stack();
     if (static_cast<int>(stack.size()) >= current_stack_limit())
@@ -776,6 +796,7 @@ GlStatus GlContext::push_matrix() {
 }
 
 GlStatus GlContext::pop_matrix() {
+    if (GlStatus s; compiled_only(s, ListOp::pop_matrix)) return s;
     if (auto s = outside_begin_end("glPopMatrix"); !s) return s;
     auto& stack = current_stack();
     if (stack.size() <= 1) return fail(GlError::stack_underflow, "glPopMatrix without a matching glPushMatrix");
@@ -785,6 +806,7 @@ GlStatus GlContext::pop_matrix() {
 }
 
 GlStatus GlContext::load_matrix(const glm::mat4& m) {
+    if (GlStatus s; compiled_only(s, ListOp::load_matrix, m)) return s;
     if (auto s = outside_begin_end("glLoadMatrix"); !s) return s;
     if (!all_finite(&m[0][0], 16)) return fail(GlError::invalid_value, non_finite_reason);
     current_stack().back() = m;
@@ -793,6 +815,7 @@ GlStatus GlContext::load_matrix(const glm::mat4& m) {
 }
 
 GlStatus GlContext::mult_matrix(const glm::mat4& m) {
+    if (GlStatus s; compiled_only(s, ListOp::mult_matrix, m)) return s;
     if (auto s = outside_begin_end("glMultMatrix"); !s) return s;
     if (!all_finite(&m[0][0], 16)) return fail(GlError::invalid_value, non_finite_reason);
     glm::mat4& top = current_stack().back();
@@ -802,6 +825,7 @@ GlStatus GlContext::mult_matrix(const glm::mat4& m) {
 }
 
 GlStatus GlContext::translate(float x, float y, float z) {
+    if (GlStatus s; compiled_only(s, ListOp::translate, x, y, z)) return s;
     if (auto s = outside_begin_end("glTranslate"); !s) return s;
     float v[3] = {x, y, z};
     if (!all_finite(v, 3)) return fail(GlError::invalid_value, non_finite_reason);
@@ -814,6 +838,7 @@ GlStatus GlContext::translate(float x, float y, float z) {
 }
 
 GlStatus GlContext::scale(float x, float y, float z) {
+    if (GlStatus s; compiled_only(s, ListOp::scale, x, y, z)) return s;
     if (auto s = outside_begin_end("glScale"); !s) return s;
     float v[3] = {x, y, z};
     if (!all_finite(v, 3)) return fail(GlError::invalid_value, non_finite_reason);
@@ -826,6 +851,7 @@ GlStatus GlContext::scale(float x, float y, float z) {
 }
 
 GlStatus GlContext::rotate(float angle, float x, float y, float z) {
+    if (GlStatus s; compiled_only(s, ListOp::rotate, angle, x, y, z)) return s;
     if (auto s = outside_begin_end("glRotate"); !s) return s;
     float v[4] = {angle, x, y, z};
     if (!all_finite(v, 4)) return fail(GlError::invalid_value, non_finite_reason);
@@ -855,6 +881,8 @@ GlStatus GlContext::rotate(float angle, float x, float y, float z) {
 }
 
 GlStatus GlContext::frustum(double l, double r, double b, double t, double n, double f) {
+    if (GlStatus s; compiled_only(s, ListOp::frustum, l, r, b, t, n, f)) return s;
+    ListQuiet quiet(lists_);
     if (auto s = outside_begin_end("glFrustum"); !s) return s;
     if (n <= 0 || f <= 0 || l == r || b == t || n == f)
         return fail(GlError::invalid_value, "glFrustum needs near > 0, far > 0, left != right, bottom != top, near != far");
@@ -872,6 +900,8 @@ GlStatus GlContext::frustum(double l, double r, double b, double t, double n, do
 }
 
 GlStatus GlContext::ortho(double l, double r, double b, double t, double n, double f) {
+    if (GlStatus s; compiled_only(s, ListOp::ortho, l, r, b, t, n, f)) return s;
+    ListQuiet quiet(lists_);
     if (auto s = outside_begin_end("glOrtho"); !s) return s;
     if (l == r || b == t || n == f)
         return fail(GlError::invalid_value, "glOrtho needs left != right, bottom != top, near != far");
@@ -889,6 +919,7 @@ GlStatus GlContext::ortho(double l, double r, double b, double t, double n, doub
 // ---------------------------------------------------------------- framebuffer state
 
 GlStatus GlContext::viewport(int x, int y, int width, int height) {
+    if (GlStatus s; compiled_only(s, ListOp::viewport, x, y, width, height)) return s;
     if (auto s = outside_begin_end("glViewport"); !s) return s;
     if (width < 0 || height < 0) return fail(GlError::invalid_value, "glViewport width and height must be >= 0");
     // GL clamps to the implementation's maximum viewport size.
@@ -914,6 +945,7 @@ GlStatus GlContext::set_window_size(int width, int height) {
 }
 
 GlStatus GlContext::clear_color(float r, float g, float b, float a) {
+    if (GlStatus s; compiled_only(s, ListOp::clear_color, r, g, b, a)) return s;
     if (auto s = outside_begin_end("glClearColor"); !s) return s;
     float v[4] = {r, g, b, a};
     if (!all_finite(v, 4)) return fail(GlError::invalid_value, non_finite_reason);
@@ -923,6 +955,7 @@ GlStatus GlContext::clear_color(float r, float g, float b, float a) {
 }
 
 GlStatus GlContext::clear_depth(double d) {
+    if (GlStatus s; compiled_only(s, ListOp::clear_depth, d)) return s;
     if (auto s = outside_begin_end("glClearDepth"); !s) return s;
     if (!std::isfinite(d)) return fail(GlError::invalid_value, non_finite_reason);
     clear_depth_ = static_cast<float>(std::clamp(d, 0.0, 1.0));
@@ -930,6 +963,7 @@ GlStatus GlContext::clear_depth(double d) {
 }
 
 GlStatus GlContext::clear(std::uint32_t mask) {
+    if (GlStatus s; compiled_only(s, ListOp::clear, mask)) return s;
     if (auto s = outside_begin_end("glClear"); !s) return s;
     constexpr std::uint32_t known = GL_COLOR_BUFFER_BIT_ | GL_DEPTH_BUFFER_BIT_ | GL_ACCUM_BUFFER_BIT_ | GL_STENCIL_BUFFER_BIT_;
     if (mask & ~known) return fail(GlError::invalid_value, "glClear takes GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT (| stencil, accum)");
@@ -962,6 +996,7 @@ bool depth_func_of(GLenum f, render::DepthFunc& out) {
 }  // namespace
 
 GlStatus GlContext::depth_func(GLenum func) {
+    if (GlStatus s; compiled_only(s, ListOp::depth_func, func)) return s;
     if (auto s = outside_begin_end("glDepthFunc"); !s) return s;
     if (!depth_func_of(func, state_.depth_func)) return fail(GlError::invalid_enum, "not a depth function (GL_NEVER ... GL_ALWAYS)");
     state_changed();
@@ -969,6 +1004,7 @@ GlStatus GlContext::depth_func(GLenum func) {
 }
 
 GlStatus GlContext::depth_mask(bool on) {
+    if (GlStatus s; compiled_only(s, ListOp::depth_mask, on)) return s;
     if (auto s = outside_begin_end("glDepthMask"); !s) return s;
     state_.depth_write = on;
     state_changed();
@@ -976,6 +1012,7 @@ GlStatus GlContext::depth_mask(bool on) {
 }
 
 GlStatus GlContext::depth_range(double n, double f) {
+    if (GlStatus s; compiled_only(s, ListOp::depth_range, n, f)) return s;
     if (auto s = outside_begin_end("glDepthRange"); !s) return s;
     if (!std::isfinite(n) || !std::isfinite(f)) return fail(GlError::invalid_value, non_finite_reason);
     state_.depth_near = static_cast<float>(std::clamp(n, 0.0, 1.0));
@@ -1036,6 +1073,7 @@ GlStatus GlContext::edge_flag(bool on) {
 }
 
 GlStatus GlContext::cull_face(GLenum mode) {
+    if (GlStatus s; compiled_only(s, ListOp::cull_face, mode)) return s;
     if (auto s = outside_begin_end("glCullFace"); !s) return s;
     switch (mode) {
         case GL_FRONT: state_.cull_mode = render::CullMode::front; break;
@@ -1048,6 +1086,7 @@ GlStatus GlContext::cull_face(GLenum mode) {
 }
 
 GlStatus GlContext::front_face(GLenum mode) {
+    if (GlStatus s; compiled_only(s, ListOp::front_face, mode)) return s;
     if (auto s = outside_begin_end("glFrontFace"); !s) return s;
     if (mode == GL_CCW) state_.front_face = render::FrontFace::ccw;
     else if (mode == GL_CW) state_.front_face = render::FrontFace::cw;
@@ -1128,6 +1167,7 @@ GlStatus GlContext::get_floats(GLenum pname, float* out, int& count) const {
         case GL_COLOR_MATERIAL_FACE: put({float(color_material_face_)}); break;
         case GL_COLOR_MATERIAL_PARAMETER: put({float(color_material_mode_)}); break;
         default: {
+            if (lists_.get(pname, out, count)) break;
             // Every capability is also a glGet name.
             bool on = false;
             if (is_enabled(pname, on)) {
@@ -1141,6 +1181,7 @@ GlStatus GlContext::get_floats(GLenum pname, float* out, int& count) const {
 }
 
 GlStatus GlContext::finish_scene() {
+    ListQuiet quiet(lists_);  // a list left open at the end records nothing more
     if (primitive_mode_ != no_primitive) return fail(GlError::invalid_operation, "the script ended inside glBegin/glEnd (missing glEnd)");
     return end_normal_group();
 }

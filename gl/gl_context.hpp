@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "gl/display_list.hpp"
 #include "gl/vertex_cache.hpp"
 #include "geometry/vertex_normals.hpp"
 #include "renderer/scene.hpp"
@@ -55,6 +57,7 @@ inline constexpr GlStatus gl_ok{};
 struct GlLimits {
     std::size_t max_vertices = 20'000'000;  // glVertex calls (and GLU/GLUT vertices) per scene
     int max_image_dimension = 16384;
+    std::size_t max_list_words = 32'000'000;  // display-list storage, in 32-bit words (display_list.hpp)
 };
 
 class GlContext {
@@ -126,6 +129,28 @@ class GlContext {
     static int material_value_count(GLenum pname);
     static int light_model_value_count(GLenum pname);
 
+    // Display lists (gl_context_lists.cpp, display_list.hpp): GL 1.x section 5.4.
+    GlStatus gen_lists(int range, std::uint32_t& first);
+    GlStatus new_list(std::uint32_t name, GLenum mode);
+    GlStatus end_list();
+    GlStatus call_list(std::uint32_t name);
+    /// glCallLists with its names already read as `type` says; `ids` is empty when the
+    /// type or count is invalid, whose error is raised when the call executes.
+    GlStatus call_lists(int n, GLenum type, std::span<const std::int32_t> ids);
+    GlStatus list_base(std::uint32_t base);
+    GlStatus delete_lists(std::uint32_t first, int range);
+    GlStatus is_list(std::uint32_t name, bool& out) const;
+    const DisplayLists& display_lists() const { return lists_; }
+    /// How many compiled commands the calls from now on may execute (the caller's step budget).
+    void set_list_budget(std::uint64_t commands) { lists_.set_budget(commands); }
+    /// glHint: no effect on the image, but validated (and compiled) as GL does.
+    GlStatus hint(GLenum target, GLenum mode);
+    /// freeglut draws its solids from vertex arrays, which leave the current normal as it
+    /// was; glim draws them in immediate mode between these two, which put it back, also
+    /// when the solid is compiled into a list and the normal differs at each call.
+    GlStatus begin_vertex_array_draw();
+    GlStatus end_vertex_array_draw();
+
     /// The source position recorded in batches drawn from now on.
     void set_source_position(std::uint32_t line, std::uint32_t column) { line_ = line; column_ = column; }
 
@@ -159,6 +184,18 @@ class GlContext {
 
   private:
     static constexpr GLenum no_primitive = 0xFFFFFFFF;
+
+    /// The display-list hook at the top of every command GL compiles: while a list is
+    /// compiled, records the command; true means it must not run now (GL_COMPILE, or the
+    /// recording failed), and `out` is the call's result.
+    template <typename... Args>
+    bool compiled_only(GlStatus& out, ListOp op, const Args&... args) {
+        if (!lists_.recording()) [[likely]] return false;
+        lists_.begin_command(op, line_, column_);
+        (lists_.put(args), ...);
+        out = lists_.end_command();
+        return !out || !lists_.execute_while_compiling();
+    }
 
     std::vector<glm::mat4>& current_stack();
     int current_stack_limit() const;
@@ -222,6 +259,9 @@ class GlContext {
     bool normal_group_open_ = false;
     std::uint32_t normal_group_first_vertex_ = 0, normal_group_first_index_ = 0;
     bool gltf_materials_ = false;
+
+    DisplayLists lists_;
+    glm::vec3 vertex_array_normal_{0, 0, 1};  // the current normal a GLUT solid puts back
 };
 
 }  // namespace glim::gl

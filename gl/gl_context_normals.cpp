@@ -23,6 +23,8 @@ bool same_normal(const glm::vec3& a, const glm::vec3& b) {
 }  // namespace
 
 GlStatus GlContext::begin_normal_group(geometry::NormalWeight weight) {
+    if (GlStatus s; compiled_only(s, ListOp::normal_group_begin, static_cast<std::uint32_t>(weight))) return s;
+    ListQuiet quiet(lists_);
     if (inside_begin_end())
         return GlStatus{GlError::invalid_operation, "glimVertexNormals inside glBegin/glEnd"};
     if (GlStatus s = end_normal_group(); !s) return s;
@@ -34,6 +36,7 @@ GlStatus GlContext::begin_normal_group(geometry::NormalWeight weight) {
 }
 
 GlStatus GlContext::set_crease_angle(float degrees) {
+    if (GlStatus s; compiled_only(s, ListOp::crease_angle, degrees)) return s;
     if (inside_begin_end()) return GlStatus{GlError::invalid_operation, "glimCreaseAngle inside glBegin/glEnd"};
     if (!std::isfinite(degrees) || degrees < 0 || degrees > 180)
         return GlStatus{GlError::invalid_value, "the crease angle must be in [0, 180] degrees"};
@@ -42,6 +45,7 @@ GlStatus GlContext::set_crease_angle(float degrees) {
 }
 
 GlStatus GlContext::end_normal_group() {
+    if (GlStatus s; compiled_only(s, ListOp::normal_group_end)) return s;
     if (!normal_group_open_) return gl_ok;
     if (inside_begin_end()) return GlStatus{GlError::invalid_operation, "glimVertexNormals inside glBegin/glEnd"};
     normal_group_open_ = false;

@@ -10,6 +10,7 @@ add_library(glim_interp STATIC
   builtins_math.cpp
   builtins_printf.cpp
   builtins_gl.cpp
+  builtins_gl_lists.cpp
   builtins_glu_glut.cpp
   builtins_glim.cpp
   run.cpp

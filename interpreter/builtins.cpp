@@ -16,7 +16,7 @@ struct Tables {
     std::vector<std::string_view> constant_names;
 
     Tables() {
-        for (auto list : {math_builtins(), printf_builtins(), gl_builtins(), glu_glut_builtins(), glim_builtins()})
+        for (auto list : {math_builtins(), printf_builtins(), gl_builtins(), gl_list_builtins(), glu_glut_builtins(), glim_builtins()})
             for (const BuiltinInfo& b : list) {
                 builtins.emplace(b.name, &b);
                 builtin_list.push_back(&b);
@@ -139,6 +139,7 @@ const char* builtin_param_type(char c) {
         case 'D': return "const GLdouble *";
         case 'I': return "const GLint *";
         case 'B': return "const GLubyte *";
+        case 'V': return "const GLvoid *";
         case 'G': return "GLfloat *";
         case 'W': return "GLdouble *";
         case 'H': return "GLint *";

@@ -13,6 +13,7 @@ namespace glim::interp {
 /// A builtin's signature is one character per parameter:
 ///   f float   d double   i int   u unsigned (GLuint, GLbitfield)   e GLenum   b GLboolean/GLubyte
 ///   F const GLfloat *   D const GLdouble *   I const GLint *   B const GLubyte *
+///   V const GLvoid * (any array; its element kind is in BuiltinCall::arg_kinds)
 ///   G GLfloat * (written)   H GLint * (written)   K GLboolean * (written)   W GLdouble * (written)
 ///   l long   s string literal   q GLUquadric *   v char **argv (of main)
 ///   S a stdio stream: the names stdout or stderr   n char ** that must be NULL (strtol's endptr)
@@ -44,6 +45,7 @@ std::span<const BuiltinInfo* const> all_builtins();
 std::span<const BuiltinInfo> math_builtins();
 std::span<const BuiltinInfo> printf_builtins();
 std::span<const BuiltinInfo> gl_builtins();
+std::span<const BuiltinInfo> gl_list_builtins();  // builtins_gl_lists.cpp (display lists)
 std::span<const BuiltinInfo> glu_glut_builtins();
 std::span<const BuiltinInfo> glim_builtins();  // builtins_glim.cpp (glTF engineer)
 

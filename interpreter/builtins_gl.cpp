@@ -404,9 +404,8 @@ Value get_error(Machine& m, Args, Call c) {
 }
 Value hint(Machine& m, Args a, Call c) {
     at(m, c);
-    // Hints do not change what glim draws; GL still validates the target and mode.
-    if (a[1].u != gl::GL_FASTEST && a[1].u != gl::GL_NICEST && a[1].u != gl::GL_DONT_CARE)
-        check(m, c, gl::GlStatus{gl::GlError::invalid_enum, "mode must be GL_FASTEST, GL_NICEST or GL_DONT_CARE"});
+    // Hints do not change what glim draws; GL still validates (and compiles) them.
+    check(m, c, m.gl.hint(a[0].u, a[1].u));
     return {};
 }
 

@@ -544,25 +544,24 @@ Value main_loop(Machine& m, Args, Call c) {
 
 // --- GLUT solids ---
 /// freeglut draws from vertex arrays, which leave GL's current normal unchanged;
-/// the immediate-mode stream sets it, so it is put back afterwards.
+/// the immediate-mode stream sets it, so the context puts it back afterwards (when
+/// the solid runs, also from a display list).
 class SolidScope {
   public:
     SolidScope(Machine& m, Call c) : m_(m), c_(c), sink_(m.gl) {
         m.set_call_position(c.loc);
-        int n = 0;
-        m.gl.get_floats(gl::GL_CURRENT_NORMAL, normal_, n);
+        m.gl.begin_vertex_array_draw();
     }
     geometry::GlSink& sink() { return sink_; }
     void done() {
         finish(m_, c_, sink_);
-        m_.gl.normal(normal_[0], normal_[1], normal_[2]);
+        m_.gl.end_vertex_array_draw();
     }
 
   private:
     Machine& m_;
     Call c_;
     gl::GlContextSink sink_;
-    float normal_[16] = {0, 0, 1};
 };
 
 void check_glut(Machine& m, Call c, geometry::GlutStatus s) {

@@ -33,17 +33,17 @@ void Machine::reserve_cells(std::uint64_t top, SourceRange where) {
     mem = memory.data();
 }
 
-void Machine::gl_failed(const gl::GlStatus& status, const char* function, SourceRange where) {
+void Machine::gl_failed(const gl::GlStatus& status, const char* function, SourceRange where, std::string hint) {
     // glim's own refusals (gl::GlError::unsupported) are not GL errors: glGetError never sees them.
     const bool gl_error = status.error != gl::GlError::unsupported;
     std::string message = gl_error ? std::string(gl::gl_error_name(status.error)) + " in " + function : function;
     if (!status.reason.empty()) message += ": " + std::string(status.reason);
     if (options.gl_errors == GlErrorMode::warn) {
-        sink.warning(where, std::move(message));
+        sink.warning(where, std::move(message), std::move(hint));
         if (gl_error) gl.latch_error(status.error);
         return;
     }
-    throw_error(where, std::move(message));
+    throw_error(where, std::move(message), std::move(hint));
 }
 
 void Machine::glu_failed(std::string message, SourceRange where) {

@@ -230,7 +230,7 @@ class Machine {
 
     /// Reports a GL error at a call: an error (stop) or, in warn mode, a warning
     /// and the error latched for glGetError.
-    void gl_failed(const gl::GlStatus& status, const char* function, SourceRange where);
+    void gl_failed(const gl::GlStatus& status, const char* function, SourceRange where, std::string hint = {});
     void check_gl(const gl::GlStatus& status, const char* function, SourceRange where) {
         if (!status) gl_failed(status, function, where);
     }

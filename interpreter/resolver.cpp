@@ -1542,6 +1542,12 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
                 kind = t.elem;
                 break;
             }
+            case 'V': {
+                // const GLvoid *: any array of scalars, read by the builtin by its element kind.
+                if (!a.type.is_indexable()) mismatch();
+                node = as_region(a);
+                break;
+            }
             case 'F': case 'D': case 'I': case 'B': case 'G': case 'W': case 'H': case 'K': {
                 Type t = builtin_param_as_type(p);
                 // Rows of 2-D arrays and pointers to rows pass their scalars in order, as in C

@@ -24,6 +24,7 @@ endfunction()
 
 # GL state machine (lead)
 glim_add_test(gl_state_test SOURCES gl_state_test.cpp LIBS glim_gl)
+glim_add_test(display_list_test SOURCES display_list_test.cpp LIBS glim_gl)
 
 # GLU and GLUT geometry (geometry engineer): compared call for call against
 # libGLU and freeglut, whose GL calls the test executables interpose.
