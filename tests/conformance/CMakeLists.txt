@@ -165,6 +165,25 @@ foreach(file ${GLIM_CONF_EXAMPLE_SCENES})
   glim_conformance_scene(${file} examples.${rel})
 endforeach()
 
+# GL scripts whose first line is "// mesa-reference": their "// expect:" lines (queries,
+# glGetError after GL errors) are checked against the same file run as C on Mesa, as
+# tests/scripts/gcc_reference.sh checks the C-semantics scripts against gcc.
+file(GLOB_RECURSE GLIM_MESA_SCRIPTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/scripts/*.glim)
+foreach(file ${GLIM_MESA_SCRIPTS})
+  file(READ ${file} head LIMIT 64)
+  if(NOT head MATCHES "^// mesa-reference")
+    continue()
+  endif()
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/tests/scripts ${file})
+  string(REGEX REPLACE "\\.glim$" "" rel ${rel})
+  string(REPLACE "/" "_" rel ${rel})
+  glim_mesa_reference(glim_ref_script_${rel} ${file})
+  set_property(GLOBAL APPEND PROPERTY GLIM_CONF_REFERENCE_TARGETS glim_ref_script_${rel})
+  add_test(NAME interpreter_mesa_reference.${rel}
+    COMMAND sh ${PROJECT_SOURCE_DIR}/tests/scripts/mesa_reference.sh $<TARGET_FILE:glim_ref_script_${rel}> ${file}
+            ${CMAKE_CURRENT_BINARY_DIR}/mesa_reference)
+endforeach()
+
 # `--target conformance_references`: every Mesa reference and the tools;
 # `--target conformance`: those and the glim CLI, all that ctest -L conformance runs.
 get_property(GLIM_CONF_REFERENCE_TARGETS GLOBAL PROPERTY GLIM_CONF_REFERENCE_TARGETS)
@@ -187,3 +206,4 @@ foreach(deviation color_material_enable)
   set_tests_properties(conformance_mesa_deviation.${deviation} PROPERTIES SKIP_RETURN_CODE 77
                        LABELS conformance_selfcheck)
 endforeach()
+

@@ -175,6 +175,11 @@ int main(int argc, char** argv)
                      : std::vector<std::string>{o.glim, "render", o.scene, "-o", glim_png, "--size", o.size};
     if (!o.shading.empty()) ours_args.insert(ours_args.end(), {"--shading", o.shading});
     RunResult ours_run = run(ours_args);
+    if (o.self_check && ours_run.status == 77) {
+        // The scene needs what only fixed function reproduces (see the reference's message).
+        std::cout << label << o.name << " SKIP (see the reference's message above)\n";
+        return 77;
+    }
     if (ours_run.status != 0) {
         std::cout << label << o.name << " FAIL: " << (o.self_check ? "the GLSL-lit reference" : "glim render")
                   << " exited with status " << ours_run.status << '\n';

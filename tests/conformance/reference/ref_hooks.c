@@ -37,8 +37,31 @@ void glim_ref_sync_program(void)
     if (bound_program != GLIM_REF_FIXED_FUNCTION) glim_ref_update_uniforms(reflection_specular);
 }
 
+/* Inside glNewList a hooked call is compiled, not executed: the uniforms it
+ * would refresh now describe the state at compile time, not when the list
+ * runs. Mesa's fixed function needs no uniforms, so only a scene lit by the
+ * GLSL programs cannot be reproduced that way. glClear's background, taken
+ * when the call is made, would be wrong for any program. */
+static int compiling_list(void)
+{
+    GLint list = 0;
+    if (!glim_ref_window.created) return 0;
+    glGetIntegerv(GL_LIST_INDEX, &list);
+    return list != 0;
+}
+
+static void check_compiled_uniforms(const char *call)
+{
+    if (compiling_list() && wanted_program() != GLIM_REF_FIXED_FUNCTION) glim_ref_unsupported(call);
+}
+
 void glim_ref_shade_model(GLenum mode)
 {
+    /* Only a switch to or from GL_PHONG_WIN picks another program (flat and smooth are
+     * GL's own state); a forced shade model is the same at compile time and at the call. */
+    if (compiling_list() && !glim_ref_forced_shade_model &&
+        (mode == GLIM_REF_PHONG_WIN || requested_shade_model == GLIM_REF_PHONG_WIN))
+        glim_ref_unsupported("glShadeModel(GL_PHONG_WIN) inside a display list");
     glim_ref_state_change("glShadeModel in a glimVertexNormals group");
     if (glim_ref_forced_shade_model) mode = glim_ref_forced_shade_model;
     if (mode == GLIM_REF_PHONG_WIN) {
@@ -67,6 +90,7 @@ static void flush_current_color(void)
 void glim_ref_enable(GLenum cap)
 {
     glim_ref_state_change("glEnable in a glimVertexNormals group");
+    check_compiled_uniforms("glEnable inside a display list with the GLSL reference programs");
     if (cap == GL_COLOR_MATERIAL) flush_current_color();
     glEnable(cap);
     glim_ref_sync_program();
@@ -75,6 +99,7 @@ void glim_ref_enable(GLenum cap)
 void glim_ref_disable(GLenum cap)
 {
     glim_ref_state_change("glDisable in a glimVertexNormals group");
+    check_compiled_uniforms("glDisable inside a display list with the GLSL reference programs");
     glDisable(cap);
     glim_ref_sync_program();
 }
@@ -83,6 +108,7 @@ void glim_ref_disable(GLenum cap)
 static int glim_light_model(GLenum pname, GLint param)
 {
     glim_ref_state_change("glLightModel in a glimVertexNormals group");
+    check_compiled_uniforms("glLightModel inside a display list with the GLSL reference programs");
     if (pname != GLIM_SPECULAR_MODEL) return 0;
     if (param == GLIM_REFLECTION) reflection_specular = 1;
     else if (param == GLIM_HALFWAY) reflection_specular = 0;
@@ -122,6 +148,7 @@ void glim_ref_light_modelfv(GLenum pname, const GLfloat *params)
 void glim_ref_color_material(GLenum face, GLenum mode)
 {
     glim_ref_state_change("glColorMaterial in a glimVertexNormals group");
+    check_compiled_uniforms("glColorMaterial inside a display list with the GLSL reference programs");
     flush_current_color();
     glColorMaterial(face, mode);
     glim_ref_sync_program();
@@ -166,6 +193,7 @@ void glim_ref_materialiv(GLenum face, GLenum pname, const GLint *params)
 void glim_ref_clear(GLbitfield mask)
 {
     glim_ref_state_change("glClear in a glimVertexNormals group");
+    if (compiling_list()) glim_ref_unsupported("glClear inside a display list");
     if (mask & GL_COLOR_BUFFER_BIT) glGetFloatv(GL_COLOR_CLEAR_VALUE, glim_ref_background);
     glClear(mask);
 }
