@@ -148,6 +148,8 @@ GlStatus run_command(GlContext& gl, ListOp op, Reader& r) {
         case ListOp::crease_angle: return gl.set_crease_angle(r.f());
         case ListOp::vertex_array_draw_begin: return gl.begin_vertex_array_draw();
         case ListOp::vertex_array_draw_end: return gl.end_vertex_array_draw();
+        case ListOp::push_attrib: return gl.push_attrib(r.u());
+        case ListOp::pop_attrib: return gl.pop_attrib();
     }
     return gl_ok;
 }
@@ -198,6 +200,8 @@ std::string_view list_op_name(ListOp op) {
         case ListOp::crease_angle: return "glimCreaseAngle";
         case ListOp::vertex_array_draw_begin:
         case ListOp::vertex_array_draw_end: return "a GLUT solid";
+        case ListOp::push_attrib: return "glPushAttrib";
+        case ListOp::pop_attrib: return "glPopAttrib";
     }
     return "a GL command";
 }

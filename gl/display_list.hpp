@@ -30,6 +30,7 @@ enum class ListOp : std::uint8_t {
     call_list, call_lists, list_base,
     normal_group_begin, normal_group_end, crease_angle,
     vertex_array_draw_begin, vertex_array_draw_end,
+    push_attrib, pop_attrib,
 };
 
 /// The GL function a command came from, for messages ("glEnable").

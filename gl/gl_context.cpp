@@ -1168,6 +1168,7 @@ GlStatus GlContext::get_floats(GLenum pname, float* out, int& count) const {
         case GL_COLOR_MATERIAL_PARAMETER: put({float(color_material_mode_)}); break;
         default: {
             if (lists_.get(pname, out, count)) break;
+            if (get_attrib_stack(pname, out, count)) break;
             // Every capability is also a glGet name.
             bool on = false;
             if (is_enabled(pname, on)) {

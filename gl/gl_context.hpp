@@ -151,6 +151,14 @@ class GlContext {
     GlStatus begin_vertex_array_draw();
     GlStatus end_vertex_array_draw();
 
+    // glPushAttrib/glPopAttrib (gl_context_attrib.cpp): the server attribute groups glim
+    // has state for; the client stack only counts, as glim has no client state yet.
+    static constexpr int attrib_stack_depth = 16;  // GL_MAX_ATTRIB_STACK_DEPTH, Mesa's
+    GlStatus push_attrib(std::uint32_t mask);
+    GlStatus pop_attrib();
+    GlStatus push_client_attrib(std::uint32_t mask);
+    GlStatus pop_client_attrib();
+
     /// The source position recorded in batches drawn from now on.
     void set_source_position(std::uint32_t line, std::uint32_t column) { line_ = line; column_ = column; }
 
@@ -261,6 +269,25 @@ class GlContext {
     bool gltf_materials_ = false;
 
     DisplayLists lists_;
+
+    /// A glPushAttrib: the state of every group glim has, restored by the groups of `mask`.
+    /// State added to the context belongs to its group here (gl_context_attrib.cpp).
+    struct AttribFrame {
+        std::uint32_t mask = 0;
+        render::RenderState state;
+        glm::vec4 color;
+        glm::vec3 normal;
+        bool normalize = false, rescale_normal = false, viewport_explicit = false;
+        std::uint32_t evaluator_enables = 0;
+        GLenum color_material_face = 0, color_material_mode = 0, matrix_mode = 0;
+        float clear_color[4] = {};
+        float clear_depth = 1;
+        std::uint32_t list_base = 0;
+    };
+    std::vector<AttribFrame> attrib_stack_;
+    int client_attrib_depth_ = 0;
+    void restore_attrib(const AttribFrame& f);
+    bool get_attrib_stack(GLenum pname, float* out, int& count) const;
     glm::vec3 vertex_array_normal_{0, 0, 1};  // the current normal a GLUT solid puts back
 };
 

@@ -46,6 +46,7 @@ std::span<const BuiltinInfo> math_builtins();
 std::span<const BuiltinInfo> printf_builtins();
 std::span<const BuiltinInfo> gl_builtins();
 std::span<const BuiltinInfo> gl_list_builtins();  // builtins_gl_lists.cpp (display lists)
+std::span<const BuiltinInfo> gl_attrib_builtins();  // builtins_gl_attrib.cpp (glPushAttrib)
 std::span<const BuiltinInfo> glu_glut_builtins();
 std::span<const BuiltinInfo> glim_builtins();  // builtins_glim.cpp (glTF engineer)
 

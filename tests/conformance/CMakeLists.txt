@@ -197,7 +197,7 @@ endif()
 # Mesa deviations that a scene cannot show through the harness (which works around them):
 # each program draws with raw OSMesa and passes while Mesa still deviates from the
 # specification, so that docs/accuracy.md is revisited when Mesa changes.
-foreach(deviation color_material_enable)
+foreach(deviation color_material_enable pop_attrib_light_enable)
   add_executable(glim_mesa_deviation_${deviation} deviations/${deviation}.c)
   set_target_properties(glim_mesa_deviation_${deviation} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
   target_include_directories(glim_mesa_deviation_${deviation} SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})

@@ -198,6 +198,16 @@ void glim_ref_clear(GLbitfield mask)
     glClear(mask);
 }
 
+/* glPopAttrib restores enables and the light model behind the hooks' back: the
+ * uniforms are refreshed from the restored state. */
+void glim_ref_pop_attrib(void)
+{
+    glim_ref_state_change("glPopAttrib in a glimVertexNormals group");
+    check_compiled_uniforms("glPopAttrib inside a display list with the GLSL reference programs");
+    glPopAttrib();
+    glim_ref_sync_program();
+}
+
 /* ---- glim extensions ---- */
 
 void glimDrawGLTF(const char *path)

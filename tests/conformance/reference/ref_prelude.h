@@ -8,6 +8,7 @@
  *     programs receive as uniforms (GLSL 1.20 cannot query glIsEnabled);
  *   - glMaterial*: flushed at once, so the GLSL built-ins see the change;
  *   - glClear: records the clear colour, which defines "background" pixels;
+ *   - glPopAttrib: refreshes the uniforms from the restored state;
  *   - glut*: window management is done by the harness, GLUT geometry comes
  *     from freeglut itself;
  *   - glBegin, glVertex (every form), glEnd: recorded inside glimVertexNormals groups
@@ -58,6 +59,7 @@ void glim_ref_materiali(GLenum face, GLenum pname, GLint param);
 void glim_ref_materialfv(GLenum face, GLenum pname, const GLfloat *params);
 void glim_ref_materialiv(GLenum face, GLenum pname, const GLint *params);
 void glim_ref_clear(GLbitfield mask);
+void glim_ref_pop_attrib(void);
 
 void glim_ref_glut_init(int *argc, char **argv);
 void glim_ref_glut_init_display_mode(unsigned int mode);
@@ -128,6 +130,7 @@ static inline void glim_ref_vertex3iv(const GLint *v)
 #define glMaterialfv(face, pname, params) glim_ref_materialfv(face, pname, params)
 #define glMaterialiv(face, pname, params) glim_ref_materialiv(face, pname, params)
 #define glClear(mask) glim_ref_clear(mask)
+#define glPopAttrib() glim_ref_pop_attrib()
 #define glLightf(light, pname, param) (glim_ref_state_change("glLight in a glimVertexNormals group"), glLightf(light, pname, param))
 #define glLighti(light, pname, param) (glim_ref_state_change("glLight in a glimVertexNormals group"), glLighti(light, pname, param))
 #define glLightfv(light, pname, params) (glim_ref_state_change("glLight in a glimVertexNormals group"), glLightfv(light, pname, params))

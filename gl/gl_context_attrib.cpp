@@ -1,0 +1,151 @@
+// glPushAttrib/glPopAttrib (GL 1.x section 6.1.14, table 6.x "attribute" column): a push
+// saves the context's state, a pop restores the groups the push named, in the order Mesa's
+// _mesa_PopAttrib restores them. Groups glim has no state for (points, lines, fog,
+// stencil, accumulation, pixel modes, textures, scissor, hints) save nothing, which is
+// exact: nothing in them can change. glPushClientAttrib has no client state to save yet
+// (no vertex arrays or pixel store), so its stack only counts.
+#include "gl/gl_constants.hpp"
+#include "gl/gl_context.hpp"
+
+namespace glim::gl {
+
+namespace {
+
+GlStatus fail(GlError e, std::string_view reason) { return GlStatus{e, reason}; }
+
+constexpr std::string_view in_begin_end = "not allowed between glBegin and glEnd";
+
+}  // namespace
+
+GlStatus GlContext::push_attrib(std::uint32_t mask) {
+    if (GlStatus s; compiled_only(s, ListOp::push_attrib, mask)) return s;
+    if (inside_begin_end()) return fail(GlError::invalid_operation, in_begin_end);
+    if (static_cast<int>(attrib_stack_.size()) >= attrib_stack_depth)
+        return fail(GlError::stack_overflow, "the attribute stack is full (16 glPushAttrib without glPopAttrib)");
+    AttribFrame f;
+    f.mask = mask;
+    f.state = state_;
+    f.color = current_color_;
+    f.normal = current_normal_;
+    f.normalize = normalize_;
+    f.rescale_normal = rescale_normal_;
+    f.viewport_explicit = viewport_explicit_;
+    f.evaluator_enables = evaluator_enables_;
+    f.color_material_face = color_material_face_;
+    f.color_material_mode = color_material_mode_;
+    f.matrix_mode = matrix_mode_;
+    for (int i = 0; i < 4; ++i) f.clear_color[i] = clear_color_[i];
+    f.clear_depth = clear_depth_;
+    f.list_base = lists_.base();
+    attrib_stack_.push_back(f);
+    return gl_ok;
+}
+
+GlStatus GlContext::pop_attrib() {
+    if (GlStatus s; compiled_only(s, ListOp::pop_attrib)) return s;
+    if (inside_begin_end()) return fail(GlError::invalid_operation, in_begin_end);
+    if (attrib_stack_.empty()) return fail(GlError::stack_underflow, "glPopAttrib without a matching glPushAttrib");
+    const AttribFrame f = attrib_stack_.back();
+    attrib_stack_.pop_back();
+    restore_attrib(f);
+    return gl_ok;
+}
+
+void GlContext::restore_attrib(const AttribFrame& f) {
+    const std::uint32_t m = f.mask;
+    const render::RenderState& s = f.state;
+    const bool tracking_before = state_.color_material;
+    if (m & GL_COLOR_BUFFER_BIT)
+        for (int i = 0; i < 4; ++i) clear_color_[i] = f.clear_color[i];
+    if (m & GL_CURRENT_BIT) {
+        // Mesa restores the current values without passing them through colour material.
+        current_color_ = f.color;
+        current_normal_ = f.normal;
+        n_eye_valid_ = false;
+    }
+    if (m & GL_DEPTH_BUFFER_BIT) {
+        state_.depth_test = s.depth_test;
+        state_.depth_func = s.depth_func;
+        state_.depth_write = s.depth_write;
+        clear_depth_ = f.clear_depth;
+    }
+    if (m & GL_ENABLE_BIT) {
+        state_.lighting = s.lighting;
+        for (int i = 0; i < render::max_lights; ++i) state_.lights[i].enabled = s.lights[i].enabled;
+        state_.depth_test = s.depth_test;
+        state_.cull = s.cull;
+        state_.color_material = s.color_material;
+        normalize_ = f.normalize;
+        rescale_normal_ = f.rescale_normal;
+        evaluator_enables_ = f.evaluator_enables;
+        n_eye_valid_ = false;
+    }
+    if (m & GL_EVAL_BIT) evaluator_enables_ = f.evaluator_enables;
+    if (m & GL_LIGHTING_BIT) {
+        state_.lighting = s.lighting;
+        for (int i = 0; i < render::max_lights; ++i) state_.lights[i] = s.lights[i];  // eye space, as stored
+        state_.light_model = s.light_model;
+        state_.shade_model = s.shade_model;
+        state_.color_material = s.color_material;
+        state_.color_material_mode = s.color_material_mode;
+        state_.color_material_front = s.color_material_front;
+        state_.color_material_back = s.color_material_back;
+        color_material_face_ = f.color_material_face;
+        color_material_mode_ = f.color_material_mode;
+    }
+    // Turning colour material on applies the current colour, as glEnable does; Mesa restores
+    // the saved material after that, so a restored material wins.
+    if (state_.color_material && !tracking_before) apply_color_material();
+    if (m & GL_LIGHTING_BIT) {
+        state_.front = s.front;
+        state_.back = s.back;
+    }
+    if (m & GL_LIST_BIT) lists_.set_base(f.list_base);
+    if (m & GL_POLYGON_BIT) {
+        state_.cull = s.cull;
+        state_.cull_mode = s.cull_mode;
+        state_.front_face = s.front_face;
+    }
+    if (m & GL_TRANSFORM_BIT) {
+        matrix_mode_ = f.matrix_mode;
+        normalize_ = f.normalize;
+        rescale_normal_ = f.rescale_normal;
+        n_eye_valid_ = false;
+    }
+    if (m & GL_VIEWPORT_BIT) {
+        state_.viewport = s.viewport;
+        viewport_explicit_ = f.viewport_explicit;
+        state_.depth_near = s.depth_near;
+        state_.depth_far = s.depth_far;
+    }
+    state_changed();
+}
+
+GlStatus GlContext::push_client_attrib(std::uint32_t) {
+    if (inside_begin_end()) return fail(GlError::invalid_operation, in_begin_end);
+    if (client_attrib_depth_ >= attrib_stack_depth)
+        return fail(GlError::stack_overflow, "the client attribute stack is full (16 glPushClientAttrib without glPopClientAttrib)");
+    ++client_attrib_depth_;
+    return gl_ok;
+}
+
+GlStatus GlContext::pop_client_attrib() {
+    if (inside_begin_end()) return fail(GlError::invalid_operation, in_begin_end);
+    if (client_attrib_depth_ == 0)
+        return fail(GlError::stack_underflow, "glPopClientAttrib without a matching glPushClientAttrib");
+    --client_attrib_depth_;
+    return gl_ok;
+}
+
+bool GlContext::get_attrib_stack(GLenum pname, float* out, int& count) const {
+    count = 1;
+    switch (pname) {
+        case GL_ATTRIB_STACK_DEPTH: out[0] = static_cast<float>(attrib_stack_.size()); return true;
+        case GL_MAX_ATTRIB_STACK_DEPTH: out[0] = static_cast<float>(attrib_stack_depth); return true;
+        case GL_CLIENT_ATTRIB_STACK_DEPTH: out[0] = static_cast<float>(client_attrib_depth_); return true;
+        case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: out[0] = static_cast<float>(attrib_stack_depth); return true;
+        default: count = 0; return false;
+    }
+}
+
+}  // namespace glim::gl
