@@ -150,6 +150,17 @@ GlStatus run_command(GlContext& gl, ListOp op, Reader& r) {
         case ListOp::vertex_array_draw_end: return gl.end_vertex_array_draw();
         case ListOp::push_attrib: return gl.push_attrib(r.u());
         case ListOp::pop_attrib: return gl.pop_attrib();
+        case ListOp::point_size: return gl.point_size(r.f());
+        case ListOp::line_width: return gl.line_width(r.f());
+        case ListOp::line_stipple: {
+            const std::int32_t factor = r.i();
+            return gl.line_stipple(factor, static_cast<std::uint16_t>(r.u()));
+        }
+        case ListOp::polygon_mode: {
+            const GLenum face = r.u();
+            return gl.polygon_mode(face, r.u());
+        }
+        case ListOp::edge_flag: return gl.edge_flag(r.b());
     }
     return gl_ok;
 }
@@ -202,6 +213,11 @@ std::string_view list_op_name(ListOp op) {
         case ListOp::vertex_array_draw_end: return "a GLUT solid";
         case ListOp::push_attrib: return "glPushAttrib";
         case ListOp::pop_attrib: return "glPopAttrib";
+        case ListOp::point_size: return "glPointSize";
+        case ListOp::line_width: return "glLineWidth";
+        case ListOp::line_stipple: return "glLineStipple";
+        case ListOp::polygon_mode: return "glPolygonMode";
+        case ListOp::edge_flag: return "glEdgeFlag";
     }
     return "a GL command";
 }

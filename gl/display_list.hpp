@@ -31,6 +31,7 @@ enum class ListOp : std::uint8_t {
     normal_group_begin, normal_group_end, crease_angle,
     vertex_array_draw_begin, vertex_array_draw_end,
     push_attrib, pop_attrib,
+    point_size, line_width, line_stipple, polygon_mode, edge_flag,
 };
 
 /// The GL function a command came from, for messages ("glEnable").

@@ -1024,6 +1024,7 @@ GlStatus GlContext::depth_range(double n, double f) {
 // GL 1.x sections 3.3 and 3.4: sizes are kept as set (glGet returns them);
 // the rasterizers round and clamp them as llvmpipe does.
 GlStatus GlContext::point_size(float size) {
+    if (GlStatus s; compiled_only(s, ListOp::point_size, size)) return s;
     if (auto s = outside_begin_end("glPointSize"); !s) return s;
     if (!std::isfinite(size)) return fail(GlError::invalid_value, non_finite_reason);
     if (size <= 0) return fail(GlError::invalid_value, "glPointSize takes a size greater than 0");
@@ -1033,6 +1034,7 @@ GlStatus GlContext::point_size(float size) {
 }
 
 GlStatus GlContext::line_width(float width) {
+    if (GlStatus s; compiled_only(s, ListOp::line_width, width)) return s;
     if (auto s = outside_begin_end("glLineWidth"); !s) return s;
     if (!std::isfinite(width)) return fail(GlError::invalid_value, non_finite_reason);
     if (width <= 0) return fail(GlError::invalid_value, "glLineWidth takes a width greater than 0");
@@ -1042,6 +1044,7 @@ GlStatus GlContext::line_width(float width) {
 }
 
 GlStatus GlContext::line_stipple(std::int32_t factor, std::uint16_t pattern) {
+    if (GlStatus s; compiled_only(s, ListOp::line_stipple, factor, static_cast<std::uint32_t>(pattern))) return s;
     if (auto s = outside_begin_end("glLineStipple"); !s) return s;
     state_.line_stipple_factor = std::clamp(factor, 1, 256);
     state_.line_stipple_pattern = pattern;
@@ -1050,6 +1053,7 @@ GlStatus GlContext::line_stipple(std::int32_t factor, std::uint16_t pattern) {
 }
 
 GlStatus GlContext::polygon_mode(GLenum face, GLenum mode) {
+    if (GlStatus s; compiled_only(s, ListOp::polygon_mode, face, mode)) return s;
     if (auto s = outside_begin_end("glPolygonMode"); !s) return s;
     render::PolygonMode m;
     switch (mode) {
@@ -1068,6 +1072,7 @@ GlStatus GlContext::polygon_mode(GLenum face, GLenum mode) {
 
 // Allowed between glBegin and glEnd: it is a vertex attribute.
 GlStatus GlContext::edge_flag(bool on) {
+    if (GlStatus s; compiled_only(s, ListOp::edge_flag, on)) return s;
     current_edge_flag_ = on;
     return gl_ok;
 }

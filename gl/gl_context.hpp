@@ -277,6 +277,7 @@ class GlContext {
         render::RenderState state;
         glm::vec4 color;
         glm::vec3 normal;
+        bool edge_flag = true;
         bool normalize = false, rescale_normal = false, viewport_explicit = false;
         std::uint32_t evaluator_enables = 0;
         GLenum color_material_face = 0, color_material_mode = 0, matrix_mode = 0;

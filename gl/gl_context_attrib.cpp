@@ -1,8 +1,8 @@
 // glPushAttrib/glPopAttrib (GL 1.x section 6.1.14, table 6.x "attribute" column): a push
 // saves the context's state, a pop restores the groups the push named, in the order Mesa's
-// _mesa_PopAttrib restores them. Groups glim has no state for (points, lines, fog,
-// stencil, accumulation, pixel modes, textures, scissor, hints) save nothing, which is
-// exact: nothing in them can change. glPushClientAttrib has no client state to save yet
+// _mesa_PopAttrib restores them. Groups glim has no state for (fog, stencil, accumulation,
+// pixel modes, textures, scissor, hints) save nothing, which is exact: nothing in them
+// can change. glPushClientAttrib has no client state to save yet
 // (no vertex arrays or pixel store), so its stack only counts.
 #include "gl/gl_constants.hpp"
 #include "gl/gl_context.hpp"
@@ -27,6 +27,7 @@ GlStatus GlContext::push_attrib(std::uint32_t mask) {
     f.state = state_;
     f.color = current_color_;
     f.normal = current_normal_;
+    f.edge_flag = current_edge_flag_;
     f.normalize = normalize_;
     f.rescale_normal = rescale_normal_;
     f.viewport_explicit = viewport_explicit_;
@@ -61,6 +62,7 @@ void GlContext::restore_attrib(const AttribFrame& f) {
         // Mesa restores the current values without passing them through colour material.
         current_color_ = f.color;
         current_normal_ = f.normal;
+        current_edge_flag_ = f.edge_flag;
         n_eye_valid_ = false;
     }
     if (m & GL_DEPTH_BUFFER_BIT) {
@@ -75,6 +77,7 @@ void GlContext::restore_attrib(const AttribFrame& f) {
         state_.depth_test = s.depth_test;
         state_.cull = s.cull;
         state_.color_material = s.color_material;
+        state_.line_stipple = s.line_stipple;
         normalize_ = f.normalize;
         rescale_normal_ = f.rescale_normal;
         evaluator_enables_ = f.evaluator_enables;
@@ -100,11 +103,20 @@ void GlContext::restore_attrib(const AttribFrame& f) {
         state_.front = s.front;
         state_.back = s.back;
     }
+    if (m & GL_LINE_BIT) {
+        state_.line_width = s.line_width;
+        state_.line_stipple = s.line_stipple;
+        state_.line_stipple_factor = s.line_stipple_factor;
+        state_.line_stipple_pattern = s.line_stipple_pattern;
+    }
     if (m & GL_LIST_BIT) lists_.set_base(f.list_base);
+    if (m & GL_POINT_BIT) state_.point_size = s.point_size;
     if (m & GL_POLYGON_BIT) {
         state_.cull = s.cull;
         state_.cull_mode = s.cull_mode;
         state_.front_face = s.front_face;
+        state_.polygon_mode_front = s.polygon_mode_front;
+        state_.polygon_mode_back = s.polygon_mode_back;
     }
     if (m & GL_TRANSFORM_BIT) {
         matrix_mode_ = f.matrix_mode;
