@@ -165,6 +165,25 @@ foreach(file ${GLIM_CONF_EXAMPLE_SCENES})
   glim_conformance_scene(${file} examples.${rel})
 endforeach()
 
+# GL scripts whose first line is "// mesa-reference": their "// expect:" lines (queries,
+# glGetError after GL errors) are checked against the same file run as C on Mesa, as
+# tests/scripts/gcc_reference.sh checks the C-semantics scripts against gcc.
+file(GLOB_RECURSE GLIM_MESA_SCRIPTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/scripts/*.glim)
+foreach(file ${GLIM_MESA_SCRIPTS})
+  file(READ ${file} head LIMIT 64)
+  if(NOT head MATCHES "^// mesa-reference")
+    continue()
+  endif()
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/tests/scripts ${file})
+  string(REGEX REPLACE "\\.glim$" "" rel ${rel})
+  string(REPLACE "/" "_" rel ${rel})
+  glim_mesa_reference(glim_ref_script_${rel} ${file})
+  set_property(GLOBAL APPEND PROPERTY GLIM_CONF_REFERENCE_TARGETS glim_ref_script_${rel})
+  add_test(NAME interpreter_mesa_reference.${rel}
+    COMMAND sh ${PROJECT_SOURCE_DIR}/tests/scripts/mesa_reference.sh $<TARGET_FILE:glim_ref_script_${rel}> ${file}
+            ${CMAKE_CURRENT_BINARY_DIR}/mesa_reference)
+endforeach()
+
 # `--target conformance_references`: every Mesa reference and the tools;
 # `--target conformance`: those and the glim CLI, all that ctest -L conformance runs.
 get_property(GLIM_CONF_REFERENCE_TARGETS GLOBAL PROPERTY GLIM_CONF_REFERENCE_TARGETS)
@@ -178,7 +197,7 @@ endif()
 # Mesa deviations that a scene cannot show through the harness (which works around them):
 # each program draws with raw OSMesa and passes while Mesa still deviates from the
 # specification, so that docs/accuracy.md is revisited when Mesa changes.
-foreach(deviation color_material_enable)
+foreach(deviation color_material_enable pop_attrib_light_enable)
   add_executable(glim_mesa_deviation_${deviation} deviations/${deviation}.c)
   set_target_properties(glim_mesa_deviation_${deviation} PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
   target_include_directories(glim_mesa_deviation_${deviation} SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
@@ -187,3 +206,4 @@ foreach(deviation color_material_enable)
   set_tests_properties(conformance_mesa_deviation.${deviation} PROPERTIES SKIP_RETURN_CODE 77
                        LABELS conformance_selfcheck)
 endforeach()
+
