@@ -276,6 +276,9 @@ struct Declarator {
     std::string name;
     SourceRange name_range;
     std::uint8_t pointer_depth = 0;
+    /// `(*p)[3][4]`: p is a pointer to the array type the sizes give (pointer_depth is the
+    /// stars before the parenthesis, which belong to the array's element type).
+    bool pointer_to_array = false;
     std::vector<std::optional<Expression>> array_sizes;  ///< outermost first: m[2][3] -> {2, 3}
     std::optional<Initializer> init;
     SourceRange range;

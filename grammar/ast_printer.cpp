@@ -165,7 +165,8 @@ std::string init_text(const Initializer& init) { return visit(InitPrinter{}, ini
 std::string declaration_text(const Declaration& d) {
     std::string out = "(decl " + type_text(d.type);
     for (const Declarator& v : d.declarators) {
-        out += " (var " + stars(v.pointer_depth) + v.name + dims_text(v.array_sizes);
+        const std::string name = v.pointer_to_array ? "(*" + v.name + ")" : v.name;
+        out += " (var " + stars(v.pointer_depth) + name + dims_text(v.array_sizes);
         if (v.init) out += " = " + init_text(*v.init);
         out += ")";
     }

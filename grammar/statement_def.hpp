@@ -95,6 +95,11 @@ inline auto set_name = [](auto& ctx) {
     x3::_val(ctx).name_range = id.range;
 };
 
+inline auto set_pointer_to_array_name = [](auto& ctx) {
+    set_name(ctx);
+    x3::_val(ctx).pointer_to_array = true;
+};
+
 inline auto reset_expression_budget = [](auto& ctx) { state_of(ctx).expression_nodes = 0; };
 
 inline auto reject_unsupported = [](auto& ctx) {
@@ -163,7 +168,11 @@ const auto kw_default = keyword("default");
 
 const auto array_size_def = x3::lit('[') >> -expression[actions::set] > close_bracket;
 
-const auto declarator_def = ranged[stars[actions::assign<&Declarator::pointer_depth>] >> identifier[actions::set_name] >>
+// `(*name)` declares a pointer to the array type of the sizes that follow: `float (*row)[4]`.
+const auto pointer_to_array_name = x3::lit('(') >> x3::lit('*') >> identifier[actions::set_pointer_to_array_name] >
+                                   close_paren;
+const auto declarator_def = ranged[stars[actions::assign<&Declarator::pointer_depth>] >>
+                            (identifier[actions::set_name] | pointer_to_array_name) >>
                             *array_size[actions::push<&Declarator::array_sizes>] >>
                             -(x3::lit('=') >> !x3::lit('=') > initializer[actions::assign<&Declarator::init>])];
 

@@ -279,22 +279,25 @@ void index_out_of_bounds(SourceRange where, std::int64_t index, std::uint64_t co
 Ptr IndexRow::region(Machine& m) const {
     Ptr b = base->region(m);
     std::int64_t i = index->eval(m).l;
-    std::uint64_t rows = b.len / stride;
+    const std::uint64_t rows = count ? count : b.len / stride;
     if (i < 0 || static_cast<std::uint64_t>(i) >= rows) index_out_of_bounds(range, i, rows);
-    return {b.addr + static_cast<std::uint32_t>(i) * stride, stride};
+    const std::uint32_t cells = static_cast<std::uint32_t>(i) * stride;
+    return {b.addr + cells, b.len - cells};
 }
 
 std::uint32_t IndexElement::address(Machine& m) const {
     Ptr b = base->region(m);
     std::int64_t i = index->eval(m).l;
-    if (i < 0 || static_cast<std::uint64_t>(i) >= b.len) index_out_of_bounds(range, i, b.len);
+    const std::uint64_t n = count ? count : b.len;
+    if (i < 0 || static_cast<std::uint64_t>(i) >= n) index_out_of_bounds(range, i, n);
     return b.addr + static_cast<std::uint32_t>(i);
 }
 
 Ptr AddressOfElement::region(Machine& m) const {
     Ptr b = element->base->region(m);
     std::int64_t i = element->index->eval(m).l;
-    if (i < 0 || static_cast<std::uint64_t>(i) >= b.len) index_out_of_bounds(element->range, i, b.len);
+    const std::uint64_t n = element->count ? element->count : b.len;
+    if (i < 0 || static_cast<std::uint64_t>(i) >= n) index_out_of_bounds(element->range, i, n);
     return {b.addr + static_cast<std::uint32_t>(i), b.len - static_cast<std::uint32_t>(i)};
 }
 

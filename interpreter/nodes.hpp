@@ -147,11 +147,19 @@ struct PointerTarget final : Region {
     Ptr region(Machine& m) const override { return pointer->eval(m).p; }
 };
 
-/// a[i] where a[i] is itself an array (a row of a 2-D array, or of a pointer to rows).
+// A Ptr's len runs to the end of the complete object it points into, so a pointer taken
+// from an element (`&m[1][2]`, a row `m[1]` decaying) reaches every cell after it, as the
+// flat layout of C's arrays and every GL program that passes `&ctrl[0][0][0]` assume. A
+// subscript of an array-typed expression is checked against its dimension (`count`); a
+// subscript of a pointer against the cells the pointer reaches.
+
+/// a[i] where a[i] is itself an array (a row of a 2-D array, a plane of a 3-D one, or the
+/// array a pointer to arrays points to).
 struct IndexRow final : Region {
     const Region* base = nullptr;
     const Expr* index = nullptr;  // converted to i64
-    std::uint32_t stride = 1;     // scalars per row
+    std::uint32_t stride = 1;     // cells per element
+    std::uint32_t count = 0;      // the base array's dimension; 0 for a pointer base
     Ptr region(Machine& m) const override;
 };
 
@@ -159,7 +167,18 @@ struct IndexRow final : Region {
 struct IndexElement final : LValue {
     const Region* base = nullptr;
     const Expr* index = nullptr;  // converted to i64
+    std::uint32_t count = 0;      // the base array's dimension; 0 for a pointer base
     std::uint32_t address(Machine& m) const override;
+};
+
+/// cond ? a : b where a and b are arrays or pointers: the pointer either decays to.
+struct ConditionalRegion final : Region {
+    const Expr* cond = nullptr;  // a Truth node
+    const Region* then_region = nullptr;
+    const Region* else_region = nullptr;
+    Ptr region(Machine& m) const override {
+        return cond->eval(m).i ? then_region->region(m) : else_region->region(m);
+    }
 };
 
 /// &x: a pointer to one scalar.

@@ -160,12 +160,19 @@ class Resolver {
                      const std::vector<std::optional<ast::Expression>>& sizes, const ast::Initializer* init,
                      SourceRange where);
     Type param_type(const ast::Param& p);
+    Type pointer_to_array_type(const ast::TypeSpec& spec, const ast::Declarator& d);
     std::uint32_t array_dimension(const ast::Expression& e);
     const Stmt* declaration(const ast::Declaration& d, bool global);
     const Stmt* declarator(const ast::TypeSpec& spec, const ast::Declarator& d, bool global);
     void check_redefinition(const std::string& name, SourceRange where);
-    void flatten_init(const ast::InitList& list, const Type& t, std::vector<std::uint32_t>& offsets,
-                      std::vector<const ast::Expression*>& exprs);
+    struct InitItems {
+        std::vector<std::uint32_t> offsets;  // cells from the object's start
+        std::vector<const ast::Expression*> exprs;
+    };
+    std::uint64_t flatten_init(const ast::InitList& list, const Type& t, InitItems& out);
+    std::uint64_t init_array(const ast::InitList& list, std::size_t& pos, const Type& t, std::uint64_t base, bool whole,
+                             InitItems& out);
+    const ast::Expression* scalar_item(const ast::Initializer& item);
 
     // --- statements -----------------------------------------------------------------
     const Stmt* statement(const ast::Statement& s);
@@ -282,11 +289,10 @@ const Region* Resolver::as_region(const RExpr& e) {
 /// assignment rules for pointers: same element type and row length, and no const dropped).
 bool pointer_compatible(const Type& from, const Type& to) {
     if (!from.is_indexable() || !to.is_pointer()) return false;
-    if (from.elem != to.elem) return false;
-    std::uint32_t from_row = from.is_array() ? (from.rank == 2 ? from.dims[1] : 0) : from.row;
-    if (from_row != to.row) return false;
-    if (from.is_const && !to.is_const) return false;
-    return true;
+    Type f = from.decayed();
+    if (f.is_const && !to.is_const) return false;
+    f.is_const = to.is_const;
+    return same_type(f, to);
 }
 
 /// Implicit conversion as for assignment, initialisation, argument passing and return.
@@ -353,19 +359,6 @@ std::uint32_t Resolver::array_dimension(const ast::Expression& e) {
     return static_cast<std::uint32_t>(v.l);
 }
 
-/// Rows a braced initializer fills in an array of rows of `cols` (C's brace elision).
-std::uint64_t initializer_rows(const ast::InitList& list, std::uint32_t cols) {
-    std::uint64_t pos = 0;
-    for (const ast::Initializer& item : list.items) {
-        if (item.get().which() == 1) {
-            pos = (pos + cols - 1) / cols * cols + cols;
-        } else {
-            ++pos;
-        }
-    }
-    return (pos + cols - 1) / cols;
-}
-
 Type Resolver::object_type(const ast::TypeSpec& spec, std::uint8_t pointer_depth,
                            const std::vector<std::optional<ast::Expression>>& sizes, const ast::Initializer* init,
                            SourceRange where) {
@@ -382,15 +375,21 @@ Type Resolver::object_type(const ast::TypeSpec& spec, std::uint8_t pointer_depth
         return Type::pointer(k, 0, spec.is_const);
     }
     if (sizes.empty()) return Type::scalar(k, spec.is_const);
-    if (sizes.size() > 2) throw_error(where, "arrays of more than 2 dimensions are not supported");
+    if (sizes.size() > static_cast<std::size_t>(max_rank))
+        throw_error(where, "arrays of more than " + std::to_string(max_rank) + " dimensions are not supported by glim");
     Type t;
     t.shape = Type::Shape::array;
     t.elem = k;
     t.is_const = spec.is_const;
     t.rank = static_cast<std::uint8_t>(sizes.size());
+    std::uint64_t inner = 1;  // cells of one element of the outermost dimension
     for (std::size_t i = 1; i < sizes.size(); ++i) {
         if (!sizes[i]) throw_error(where, "only the first array dimension may be left out");
         t.dims[i] = array_dimension(*sizes[i]);
+        inner *= t.dims[i];
+        if (inner > options_.max_array_elements)
+            throw_error(where, "array size " + std::to_string(inner) + " exceeds the limit of " +
+                                   std::to_string(options_.max_array_elements) + " elements");
     }
     if (sizes[0]) {
         t.dims[0] = array_dimension(*sizes[0]);
@@ -398,7 +397,9 @@ Type Resolver::object_type(const ast::TypeSpec& spec, std::uint8_t pointer_depth
         const ast::InitList* list = nullptr;
         if (init && init->get().which() == 1) list = &ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(init->get()));
         if (!list) throw_error(where, "array size missing: give a size or an initializer list");
-        std::uint64_t n = t.rank == 1 ? list->items.size() : initializer_rows(*list, t.dims[1]);
+        // The initializer decides the size: run the brace elision once to count the elements.
+        InitItems counted;
+        const std::uint64_t n = flatten_init(*list, t, counted);
         if (n == 0) throw_error(where, "zero-size arrays are not allowed");
         if (n > options_.max_array_elements)
             throw_error(where, "array size " + std::to_string(n) + " exceeds the limit of " +
@@ -408,6 +409,29 @@ Type Resolver::object_type(const ast::TypeSpec& spec, std::uint8_t pointer_depth
     if (t.cell_count() > options_.max_array_elements)
         throw_error(where, "array size " + std::to_string(t.cell_count()) + " exceeds the limit of " +
                                std::to_string(options_.max_array_elements) + " elements");
+    return t;
+}
+
+// `float (*p)[4]`: every size is given, and the element type is a scalar.
+Type Resolver::pointer_to_array_type(const ast::TypeSpec& spec, const ast::Declarator& d) {
+    if (spec.scalar == ast::Scalar::void_ || spec.scalar == ast::Scalar::quadric || d.pointer_depth > 0)
+        throw_error(d.name_range, "pointers to arrays of '" + spec.spelling + std::string(d.pointer_depth, '*') +
+                                      "' are not supported by glim");
+    if (d.array_sizes.empty()) throw_error(d.name_range, "parenthesized pointer declarators are supported only for pointers to arrays",
+                                           "declare '*" + d.name + "' without the parentheses");
+    if (d.array_sizes.size() > static_cast<std::size_t>(max_rank))
+        throw_error(d.name_range, "arrays of more than " + std::to_string(max_rank) + " dimensions are not supported by glim");
+    Type t = Type::pointer(kind_of_ast(spec.scalar), 0, spec.is_const);
+    t.rank = static_cast<std::uint8_t>(d.array_sizes.size());
+    std::uint64_t cells = 1;
+    for (std::size_t i = 0; i < d.array_sizes.size(); ++i) {
+        if (!d.array_sizes[i]) throw_error(d.name_range, "the array a pointer points to must have every size given");
+        t.dims[i] = array_dimension(*d.array_sizes[i]);
+        cells *= t.dims[i];
+        if (cells > options_.max_array_elements)
+            throw_error(d.name_range, "array size " + std::to_string(cells) + " exceeds the limit of " +
+                                          std::to_string(options_.max_array_elements) + " elements");
+    }
     return t;
 }
 
@@ -427,15 +451,23 @@ Type Resolver::param_type(const ast::Param& p) {
         throw_error(p.range, "pointers to pointers are not supported");
     if (p.pointer_depth == 1) return Type::pointer(k, 0, spec.is_const);
     if (p.array_sizes.empty()) return Type::scalar(k, spec.is_const);
-    if (p.array_sizes.size() > 2) throw_error(p.range, "arrays of more than 2 dimensions are not supported");
-    // An array parameter is a pointer to its first element (C99 6.7.5.3).
-    std::uint32_t row = 0;
-    if (p.array_sizes.size() == 2) {
-        if (!p.array_sizes[1]) throw_error(p.range, "only the first array dimension may be left out");
-        row = array_dimension(*p.array_sizes[1]);
+    if (p.array_sizes.size() > static_cast<std::size_t>(max_rank))
+        throw_error(p.range, "arrays of more than " + std::to_string(max_rank) + " dimensions are not supported by glim");
+    // An array parameter is a pointer to its first element (C99 6.7.5.3): `float m[][4][4]`
+    // is `float (*m)[4][4]`.
+    Type t = Type::pointer(k, 0, spec.is_const);
+    std::uint64_t inner = 1;
+    for (std::size_t i = 1; i < p.array_sizes.size(); ++i) {
+        if (!p.array_sizes[i]) throw_error(p.range, "only the first array dimension may be left out");
+        t.dims[i - 1] = array_dimension(*p.array_sizes[i]);
+        inner *= t.dims[i - 1];
+        if (inner > options_.max_array_elements)
+            throw_error(p.range, "array size " + std::to_string(inner) + " exceeds the limit of " +
+                                     std::to_string(options_.max_array_elements) + " elements");
     }
+    t.rank = static_cast<std::uint8_t>(p.array_sizes.size() - 1);
     if (p.array_sizes[0]) array_dimension(*p.array_sizes[0]);  // checked, then decays
-    return Type::pointer(k, row, spec.is_const);
+    return t;
 }
 
 Function* Resolver::signature(const ast::FunctionDef& def) {
@@ -505,47 +537,59 @@ void Resolver::check_redefinition(const std::string& name, SourceRange where) {
         throw_error(where, "redefinition of '" + name + "' as a different kind of symbol");
 }
 
-void Resolver::flatten_init(const ast::InitList& list, const Type& t, std::vector<std::uint32_t>& offsets,
-                            std::vector<const ast::Expression*>& exprs) {
-    auto scalar_item = [&](const ast::Initializer& item) -> const ast::Expression* {
-        if (item.get().which() == 0) return &boost::get<ast::Expression>(item.get());
-        const auto& inner = ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(item.get()));
-        if (inner.items.size() != 1 || inner.items[0].get().which() != 0)
-            throw_error(inner.range, "braces around a scalar initializer must hold exactly one value");
-        return &boost::get<ast::Expression>(inner.items[0].get());
-    };
-    if (t.rank == 1) {
-        for (std::size_t i = 0; i < list.items.size(); ++i) {
-            if (i >= t.dims[0]) throw_error(list.range, "excess elements in array initializer");
-            offsets.push_back(static_cast<std::uint32_t>(i));
-            exprs.push_back(scalar_item(list.items[i]));
-        }
-        return;
-    }
-    const std::uint64_t rows = t.dims[0], cols = t.dims[1];
-    std::uint64_t pos = 0;
-    for (const ast::Initializer& item : list.items) {
-        if (item.get().which() == 1) {
-            const auto& row = ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(item.get()));
-            std::uint64_t r = (pos + cols - 1) / cols;
-            if (r >= rows) throw_error(row.range, "excess elements in array initializer");
-            if (row.items.size() > cols) throw_error(row.range, "excess elements in array initializer");
-            for (std::size_t j = 0; j < row.items.size(); ++j) {
-                offsets.push_back(static_cast<std::uint32_t>(r * cols + j));
-                exprs.push_back(scalar_item(row.items[j]));
-            }
-            pos = (r + 1) * cols;
+SourceRange initializer_range(const ast::Initializer& item) {
+    if (item.get().which() == 0) return ast::range_of(boost::get<ast::Expression>(item.get()));
+    return ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(item.get())).range;
+}
+
+// C99 6.7.8p17-22: the items of a braced list initialize the array's elements in order; an
+// element that is itself an array takes a braced list of its own, or, with the braces elided,
+// as many of the enclosing list's items as it has scalars.
+std::uint64_t Resolver::init_array(const ast::InitList& list, std::size_t& pos, const Type& t, std::uint64_t base,
+                                   bool whole, InitItems& out) {
+    const Type elem = t.element();
+    const std::uint64_t stride = elem.cell_count();
+    const bool unsized = t.dims[0] == 0;
+    std::uint64_t k = 0;
+    for (; (unsized || k < t.dims[0]) && pos < list.items.size(); ++k) {
+        const ast::Initializer& item = list.items[pos];
+        if (elem.is_scalar()) {
+            out.offsets.push_back(static_cast<std::uint32_t>(base + k));
+            out.exprs.push_back(scalar_item(item));
+            ++pos;
+        } else if (item.get().which() == 1) {
+            const auto& inner = ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(item.get()));
+            std::size_t inner_pos = 0;
+            init_array(inner, inner_pos, elem, base + k * stride, true, out);
+            ++pos;
         } else {
-            if (pos >= rows * cols) throw_error(list.range, "excess elements in array initializer");
-            offsets.push_back(static_cast<std::uint32_t>(pos++));
-            exprs.push_back(&boost::get<ast::Expression>(item.get()));
+            init_array(list, pos, elem, base + k * stride, false, out);
         }
+        if (unsized && k >= options_.max_array_elements) break;
     }
+    if (whole && pos < list.items.size())
+        throw_error(initializer_range(list.items[pos]), "excess elements in array initializer",
+                    "the array '" + type_name(t) + "' has " + std::to_string(t.dims[0]) +
+                        (t.dims[0] == 1 ? " element" : " elements") + " here");
+    return k;
+}
+
+std::uint64_t Resolver::flatten_init(const ast::InitList& list, const Type& t, InitItems& out) {
+    std::size_t pos = 0;
+    return init_array(list, pos, t, 0, true, out);
+}
+
+const ast::Expression* Resolver::scalar_item(const ast::Initializer& item) {
+    if (item.get().which() == 0) return &boost::get<ast::Expression>(item.get());
+    const auto& inner = ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(item.get()));
+    if (inner.items.size() != 1 || inner.items[0].get().which() != 0)
+        throw_error(inner.range, "braces around a scalar initializer must hold exactly one value");
+    return &boost::get<ast::Expression>(inner.items[0].get());
 }
 
 const Stmt* Resolver::declarator(const ast::TypeSpec& spec, const ast::Declarator& d, bool global) {
     const ast::Initializer* init = d.init ? &*d.init : nullptr;
-    Type t = object_type(spec, d.pointer_depth, d.array_sizes, init, d.name_range);
+    Type t = d.pointer_to_array ? pointer_to_array_type(spec, d) : object_type(spec, d.pointer_depth, d.array_sizes, init, d.name_range);
     check_redefinition(d.name, d.name_range);
     const bool is_static = spec.is_static && !global;
     const bool in_global_memory = global || is_static;
@@ -584,10 +628,11 @@ const Stmt* Resolver::declarator(const ast::TypeSpec& spec, const ast::Declarato
         }
         if (init->get().which() != 1) throw_error(d.range, "array initializer must be an initializer list");
         const auto& list = ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(init->get()));
-        std::vector<const ast::Expression*> exprs;
-        flatten_init(list, t, s->offsets, exprs);
+        InitItems items;
+        flatten_init(list, t, items);
+        s->offsets = std::move(items.offsets);
         Type elem = Type::scalar(t.elem);
-        for (const ast::Expression* e : exprs) {
+        for (const ast::Expression* e : items.exprs) {
             RExpr r = expr(*e);
             if (is_static && !r.constant) throw_error(r.range, "initializer of a static variable must be constant");
             s->values.push_back(convert_for(r, elem, "initializing", r.range));
@@ -1075,8 +1120,18 @@ RExpr Resolver::unary(const ast::Unary& u) {
         }
         case UnaryOp::address_of: {
             RExpr a = expr(u.operand);
+            if (a.cat == Cat::region && a.type.is_array() && a.node) {
+                // &array, &m[i]: a pointer to the whole array, at the same cells.
+                RExpr r;
+                r.type = a.type;
+                r.type.shape = Type::Shape::pointer;
+                r.range = u.range;
+                r.cat = Cat::region;
+                r.node = a.node;
+                return r;
+            }
             if (a.cat != Cat::lvalue || !a.type.is_scalar())
-                throw_error(u.range, "cannot take the address of this expression (only of a scalar variable or element)");
+                throw_error(u.range, "cannot take the address of this expression (only of a variable or an element)");
             RExpr r;
             r.type = Type::pointer(a.type.elem, 0, a.type.is_const);
             r.range = u.range;
@@ -1102,34 +1157,31 @@ RExpr Resolver::element(const RExpr& base, const RExpr& idx, SourceRange where) 
         throw_error(idx.range, "array subscript is not an integer");
     const Expr* i = convert(idx, ScalarKind::i64);
     const Region* b = as_region(base);
-    const bool rows = base.type.is_array() ? base.type.rank == 2 : base.type.row != 0;
-    if (const auto* c = dynamic_cast<const Constant*>(i); c && base.type.is_array()) {
+    const std::uint32_t count = base.type.is_array() ? base.type.dims[0] : 0;
+    if (const auto* c = dynamic_cast<const Constant*>(i); c && count) {
         // Out of bounds with a constant index: caught before running.
         const std::int64_t k = c->value.l;
-        if (k < 0 || static_cast<std::uint64_t>(k) >= base.type.dims[0]) index_out_of_bounds(idx.range, k, base.type.dims[0]);
+        if (k < 0 || static_cast<std::uint64_t>(k) >= count) index_out_of_bounds(idx.range, k, count);
     }
     RExpr r;
     r.range = where;
-    if (rows) {
+    r.type = base.type.element();
+    if (r.type.is_array()) {
         auto* n = make<IndexRow>(where);
         n->base = b;
         n->index = i;
-        n->stride = base.type.is_array() ? base.type.dims[1] : base.type.row;
+        n->stride = static_cast<std::uint32_t>(r.type.cell_count());
+        n->count = count;
         r.node = n;
         r.cat = Cat::region;
-        r.type.shape = Type::Shape::array;
-        r.type.elem = base.type.elem;
-        r.type.is_const = base.type.is_const;
-        r.type.rank = 1;
-        r.type.dims[0] = n->stride;
         return r;
     }
     auto* n = make<IndexElement>(where);
     n->base = b;
     n->index = i;
+    n->count = count;
     r.node = n;
     r.cat = Cat::lvalue;
-    r.type = Type::scalar(base.type.elem, base.type.is_const);
     return r;
 }
 
@@ -1238,16 +1290,15 @@ RExpr Resolver::arith(ArithOp op, const RExpr& l, const RExpr& r, SourceRange wh
     if (ptr_left || ptr_right) {
         const RExpr& p = ptr_left ? l : r;
         const RExpr& k = ptr_left ? r : l;
-        const std::uint32_t row = p.type.is_array() ? (p.type.rank == 2 ? p.type.dims[1] : 0) : p.type.row;
         auto* n = make<PointerOffset>(where);
         n->base = as_region(p);
         n->offset = convert(k, ScalarKind::i64);
-        n->stride = row ? row : 1;
+        n->stride = static_cast<std::uint32_t>(p.type.stride());
         n->subtract = op == ArithOp::sub;
         RExpr out;
         out.node = n;
         out.cat = Cat::region;
-        out.type = Type::pointer(p.type.elem, row, p.type.is_const);
+        out.type = p.type.decayed();
         out.range = where;
         return out;
     }
@@ -1371,6 +1422,22 @@ RExpr Resolver::conditional(const ast::Conditional& c) {
         out.node = n;
         out.cat = Cat::string;
         out.type = a.type;
+        return out;
+    }
+    if (a.type.is_indexable() && b.type.is_indexable()) {
+        // Both decay to pointers (C99 6.5.15p6): of the same type, or one more qualified.
+        Type ta = a.type.decayed(), tb = b.type.decayed();
+        const bool is_const = ta.is_const || tb.is_const;
+        ta.is_const = tb.is_const = is_const;
+        if (!same_type(ta, tb))
+            throw_error(c.range, "pointer type mismatch ('" + type_name(a.type.decayed()) + "' and '" + type_name(b.type.decayed()) + "')");
+        auto* rn = make<ConditionalRegion>(c.range);
+        rn->cond = n->cond;
+        rn->then_region = as_region(a);
+        rn->else_region = as_region(b);
+        out.node = rn;
+        out.cat = Cat::region;
+        out.type = ta;
         return out;
     }
     if (a.type.is_void() && b.type.is_void()) {
@@ -1549,11 +1616,9 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
                 Type t = builtin_param_as_type(p);
                 // Rows of 2-D arrays and pointers to rows pass their scalars in order, as in C
                 // after a cast; glim accepts them only where the element type matches.
-                Type at = a.type;
-                if (at.is_array() && at.rank == 2) {
-                    at.rank = 1;
-                    at.dims[0] = static_cast<std::uint32_t>(a.type.cell_count());
-                }
+                // Arrays of any rank and pointers to arrays pass their scalars in order: C's
+                // layout is flat, and GL reads `&ctrl[0][0][0]` or `image` as one run of values.
+                const Type& at = a.type;
                 if (!at.is_indexable() || at.elem != t.elem) mismatch();
                 if (at.is_const && !t.is_const) mismatch();
                 node = as_region(a);

@@ -19,22 +19,60 @@ const char* scalar_name(ScalarKind k) {
 }
 
 std::uint64_t Type::cell_count() const {
-    if (shape == Shape::array) return rank == 2 ? std::uint64_t{dims[0]} * dims[1] : dims[0];
-    return 1;
+    if (shape != Shape::array) return 1;
+    std::uint64_t n = 1;
+    for (int i = 0; i < rank; ++i) n *= dims[i];
+    return n;
 }
+
+Type Type::element() const {
+    if (shape == Shape::pointer && rank == 0) return scalar(elem, is_const);
+    if (shape == Shape::array && rank == 1) return scalar(elem, is_const);
+    Type t = *this;
+    t.shape = Shape::array;
+    if (shape == Shape::array) {
+        t.rank = static_cast<std::uint8_t>(rank - 1);
+        for (int i = 0; i < max_rank; ++i) t.dims[i] = i + 1 < max_rank ? dims[i + 1] : 0;
+    }
+    return t;
+}
+
+Type Type::decayed() const {
+    if (shape != Shape::array) return *this;
+    Type t = *this;
+    t.shape = Shape::pointer;
+    t.rank = static_cast<std::uint8_t>(rank - 1);
+    for (int i = 0; i < max_rank; ++i) t.dims[i] = i + 1 < max_rank ? dims[i + 1] : 0;
+    return t;
+}
+
+bool same_type(const Type& a, const Type& b) {
+    if (a.shape != b.shape || a.is_const != b.is_const) return false;
+    if (a.shape == Type::Shape::void_ || a.shape > Type::Shape::pointer) return true;
+    if (a.elem != b.elem || a.rank != b.rank) return false;
+    for (int i = 0; i < a.rank; ++i)
+        if (a.dims[i] != b.dims[i]) return false;
+    return true;
+}
+
+namespace {
+
+std::string dims_text(const Type& t) {
+    std::string s;
+    for (int i = 0; i < t.rank; ++i) s += "[" + std::to_string(t.dims[i]) + "]";
+    return s;
+}
+
+}  // namespace
 
 std::string type_name(const Type& t) {
     const std::string c = t.is_const ? "const " : "";
     switch (t.shape) {
         case Type::Shape::void_: return "void";
         case Type::Shape::scalar: return c + scalar_name(t.elem);
-        case Type::Shape::array: {
-            std::string s = c + scalar_name(t.elem) + "[" + std::to_string(t.dims[0]) + "]";
-            if (t.rank == 2) s += "[" + std::to_string(t.dims[1]) + "]";
-            return s;
-        }
+        case Type::Shape::array: return c + scalar_name(t.elem) + dims_text(t);
         case Type::Shape::pointer:
-            if (t.row) return c + scalar_name(t.elem) + " (*)[" + std::to_string(t.row) + "]";
+            if (t.rank) return c + scalar_name(t.elem) + " (*)" + dims_text(t);
             return c + scalar_name(t.elem) + " *";
         case Type::Shape::string: return "string literal";
         case Type::Shape::quadric: return "GLUquadric *";

@@ -79,14 +79,18 @@ constexpr ScalarKind usual_arithmetic(ScalarKind a, ScalarKind b) {
 
 const char* scalar_name(ScalarKind k);
 
-/// A glim type: a scalar, an array of scalars (1-D or 2-D), a pointer to
-/// scalars or to rows, or one of the opaque kinds builtins use.
+/// The most dimensions an array type may have in glim (C sets no limit; GL programs use up to 3).
+inline constexpr int max_rank = 8;
+
+/// A glim type: a scalar, an array of scalars of any rank up to max_rank, a pointer to
+/// scalars or to arrays of scalars, or one of the opaque kinds builtins use. It is a value:
+/// array and pointer types carry their dimensions, so every stride is known to the resolver.
 struct Type {
     enum class Shape : std::uint8_t {
         void_,
         scalar,
-        array,    // rank 1 (dims[0]) or 2 (dims[0] rows of dims[1])
-        pointer,  // to scalars (row == 0) or to rows of `row` scalars
+        array,    // dims[0] elements of the array type dims[1..rank) (of scalars when rank is 1)
+        pointer,  // to scalars (rank 0) or to arrays of type elem[dims[0]]...[dims[rank-1]]
         string,   // a string literal: only as a builtin argument
         quadric,  // GLUquadric *: a handle
         argv,     // char **argv of main: only passed on to glutInit
@@ -95,9 +99,8 @@ struct Type {
     Shape shape = Shape::void_;
     ScalarKind elem = ScalarKind::i32;
     bool is_const = false;
-    std::uint8_t rank = 0;
-    std::uint32_t dims[2] = {0, 0};
-    std::uint32_t row = 0;
+    std::uint8_t rank = 0;  // an array's dimensions, or those of the array a pointer points to
+    std::uint32_t dims[max_rank] = {};
 
     static Type void_type() { return {}; }
     static Type scalar(ScalarKind k, bool c = false) {
@@ -107,12 +110,16 @@ struct Type {
         t.is_const = c;
         return t;
     }
+    /// A pointer to scalars, or (row_len > 0) to rows of row_len scalars.
     static Type pointer(ScalarKind k, std::uint32_t row_len = 0, bool c = false) {
         Type t;
         t.shape = Shape::pointer;
         t.elem = k;
-        t.row = row_len;
         t.is_const = c;
+        if (row_len) {
+            t.rank = 1;
+            t.dims[0] = row_len;
+        }
         return t;
     }
     static Type opaque(Shape s) {
@@ -129,7 +136,18 @@ struct Type {
     bool is_indexable() const { return is_array() || is_pointer(); }
     /// Number of scalars one object of this type occupies in memory.
     std::uint64_t cell_count() const;
+    /// What indexing an array or pointer gives: a scalar or an array of one rank less
+    /// (for a pointer, the array it points to).
+    Type element() const;
+    /// Cells between consecutive elements: element().cell_count().
+    std::uint64_t stride() const { return element().cell_count(); }
+    /// C's array-to-pointer conversion (6.3.2.1p3): an array becomes a pointer to its first
+    /// element; any other type is unchanged.
+    Type decayed() const;
 };
+
+/// Whether two types are the same C type (qualifiers included).
+bool same_type(const Type& a, const Type& b);
 
 /// "float", "const float[3]", "float *", "float (*)[3]"... for messages.
 std::string type_name(const Type& t);
