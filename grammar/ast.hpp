@@ -55,11 +55,18 @@ enum class Scalar : std::uint8_t {
 
 const char* scalar_name(Scalar scalar);
 
+struct EnumSpec;
+
 /// A declaration's specifiers: `static const GLfloat`. Pointers belong to declarators, as in C.
+/// The base type is `scalar`, or the script's typedef `typedef_name`, or (scalar int_) the enum
+/// `enum_spec` declares or names.
 struct TypeSpec {
     Scalar scalar = Scalar::int_;
     bool is_const = false;
     bool is_static = false;
+    bool is_typedef = false;        ///< `typedef`: the declarators name types, not objects
+    std::string typedef_name;       ///< a typedef of the script used as the base type
+    std::shared_ptr<const EnumSpec> enum_spec;
     std::string spelling;  ///< the type words as written, single-spaced: "unsigned int", "GLfloat"
     SourceRange range;
 };
@@ -255,6 +262,21 @@ const T* get_if(const V& variant) {
 
 // ---------------------------------------------------------------------------------------------
 // Declarations
+
+/// `RED`, `GREEN = 4` in an enum's braces.
+struct Enumerator {
+    Identifier name;
+    std::optional<Expression> value;
+};
+
+/// `enum tag { A, B = 2 }` (has_body) or `enum tag` naming one declared before.
+struct EnumSpec {
+    std::string tag;  ///< empty for an anonymous enum
+    SourceRange tag_range;
+    bool has_body = false;
+    std::vector<Enumerator> enumerators;
+    SourceRange range;
+};
 
 struct InitList;
 

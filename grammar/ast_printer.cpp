@@ -28,10 +28,24 @@ const char* scalar_short_name(Scalar s) {
     return "?";
 }
 
+std::string expr_text(const Expression& e);
+
+std::string enum_text(const EnumSpec& e) {
+    std::string out = "(enum" + (e.tag.empty() ? std::string() : " " + e.tag);
+    if (e.has_body) {
+        for (const Enumerator& v : e.enumerators)
+            out += " " + (v.value ? "(" + v.name.name + " " + expr_text(*v.value) + ")" : v.name.name);
+    }
+    return out + ")";
+}
+
 std::string type_text(const TypeSpec& t) {
     std::string out;
+    if (t.is_typedef) out += "typedef ";
     if (t.is_static) out += "static ";
     if (t.is_const) out += "const ";
+    if (t.enum_spec) return out + enum_text(*t.enum_spec);
+    if (!t.typedef_name.empty()) return out + "(typedef-name " + t.typedef_name + ")";
     out += t.spelling;
     const char* resolved = scalar_short_name(t.scalar);
     if (t.spelling != resolved) out += std::string(":") + resolved;

@@ -8,6 +8,7 @@
 #include "grammar/ast.hpp"
 #include "grammar/ast_adapted.hpp"
 #include "grammar/common.hpp"
+#include "grammar/expression.hpp"
 #include "grammar/parser_support.hpp"
 #include "grammar/literals.hpp"
 #include "grammar/type_words.hpp"
@@ -20,9 +21,18 @@ namespace glim::grammar {
 struct SpecWordAttr {
     std::string word;
     SourceRange range;
+    std::shared_ptr<const ast::EnumSpec> enum_spec;  // for the word "enum"
 };
 struct spec_word_class {};
+struct spec_item_class {};
+struct enum_spec_class {};
+struct enumerator_class {};
+struct enum_close_class {};
 const x3::rule<spec_word_class, SpecWordAttr> spec_word = "type name";
+const x3::rule<spec_item_class, SpecWordAttr> spec_item = "type name";
+const x3::rule<enum_spec_class, ast::EnumSpec> enum_spec = "enum specifier";
+const x3::rule<enumerator_class, ast::Enumerator> enumerator = "enumerator";
+const x3::rule<enum_close_class> enum_close = "'}'";
 
 namespace actions {
 
@@ -38,20 +48,45 @@ inline auto make_identifier = [](auto& ctx) {
     id.range = range_of_raw(ctx, raw);
 };
 
+// A script's typedef name is a type word only where the specifiers have no base type yet:
+// in `typedef int T; void f(void) { float T; }` the second T is a variable's name.
 inline auto make_spec_word = [](auto& ctx) {
     const auto& raw = x3::_attr(ctx);
     std::string_view text(raw.begin(), static_cast<std::size_t>(raw.end() - raw.begin()));
-    if (!is_type_word(text)) {
+    ParseState& st = state_of(ctx);
+    if (is_type_word(text)) {
+        if (is_base_type_word(text)) st.spec_has_base = true;
+    } else if (!st.spec_has_base && st.is_typedef_name(text)) {
+        st.spec_has_base = true;
+    } else {
         x3::_pass(ctx) = false;
         return;
     }
-    x3::_val(ctx) = SpecWordAttr{std::string(text), range_of_raw(ctx, raw)};
+    x3::_val(ctx) = SpecWordAttr{std::string(text), range_of_raw(ctx, raw), nullptr};
 };
+
+inline auto begin_spec = [](auto& ctx) { state_of(ctx).spec_has_base = false; };
+
+inline auto make_enum_word = [](auto& ctx) {
+    auto e = std::make_shared<ast::EnumSpec>(std::move(x3::_attr(ctx)));
+    // An enumerator's value may hold a cast, whose specifiers reset the flag: set it again.
+    state_of(ctx).spec_has_base = true;
+    x3::_val(ctx) = SpecWordAttr{"enum", e->range, std::move(e)};
+};
+
+inline auto set_enum_tag = [](auto& ctx) {
+    x3::_val(ctx).tag = std::move(x3::_attr(ctx).name);
+    x3::_val(ctx).tag_range = x3::_attr(ctx).range;
+};
+inline auto set_enum_body = [](auto& ctx) { x3::_val(ctx).has_body = true; };
+inline auto push_enumerator = [](auto& ctx) { x3::_val(ctx).enumerators.push_back(std::move(x3::_attr(ctx))); };
+inline auto set_enumerator_name = [](auto& ctx) { x3::_val(ctx).name = std::move(x3::_attr(ctx)); };
+inline auto set_enumerator_value = [](auto& ctx) { x3::_val(ctx).value = std::move(x3::_attr(ctx)); };
 
 inline auto resolve_spec = [](auto& ctx) {
     const std::vector<SpecWordAttr>& words = x3::_attr(ctx);
     std::vector<TypeWord> tw;
-    for (const auto& w : words) tw.push_back({w.word, w.range});
+    for (const auto& w : words) tw.push_back({w.word, w.range, w.enum_spec});
     x3::_val(ctx) = resolve_type_words(tw);
 };
 
@@ -98,7 +133,17 @@ inline auto make_string = [](auto& ctx) {
 
 const auto identifier_def = x3::raw[word][actions::make_identifier];
 const auto spec_word_def = x3::raw[word][actions::make_spec_word];
-const auto type_spec_def = (+spec_word)[actions::resolve_spec];
+const auto enumerator_def = identifier[actions::set_enumerator_name] >>
+                            -(x3::lit('=') > assignment[actions::set_enumerator_value]);
+const auto enum_close_def = x3::lit('}');
+// `enum tag`, `enum tag { A, B = 2, }`, `enum { A, B }`.
+const auto enum_spec_def = ranged[keyword("enum") >> -identifier[actions::set_enum_tag] >>
+                                  -((x3::lit('{') > (enumerator[actions::push_enumerator] % ',') >> -x3::lit(',') >
+                                     enum_close)[actions::set_enum_body])];
+const auto spec_item_def = enum_spec[actions::make_enum_word] | spec_word[([](auto& ctx) {
+                               x3::_val(ctx) = std::move(x3::_attr(ctx));
+                           })];
+const auto type_spec_def = (x3::eps[actions::begin_spec] >> +spec_item)[actions::resolve_spec];
 const auto stars_def = x3::eps[actions::zero_stars] >> *x3::lit('*')[actions::add_star];
 const auto type_name_def = ranged[(type_spec >> stars)[actions::make_type_name]];
 
@@ -118,7 +163,7 @@ const auto string_piece_def = x3::raw[x3::lexeme[
     x3::lit('"') >> *((x3::lit('\\') >> x3::char_) | (x3::char_ - x3::char_("\"\r\n"))) >> x3::lit('"')]];
 const auto string_literal_def = (+string_piece)[actions::make_string];
 
-BOOST_SPIRIT_DEFINE(identifier, spec_word, string_piece, type_spec, stars, type_name, number,
+BOOST_SPIRIT_DEFINE(identifier, spec_word, spec_item, enum_spec, enumerator, enum_close, string_piece, type_spec, stars, type_name, number,
                     char_literal, string_literal)
 
 struct identifier_class {};

@@ -85,8 +85,8 @@ PendingError expectation_error(std::uint32_t where, const std::string& which, co
         if (const grammar::Token* word = unknown_type_name(where, tokens, text)) {
             pending.diagnostics.push_back(
                 {Severity::error, word->range, "unknown type name '" + std::string(spelling(*word, text)) + "'",
-                 "glim knows the C arithmetic types and the GL typedefs (GLfloat, GLint, ...); typedef and "
-                 "struct are not supported"});
+                 "glim knows the C arithmetic types, the GL typedefs (GLfloat, GLint, ...), enums and the "
+                 "script's typedefs declared before their use; structs are not supported"});
             pending.at = word->range.begin;
             return pending;
         }

@@ -3,6 +3,9 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "grammar/lexer.hpp"
 #include "grammar/source.hpp"
@@ -30,6 +33,24 @@ struct ParseState {
     /// later phases (and the AST's destructor) recurse over the tree.
     unsigned expression_nodes = 0;
     unsigned max_expression_nodes = 1024;
+
+    /// The script's typedef names in scope, each with the block depth it was declared at: a
+    /// declaration's first word that is one of them is its type (C's typedef-name).
+    std::vector<std::pair<std::string, unsigned>> typedef_names;
+    unsigned block_depth = 0;
+    /// Whether the type specifier being parsed already has its base type, after which a
+    /// typedef name is the declarator's name (`typedef int T; { float T; }`).
+    bool spec_has_base = false;
+
+    bool is_typedef_name(std::string_view word) const {
+        for (const auto& [name, depth] : typedef_names)
+            if (name == word) return true;
+        return false;
+    }
+    void leave_block() {
+        --block_depth;
+        while (!typedef_names.empty() && typedef_names.back().second > block_depth) typedef_names.pop_back();
+    }
 
     /// The first failed expectation, recorded by the program rule's on_error handler.
     bool failed = false;

@@ -39,6 +39,8 @@ struct stray_else_class {};
 template <int N> struct punct_class {};
 
 const x3::rule<declarator_class, ast::Declarator> declarator = "variable name";
+struct declarators_class {};
+const x3::rule<declarators_class, std::vector<ast::Declarator>> declarators = "variable name";
 const x3::rule<array_size_class, std::optional<ast::Expression>> array_size = "array size";
 const x3::rule<initializer_class, ast::Initializer> initializer = "initializer";
 const x3::rule<init_list_class, ast::InitList> init_list = "initializer list";
@@ -100,6 +102,11 @@ inline auto set_pointer_to_array_name = [](auto& ctx) {
     x3::_val(ctx).pointer_to_array = true;
 };
 
+inline auto reject_function_pointer = [](auto& ctx) {
+    throw SyntaxError{range_of_raw(ctx, x3::_attr(ctx)), "function pointer variables and typedefs are not supported by glim",
+                      "pass the function's name directly where GLUT expects a callback"};
+};
+
 inline auto reset_expression_budget = [](auto& ctx) { state_of(ctx).expression_nodes = 0; };
 
 inline auto reject_unsupported = [](auto& ctx) {
@@ -122,6 +129,18 @@ inline auto reject_else = [](auto& ctx) {
     throw SyntaxError{range_of_raw(ctx, x3::_attr(ctx)), "'else' without a previous 'if'",
                       "check the braces and semicolons of the 'if' before it"};
 };
+
+inline auto push_declarator = [](auto& ctx) { x3::_val(ctx).push_back(std::move(x3::_attr(ctx))); };
+
+// A typedef's names are type names from the end of their declaration to the end of the block.
+inline auto declare_typedefs = [](auto& ctx) {
+    const ast::Declaration& d = x3::_val(ctx);
+    if (!d.type.is_typedef) return;
+    ParseState& st = state_of(ctx);
+    for (const ast::Declarator& v : d.declarators) st.typedef_names.emplace_back(v.name, st.block_depth);
+};
+inline auto enter_block = [](auto& ctx) { ++state_of(ctx).block_depth; };
+inline auto leave_block = [](auto& ctx) { state_of(ctx).leave_block(); };
 
 inline auto set_for_init_decl = [](auto& ctx) { x3::_val(ctx).init_decl = std::move(x3::_attr(ctx)); };
 inline auto set_for_init_expr = [](auto& ctx) { x3::_val(ctx).init_expr = std::move(x3::_attr(ctx)); };
@@ -170,16 +189,20 @@ const auto array_size_def = x3::lit('[') >> -expression[actions::set] > close_br
 
 // `(*name)` declares a pointer to the array type of the sizes that follow: `float (*row)[4]`.
 const auto pointer_to_array_name = x3::lit('(') >> x3::lit('*') >> identifier[actions::set_pointer_to_array_name] >
-                                   close_paren;
+                                   close_paren >> -x3::raw[x3::lit('(')][actions::reject_function_pointer];
 const auto declarator_def = ranged[stars[actions::assign<&Declarator::pointer_depth>] >>
                             (identifier[actions::set_name] | pointer_to_array_name) >>
                             *array_size[actions::push<&Declarator::array_sizes>] >>
                             -(x3::lit('=') >> !x3::lit('=') > initializer[actions::assign<&Declarator::init>])];
 
+// `enum color { RED, GREEN };` declares no object: the declarator list may be empty (the
+// resolver rejects that when the specifiers declare nothing either).
+const auto declarators_def = &x3::lit(';') | (declarator[actions::push_declarator] >>
+                                              *(x3::lit(',') > declarator[actions::push_declarator]));
+
 const auto declaration_def = ranged[type_spec[actions::assign<&ast::Declaration::type>] >
-                             declarator[actions::push<&ast::Declaration::declarators>] >>
-                             *(x3::lit(',') > declarator[actions::push<&ast::Declaration::declarators>]) >
-                             semi_after_declaration];
+                             declarators[actions::assign<&ast::Declaration::declarators>] >
+                             semi_after_declaration[actions::declare_typedefs]];
 
 const auto initializer_def = x3::eps[actions::reset_expression_budget] >>
                              (init_list[actions::set_initializer] | assignment[actions::set_initializer]);
@@ -223,7 +246,7 @@ const auto unsupported_def = x3::raw[word][actions::reject_unsupported];
 const auto misplaced_directive_def = x3::raw[directive_token][actions::reject_directive];
 const auto stray_else_def = x3::raw[kw_else][actions::reject_else];
 
-BOOST_SPIRIT_DEFINE(declarator, array_size, initializer, init_list, expr_stmt, if_stmt, for_stmt, while_stmt,
+BOOST_SPIRIT_DEFINE(declarator, declarators, array_size, initializer, init_list, expr_stmt, if_stmt, for_stmt, while_stmt,
                     do_stmt, break_stmt, continue_stmt, return_stmt, empty_stmt, switch_stmt, case_label,
                     default_label, open_after_switch, colon_after_case, colon_after_default, unsupported,
                     misplaced_directive,
@@ -233,9 +256,9 @@ BOOST_SPIRIT_DEFINE(declarator, array_size, initializer, init_list, expr_stmt, i
 
 }  // namespace stmt_rules
 
-const auto block_def = ranged[x3::lit('{') >>
+const auto block_def = ranged[x3::lit('{') >> x3::eps[stmt_rules::actions::enter_block] >>
                        *((!x3::lit('}')) > deep[statement][stmt_rules::actions::push<&ast::Block::statements>]) >
-                       stmt_rules::close_brace];
+                       stmt_rules::close_brace[stmt_rules::actions::leave_block]];
 
 const auto declaration_def = stmt_rules::declaration_def;
 

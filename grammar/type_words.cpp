@@ -24,7 +24,7 @@ constexpr std::array<std::pair<std::string_view, Scalar>, 19> gl_typedefs{{
 
 constexpr std::array<std::string_view, 9> c_type_words{"void",   "char",   "short", "int",   "long",
                                                         "signed", "unsigned", "float", "double"};
-constexpr std::array<std::string_view, 2> qualifiers{"const", "static"};
+constexpr std::array<std::string_view, 3> qualifiers{"const", "static", "typedef"};
 constexpr std::array<std::string_view, 7> rejected_specifiers{"extern", "volatile", "register", "inline",
                                                               "auto",   "restrict", "_Bool"};
 
@@ -59,6 +59,10 @@ bool is_type_word(std::string_view word) {
            gl_typedef(word) != nullptr;
 }
 
+bool is_base_type_word(std::string_view word) {
+    return contains(c_type_words, word) || gl_typedef(word) != nullptr;
+}
+
 bool is_reserved_word(std::string_view word) {
     return is_type_word(word) || contains(other_keywords, word) || contains(unsupported_keywords, word);
 }
@@ -66,20 +70,17 @@ bool is_reserved_word(std::string_view word) {
 const char* unsupported_keyword_message(std::string_view word) {
     if (word == "goto") return "'goto' is not supported by glim";
     if (word == "struct" || word == "union") return "structures and unions are not supported by glim";
-    if (word == "enum") return "'enum' is not supported by glim";
-    if (word == "typedef") return "'typedef' is not supported by glim";
     return nullptr;
 }
 
 const char* unsupported_keyword_hint(std::string_view word) {
     if (word == "goto") return "use a loop with break or continue";
     if (word == "struct" || word == "union") return "use separate variables or arrays";
-    if (word == "enum") return "use #define constants";
-    if (word == "typedef") return "write the type out; the GL typedefs are built in";
     return "";
 }
 
 ast::TypeSpec resolve_type_words(const std::vector<TypeWord>& words) {
+    static constexpr Scalar enum_scalar = Scalar::int_;  // an enum's type is int in glim, as in gcc
     ast::TypeSpec spec;
     int n_void = 0, n_char = 0, n_short = 0, n_int = 0, n_long = 0, n_signed = 0, n_unsigned = 0, n_float = 0,
         n_double = 0, n_gl = 0, n_base = 0;
@@ -97,15 +98,27 @@ ast::TypeSpec resolve_type_words(const std::vector<TypeWord>& words) {
             spec.is_const = true;
             continue;
         }
-        if (word == "static") {
-            if (spec.is_static) fail(w.range, "duplicate 'static'");
-            spec.is_static = true;
+        if (word == "static" || word == "typedef") {
+            if ((word == "static" && spec.is_static) || (word == "typedef" && spec.is_typedef))
+                fail(w.range, "duplicate '" + w.word + "'");
+            (word == "static" ? spec.is_static : spec.is_typedef) = true;
+            if (spec.is_static && spec.is_typedef) fail(w.range, "cannot combine 'static' with 'typedef'");
             continue;
         }
-        if (first_base != nullptr && (gl != nullptr || gl_typedef(word) != nullptr)) {
+        // A named type (GL's, the script's typedef, an enum) stands alone.
+        const bool named = gl_typedef(word) != nullptr || w.enum_spec != nullptr || !contains(c_type_words, word);
+        if (first_base != nullptr && (gl != nullptr || named)) {
             fail(w.range, "cannot combine '" + w.word + "' with '" + last_base->word + "'");
         }
-        if (const Scalar* s = gl_typedef(word)) {
+        if (w.enum_spec) {
+            spec.enum_spec = w.enum_spec;
+            gl = &enum_scalar;
+            ++n_gl;
+        } else if (!contains(c_type_words, word) && gl_typedef(word) == nullptr) {
+            spec.typedef_name = w.word;
+            gl = &enum_scalar;  // the resolver replaces it with the typedef's type
+            ++n_gl;
+        } else if (const Scalar* s = gl_typedef(word)) {
             gl = s;
             ++n_gl;
         } else if (word == "void") {
@@ -130,6 +143,7 @@ ast::TypeSpec resolve_type_words(const std::vector<TypeWord>& words) {
         ++n_base;
         if (!spec.spelling.empty()) spec.spelling += ' ';
         spec.spelling += w.word;
+        if (w.enum_spec && !w.enum_spec->tag.empty()) spec.spelling += " " + w.enum_spec->tag;
         if (first_base == nullptr) first_base = &w;
         // Reject duplicates and impossible pairs at the word that makes the combination invalid.
         bool bad = n_void > 1 || n_char > 1 || n_short > 1 || n_int > 1 || n_long > 2 || n_float > 1 ||

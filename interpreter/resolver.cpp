@@ -35,12 +35,18 @@ struct RExpr {
     SourceRange range;
 };
 
+/// What a name in a scope stands for: an object, a typedef's type, an enumerator (an int
+/// constant), or an enum tag (kept under the key "enum <tag>", which no identifier can be).
+enum class SymbolKind : std::uint8_t { object, type, constant, tag };
+
 struct Symbol {
     bool poisoned = false;  // its declaration failed: uses are silent errors, not cascades
     bool global = false;
     Type type;
     std::uint32_t slot = 0;
     const std::string* name = nullptr;
+    SymbolKind kind = SymbolKind::object;
+    Value value{};  // an enumerator's
 };
 
 ScalarKind kind_of_ast(ast::Scalar s) {
@@ -154,8 +160,25 @@ class Resolver {
 
     // --- declarations ---------------------------------------------------------------
     void declare_functions(const ast::Program& program);
+    void declare_file_scope_types(const ast::TopLevel& item);
+    void define_macro(const ast::Define& d);
     Function* signature(const ast::FunctionDef& def);
     void resolve_function(const ast::FunctionDef& def);
+    struct BaseType {
+        Type type;                    // void_ for void
+        bool quadric_object = false;  // GLUquadric: only behind a pointer
+    };
+    BaseType base_type(const ast::TypeSpec& spec, SourceRange where);
+    void check_dims(const Type& t, SourceRange where);
+    Type array_type(const Type& elem, const std::vector<std::optional<ast::Expression>>& sizes,
+                    const ast::Initializer* init, SourceRange where);
+    Type derive(const BaseType& b, std::uint8_t pointer_depth, const std::vector<std::optional<ast::Expression>>& sizes,
+                const ast::Initializer* init, SourceRange where);
+    const Symbol* lookup(const std::string& name) const;
+    void declare_enum(const ast::EnumSpec& e);
+    void typedef_declaration(const ast::Declaration& d);
+    void declare_tags(const ast::Declaration& d);
+    std::unordered_set<const ast::EnumSpec*> declared_enums_;
     Type object_type(const ast::TypeSpec& spec, std::uint8_t pointer_depth,
                      const std::vector<std::optional<ast::Expression>>& sizes, const ast::Initializer* init,
                      SourceRange where);
@@ -331,7 +354,8 @@ const Expr* Resolver::convert_for(const RExpr& e, const Type& to, const char* co
 void Resolver::undeclared(const std::string& name, SourceRange where) {
     NearestName nearest(name);
     for (const auto& scope : scopes_)
-        for (const auto& [n, s] : scope) nearest.consider(n);
+        for (const auto& [n, s] : scope)
+            if (s.kind != SymbolKind::tag) nearest.consider(n);
     for (const auto& [n, d] : defines_) nearest.consider(n);
     if (const auto& map = m_.file.map())  // the preprocessor's macros, which expand before this
         for (const std::string& n : map->script_macros) nearest.consider(n);
@@ -359,38 +383,63 @@ std::uint32_t Resolver::array_dimension(const ast::Expression& e) {
     return static_cast<std::uint32_t>(v.l);
 }
 
-Type Resolver::object_type(const ast::TypeSpec& spec, std::uint8_t pointer_depth,
-                           const std::vector<std::optional<ast::Expression>>& sizes, const ast::Initializer* init,
-                           SourceRange where) {
+// The type the specifiers give before any declarator: a scalar, void, the GLUquadric object
+// (only behind a pointer), an enum (int), or a typedef's type, qualified by the specifiers'
+// const.
+Resolver::BaseType Resolver::base_type(const ast::TypeSpec& spec, SourceRange where) {
+    BaseType b;
+    if (spec.enum_spec) {
+        declare_enum(*spec.enum_spec);
+        b.type = Type::scalar(ScalarKind::i32, spec.is_const);
+        return b;
+    }
+    if (!spec.typedef_name.empty()) {
+        const Symbol* sym = lookup(spec.typedef_name);
+        if (!sym || sym->kind != SymbolKind::type) {
+            if (sym && sym->poisoned) throw_error(where, "");
+            throw_error(spec.range, "unknown type name '" + spec.typedef_name + "'");
+        }
+        b.type = sym->type;
+        b.type.is_const = b.type.is_const || spec.is_const;
+        return b;
+    }
     if (spec.scalar == ast::Scalar::quadric) {
-        if (pointer_depth != 1 || !sizes.empty())
-            throw_error(where, "GLUquadric objects exist only behind a pointer: declare 'GLUquadric *q'");
-        return Type::opaque(Type::Shape::quadric);
+        b.quadric_object = true;
+        return b;
     }
-    if (spec.scalar == ast::Scalar::void_) throw_error(where, "variable has incomplete type 'void'");
-    ScalarKind k = kind_of_ast(spec.scalar);
-    if (pointer_depth > 1) throw_error(where, "pointers to pointers are not supported");
-    if (pointer_depth == 1) {
-        if (!sizes.empty()) throw_error(where, "arrays of pointers are not supported");
-        return Type::pointer(k, 0, spec.is_const);
+    if (spec.scalar == ast::Scalar::void_) return b;
+    b.type = Type::scalar(kind_of_ast(spec.scalar), spec.is_const);
+    return b;
+}
+
+void Resolver::check_dims(const Type& t, SourceRange where) {
+    std::uint64_t cells = 1;
+    for (int i = t.rank - 1; i >= 0; --i) {
+        cells *= t.dims[i] ? t.dims[i] : 1;
+        if (cells > options_.max_array_elements)
+            throw_error(where, "array size " + std::to_string(cells) + " exceeds the limit of " +
+                                   std::to_string(options_.max_array_elements) + " elements");
     }
-    if (sizes.empty()) return Type::scalar(k, spec.is_const);
-    if (sizes.size() > static_cast<std::size_t>(max_rank))
+}
+
+// The array `sizes` of elements of type `elem` (a scalar or an array, whose dimensions follow
+// the declarator's); a missing first size comes from the initializer.
+Type Resolver::array_type(const Type& elem, const std::vector<std::optional<ast::Expression>>& sizes,
+                          const ast::Initializer* init, SourceRange where) {
+    const std::size_t rank = sizes.size() + (elem.is_array() ? elem.rank : 0);
+    if (rank > static_cast<std::size_t>(max_rank))
         throw_error(where, "arrays of more than " + std::to_string(max_rank) + " dimensions are not supported by glim");
-    Type t;
+    Type t = elem;
     t.shape = Type::Shape::array;
-    t.elem = k;
-    t.is_const = spec.is_const;
-    t.rank = static_cast<std::uint8_t>(sizes.size());
-    std::uint64_t inner = 1;  // cells of one element of the outermost dimension
+    t.rank = static_cast<std::uint8_t>(rank);
+    for (std::size_t i = 0; i < max_rank; ++i) t.dims[i] = 0;
+    if (elem.is_array())
+        for (int i = 0; i < elem.rank; ++i) t.dims[sizes.size() + i] = elem.dims[i];
     for (std::size_t i = 1; i < sizes.size(); ++i) {
         if (!sizes[i]) throw_error(where, "only the first array dimension may be left out");
         t.dims[i] = array_dimension(*sizes[i]);
-        inner *= t.dims[i];
-        if (inner > options_.max_array_elements)
-            throw_error(where, "array size " + std::to_string(inner) + " exceeds the limit of " +
-                                   std::to_string(options_.max_array_elements) + " elements");
     }
+    check_dims(t, where);
     if (sizes[0]) {
         t.dims[0] = array_dimension(*sizes[0]);
     } else {
@@ -412,72 +461,96 @@ Type Resolver::object_type(const ast::TypeSpec& spec, std::uint8_t pointer_depth
     return t;
 }
 
-// `float (*p)[4]`: every size is given, and the element type is a scalar.
+/// A pointer to objects of type `t` (a scalar or an array).
+Type pointer_to(const Type& t) {
+    if (t.is_scalar()) return Type::pointer(t.elem, 0, t.is_const);
+    Type p = t;
+    p.shape = Type::Shape::pointer;
+    return p;
+}
+
+// A declarator applied to the base type: `*p`, `v[3]`, `m[][4]` (with an initializer).
+Type Resolver::derive(const BaseType& b, std::uint8_t pointer_depth,
+                      const std::vector<std::optional<ast::Expression>>& sizes, const ast::Initializer* init,
+                      SourceRange where) {
+    if (b.quadric_object) {
+        if (pointer_depth != 1 || !sizes.empty())
+            throw_error(where, "GLUquadric objects exist only behind a pointer: declare 'GLUquadric *q'");
+        return Type::opaque(Type::Shape::quadric);
+    }
+    const Type& t = b.type;
+    if (t.is_void()) throw_error(where, "variable has incomplete type 'void'");
+    const bool handle = t.is_pointer() || t.shape == Type::Shape::quadric;
+    if (pointer_depth > 1 || (pointer_depth == 1 && handle)) throw_error(where, "pointers to pointers are not supported");
+    if (pointer_depth == 1) {
+        if (!sizes.empty()) throw_error(where, "arrays of pointers are not supported");
+        return pointer_to(t);
+    }
+    if (sizes.empty()) return t;
+    if (handle) throw_error(where, "arrays of pointers are not supported");
+    return array_type(t, sizes, init, where);
+}
+
+Type Resolver::object_type(const ast::TypeSpec& spec, std::uint8_t pointer_depth,
+                           const std::vector<std::optional<ast::Expression>>& sizes, const ast::Initializer* init,
+                           SourceRange where) {
+    return derive(base_type(spec, where), pointer_depth, sizes, init, where);
+}
+
+// `float (*p)[4]`: every size is given, and the element type is a scalar or an array.
 Type Resolver::pointer_to_array_type(const ast::TypeSpec& spec, const ast::Declarator& d) {
-    if (spec.scalar == ast::Scalar::void_ || spec.scalar == ast::Scalar::quadric || d.pointer_depth > 0)
+    const BaseType b = base_type(spec, d.name_range);
+    if (b.quadric_object || b.type.is_void() || !(b.type.is_scalar() || b.type.is_array()) || d.pointer_depth > 0)
         throw_error(d.name_range, "pointers to arrays of '" + spec.spelling + std::string(d.pointer_depth, '*') +
                                       "' are not supported by glim");
     if (d.array_sizes.empty()) throw_error(d.name_range, "parenthesized pointer declarators are supported only for pointers to arrays",
                                            "declare '*" + d.name + "' without the parentheses");
-    if (d.array_sizes.size() > static_cast<std::size_t>(max_rank))
-        throw_error(d.name_range, "arrays of more than " + std::to_string(max_rank) + " dimensions are not supported by glim");
-    Type t = Type::pointer(kind_of_ast(spec.scalar), 0, spec.is_const);
-    t.rank = static_cast<std::uint8_t>(d.array_sizes.size());
-    std::uint64_t cells = 1;
-    for (std::size_t i = 0; i < d.array_sizes.size(); ++i) {
-        if (!d.array_sizes[i]) throw_error(d.name_range, "the array a pointer points to must have every size given");
-        t.dims[i] = array_dimension(*d.array_sizes[i]);
-        cells *= t.dims[i];
-        if (cells > options_.max_array_elements)
-            throw_error(d.name_range, "array size " + std::to_string(cells) + " exceeds the limit of " +
-                                          std::to_string(options_.max_array_elements) + " elements");
-    }
-    return t;
+    for (const auto& size : d.array_sizes)
+        if (!size) throw_error(d.name_range, "the array a pointer points to must have every size given");
+    return pointer_to(array_type(b.type, d.array_sizes, nullptr, d.name_range));
 }
 
 Type Resolver::param_type(const ast::Param& p) {
-    const ast::TypeSpec& spec = p.type;
-    if (spec.scalar == ast::Scalar::quadric) {
+    const BaseType b = base_type(p.type, p.range);
+    if (b.quadric_object) {
         if (p.pointer_depth != 1 || !p.array_sizes.empty())
             throw_error(p.range, "GLUquadric parameters must be 'GLUquadric *'");
         return Type::opaque(Type::Shape::quadric);
     }
-    if (spec.scalar == ast::Scalar::void_) throw_error(p.range, "parameter has incomplete type 'void'");
-    ScalarKind k = kind_of_ast(spec.scalar);
+    if (b.type.is_void()) throw_error(p.range, "parameter has incomplete type 'void'");
     const int depth = p.pointer_depth + static_cast<int>(p.array_sizes.size() > 0 && p.pointer_depth > 0 ? 1 : 0);
     // char **argv and char *argv[] are main's argument vector.
-    if (k == ScalarKind::i8 && depth == 2) return Type::opaque(Type::Shape::argv);
-    if (p.pointer_depth > 1 || (p.pointer_depth == 1 && !p.array_sizes.empty()))
-        throw_error(p.range, "pointers to pointers are not supported");
-    if (p.pointer_depth == 1) return Type::pointer(k, 0, spec.is_const);
-    if (p.array_sizes.empty()) return Type::scalar(k, spec.is_const);
-    if (p.array_sizes.size() > static_cast<std::size_t>(max_rank))
-        throw_error(p.range, "arrays of more than " + std::to_string(max_rank) + " dimensions are not supported by glim");
+    if (b.type.is_scalar() && b.type.elem == ScalarKind::i8 && depth == 2) return Type::opaque(Type::Shape::argv);
+    if (p.array_sizes.empty()) {
+        // An array typedef as a parameter's type decays too: `void f(Vec3 v)` takes a float *.
+        const Type t = derive(b, p.pointer_depth, p.array_sizes, nullptr, p.range);
+        return t.is_array() ? t.decayed() : t;
+    }
     // An array parameter is a pointer to its first element (C99 6.7.5.3): `float m[][4][4]`
     // is `float (*m)[4][4]`.
-    Type t = Type::pointer(k, 0, spec.is_const);
-    std::uint64_t inner = 1;
-    for (std::size_t i = 1; i < p.array_sizes.size(); ++i) {
-        if (!p.array_sizes[i]) throw_error(p.range, "only the first array dimension may be left out");
-        t.dims[i - 1] = array_dimension(*p.array_sizes[i]);
-        inner *= t.dims[i - 1];
-        if (inner > options_.max_array_elements)
-            throw_error(p.range, "array size " + std::to_string(inner) + " exceeds the limit of " +
-                                     std::to_string(options_.max_array_elements) + " elements");
-    }
-    t.rank = static_cast<std::uint8_t>(p.array_sizes.size() - 1);
+    if (p.pointer_depth > 0 || b.type.is_pointer() || b.type.shape == Type::Shape::quadric)
+        throw_error(p.range, "pointers to pointers are not supported");
+    const std::vector<std::optional<ast::Expression>> inner(p.array_sizes.begin() + 1, p.array_sizes.end());
+    const Type elem = inner.empty() ? b.type : array_type(b.type, inner, nullptr, p.range);
+    if (elem.is_array() && elem.rank + 1 > max_rank)
+        throw_error(p.range, "arrays of more than " + std::to_string(max_rank) + " dimensions are not supported by glim");
     if (p.array_sizes[0]) array_dimension(*p.array_sizes[0]);  // checked, then decays
-    return t;
+    return pointer_to(elem);
 }
 
 Function* Resolver::signature(const ast::FunctionDef& def) {
     auto f = std::make_unique<Function>();
     f->name = def.name.name;
     f->range = def.name.range;
-    const ast::TypeSpec& rt = def.return_type;
-    if (def.return_pointer_depth > 0) throw_error(def.name.range, "functions returning pointers are not supported");
-    if (rt.scalar == ast::Scalar::quadric) throw_error(def.name.range, "functions returning GLUquadric are not supported");
-    f->return_type = rt.scalar == ast::Scalar::void_ ? Type::void_type() : Type::scalar(kind_of_ast(rt.scalar));
+    const BaseType rt = base_type(def.return_type, def.name.range);
+    if (def.return_pointer_depth > 0 || rt.type.is_pointer())
+        throw_error(def.name.range, "functions returning pointers are not supported");
+    if (rt.quadric_object || rt.type.shape == Type::Shape::quadric)
+        throw_error(def.name.range, "functions returning GLUquadric are not supported");
+    if (rt.type.is_array())
+        throw_error(def.name.range, "function cannot return array type '" + type_name(rt.type) + "'");
+    f->return_type = rt.type;
+    f->return_type.is_const = false;  // a qualifier on a returned value has no effect (C99 6.7.3p4)
     for (const ast::Param& p : def.params) f->params.push_back(param_type(p));
     f->is_main = f->name == "main";
     if (def.body) f->end_range = {def.body->range.end - 1, def.body->range.end};
@@ -497,9 +570,40 @@ bool same_signature(const Function& a, const Function& b) {
     return true;
 }
 
+// The file-scope names a function's signature may use, in source order: macros, typedefs,
+// enums; then the function itself.
+void Resolver::declare_file_scope_types(const ast::TopLevel& item) {
+    try {
+        if (item.get().which() == 4) {
+            define_macro(boost::get<ast::Define>(item.get()));
+            return;
+        }
+        if (item.get().which() != 1) return;
+        const auto& d = boost::get<ast::Declaration>(item.get());
+        if (d.type.is_typedef) typedef_declaration(d);
+        else if (d.declarators.empty()) declare_tags(d);
+        else if (d.type.enum_spec) base_type(d.type, d.range);
+    } catch (const RuntimeError& e) {
+        report(e);
+    }
+}
+
+void Resolver::define_macro(const ast::Define& d) {
+    if (const auto it = defines_.find(d.name.name); it != defines_.end()) {
+        // C99 6.10.3p2: a redefinition must repeat the replacement list exactly.
+        if (replacement_text(*it->second) == replacement_text(d)) return;
+        throw_error(d.name.range, "'" + d.name.name + "' macro redefined",
+                    "a macro may be defined again only with the same replacement list");
+    }
+    defines_[d.name.name] = &d;
+}
+
 void Resolver::declare_functions(const ast::Program& program) {
     for (const ast::TopLevel& item : program.items) {
-        if (item.get().which() != 0) continue;
+        if (item.get().which() != 0) {
+            declare_file_scope_types(item);
+            continue;
+        }
         const auto& def = boost::get<ast::FunctionDef>(item.get());
         try {
             std::unique_ptr<Function> f(signature(def));
@@ -529,6 +633,94 @@ void Resolver::declare_functions(const ast::Program& program) {
             report(e);
         }
     }
+}
+
+const Symbol* Resolver::lookup(const std::string& name) const {
+    for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s)
+        if (auto it = s->find(name); it != s->end()) return &it->second;
+    return nullptr;
+}
+
+// C99 6.7.2.2: each enumerator is an int constant, the previous one plus 1 unless given; an
+// enum with a body declares its tag in the current scope; one without names a declared enum.
+void Resolver::declare_enum(const ast::EnumSpec& e) {
+    if (!declared_enums_.insert(&e).second) return;
+    const std::string key = "enum " + e.tag;
+    if (!e.has_body) {
+        const Symbol* tag = lookup(key);
+        if (!tag) throw_error(e.tag_range, "enum '" + e.tag + "' is not declared", "declare it with its enumerators first");
+        return;
+    }
+    if (!e.tag.empty()) {
+        if (scopes_.back().count(key)) throw_error(e.tag_range, "redefinition of 'enum " + e.tag + "'");
+        Symbol tag;
+        tag.kind = SymbolKind::tag;
+        scopes_.back()[key] = tag;
+    }
+    std::int64_t next = 0;
+    for (const ast::Enumerator& en : e.enumerators) {
+        if (en.value) {
+            const RExpr v = expr(*en.value);
+            if (!v.constant || !v.type.is_scalar() || !is_integer(v.type.elem))
+                throw_error(v.range, "enumerator value for '" + en.name.name + "' is not an integer constant");
+            const auto* folded = dynamic_cast<const Constant*>(convert(v, ScalarKind::i64));
+            if (!folded) throw_error(v.range, "enumerator value for '" + en.name.name + "' is not an integer constant");
+            next = v.type.elem == ScalarKind::u64 && folded->value.l < 0 ? INT64_MAX : folded->value.l;
+            if (next < INT32_MIN || next > INT32_MAX)
+                throw_error(v.range, "enumerator value " + value_text(folded->value, v.type.elem) +
+                                         " is not representable in 'int'");
+        } else if (next > INT32_MAX) {
+            throw_error(en.name.range, "overflow in enumeration values: '" + en.name.name + "' would be 2147483648");
+        }
+        check_redefinition(en.name.name, en.name.range);
+        Symbol c;
+        c.kind = SymbolKind::constant;
+        c.type = Type::scalar(ScalarKind::i32);
+        c.value = make_int(static_cast<std::int32_t>(next));
+        scopes_.back()[en.name.name] = c;
+        ++next;
+    }
+}
+
+// `typedef float Vec3[3], *FloatPtr;`: each declarator names its type in the current scope.
+// A typedef may be repeated with the same type (C11 6.7p3, which gcc accepts in C99 too).
+void Resolver::typedef_declaration(const ast::Declaration& d) {
+    base_type(d.type, d.range);  // declares an enum in the specifiers even without declarators
+    for (const ast::Declarator& dd : d.declarators) {
+        try {
+            if (dd.init) throw_error(dd.name_range, "illegal initializer: '" + dd.name + "' is a typedef, not a variable");
+            Type t = dd.pointer_to_array ? pointer_to_array_type(d.type, dd)
+                                         : object_type(d.type, dd.pointer_depth, dd.array_sizes, nullptr, dd.name_range);
+            if (auto it = scopes_.back().find(dd.name); it != scopes_.back().end()) {
+                const Symbol& prev = it->second;
+                if (prev.kind == SymbolKind::type && same_type(prev.type, t)) continue;
+                if (prev.kind == SymbolKind::type)
+                    throw_error(dd.name_range, "typedef redefinition with different types ('" + type_name(t) + "' vs '" +
+                                                   type_name(prev.type) + "')");
+            }
+            check_redefinition(dd.name, dd.name_range);
+            Symbol sym;
+            sym.kind = SymbolKind::type;
+            sym.type = t;
+            sym.name = &dd.name;
+            scopes_.back()[dd.name] = sym;
+        } catch (const RuntimeError& e) {
+            report(e);
+            poison(dd.name);
+        }
+    }
+}
+
+// `enum color { RED, GREEN };`: a declaration with no declarator must declare a tag or enumerators.
+void Resolver::declare_tags(const ast::Declaration& d) {
+    if (!d.type.enum_spec || (!d.type.enum_spec->has_body && d.type.enum_spec->tag.empty()))
+        throw_error(d.range, "declaration does not declare anything");
+    if (!d.type.enum_spec->has_body) {
+        // `enum tag;` alone: a forward declaration, which C does not have for enums.
+        throw_error(d.type.enum_spec->tag_range, "forward declarations of enums are not supported",
+                    "declare the enum with its enumerators");
+    }
+    base_type(d.type, d.range);
 }
 
 void Resolver::check_redefinition(const std::string& name, SourceRange where) {
@@ -675,6 +867,14 @@ const Stmt* Resolver::declarator(const ast::TypeSpec& spec, const ast::Declarato
 
 const Stmt* Resolver::declaration(const ast::Declaration& d, bool global) {
     auto* seq = make<Sequence>(d.range);
+    if (d.type.is_typedef) {
+        typedef_declaration(d);
+        return seq;
+    }
+    if (d.declarators.empty()) {
+        declare_tags(d);
+        return seq;
+    }
     for (const ast::Declarator& dd : d.declarators) {
         const Stmt* s = nullptr;
         try {
@@ -983,6 +1183,9 @@ RExpr Resolver::identifier(const ast::Identifier& id) {
         if (it == s->end()) continue;
         const Symbol& sym = it->second;
         if (sym.poisoned) throw_error(id.range, "");
+        if (sym.kind == SymbolKind::constant) return constant(sym.value, ScalarKind::i32, id.range);
+        if (sym.kind == SymbolKind::type)
+            throw_error(id.range, "unexpected type name '" + name + "': expected an expression");
         RExpr r;
         r.type = sym.type;
         r.range = id.range;
@@ -1254,11 +1457,13 @@ RExpr Resolver::argv_element(const RExpr& idx, SourceRange where) {
 RExpr Resolver::cast(const ast::Cast& c) {
     RExpr a = expr(c.operand);
     const ast::TypeName& tn = c.type;
-    if (tn.pointer_depth > 0 || tn.spec.scalar == ast::Scalar::quadric)
+    const BaseType b = base_type(tn.spec, c.range);
+    if (tn.pointer_depth > 0 || b.quadric_object || b.type.is_pointer() || b.type.shape == Type::Shape::quadric)
         throw_error(c.range, "casts to pointer types are not supported");
+    if (b.type.is_array()) throw_error(c.range, "cast to array type '" + type_name(b.type) + "'");
     RExpr r;
     r.range = c.range;
-    if (tn.spec.scalar == ast::Scalar::void_) {
+    if (b.type.is_void()) {
         // (void)x evaluates x and discards it.
         if (a.cat == Cat::string || a.cat == Cat::function) throw_error(a.range, "expression result unused");
         r.node = a.node;
@@ -1267,7 +1472,7 @@ RExpr Resolver::cast(const ast::Cast& c) {
     }
     if (!a.type.is_scalar())
         throw_error(c.range, "cannot cast '" + type_name(a.type) + "' to '" + tn.spec.spelling + "'");
-    const ScalarKind k = kind_of_ast(tn.spec.scalar);
+    const ScalarKind k = b.type.elem;
     r.type = Type::scalar(k);
     r.constant = a.constant;
     r.node = convert(a, k);
@@ -1512,10 +1717,11 @@ RExpr Resolver::size_of(const ast::SizeOf& s) {
     std::uint64_t size = 0;
     if (s.type) {
         const ast::TypeName& tn = *s.type;
-        if (tn.pointer_depth > 0) size = 8;
-        else if (tn.spec.scalar == ast::Scalar::void_ || tn.spec.scalar == ast::Scalar::quadric)
+        const BaseType b = base_type(tn.spec, s.range);
+        if (tn.pointer_depth > 0 || b.type.is_pointer() || b.type.shape == Type::Shape::quadric) size = 8;
+        else if (b.type.is_void() || b.quadric_object)
             throw_error(s.range, "invalid application of 'sizeof' to an incomplete type");
-        else size = scalar_size(kind_of_ast(tn.spec.scalar));
+        else size = scalar_size(b.type.elem) * b.type.cell_count();
     } else {
         // The operand is resolved for its type only; it is never evaluated.
         RExpr e = expr(*s.operand);
@@ -1815,6 +2021,7 @@ bool Resolver::run(const ast::Program& program) {
                 }
                 case 1: {
                     const auto& d = boost::get<ast::Declaration>(item.get());
+                    if (d.type.is_typedef || d.declarators.empty()) break;  // declared with the functions
                     function_ = nullptr;
                     frame_ = &script_frame;
                     // Each global's initializer runs in order with the top-level statements.
@@ -1836,17 +2043,7 @@ bool Resolver::run(const ast::Program& program) {
                     out_.prelude.push_back({guarded(boost::get<ast::Statement>(item.get())), false});
                     break;
                 }
-                case 4: {
-                    const auto& d = boost::get<ast::Define>(item.get());
-                    if (const auto it = defines_.find(d.name.name); it != defines_.end()) {
-                        // C99 6.10.3p2: a redefinition must repeat the replacement list exactly.
-                        if (replacement_text(*it->second) == replacement_text(d)) break;
-                        throw_error(d.name.range, "'" + d.name.name + "' macro redefined",
-                                    "a macro may be defined again only with the same replacement list");
-                    }
-                    defines_[d.name.name] = &d;
-                    break;
-                }
+                case 4: break;  // defines were registered with the declarations
                 default: break;  // #include and #pragma: GL, GLU, GLUT and math are built in
             }
         } catch (const RuntimeError& e) {
