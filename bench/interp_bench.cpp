@@ -1,7 +1,7 @@
 // Interpreter speed: a script issuing 1,000,000 glVertex3f calls from nested
 // loops inside glBegin(GL_TRIANGLES)/glEnd. Prints the median of 5 runs of
 // interpretation (resolve + run into a fresh Scene; parsing excluded).
-// Target (language issue): at most 0.3 s on one core.
+// Target (language issue): at most 0.15 s for the loops, 0.3 s for the struct walk, on one core.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -42,6 +42,33 @@ void display(void) {
             glNormal3f(j * 0.002f - 1.0f, y, 0.5f);
         }
     }
+}
+)";
+
+// The same 1000 x 1000 grid walked through an array of structs by pointer: a row of 1000
+// vertices in a struct array, read through `p->x` while `p` steps along it.
+const char* struct_script = R"(
+struct vertex { float x, y, z; };
+struct vertex row[1000];
+void display(void) {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    for (int j = 0; j < 1000; j++) {
+        row[j].x = j * 0.002f - 1.0f;
+        row[j].y = 0.0f;
+        row[j].z = 0.5f;
+    }
+    glBegin(GL_TRIANGLES);
+    for (int i = 0; i < 1000; i++) {
+        float y = i * 0.002f - 1.0f;
+        struct vertex *p = row;
+        for (int j = 0; j < 1000; j++) {
+            glVertex3f(p->x, p->y + y, p->z);
+            p = p + 1;
+        }
+    }
+    glEnd();
 }
 )";
 
@@ -100,16 +127,19 @@ int main(int argc, char** argv) {
         std::printf("glNormal3f loops: median %.3f s\n", n.median);
         return 0;
     }
-    Result pre;
+    Result pre, st;
     if (!measure("vertex_bench.glim", vertex_script, v) || !measure("normal_bench.glim", normal_script, n) ||
-        !measure("vertex_bench.glim", vertex_script, pre, true))
+        !measure("vertex_bench.glim", vertex_script, pre, true) || !measure("struct_bench.glim", struct_script, st))
         return 1;
     std::printf("interp_bench: 1,000,000 glVertex3f calls from nested loops (%zu vertices in the Scene)\n", v.vertices);
-    std::printf("  interpretation time: median %.3f s of 5 runs (min %.3f, max %.3f), %.0f ns per call; target <= 0.300 s\n",
+    std::printf("  interpretation time: median %.3f s of 5 runs (min %.3f, max %.3f), %.0f ns per call; target <= 0.150 s\n",
                 v.median, v.min, v.max, v.median * 1e3);
     std::printf("  the same loops with glNormal3f (no vertex storage): median %.3f s (min %.3f, max %.3f), %.0f ns per call\n",
                 n.median, n.min, n.max, n.median * 1e3);
     std::printf("  the glVertex3f loops into a Scene with its arrays reserved in advance: median %.3f s (min %.3f, max %.3f)\n",
                 pre.median, pre.min, pre.max);
-    return v.median <= 0.3 ? 0 : 2;
+    std::printf("  the grid walked through an array of structs by pointer (p->x, p = p + 1): median %.3f s (min %.3f, "
+                "max %.3f), %zu vertices; target <= 0.300 s\n",
+                st.median, st.min, st.max, st.vertices);
+    return v.median <= 0.15 && st.median <= 0.3 ? 0 : 2;
 }

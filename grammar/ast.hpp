@@ -56,6 +56,7 @@ enum class Scalar : std::uint8_t {
 const char* scalar_name(Scalar scalar);
 
 struct EnumSpec;
+struct StructSpec;
 
 /// A declaration's specifiers: `static const GLfloat`. Pointers belong to declarators, as in C.
 /// The base type is `scalar`, or the script's typedef `typedef_name`, or (scalar int_) the enum
@@ -67,6 +68,7 @@ struct TypeSpec {
     bool is_typedef = false;        ///< `typedef`: the declarators name types, not objects
     std::string typedef_name;       ///< a typedef of the script used as the base type
     std::shared_ptr<const EnumSpec> enum_spec;
+    std::shared_ptr<const StructSpec> struct_spec;  ///< `struct tag { ... }` or `struct tag`
     std::string spelling;  ///< the type words as written, single-spaced: "unsigned int", "GLfloat"
     SourceRange range;
 };
@@ -125,15 +127,16 @@ struct Assign;
 struct Call;
 struct Index;
 struct SizeOf;
+struct Member;
 
 /// Alternatives in order (which() index): 0 IntLiteral, 1 FloatLiteral, 2 CharLiteral,
 /// 3 StringLiteral, 4 Identifier, 5 Unary, 6 Cast, 7 Binary, 8 Conditional, 9 Assign, 10 Call,
-/// 11 Index, 12 SizeOf.
+/// 11 Index, 12 SizeOf, 13 Member.
 struct Expression
     : x3::variant<IntLiteral, FloatLiteral, CharLiteral, StringLiteral, Identifier,
                   x3::forward_ast<Unary>, x3::forward_ast<Cast>, x3::forward_ast<Binary>,
                   x3::forward_ast<Conditional>, x3::forward_ast<Assign>, x3::forward_ast<Call>,
-                  x3::forward_ast<Index>, x3::forward_ast<SizeOf>> {
+                  x3::forward_ast<Index>, x3::forward_ast<SizeOf>, x3::forward_ast<Member>> {
     using base_type::base_type;
     using base_type::operator=;
 };
@@ -224,6 +227,15 @@ struct SizeOf {
     SourceRange range;
 };
 
+/// s.x or p->x.
+struct Member {
+    Expression base;
+    Identifier member;
+    bool arrow = false;
+    SourceRange op_range;  ///< the '.' or '->'
+    SourceRange range;
+};
+
 /// The range of any expression node.
 SourceRange range_of(const Expression& expr);
 
@@ -311,6 +323,16 @@ struct Declarator {
 struct Declaration {
     TypeSpec type;
     std::vector<Declarator> declarators;
+    SourceRange range;
+};
+
+/// `struct tag { float x, y; struct tag *next; }` (has_body) or `struct tag`; `union` alike.
+struct StructSpec {
+    bool is_union = false;
+    std::string tag;  ///< empty for an anonymous struct
+    SourceRange tag_range;
+    bool has_body = false;
+    std::vector<Declaration> members;
     SourceRange range;
 };
 

@@ -39,12 +39,25 @@ std::string enum_text(const EnumSpec& e) {
     return out + ")";
 }
 
+std::string declaration_text(const Declaration& d);
+
+std::string struct_text(const StructSpec& e) {
+    std::string out = std::string(e.is_union ? "(union" : "(struct") + (e.tag.empty() ? std::string() : " " + e.tag);
+    if (e.has_body) {
+        out += " {";
+        for (const Declaration& m : e.members) out += " " + declaration_text(m);
+        out += " }";
+    }
+    return out + ")";
+}
+
 std::string type_text(const TypeSpec& t) {
     std::string out;
     if (t.is_typedef) out += "typedef ";
     if (t.is_static) out += "static ";
     if (t.is_const) out += "const ";
     if (t.enum_spec) return out + enum_text(*t.enum_spec);
+    if (t.struct_spec) return out + struct_text(*t.struct_spec);
     if (!t.typedef_name.empty()) return out + "(typedef-name " + t.typedef_name + ")";
     out += t.spelling;
     const char* resolved = scalar_short_name(t.scalar);
@@ -118,6 +131,9 @@ const char* unary_name(UnaryOp op) {
 std::string expr_text(const Expression& e);
 
 struct ExprPrinter {
+    std::string operator()(const Member& n) const {
+        return std::string(n.arrow ? "(-> " : "(. ") + expr_text(n.base) + " " + n.member.name + ")";
+    }
     std::string operator()(const IntLiteral& n) const { return std::to_string(n.value) + int_suffix(n.type); }
     std::string operator()(const FloatLiteral& n) const { return float_text(n.value, n.is_float); }
     std::string operator()(const CharLiteral& n) const { return n.spelling + "=" + std::to_string(n.value); }

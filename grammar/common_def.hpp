@@ -9,6 +9,7 @@
 #include "grammar/ast_adapted.hpp"
 #include "grammar/common.hpp"
 #include "grammar/expression.hpp"
+#include "grammar/statement.hpp"
 #include "grammar/parser_support.hpp"
 #include "grammar/literals.hpp"
 #include "grammar/type_words.hpp"
@@ -22,17 +23,24 @@ struct SpecWordAttr {
     std::string word;
     SourceRange range;
     std::shared_ptr<const ast::EnumSpec> enum_spec;  // for the word "enum"
+    std::shared_ptr<const ast::StructSpec> struct_spec = nullptr;  // for "struct" and "union"
 };
 struct spec_word_class {};
 struct spec_item_class {};
 struct enum_spec_class {};
 struct enumerator_class {};
 struct enum_close_class {};
+struct struct_spec_class {};
+struct struct_close_class {};
+struct struct_keyword_class {};
 const x3::rule<spec_word_class, SpecWordAttr> spec_word = "type name";
 const x3::rule<spec_item_class, SpecWordAttr> spec_item = "type name";
 const x3::rule<enum_spec_class, ast::EnumSpec> enum_spec = "enum specifier";
 const x3::rule<enumerator_class, ast::Enumerator> enumerator = "enumerator";
 const x3::rule<enum_close_class> enum_close = "'}'";
+const x3::rule<struct_spec_class, ast::StructSpec> struct_spec = "struct specifier";
+const x3::rule<struct_close_class> struct_close = "'}'";
+const x3::rule<struct_keyword_class, bool> struct_keyword = "'struct'";
 
 namespace actions {
 
@@ -74,6 +82,18 @@ inline auto make_enum_word = [](auto& ctx) {
     x3::_val(ctx) = SpecWordAttr{"enum", e->range, std::move(e)};
 };
 
+inline auto make_struct_word = [](auto& ctx) {
+    auto e = std::make_shared<ast::StructSpec>(std::move(x3::_attr(ctx)));
+    // The members' specifiers reset the flag: the struct is this specifier's base type.
+    state_of(ctx).spec_has_base = true;
+    SpecWordAttr w{e->is_union ? "union" : "struct", e->range, nullptr};
+    w.struct_spec = std::move(e);
+    x3::_val(ctx) = std::move(w);
+};
+inline auto set_struct_keyword = [](auto& ctx) { x3::_val(ctx).is_union = x3::_attr(ctx); };
+inline auto set_struct_body = [](auto& ctx) { x3::_val(ctx).has_body = true; };
+inline auto push_member = [](auto& ctx) { x3::_val(ctx).members.push_back(std::move(x3::_attr(ctx))); };
+
 inline auto set_enum_tag = [](auto& ctx) {
     x3::_val(ctx).tag = std::move(x3::_attr(ctx).name);
     x3::_val(ctx).tag_range = x3::_attr(ctx).range;
@@ -86,7 +106,7 @@ inline auto set_enumerator_value = [](auto& ctx) { x3::_val(ctx).value = std::mo
 inline auto resolve_spec = [](auto& ctx) {
     const std::vector<SpecWordAttr>& words = x3::_attr(ctx);
     std::vector<TypeWord> tw;
-    for (const auto& w : words) tw.push_back({w.word, w.range, w.enum_spec});
+    for (const auto& w : words) tw.push_back({w.word, w.range, w.enum_spec, w.struct_spec});
     x3::_val(ctx) = resolve_type_words(tw);
 };
 
@@ -140,7 +160,13 @@ const auto enum_close_def = x3::lit('}');
 const auto enum_spec_def = ranged[keyword("enum") >> -identifier[actions::set_enum_tag] >>
                                   -((x3::lit('{') > (enumerator[actions::push_enumerator] % ',') >> -x3::lit(',') >
                                      enum_close)[actions::set_enum_body])];
-const auto spec_item_def = enum_spec[actions::make_enum_word] | spec_word[([](auto& ctx) {
+const auto struct_close_def = x3::lit('}');
+const auto struct_keyword_def = keyword("struct") >> x3::attr(false) | keyword("union") >> x3::attr(true);
+// `struct tag`, `struct tag { members }`, `struct { members }`; a member is a declaration.
+const auto struct_spec_def = ranged[struct_keyword[actions::set_struct_keyword] >> -identifier[actions::set_enum_tag] >>
+                                    -((x3::lit('{') > *((!x3::lit('}')) > declaration[actions::push_member]) >
+                                       struct_close)[actions::set_struct_body])];
+const auto spec_item_def = struct_spec[actions::make_struct_word] | enum_spec[actions::make_enum_word] | spec_word[([](auto& ctx) {
                                x3::_val(ctx) = std::move(x3::_attr(ctx));
                            })];
 const auto type_spec_def = (x3::eps[actions::begin_spec] >> +spec_item)[actions::resolve_spec];
@@ -163,7 +189,8 @@ const auto string_piece_def = x3::raw[x3::lexeme[
     x3::lit('"') >> *((x3::lit('\\') >> x3::char_) | (x3::char_ - x3::char_("\"\r\n"))) >> x3::lit('"')]];
 const auto string_literal_def = (+string_piece)[actions::make_string];
 
-BOOST_SPIRIT_DEFINE(identifier, spec_word, spec_item, enum_spec, enumerator, enum_close, string_piece, type_spec, stars, type_name, number,
+BOOST_SPIRIT_DEFINE(identifier, spec_word, spec_item, enum_spec, enumerator, enum_close, struct_spec, struct_close,
+                    struct_keyword, string_piece, type_spec, stars, type_name, number,
                     char_literal, string_literal)
 
 struct identifier_class {};

@@ -49,6 +49,8 @@ const x3::rule<unary_class, ast::Expression> unary = "expression";
 const x3::rule<cast_class, ast::Expression> cast = "cast";
 const x3::rule<sizeof_class, ast::Expression> sizeof_expr = "sizeof";
 const x3::rule<postfix_class, ast::Expression> postfix = "expression";
+struct member_name_class {};
+const x3::rule<member_name_class, ast::Identifier> member_name = "member name";
 const x3::rule<primary_class, ast::Expression> primary = "expression";
 const x3::rule<call_class, ast::Expression> call = "call";
 const x3::rule<args_class, std::vector<ast::Expression>> args = "argument";
@@ -189,6 +191,21 @@ inline auto make_index = [](auto& ctx) {
     val = ast::Expression(std::move(node));
 };
 
+// s.x and p->x: the attribute is the operator's text range and the member's name.
+inline auto make_member = [](auto& ctx) {
+    auto& val = x3::_val(ctx);
+    auto& attr = x3::_attr(ctx);
+    ast::Member node;
+    const auto& op = boost::fusion::at_c<0>(attr);
+    node.op_range = range_of_raw(ctx, op);
+    node.arrow = op.end() - op.begin() == 2;
+    node.member = std::move(boost::fusion::at_c<1>(attr));
+    node.range = {ast::range_of(val).begin, node.member.range.end};
+    count_node(ctx, node.range);
+    node.base = std::move(val);
+    val = ast::Expression(std::move(node));
+};
+
 inline auto make_postfix = [](auto& ctx) {
     auto& val = x3::_val(ctx);
     const OpToken& op = x3::_attr(ctx);
@@ -221,6 +238,7 @@ inline bool is_prefix_op(std::string_view t) { return prefix_op_of(t).has_value(
 inline bool is_postfix_op(std::string_view t) { return t == "++" || t == "--"; }
 
 const auto close_paren_def = x3::lit(')');
+const auto member_name_def = identifier;
 const auto close_bracket_def = x3::lit(']');
 const auto colon_def = x3::lit(':');
 
@@ -253,7 +271,10 @@ const auto sizeof_expr_def = (sizeof_keyword >> x3::lit('(') >> type_name > clos
                            | (sizeof_keyword > deep[unary])[actions::make_sizeof_expr];
 
 const auto postfix_def = primary[actions::set] >>
-    *((x3::lit('[') > deep[expression] > close_bracket)[actions::make_index] | postfix_op[actions::make_postfix]);
+    *((x3::lit('[') > deep[expression] > close_bracket)[actions::make_index] |
+      (raw_as<struct member_op_tok>("'.' or '->'", x3::lit("->") | (x3::lit('.') >> !x3::ascii::digit)) >
+       member_name)[actions::make_member] |
+      postfix_op[actions::make_postfix]);
 
 const auto args_def = assignment[actions::push_arg] >> *(x3::lit(',') > assignment[actions::push_arg]);
 const auto call_def = (identifier >> x3::lit('(') >> -args > close_paren)[actions::make_call];
@@ -266,7 +287,7 @@ const auto primary_def = number[actions::set]
                        | identifier[actions::set]
                        | paren[actions::set];
 
-BOOST_SPIRIT_DEFINE(conditional, binary, binary_tail, binary_op, assign_op, prefix_op, postfix_op, unary, cast,
+BOOST_SPIRIT_DEFINE(member_name, conditional, binary, binary_tail, binary_op, assign_op, prefix_op, postfix_op, unary, cast,
                     sizeof_expr, postfix, primary, call, args, paren, close_paren, close_bracket, colon)
 
 }  // namespace expr_rules

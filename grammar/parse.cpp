@@ -85,8 +85,8 @@ PendingError expectation_error(std::uint32_t where, const std::string& which, co
         if (const grammar::Token* word = unknown_type_name(where, tokens, text)) {
             pending.diagnostics.push_back(
                 {Severity::error, word->range, "unknown type name '" + std::string(spelling(*word, text)) + "'",
-                 "glim knows the C arithmetic types, the GL typedefs (GLfloat, GLint, ...), enums and the "
-                 "script's typedefs declared before their use; structs are not supported"});
+                 "glim knows the C arithmetic types, the GL typedefs (GLfloat, GLint, ...), structs, enums "
+                 "and the script's typedefs declared before their use"});
             pending.at = word->range.begin;
             return pending;
         }
@@ -94,12 +94,7 @@ PendingError expectation_error(std::uint32_t where, const std::string& which, co
     if (which.starts_with("';'")) {
         std::uint32_t at = tokens.end_before(where);
         if (at == 0) at = where;
-        std::string hint;
-        if (const grammar::Token* next = tokens.at_or_after(where)) {
-            std::string_view spelled = text.substr(next->range.begin, next->range.end - next->range.begin);
-            if (spelled == "." || spelled == "->") hint = "glim has no structures: member access with '.' or '->' is not supported";
-        }
-        pending.diagnostics.push_back({Severity::error, {at, at}, std::move(message), std::move(hint)});
+        pending.diagnostics.push_back({Severity::error, {at, at}, std::move(message), ""});
         pending.at = where;
         return pending;
     }

@@ -69,13 +69,11 @@ bool is_reserved_word(std::string_view word) {
 
 const char* unsupported_keyword_message(std::string_view word) {
     if (word == "goto") return "'goto' is not supported by glim";
-    if (word == "struct" || word == "union") return "structures and unions are not supported by glim";
     return nullptr;
 }
 
 const char* unsupported_keyword_hint(std::string_view word) {
     if (word == "goto") return "use a loop with break or continue";
-    if (word == "struct" || word == "union") return "use separate variables or arrays";
     return "";
 }
 
@@ -106,11 +104,16 @@ ast::TypeSpec resolve_type_words(const std::vector<TypeWord>& words) {
             continue;
         }
         // A named type (GL's, the script's typedef, an enum) stands alone.
-        const bool named = gl_typedef(word) != nullptr || w.enum_spec != nullptr || !contains(c_type_words, word);
+        const bool named = gl_typedef(word) != nullptr || w.enum_spec != nullptr || w.struct_spec != nullptr ||
+                           !contains(c_type_words, word);
         if (first_base != nullptr && (gl != nullptr || named)) {
             fail(w.range, "cannot combine '" + w.word + "' with '" + last_base->word + "'");
         }
-        if (w.enum_spec) {
+        if (w.struct_spec) {
+            spec.struct_spec = w.struct_spec;
+            gl = &enum_scalar;
+            ++n_gl;
+        } else if (w.enum_spec) {
             spec.enum_spec = w.enum_spec;
             gl = &enum_scalar;
             ++n_gl;
@@ -144,6 +147,7 @@ ast::TypeSpec resolve_type_words(const std::vector<TypeWord>& words) {
         if (!spec.spelling.empty()) spec.spelling += ' ';
         spec.spelling += w.word;
         if (w.enum_spec && !w.enum_spec->tag.empty()) spec.spelling += " " + w.enum_spec->tag;
+        if (w.struct_spec && !w.struct_spec->tag.empty()) spec.spelling += " " + w.struct_spec->tag;
         if (first_base == nullptr) first_base = &w;
         // Reject duplicates and impossible pairs at the word that makes the combination invalid.
         bool bad = n_void > 1 || n_char > 1 || n_short > 1 || n_int > 1 || n_long > 2 || n_float > 1 ||

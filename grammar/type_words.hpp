@@ -14,6 +14,7 @@ struct TypeWord {
     std::string word;
     SourceRange range;
     std::shared_ptr<const ast::EnumSpec> enum_spec = nullptr;  ///< for "enum"
+    std::shared_ptr<const ast::StructSpec> struct_spec = nullptr;  ///< for "struct" and "union"
 };
 
 /// A word that can appear in a declaration's specifiers: const, static, the C type keywords,

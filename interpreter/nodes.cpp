@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -312,6 +313,32 @@ Ptr PointerOffset::region(Machine& m) const {
                     k < 0 ? "glim pointers cannot move before the start of the array they were taken from" : "");
     const std::uint32_t cells = static_cast<std::uint32_t>(k) * stride;
     return {b.addr + cells, b.len - cells};
+}
+
+void not_whole_struct(SourceRange where, const Record* record, std::uint32_t cells) {
+    const std::string name = record->tag.empty() ? "struct (anonymous)" : "struct " + record->tag;
+    throw_error(where, "member access through a pointer that does not reach a whole '" + name + "'",
+                cells == 0 ? "the pointer is one past the end of its array" : "the pointer reaches only " + std::to_string(cells) + " cells");
+}
+
+void escaping_pointer(SourceRange where) {
+    throw_error(where, "storing a pointer to a local object of this function into an object that outlives it",
+                "the pointer would dangle when the function returns; point to a global or a caller's object instead");
+}
+
+Value AssignRecord::eval(Machine& m) const {
+    const Ptr to = target->region(m);
+    const Ptr from = value->region(m);
+    m.charge(cells, range);
+    std::memmove(m.mem + to.addr, m.mem + from.addr, sizeof(Cell) * cells);
+    return Value{};
+}
+
+Flow InitCopy::exec(Machine& m) const {
+    const Ptr from = value->region(m);
+    m.charge(len, range);
+    std::memmove(m.mem + (local ? m.fp + base : base), m.mem + from.addr, sizeof(Cell) * len);
+    return Flow::normal;
 }
 
 Value CompoundAssign::eval(Machine& m) const {

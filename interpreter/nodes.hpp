@@ -153,6 +153,12 @@ struct PointerTarget final : Region {
 // subscript of an array-typed expression is checked against its dimension (`count`); a
 // subscript of a pointer against the cells the pointer reaches.
 
+/// A pointer computed by an expression that is not an object (`(p = q)`, `(i++, p)`).
+struct PointerValue final : Region {
+    const Expr* value = nullptr;
+    Ptr region(Machine& m) const override { return value->eval(m).p; }
+};
+
 /// a[i] where a[i] is itself an array (a row of a 2-D array, a plane of a 3-D one, or the
 /// array a pointer to arrays points to).
 struct IndexRow final : Region {
@@ -169,6 +175,55 @@ struct IndexElement final : LValue {
     const Expr* index = nullptr;  // converted to i64
     std::uint32_t count = 0;      // the base array's dimension; 0 for a pointer base
     std::uint32_t address(Machine& m) const override;
+};
+
+[[noreturn]] void not_whole_struct(SourceRange where, const Record* record, std::uint32_t cells);
+[[noreturn]] void escaping_pointer(SourceRange where);
+
+/// s.x, p->x where x is a scalar or pointer member. Through a pointer (`need` > 0) the
+/// pointer must reach a whole struct: one past the end of an array of structs does not.
+struct MemberLValue final : LValue {
+    const Region* base = nullptr;
+    std::uint32_t offset = 0;  // the member's first cell
+    std::uint32_t need = 0;    // the struct's cells, for a pointer base
+    const Record* record = nullptr;
+    std::uint32_t address(Machine& m) const override {
+        const Ptr b = base->region(m);
+        if (b.len < need) not_whole_struct(range, record, b.len);
+        return b.addr + offset;
+    }
+};
+
+/// s.v, p->inner where the member is an array or a struct: its cells (a pointer taken from
+/// a member reaches that member only).
+struct MemberRegion final : Region {
+    const Region* base = nullptr;
+    std::uint32_t offset = 0;
+    std::uint32_t cells = 0;
+    std::uint32_t need = 0;
+    const Record* record = nullptr;
+    Ptr region(Machine& m) const override {
+        const Ptr b = base->region(m);
+        if (b.len < need) not_whole_struct(range, record, b.len);
+        return {b.addr + offset, cells};
+    }
+};
+
+
+/// a = b for structs: copies b's cells (written or not, as C copies indeterminate members).
+struct AssignRecord final : Expr {
+    const Region* target = nullptr;
+    const Region* value = nullptr;
+    std::uint32_t cells = 0;
+    Value eval(Machine& m) const override;
+};
+
+/// `struct P q = p;`
+struct InitCopy final : Stmt {
+    bool local = true;
+    std::uint32_t base = 0, len = 0;
+    const Region* value = nullptr;
+    Flow exec(Machine& m) const override;
 };
 
 /// cond ? a : b where a and b are arrays or pointers: the pointer either decays to.
@@ -290,13 +345,16 @@ struct Assign final : Expr {
     }
 };
 
-/// Pointer assignment p = q: the same shape as Assign, with a Region on the right.
+/// Pointer assignment p = q: the same shape as Assign, with a Region on the right. A pointer
+/// into the running function's frame stored below that frame (into a caller's object or a
+/// global) would dangle when the function returns: an error.
 struct AssignPointer final : Expr {
     const LValue* target = nullptr;
     const Region* value = nullptr;
     Value eval(Machine& m) const override {
         std::uint32_t a = target->address(m);
         Value v = value->eval(m);
+        if (a < m.fp && v.p.addr >= m.fp && v.p.len) escaping_pointer(range);
         m.mem[a] = {v, true};
         return v;
     }

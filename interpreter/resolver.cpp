@@ -191,10 +191,18 @@ class Resolver {
     struct InitItems {
         std::vector<std::uint32_t> offsets;  // cells from the object's start
         std::vector<const ast::Expression*> exprs;
+        std::vector<Type> types;  // each value's target: a scalar, pointer or handle
     };
     std::uint64_t flatten_init(const ast::InitList& list, const Type& t, InitItems& out);
     std::uint64_t init_array(const ast::InitList& list, std::size_t& pos, const Type& t, std::uint64_t base, bool whole,
                              InitItems& out);
+    void init_item(const ast::InitList& list, std::size_t& pos, const Type& elem, std::uint64_t base, InitItems& out);
+    const Record* declare_struct(const ast::StructSpec& s);
+    void layout_member(Record& r, const ast::Declaration& d);
+    RExpr member(const ast::Member& m);
+    std::unordered_map<const ast::StructSpec*, const Record*> declared_structs_;
+    bool allow_incomplete_ = false;  // a typedef may name an incomplete struct
+    bool in_member_ = false;         // deriving a struct member's type
     const ast::Expression* scalar_item(const ast::Initializer& item);
 
     // --- statements -----------------------------------------------------------------
@@ -220,6 +228,7 @@ class Resolver {
     RExpr element(const RExpr& base, const RExpr& idx, SourceRange where);
     RExpr argv_element(const RExpr& idx, SourceRange where);
     RExpr size_of(const ast::SizeOf& s);
+    const Region* record_operand(const RExpr& e, const Type& to, const char* context);
 
     const Expr* convert(const RExpr& e, ScalarKind to);
     const Expr* convert_for(const RExpr& e, const Type& to, const char* context, SourceRange where);
@@ -302,6 +311,12 @@ const Expr* Resolver::truth(const RExpr& e) {
 
 const Region* Resolver::as_region(const RExpr& e) {
     if (e.cat == Cat::region) return static_cast<const Region*>(e.node);
+    if (e.cat != Cat::lvalue) {
+        // A computed pointer value (`p = q` used as a value, `(i++, p)`).
+        auto* v = make<PointerValue>(e.range);
+        v->value = e.node;
+        return v;
+    }
     // A pointer object: what it points to is its value.
     auto* t = make<PointerTarget>(e.range);
     t->pointer = static_cast<const LValue*>(e.node);
@@ -388,6 +403,10 @@ std::uint32_t Resolver::array_dimension(const ast::Expression& e) {
 // const.
 Resolver::BaseType Resolver::base_type(const ast::TypeSpec& spec, SourceRange where) {
     BaseType b;
+    if (spec.struct_spec) {
+        b.type = Type::of_record(declare_struct(*spec.struct_spec), spec.is_const);
+        return b;
+    }
     if (spec.enum_spec) {
         declare_enum(*spec.enum_spec);
         b.type = Type::scalar(ScalarKind::i32, spec.is_const);
@@ -461,9 +480,8 @@ Type Resolver::array_type(const Type& elem, const std::vector<std::optional<ast:
     return t;
 }
 
-/// A pointer to objects of type `t` (a scalar or an array).
+/// A pointer to objects of type `t` (a scalar, an array or a struct).
 Type pointer_to(const Type& t) {
-    if (t.is_scalar()) return Type::pointer(t.elem, 0, t.is_const);
     Type p = t;
     p.shape = Type::Shape::pointer;
     return p;
@@ -486,6 +504,11 @@ Type Resolver::derive(const BaseType& b, std::uint8_t pointer_depth,
         if (!sizes.empty()) throw_error(where, "arrays of pointers are not supported");
         return pointer_to(t);
     }
+    if (t.record && !t.record->complete && !(allow_incomplete_ && sizes.empty()))
+        throw_error(where, std::string(in_member_ ? "field" : "variable") + " has incomplete type '" +
+                               type_name(Type::of_record(t.record)) + "'",
+                    in_member_ ? "a struct can hold a pointer to itself, not itself"
+                               : "only a pointer to a struct may be declared before the struct's members are");
     if (sizes.empty()) return t;
     if (handle) throw_error(where, "arrays of pointers are not supported");
     return array_type(t, sizes, init, where);
@@ -524,6 +547,9 @@ Type Resolver::param_type(const ast::Param& p) {
     if (p.array_sizes.empty()) {
         // An array typedef as a parameter's type decays too: `void f(Vec3 v)` takes a float *.
         const Type t = derive(b, p.pointer_depth, p.array_sizes, nullptr, p.range);
+        if (t.is_record())
+            throw_error(p.range, "passing structs by value is not supported by glim yet",
+                        "pass a pointer: '" + type_name(t) + " *'");
         return t.is_array() ? t.decayed() : t;
     }
     // An array parameter is a pointer to its first element (C99 6.7.5.3): `float m[][4][4]`
@@ -549,6 +575,9 @@ Function* Resolver::signature(const ast::FunctionDef& def) {
         throw_error(def.name.range, "functions returning GLUquadric are not supported");
     if (rt.type.is_array())
         throw_error(def.name.range, "function cannot return array type '" + type_name(rt.type) + "'");
+    if (rt.type.is_record())
+        throw_error(def.name.range, "functions returning structs are not supported by glim yet",
+                    "fill a struct the caller passes by pointer");
     f->return_type = rt.type;
     f->return_type.is_const = false;  // a qualifier on a returned value has no effect (C99 6.7.3p4)
     for (const ast::Param& p : def.params) f->params.push_back(param_type(p));
@@ -682,6 +711,83 @@ void Resolver::declare_enum(const ast::EnumSpec& e) {
     }
 }
 
+// A struct's tag is declared in the current scope: by its body, or by `struct tag` naming a
+// struct not yet declared (an incomplete type, completed by a later body in the same scope).
+const Record* Resolver::declare_struct(const ast::StructSpec& s) {
+    if (auto it = declared_structs_.find(&s); it != declared_structs_.end()) return it->second;
+    if (s.is_union)
+        throw_error(s.range.begin == s.tag_range.begin ? s.range : SourceRange{s.range.begin, s.range.begin + 5},
+                    "unions are not supported by glim",
+                    "glim's memory holds typed values, so members sharing storage cannot be represented exactly");
+    const std::string key = "struct " + s.tag;
+    Record* r = nullptr;
+    if (!s.tag.empty()) {
+        if (auto it = scopes_.back().find(key); it != scopes_.back().end()) {
+            r = const_cast<Record*>(it->second.type.record);
+            if (s.has_body && r->complete) throw_error(s.tag_range, "redefinition of 'struct " + s.tag + "'");
+        } else if (!s.has_body) {
+            if (const Symbol* outer = lookup(key)) r = const_cast<Record*>(outer->type.record);
+        }
+    }
+    if (!r) {
+        out_.records.push_back(std::make_unique<Record>());
+        r = out_.records.back().get();
+        r->tag = s.tag;
+        if (!s.tag.empty()) {
+            Symbol tag;
+            tag.kind = SymbolKind::tag;
+            tag.type = Type::of_record(r);
+            scopes_.back()[key] = tag;
+        }
+    }
+    declared_structs_[&s] = r;
+    if (!s.has_body) return r;
+    if (s.members.empty()) throw_error(s.range, "a struct must have at least one member");
+    for (const ast::Declaration& d : s.members) layout_member(*r, d);
+    // C's LP64 layout: each member at its alignment, the size a multiple of the largest one.
+    r->bytes = (r->bytes + r->align - 1) / r->align * r->align;
+    r->complete = true;
+    return r;
+}
+
+void Resolver::layout_member(Record& r, const ast::Declaration& d) {
+    if (d.type.is_typedef || d.type.is_static)
+        throw_error(d.type.range, std::string("'") + (d.type.is_typedef ? "typedef" : "static") +
+                                      "' is not allowed on a struct member");
+    if (d.declarators.empty()) {
+        base_type(d.type, d.range);  // a nested struct or enum declared for its own sake
+        if (!(d.type.struct_spec && !d.type.struct_spec->tag.empty()) && !d.type.enum_spec)
+            throw_error(d.range, "anonymous struct members are not supported by glim", "give the member a name");
+        return;
+    }
+    for (const ast::Declarator& dd : d.declarators) {
+        if (dd.init) throw_error(dd.name_range, "a struct member cannot have an initializer");
+        if (r.find(dd.name)) throw_error(dd.name_range, "duplicate member '" + dd.name + "'");
+        in_member_ = true;
+        Type t;
+        try {
+            t = dd.pointer_to_array ? pointer_to_array_type(d.type, dd)
+                                    : object_type(d.type, dd.pointer_depth, dd.array_sizes, nullptr, dd.name_range);
+        } catch (...) {
+            in_member_ = false;
+            throw;
+        }
+        in_member_ = false;
+        if (r.cells + t.cell_count() > options_.max_array_elements)
+            throw_error(dd.name_range, "struct size exceeds the limit of " + std::to_string(options_.max_array_elements) + " cells");
+        Member m;
+        m.name = dd.name;
+        m.type = t;
+        m.cell = r.cells;
+        const std::uint64_t align = byte_align(t);
+        m.byte_offset = (r.bytes + align - 1) / align * align;
+        r.bytes = m.byte_offset + byte_size(t);
+        r.align = std::max(r.align, align);
+        r.cells += static_cast<std::uint32_t>(t.cell_count());
+        r.members.push_back(std::move(m));
+    }
+}
+
 // `typedef float Vec3[3], *FloatPtr;`: each declarator names its type in the current scope.
 // A typedef may be repeated with the same type (C11 6.7p3, which gcc accepts in C99 too).
 void Resolver::typedef_declaration(const ast::Declaration& d) {
@@ -689,8 +795,16 @@ void Resolver::typedef_declaration(const ast::Declaration& d) {
     for (const ast::Declarator& dd : d.declarators) {
         try {
             if (dd.init) throw_error(dd.name_range, "illegal initializer: '" + dd.name + "' is a typedef, not a variable");
-            Type t = dd.pointer_to_array ? pointer_to_array_type(d.type, dd)
-                                         : object_type(d.type, dd.pointer_depth, dd.array_sizes, nullptr, dd.name_range);
+            allow_incomplete_ = true;
+            Type t;
+            try {
+                t = dd.pointer_to_array ? pointer_to_array_type(d.type, dd)
+                                        : object_type(d.type, dd.pointer_depth, dd.array_sizes, nullptr, dd.name_range);
+            } catch (...) {
+                allow_incomplete_ = false;
+                throw;
+            }
+            allow_incomplete_ = false;
             if (auto it = scopes_.back().find(dd.name); it != scopes_.back().end()) {
                 const Symbol& prev = it->second;
                 if (prev.kind == SymbolKind::type && same_type(prev.type, t)) continue;
@@ -713,6 +827,26 @@ void Resolver::typedef_declaration(const ast::Declaration& d) {
 
 // `enum color { RED, GREEN };`: a declaration with no declarator must declare a tag or enumerators.
 void Resolver::declare_tags(const ast::Declaration& d) {
+    if (const auto& st = d.type.struct_spec) {
+        // `struct point { ... };` or `struct node;` (a forward declaration, which C has for structs).
+        if (st->tag.empty() && st->has_body) throw_error(d.range, "declaration does not declare anything",
+                                                         "an anonymous struct needs a variable or a typedef");
+        if (!st->has_body) {
+            if (!scopes_.back().count("struct " + st->tag)) {
+                out_.records.push_back(std::make_unique<Record>());
+                Record* r = out_.records.back().get();
+                r->tag = st->tag;
+                Symbol tag;
+                tag.kind = SymbolKind::tag;
+                tag.type = Type::of_record(r);
+                scopes_.back()["struct " + st->tag] = tag;
+                declared_structs_[st.get()] = r;
+            }
+            return;
+        }
+        base_type(d.type, d.range);
+        return;
+    }
     if (!d.type.enum_spec || (!d.type.enum_spec->has_body && d.type.enum_spec->tag.empty()))
         throw_error(d.range, "declaration does not declare anything");
     if (!d.type.enum_spec->has_body) {
@@ -734,29 +868,50 @@ SourceRange initializer_range(const ast::Initializer& item) {
     return ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(item.get())).range;
 }
 
-// C99 6.7.8p17-22: the items of a braced list initialize the array's elements in order; an
-// element that is itself an array takes a braced list of its own, or, with the braces elided,
-// as many of the enclosing list's items as it has scalars.
+// One element or member of type `elem` at cell `base` from list.items[pos...].
+void Resolver::init_item(const ast::InitList& list, std::size_t& pos, const Type& elem, std::uint64_t base,
+                         InitItems& out) {
+    const ast::Initializer& item = list.items[pos];
+    if (!elem.is_array() && !elem.is_record()) {
+        out.offsets.push_back(static_cast<std::uint32_t>(base));
+        out.exprs.push_back(scalar_item(item));
+        out.types.push_back(elem);
+        ++pos;
+    } else if (item.get().which() == 1) {
+        const auto& inner = ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(item.get()));
+        std::size_t inner_pos = 0;
+        init_array(inner, inner_pos, elem, base, true, out);
+        ++pos;
+    } else {
+        init_array(list, pos, elem, base, false, out);
+    }
+}
+
+// C99 6.7.8p17-22: the items of a braced list initialize the array's elements (the struct's
+// members) in order; one that is itself an array or a struct takes a braced list of its own,
+// or, with the braces elided, as many of the enclosing list's items as it has scalars.
 std::uint64_t Resolver::init_array(const ast::InitList& list, std::size_t& pos, const Type& t, std::uint64_t base,
                                    bool whole, InitItems& out) {
+    std::uint64_t k = 0;
+    if (t.is_record()) {
+        if (!t.record->complete) throw_error(list.range, "initializing an object of incomplete type '" + type_name(t) + "'");
+        for (; k < t.record->members.size() && pos < list.items.size(); ++k) {
+            const Member& mem = t.record->members[k];
+            Type mt = mem.type;
+            mt.is_const = mt.is_const || t.is_const;
+            init_item(list, pos, mt, base + mem.cell, out);
+        }
+        if (whole && pos < list.items.size())
+            throw_error(initializer_range(list.items[pos]), "excess elements in struct initializer",
+                        "'" + type_name(t) + "' has " + std::to_string(t.record->members.size()) +
+                            (t.record->members.size() == 1 ? " member" : " members"));
+        return k;
+    }
     const Type elem = t.element();
     const std::uint64_t stride = elem.cell_count();
     const bool unsized = t.dims[0] == 0;
-    std::uint64_t k = 0;
     for (; (unsized || k < t.dims[0]) && pos < list.items.size(); ++k) {
-        const ast::Initializer& item = list.items[pos];
-        if (elem.is_scalar()) {
-            out.offsets.push_back(static_cast<std::uint32_t>(base + k));
-            out.exprs.push_back(scalar_item(item));
-            ++pos;
-        } else if (item.get().which() == 1) {
-            const auto& inner = ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(item.get()));
-            std::size_t inner_pos = 0;
-            init_array(inner, inner_pos, elem, base + k * stride, true, out);
-            ++pos;
-        } else {
-            init_array(list, pos, elem, base + k * stride, false, out);
-        }
+        init_item(list, pos, elem, base + k * stride, out);
         if (unsized && k >= options_.max_array_elements) break;
     }
     if (whole && pos < list.items.size())
@@ -806,7 +961,18 @@ const Stmt* Resolver::declarator(const ast::TypeSpec& spec, const ast::Declarato
     scopes_.back()[d.name] = Symbol{false, in_global_memory, t, slot, &d.name};
 
     const bool local = !in_global_memory;
-    if (t.is_array()) {
+    if (t.is_record() && init && init->get().which() == 0) {
+        // `struct P q = p;`: a copy of another struct of the same type.
+        RExpr r = expr(boost::get<ast::Expression>(init->get()));
+        if (is_static && !r.constant) throw_error(r.range, "initializer of a static variable must be constant");
+        auto* s = make<InitCopy>(d.range);
+        s->local = local;
+        s->base = slot;
+        s->value = record_operand(r, t, "initializing");
+        s->len = static_cast<std::uint32_t>(cells);
+        return s;
+    }
+    if (t.is_array() || t.is_record()) {
         auto* s = make<InitObject>(d.range);
         s->local = local;
         s->base = slot;
@@ -823,11 +989,13 @@ const Stmt* Resolver::declarator(const ast::TypeSpec& spec, const ast::Declarato
         InitItems items;
         flatten_init(list, t, items);
         s->offsets = std::move(items.offsets);
-        Type elem = Type::scalar(t.elem);
-        for (const ast::Expression* e : items.exprs) {
-            RExpr r = expr(*e);
-            if (is_static && !r.constant) throw_error(r.range, "initializer of a static variable must be constant");
-            s->values.push_back(convert_for(r, elem, "initializing", r.range));
+        for (std::size_t i = 0; i < items.exprs.size(); ++i) {
+            RExpr r = expr(*items.exprs[i]);
+            if (is_static && !r.constant)
+                throw_error(r.range, "initializer of a static variable must be constant");
+            Type target = items.types[i];
+            target.is_const = false;  // initializing is not assigning
+            s->values.push_back(convert_for(r, target, "initializing", r.range));
         }
         return s;
     }
@@ -1146,6 +1314,7 @@ RExpr Resolver::expr(const ast::Expression& e) {
         RExpr operator()(const ast::Call& x) { return r.call(x); }
         RExpr operator()(const ast::Index& x) { return r.index(x); }
         RExpr operator()(const ast::SizeOf& x) { return r.size_of(x); }
+        RExpr operator()(const ast::Member& x) { return r.member(x); }
     };
     RExpr r = ast::visit(Visitor{*this}, e);
     r.range = ast::range_of(e);
@@ -1189,7 +1358,7 @@ RExpr Resolver::identifier(const ast::Identifier& id) {
         RExpr r;
         r.type = sym.type;
         r.range = id.range;
-        if (sym.type.is_array()) {
+        if (sym.type.is_array() || sym.type.is_record()) {
             const std::uint32_t len = static_cast<std::uint32_t>(sym.type.cell_count());
             if (sym.global) {
                 auto* n = make<GlobalArray>(id.range);
@@ -1323,7 +1492,7 @@ RExpr Resolver::unary(const ast::Unary& u) {
         }
         case UnaryOp::address_of: {
             RExpr a = expr(u.operand);
-            if (a.cat == Cat::region && a.type.is_array() && a.node) {
+            if (a.cat == Cat::region && (a.type.is_array() || a.type.is_record()) && a.node) {
                 // &array, &m[i]: a pointer to the whole array, at the same cells.
                 RExpr r;
                 r.type = a.type;
@@ -1369,7 +1538,9 @@ RExpr Resolver::element(const RExpr& base, const RExpr& idx, SourceRange where) 
     RExpr r;
     r.range = where;
     r.type = base.type.element();
-    if (r.type.is_array()) {
+    if (r.type.record && !r.type.record->complete)
+        throw_error(where, "subscript of a pointer to incomplete type '" + type_name(r.type) + "'");
+    if (r.type.is_array() || r.type.is_record()) {
         auto* n = make<IndexRow>(where);
         n->base = b;
         n->index = i;
@@ -1415,6 +1586,73 @@ std::string Resolver::replacement_text(const ast::Define& d) const {
     while (!out.empty() && out.back() == ' ') out.pop_back();
     if (!out.empty() && out.front() == ' ') out.erase(0, 1);
     return out;
+}
+
+// The right operand of a struct assignment or copy: an object of the same struct type.
+const Region* Resolver::record_operand(const RExpr& e, const Type& to, const char* context) {
+    Type from = e.type, target = to;
+    from.is_const = target.is_const = false;
+    if (!e.type.is_record() || e.cat != Cat::region || !same_type(from, target))
+        throw_error(e.range, std::string(context) + " '" + type_name(to) + "' from incompatible type '" +
+                                 type_name(e.type) + "'");
+    return static_cast<const Region*>(e.node);
+}
+
+RExpr Resolver::member(const ast::Member& m) {
+    RExpr base = expr(m.base);
+    const Record* rec = nullptr;
+    if (m.arrow) {
+        if (!(base.type.is_pointer() && base.type.rank == 0 && base.type.record)) {
+            std::string hint;
+            if (base.type.is_record()) hint = "did you mean to use '.'?";
+            throw_error(m.op_range, "member reference type '" + type_name(base.type) + "' is not a pointer to a struct",
+                        hint);
+        }
+        rec = base.type.record;
+    } else {
+        if (!base.type.is_record()) {
+            std::string hint;
+            if (base.type.is_pointer() && base.type.rank == 0 && base.type.record) hint = "did you mean to use '->'?";
+            throw_error(m.op_range, "member reference base type '" + type_name(base.type) + "' is not a struct", hint);
+        }
+        rec = base.type.record;
+    }
+    const std::string rec_name = type_name(Type::of_record(rec));
+    if (!rec->complete) throw_error(m.op_range, "incomplete definition of type '" + rec_name + "'");
+    const Member* mem = rec->find(m.member.name);
+    if (!mem) {
+        NearestName nearest(m.member.name);
+        for (const Member& other : rec->members) nearest.consider(other.name);
+        std::string hint;
+        if (auto best = nearest.best()) hint = "did you mean '" + *best + "'?";
+        throw_error(m.member.range, "no member named '" + m.member.name + "' in '" + rec_name + "'", hint);
+    }
+    const Region* b = as_region(base);
+    const std::uint32_t need = m.arrow ? rec->cells : 0;
+    RExpr r;
+    r.range = m.range;
+    r.type = mem->type;
+    r.type.is_const = r.type.is_const || (m.arrow ? base.type.is_const : base.type.is_const);
+    if (mem->type.is_array() || mem->type.is_record()) {
+        auto* n = make<MemberRegion>(m.range);
+        n->base = b;
+        n->offset = mem->cell;
+        n->cells = static_cast<std::uint32_t>(mem->type.cell_count());
+        n->need = need;
+        n->record = rec;
+        r.node = n;
+        r.cat = Cat::region;
+        return r;
+    }
+    auto* n = make<MemberLValue>(m.range);
+    n->base = b;
+    n->offset = mem->cell;
+    n->need = need;
+    n->record = rec;
+    n->name = &mem->name;
+    r.node = n;
+    r.cat = Cat::lvalue;
+    return r;
 }
 
 RExpr Resolver::index(const ast::Index& ix) {
@@ -1590,8 +1828,8 @@ RExpr Resolver::binary(const ast::Binary& b) {
     }
     if (b.op == BinaryOp::comma) {
         RExpr l = scalar_or_void(b.lhs), r = scalar_or_void(b.rhs);
-        if (!r.type.is_scalar() && !r.type.is_void())
-            throw_error(r.range, "the right operand of ',' must be a number here");
+        if (!r.type.is_scalar() && !r.type.is_void() && !r.type.is_pointer())
+            throw_error(r.range, "the right operand of ',' must be a number or a pointer here");
         auto* n = make<Comma>(b.range);
         n->lhs = l.node;
         n->rhs = r.node;
@@ -1658,6 +1896,23 @@ RExpr Resolver::conditional(const ast::Conditional& c) {
 RExpr Resolver::assign(const ast::Assign& a) {
     RExpr lhs = expr(a.lhs);
     if (lhs.type.is_array()) throw_error(a.op_range, "array type '" + type_name(lhs.type) + "' is not assignable");
+    if (lhs.type.is_record() && lhs.cat == Cat::region) {
+        if (a.op != ast::AssignOp::assign)
+            throw_error(a.op_range, std::string("invalid operands to '") + ast::assign_op_spelling(a.op) + "' ('" +
+                                        type_name(lhs.type) + "')");
+        if (lhs.type.is_const)
+            throw_error(range_of(a.lhs), "cannot assign to an object of const-qualified type '" + type_name(lhs.type) + "'");
+        RExpr rhs = expr(a.rhs);
+        auto* n = make<AssignRecord>(a.range);
+        n->target = static_cast<const Region*>(lhs.node);
+        n->value = record_operand(rhs, lhs.type, "assigning to");
+        n->cells = static_cast<std::uint32_t>(lhs.type.cell_count());
+        RExpr out;
+        out.node = n;
+        out.type = Type::void_type();  // glim does not chain struct assignments
+        out.range = a.range;
+        return out;
+    }
     if (lhs.cat != Cat::lvalue) throw_error(range_of(a.lhs), "expression is not assignable");
     const auto* target = static_cast<const LValue*>(lhs.node);
     if (lhs.type.is_const && (lhs.type.is_scalar())) {
@@ -1721,12 +1976,13 @@ RExpr Resolver::size_of(const ast::SizeOf& s) {
         if (tn.pointer_depth > 0 || b.type.is_pointer() || b.type.shape == Type::Shape::quadric) size = 8;
         else if (b.type.is_void() || b.quadric_object)
             throw_error(s.range, "invalid application of 'sizeof' to an incomplete type");
-        else size = scalar_size(b.type.elem) * b.type.cell_count();
+        else if (b.type.record && !b.type.record->complete)
+            throw_error(s.range, "invalid application of 'sizeof' to an incomplete type '" + type_name(b.type) + "'");
+        else size = byte_size(b.type);
     } else {
         // The operand is resolved for its type only; it is never evaluated.
         RExpr e = expr(*s.operand);
-        if (e.type.is_scalar()) size = scalar_size(e.type.elem);
-        else if (e.type.is_array()) size = scalar_size(e.type.elem) * e.type.cell_count();
+        if (e.type.is_scalar() || e.type.is_array() || e.type.is_record()) size = byte_size(e.type);
         else if (e.type.is_pointer() || e.type.shape == Type::Shape::quadric || e.type.shape == Type::Shape::argv) size = 8;
         else throw_error(s.range, "invalid application of 'sizeof' to '" + type_name(e.type) + "'");
     }
@@ -1825,7 +2081,7 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
                 // Arrays of any rank and pointers to arrays pass their scalars in order: C's
                 // layout is flat, and GL reads `&ctrl[0][0][0]` or `image` as one run of values.
                 const Type& at = a.type;
-                if (!at.is_indexable() || at.elem != t.elem) mismatch();
+                if (!at.is_indexable() || at.record || at.elem != t.elem) mismatch();
                 if (at.is_const && !t.is_const) mismatch();
                 node = as_region(a);
                 break;

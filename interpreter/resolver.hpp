@@ -17,6 +17,7 @@ namespace glim::interp {
 struct ResolvedProgram {
     NodeArena arena;
     std::vector<std::unique_ptr<Function>> functions;
+    std::vector<std::unique_ptr<Record>> records;  // the script's structs, which Types point to
 
     /// Global and static initializers and top-level statements, in source order.
     struct Item {

@@ -5,6 +5,8 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace glim::interp {
 
@@ -79,6 +81,8 @@ constexpr ScalarKind usual_arithmetic(ScalarKind a, ScalarKind b) {
 
 const char* scalar_name(ScalarKind k);
 
+struct Record;
+
 /// The most dimensions an array type may have in glim (C sets no limit; GL programs use up to 3).
 inline constexpr int max_rank = 8;
 
@@ -91,6 +95,7 @@ struct Type {
         scalar,
         array,    // dims[0] elements of the array type dims[1..rank) (of scalars when rank is 1)
         pointer,  // to scalars (rank 0) or to arrays of type elem[dims[0]]...[dims[rank-1]]
+        record,   // a struct object
         string,   // a string literal: only as a builtin argument
         quadric,  // GLUquadric *: a handle
         argv,     // char **argv of main: only passed on to glutInit
@@ -101,6 +106,9 @@ struct Type {
     bool is_const = false;
     std::uint8_t rank = 0;  // an array's dimensions, or those of the array a pointer points to
     std::uint32_t dims[max_rank] = {};
+    /// The struct that is the base type instead of `elem` (of a record, an array of records,
+    /// a pointer to records); owned by the resolved program.
+    const Record* record = nullptr;
 
     static Type void_type() { return {}; }
     static Type scalar(ScalarKind k, bool c = false) {
@@ -132,6 +140,14 @@ struct Type {
     bool is_scalar() const { return shape == Shape::scalar; }
     bool is_array() const { return shape == Shape::array; }
     bool is_pointer() const { return shape == Shape::pointer; }
+    bool is_record() const { return shape == Shape::record; }
+    static Type of_record(const Record* r, bool c = false) {
+        Type t;
+        t.shape = Shape::record;
+        t.record = r;
+        t.is_const = c;
+        return t;
+    }
     /// Arrays and pointers: things that can be indexed and passed as `T *`.
     bool is_indexable() const { return is_array() || is_pointer(); }
     /// Number of scalars one object of this type occupies in memory.
@@ -148,6 +164,35 @@ struct Type {
 
 /// Whether two types are the same C type (qualifiers included).
 bool same_type(const Type& a, const Type& b);
+
+/// A member of a struct: where it sits in the struct's cells (each scalar or pointer is one
+/// cell) and, for sizeof and offsetof, in C's LP64 bytes.
+struct Member {
+    std::string name;
+    Type type;
+    std::uint32_t cell = 0;
+    std::uint64_t byte_offset = 0;
+};
+
+/// A struct type. Incomplete (declared by `struct tag` alone) until its body is seen.
+struct Record {
+    std::string tag;  // empty for an anonymous struct
+    bool complete = false;
+    std::vector<Member> members;
+    std::uint32_t cells = 0;
+    std::uint64_t bytes = 0;
+    std::uint64_t align = 1;
+    const Member* find(std::string_view name) const {
+        for (const Member& m : members)
+            if (m.name == name) return &m;
+        return nullptr;
+    }
+};
+
+/// sizeof and _Alignof of a complete object type, LP64 (the scalars' natural alignment).
+std::uint64_t byte_size(const Type& t);
+std::uint64_t byte_align(const Type& t);
+std::uint64_t scalar_bytes(ScalarKind k);
 
 /// "float", "const float[3]", "float *", "float (*)[3]"... for messages.
 std::string type_name(const Type& t);

@@ -488,6 +488,13 @@ private:
     void expression(const ast::CharLiteral& n) { line("CharLiteral", n.range); }
     void expression(const ast::StringLiteral& n) { line("StringLiteral", n.range); }
     void expression(const ast::Identifier& n) { line("Identifier", n.range); }
+    void expression(const ast::Member& n) {
+        line("Member", n.range);
+        Nest d(depth_);
+        line("op", n.op_range);
+        expr(n.base);
+        line("name", n.member.range);
+    }
     void expression(const ast::Unary& n) {
         line("Unary", n.range);
         Nest d(depth_);
