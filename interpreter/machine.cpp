@@ -54,6 +54,18 @@ void Machine::glu_failed(std::string message, SourceRange where) {
     throw_error(where, std::move(message));
 }
 
+void Machine::check_older_store(std::uint32_t target, Ptr v, SourceRange where) {
+    // The pointee's frame is the youngest one starting at or below it.
+    std::size_t i = frames.size();
+    while (i > 0 && frames[i - 1] > v.addr) --i;
+    const std::uint32_t pointee_frame = i > 0 ? frames[i - 1] : globals_end;
+    if (target >= pointee_frame) return;
+    throw_error(where,
+                target < globals_end ? "storing a pointer to a local object into a global or static one"
+                                     : "storing a pointer to a local object into an object of an older call",
+                "the pointer would dangle when the local's function returns; point to a global or to a caller's object");
+}
+
 void Machine::native_stack_exhausted(SourceRange where) {
     throw_error(where, "recursion too deep for the interpreter's stack (" + std::to_string(depth) + " nested calls)",
                 "unbounded recursion? each call here nests deeply inside an expression");

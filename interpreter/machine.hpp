@@ -184,6 +184,16 @@ class Machine {
     std::vector<Cell> memory;
     Cell* mem = nullptr;  // memory.data(), refreshed whenever memory grows
     std::uint32_t fp = 0;  // first cell of the current frame
+    std::uint32_t globals_end = 0;  // cells below it are globals and statics
+    /// The first cell of every active frame, oldest first (the top-level script's, then each
+    /// call's): a pointer to a local may not be stored where it would outlive that frame.
+    std::vector<std::uint32_t> frames;
+    /// Checks that storing `v` at cell `target` cannot leave a dangling pointer: a pointer to a
+    /// local must not be stored into a global or into a frame older than the local's.
+    void check_pointer_store(std::uint32_t target, Ptr v, SourceRange where) {
+        if (target >= fp || v.addr < globals_end || v.len == 0) return;  // the common cases
+        check_older_store(target, v, where);
+    }
     std::uint32_t sp = 0;  // first free cell
     std::uint64_t steps = 0;
     std::uint64_t max_steps;
@@ -240,6 +250,7 @@ class Machine {
     void set_call_position(SourceLoc loc) { gl.set_source_position(loc.line, loc.column); }
 
   private:
+    void check_older_store(std::uint32_t target, Ptr v, SourceRange where);
     [[noreturn]] void step_budget_exhausted(SourceRange where);
     [[noreturn]] void native_stack_exhausted(SourceRange where);
 };

@@ -321,15 +321,13 @@ void not_whole_struct(SourceRange where, const Record* record, std::uint32_t cel
                 cells == 0 ? "the pointer is one past the end of its array" : "the pointer reaches only " + std::to_string(cells) + " cells");
 }
 
-void escaping_pointer(SourceRange where) {
-    throw_error(where, "storing a pointer to a local object of this function into an object that outlives it",
-                "the pointer would dangle when the function returns; point to a global or a caller's object instead");
-}
-
 Value AssignRecord::eval(Machine& m) const {
     const Ptr to = target->region(m);
     const Ptr from = value->region(m);
     m.charge(cells, range);
+    if (to.addr < m.fp)
+        for (std::uint32_t c : *pointer_cells)
+            if (m.mem[from.addr + c].init) m.check_pointer_store(to.addr + c, m.mem[from.addr + c].v.p, range);
     std::memmove(m.mem + to.addr, m.mem + from.addr, sizeof(Cell) * cells);
     return Value{};
 }
@@ -367,7 +365,9 @@ Value call_function(Machine& m, const Function& f, const Value* args, std::size_
     m.sp = static_cast<std::uint32_t>(top);
     m.fp = base;
     ++m.depth;
+    m.frames.push_back(base);
     Flow flow = f.body->exec(m);
+    m.frames.pop_back();
     --m.depth;
     m.fp = saved_fp;
     m.sp = base;
@@ -400,7 +400,9 @@ Value UserCall::eval(Machine& m) const {
     const std::uint32_t saved_fp = m.fp;
     m.fp = base;
     ++m.depth;
+    m.frames.push_back(base);
     Flow flow = f.body->exec(m);
+    m.frames.pop_back();
     --m.depth;
     m.fp = saved_fp;
     m.sp = base;

@@ -178,7 +178,6 @@ struct IndexElement final : LValue {
 };
 
 [[noreturn]] void not_whole_struct(SourceRange where, const Record* record, std::uint32_t cells);
-[[noreturn]] void escaping_pointer(SourceRange where);
 
 /// s.x, p->x where x is a scalar or pointer member. Through a pointer (`need` > 0) the
 /// pointer must reach a whole struct: one past the end of an array of structs does not.
@@ -215,6 +214,7 @@ struct AssignRecord final : Expr {
     const Region* target = nullptr;
     const Region* value = nullptr;
     std::uint32_t cells = 0;
+    const std::vector<std::uint32_t>* pointer_cells = nullptr;  // checked like pointer stores
     Value eval(Machine& m) const override;
 };
 
@@ -346,15 +346,14 @@ struct Assign final : Expr {
 };
 
 /// Pointer assignment p = q: the same shape as Assign, with a Region on the right. A pointer
-/// into the running function's frame stored below that frame (into a caller's object or a
-/// global) would dangle when the function returns: an error.
+/// to a local stored where it would outlive the local is an error (Machine::check_pointer_store).
 struct AssignPointer final : Expr {
     const LValue* target = nullptr;
     const Region* value = nullptr;
     Value eval(Machine& m) const override {
         std::uint32_t a = target->address(m);
         Value v = value->eval(m);
-        if (a < m.fp && v.p.addr >= m.fp && v.p.len) escaping_pointer(range);
+        m.check_pointer_store(a, v.p, range);
         m.mem[a] = {v, true};
         return v;
     }

@@ -783,6 +783,14 @@ void Resolver::layout_member(Record& r, const ast::Declaration& d) {
         m.byte_offset = (r.bytes + align - 1) / align * align;
         r.bytes = m.byte_offset + byte_size(t);
         r.align = std::max(r.align, align);
+        // Where the pointers are, so that a struct copy can check them as pointer stores.
+        if (t.is_pointer()) r.pointer_cells.push_back(r.cells);
+        if (t.record && !t.is_pointer()) {
+            const std::uint64_t n = t.cell_count() / t.record->cells;
+            for (std::uint64_t k = 0; k < n; ++k)
+                for (std::uint32_t c : t.record->pointer_cells)
+                    r.pointer_cells.push_back(r.cells + static_cast<std::uint32_t>(k * t.record->cells) + c);
+        }
         r.cells += static_cast<std::uint32_t>(t.cell_count());
         r.members.push_back(std::move(m));
     }
@@ -940,9 +948,6 @@ const Stmt* Resolver::declarator(const ast::TypeSpec& spec, const ast::Declarato
     check_redefinition(d.name, d.name_range);
     const bool is_static = spec.is_static && !global;
     const bool in_global_memory = global || is_static;
-    if (t.is_pointer() && in_global_memory)
-        throw_error(d.name_range, "pointer variables must be local in glim",
-                    "a global or static pointer could outlive the array it points to");
     const std::uint64_t cells = t.cell_count();
     std::uint32_t slot;
     if (in_global_memory) {
@@ -1907,6 +1912,7 @@ RExpr Resolver::assign(const ast::Assign& a) {
         n->target = static_cast<const Region*>(lhs.node);
         n->value = record_operand(rhs, lhs.type, "assigning to");
         n->cells = static_cast<std::uint32_t>(lhs.type.cell_count());
+        n->pointer_cells = &lhs.type.record->pointer_cells;
         RExpr out;
         out.node = n;
         out.type = Type::void_type();  // glim does not chain struct assignments

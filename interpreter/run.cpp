@@ -13,6 +13,9 @@ void run_entry(Machine& m, const ResolvedProgram& rp) {
     m.reserve_cells(std::uint64_t{rp.global_cells} + rp.script_frame_cells, {});
     m.fp = rp.global_cells;
     m.sp = rp.global_cells + rp.script_frame_cells;
+    m.globals_end = rp.global_cells;
+    m.frames.reserve(64);
+    m.frames.assign(1, rp.global_cells);  // the top-level script's frame
     const bool has_entry = rp.main || rp.display || rp.init;
     // Globals and statics are initialised in source order; top-level statements
     // (quick scripts) run interleaved with them when there is no entry point.

@@ -182,6 +182,7 @@ struct Record {
     std::uint32_t cells = 0;
     std::uint64_t bytes = 0;
     std::uint64_t align = 1;
+    std::vector<std::uint32_t> pointer_cells;  // cells holding pointers, nested structs' included
     const Member* find(std::string_view name) const {
         for (const Member& m : members)
             if (m.name == name) return &m;
