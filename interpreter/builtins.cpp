@@ -39,7 +39,8 @@ struct Tables {
 #include "gl/glut_enum_list.def"
 #undef GLIM_ENUM
         // <stdlib.h>'s and <stddef.h>'s: int constants. NULL is 0 because glim has no void *; it is
-        // accepted where a callback or strtol's endptr is expected.
+        // the null pointer constant for pointers, and accepted where a callback or strtol's
+        // endptr is expected.
         add_enum("NULL", 0);
         add_enum("EXIT_SUCCESS", 0);
         add_enum("EXIT_FAILURE", 1);

@@ -281,7 +281,10 @@ Ptr IndexRow::region(Machine& m) const {
     Ptr b = base->region(m);
     std::int64_t i = index->eval(m).l;
     const std::uint64_t rows = count ? count : b.len / stride;
-    if (i < 0 || static_cast<std::uint64_t>(i) >= rows) index_out_of_bounds(range, i, rows);
+    if (i < 0 || static_cast<std::uint64_t>(i) >= rows) {
+        if (!count && is_null(b)) throw_error(range, "dereferencing a null pointer");
+        index_out_of_bounds(range, i, rows);
+    }
     const std::uint32_t cells = static_cast<std::uint32_t>(i) * stride;
     return {b.addr + cells, b.len - cells};
 }
@@ -290,7 +293,10 @@ std::uint32_t IndexElement::address(Machine& m) const {
     Ptr b = base->region(m);
     std::int64_t i = index->eval(m).l;
     const std::uint64_t n = count ? count : b.len;
-    if (i < 0 || static_cast<std::uint64_t>(i) >= n) index_out_of_bounds(range, i, n);
+    if (i < 0 || static_cast<std::uint64_t>(i) >= n) {
+        if (!count && is_null(b)) throw_error(range, "dereferencing a null pointer");
+        index_out_of_bounds(range, i, n);
+    }
     return b.addr + static_cast<std::uint32_t>(i);
 }
 
@@ -315,10 +321,54 @@ Ptr PointerOffset::region(Machine& m) const {
     return {b.addr + cells, b.len - cells};
 }
 
-void not_whole_struct(SourceRange where, const Record* record, std::uint32_t cells) {
+void not_whole_struct(SourceRange where, const Record* record, Ptr p) {
+    if (is_null(p)) throw_error(where, "member access through a null pointer");
+    const std::uint32_t cells = p.len;
     const std::string name = record->tag.empty() ? "struct (anonymous)" : "struct " + record->tag;
     throw_error(where, "member access through a pointer that does not reach a whole '" + name + "'",
                 cells == 0 ? "the pointer is one past the end of its array" : "the pointer reaches only " + std::to_string(cells) + " cells");
+}
+
+Value PointerStep::eval(Machine& m) const {
+    const std::uint32_t a = target->address(m);
+    Cell& c = m.mem[a];
+    if (!c.init) target->uninitialized(m);
+    const Ptr old = c.v.p;
+    if (old.len < stride)
+        throw_error(range, is_null(old) ? "incrementing a null pointer"
+                                        : "incrementing a pointer that is already one past the end of its array");
+    Value v{};
+    v.p = {old.addr + stride, old.len - stride};
+    c.v = v;
+    if (!yields_old) return v;
+    Value o{};
+    o.p = old;
+    return o;
+}
+
+Value PointerCompare::eval(Machine& m) const {
+    const Ptr a = lhs->region(m), b = rhs->region(m);
+    if (op != ArithOp::eq && op != ArithOp::ne && a.addr + a.len != b.addr + b.len)
+        throw_error(range, "ordering pointers into different objects",
+                    "C compares pointers only within one array; compare indices instead");
+    switch (op) {
+        case ArithOp::eq: return make_int(a.addr == b.addr && a.len == b.len);
+        case ArithOp::ne: return make_int(!(a.addr == b.addr && a.len == b.len));
+        case ArithOp::lt: return make_int(a.addr < b.addr);
+        case ArithOp::gt: return make_int(a.addr > b.addr);
+        case ArithOp::le: return make_int(a.addr <= b.addr);
+        default: return make_int(a.addr >= b.addr);
+    }
+}
+
+Value PointerDiff::eval(Machine& m) const {
+    const Ptr a = lhs->region(m), b = rhs->region(m);
+    if (is_null(a) || is_null(b) || a.addr + a.len != b.addr + b.len)
+        throw_error(range, "subtracting pointers into different objects",
+                    "C subtracts pointers only within one array");
+    Value v{};
+    v.l = (static_cast<std::int64_t>(a.addr) - static_cast<std::int64_t>(b.addr)) / stride;
+    return v;
 }
 
 Value AssignRecord::eval(Machine& m) const {

@@ -13,6 +13,9 @@
 
 namespace glim::interp {
 
+/// The null pointer is {0, 0}: no object's pointer can be (see NullPointer).
+inline bool is_null(Ptr p) { return p.addr == 0 && p.len == 0; }
+
 struct Expr {
     SourceRange range;
     virtual ~Expr() = default;
@@ -153,6 +156,42 @@ struct PointerTarget final : Region {
 // subscript of an array-typed expression is checked against its dimension (`count`); a
 // subscript of a pointer against the cells the pointer reaches.
 
+/// The null pointer: {0, 0}, which no object's pointer can be (an object at cell 0 has cells,
+/// and a pointer one past its end has an address above 0).
+struct NullPointer final : Region {
+    Ptr region(Machine&) const override { return {0, 0}; }
+};
+
+/// p++, ++p on a pointer variable: one element further, up to one past the end.
+struct PointerStep final : Expr {
+    const LValue* target = nullptr;
+    std::uint32_t stride = 1;
+    bool yields_old = false;
+    Value eval(Machine& m) const override;
+};
+
+/// p == q, p < q, ...: addresses compared; an ordering needs both in one object (the same end).
+struct PointerCompare final : Expr {
+    const Region* lhs = nullptr;
+    const Region* rhs = nullptr;
+    ArithOp op = ArithOp::eq;
+    Value eval(Machine& m) const override;
+};
+
+/// p - q in elements (a long): both must point into one object.
+struct PointerDiff final : Expr {
+    const Region* lhs = nullptr;
+    const Region* rhs = nullptr;
+    std::uint32_t stride = 1;
+    Value eval(Machine& m) const override;
+};
+
+/// A pointer as a truth value: 1 unless null.
+struct PointerTruth final : Expr {
+    const Region* operand = nullptr;
+    Value eval(Machine& m) const override { return make_int(!is_null(operand->region(m))); }
+};
+
 /// A pointer computed by an expression that is not an object (`(p = q)`, `(i++, p)`).
 struct PointerValue final : Region {
     const Expr* value = nullptr;
@@ -177,7 +216,7 @@ struct IndexElement final : LValue {
     std::uint32_t address(Machine& m) const override;
 };
 
-[[noreturn]] void not_whole_struct(SourceRange where, const Record* record, std::uint32_t cells);
+[[noreturn]] void not_whole_struct(SourceRange where, const Record* record, Ptr p);
 
 /// s.x, p->x where x is a scalar or pointer member. Through a pointer (`need` > 0) the
 /// pointer must reach a whole struct: one past the end of an array of structs does not.
@@ -188,7 +227,7 @@ struct MemberLValue final : LValue {
     const Record* record = nullptr;
     std::uint32_t address(Machine& m) const override {
         const Ptr b = base->region(m);
-        if (b.len < need) not_whole_struct(range, record, b.len);
+        if (b.len < need) not_whole_struct(range, record, b);
         return b.addr + offset;
     }
 };
@@ -203,7 +242,7 @@ struct MemberRegion final : Region {
     const Record* record = nullptr;
     Ptr region(Machine& m) const override {
         const Ptr b = base->region(m);
-        if (b.len < need) not_whole_struct(range, record, b.len);
+        if (b.len < need) not_whole_struct(range, record, b);
         return {b.addr + offset, cells};
     }
 };

@@ -292,6 +292,11 @@ const Expr* Resolver::convert(const RExpr& e, ScalarKind to) {
 }
 
 const Expr* Resolver::truth(const RExpr& e) {
+    if (e.type.is_indexable() && e.cat != Cat::string) {
+        auto* t = make<PointerTruth>(e.range);
+        t->operand = as_region(e);
+        return t;
+    }
     if (!e.type.is_scalar())
         throw_error(e.range, "value of type '" + type_name(e.type) + "' used where a number is required");
     // Every consumer of a truth value tests an int for nonzero, so ints pass as they are.
@@ -342,6 +347,7 @@ const Expr* Resolver::convert_for(const RExpr& e, const Type& to, const char* co
         return convert(e, to.elem);
     }
     if (to.is_pointer()) {
+        if (is_null_constant(e)) return make<NullPointer>(e.range);
         if (!pointer_compatible(e.type, to)) {
             std::string hint;
             if (e.type.is_indexable() && e.type.is_const && !to.is_const && e.type.elem == to.elem)
@@ -1450,11 +1456,23 @@ RExpr Resolver::unary(const ast::Unary& u) {
         case UnaryOp::post_dec: {
             RExpr a = expr(u.operand);
             const char* sp = ast::unary_op_spelling(u.op);
-            if (a.cat != Cat::lvalue || !a.type.is_scalar()) {
-                if (a.type.is_pointer())
-                    throw_error(u.range, std::string("pointer arithmetic ('") + sp + "' on a pointer) is not supported");
-                throw_error(u.range, std::string("expression is not assignable (operand of '") + sp + "')");
+            if (a.cat == Cat::lvalue && a.type.is_pointer()) {
+                if (u.op == UnaryOp::pre_dec || u.op == UnaryOp::post_dec)
+                    throw_error(u.range, std::string("moving a pointer backwards ('") + sp + "') is not supported by glim",
+                                "glim pointers cannot move before where they point; keep an index instead");
+                auto* n = make<PointerStep>(u.range);
+                n->target = static_cast<const LValue*>(a.node);
+                n->stride = static_cast<std::uint32_t>(a.type.stride());
+                n->yields_old = u.op == UnaryOp::post_inc;
+                RExpr r;
+                r.node = n;
+                r.type = a.type;
+                r.type.is_const = false;
+                r.range = u.range;
+                return r;
             }
+            if (a.cat != Cat::lvalue || !a.type.is_scalar())
+                throw_error(u.range, std::string("expression is not assignable (operand of '") + sp + "')");
             if (a.type.is_const)
                 throw_error(u.range, "cannot modify '" + (static_cast<const LValue*>(a.node)->name
                                                               ? *static_cast<const LValue*>(a.node)->name
@@ -1750,14 +1768,45 @@ RExpr Resolver::arith(ArithOp op, const RExpr& l, const RExpr& r, SourceRange wh
         out.range = where;
         return out;
     }
-    if (!l.type.is_scalar() || !r.type.is_scalar()) {
-        std::string hint;
-        if (l.type.is_indexable() && r.type.is_indexable() && op == ArithOp::sub)
-            hint = "glim does not subtract pointers; keep the index instead";
-        throw_error(op_range, "invalid operands to binary expression ('" + type_name(l.type) + "' and '" +
-                                  type_name(r.type) + "')",
-                    hint);
+    const bool comparison = op == ArithOp::lt || op == ArithOp::gt || op == ArithOp::le || op == ArithOp::ge ||
+                            op == ArithOp::eq || op == ArithOp::ne;
+    const bool equality = op == ArithOp::eq || op == ArithOp::ne;
+    if ((l.type.is_indexable() || r.type.is_indexable()) && (comparison || op == ArithOp::sub)) {
+        // Pointers of one type (qualifiers aside) compare and subtract; a pointer compares
+        // equal or unequal to the null pointer constant.
+        Type a = l.type.decayed(), b = r.type.decayed();
+        a.is_const = b.is_const = false;
+        const bool l_null = !l.type.is_indexable() && is_null_constant(l);
+        const bool r_null = !r.type.is_indexable() && is_null_constant(r);
+        const bool same = l.type.is_indexable() && r.type.is_indexable() && same_type(a, b);
+        if (same || (equality && (l_null || r_null))) {
+            const Region* lr = l_null ? make<NullPointer>(l.range) : as_region(l);
+            const Region* rr = r_null ? make<NullPointer>(r.range) : as_region(r);
+            RExpr out;
+            out.range = where;
+            if (op == ArithOp::sub) {
+                auto* n = make<PointerDiff>(where);
+                n->lhs = lr;
+                n->rhs = rr;
+                n->stride = static_cast<std::uint32_t>(std::max<std::uint64_t>(1, l.type.stride()));
+                out.node = n;
+                out.type = Type::scalar(ScalarKind::i64);  // ptrdiff_t
+                return out;
+            }
+            auto* n = make<PointerCompare>(where);
+            n->lhs = lr;
+            n->rhs = rr;
+            n->op = op;
+            out.node = n;
+            out.type = Type::scalar(ScalarKind::i32);
+            return out;
+        }
+        if (l.type.is_indexable() && r.type.is_indexable())
+            throw_error(op_range, "comparison of distinct pointer types ('" + type_name(a) + "' and '" + type_name(b) + "')");
     }
+    if (!l.type.is_scalar() || !r.type.is_scalar())
+        throw_error(op_range, "invalid operands to binary expression ('" + type_name(l.type) + "' and '" +
+                                  type_name(r.type) + "')");
     const bool integer_only = op == ArithOp::mod || op == ArithOp::shl || op == ArithOp::shr ||
                               op == ArithOp::bit_and || op == ArithOp::bit_or || op == ArithOp::bit_xor;
     if (integer_only && (!is_integer(l.type.elem) || !is_integer(r.type.elem)))
@@ -1777,8 +1826,6 @@ RExpr Resolver::arith(ArithOp op, const RExpr& l, const RExpr& r, SourceRange wh
     } else {
         const ScalarKind k = usual_arithmetic(l.type.elem, r.type.elem);
         n = make_binary(arena_, op, rep_of(k), convert(l, k), convert(r, k), where);
-        const bool comparison = op == ArithOp::lt || op == ArithOp::gt || op == ArithOp::le || op == ArithOp::ge ||
-                                op == ArithOp::eq || op == ArithOp::ne;
         out.type = Type::scalar(comparison ? ScalarKind::i32 : k);
     }
     out.node = out.constant ? fold(n) : n;
@@ -1948,6 +1995,20 @@ RExpr Resolver::assign(const ast::Assign& a) {
     }
     const ast::BinaryOp bop = *ast::compound_binary_op(a.op);
     const ArithOp op = arith_op_of(bop);
+    if (lhs.type.is_pointer() && (op == ArithOp::add || op == ArithOp::sub) && rhs.type.is_scalar() &&
+        is_integer(rhs.type.elem)) {
+        // p += k is p = p + k: forward only, within what p reaches.
+        auto* step = make<PointerOffset>(a.range);
+        step->base = as_region(lhs);
+        step->offset = convert(rhs, ScalarKind::i64);
+        step->stride = static_cast<std::uint32_t>(lhs.type.stride());
+        step->subtract = op == ArithOp::sub;
+        auto* n = make<AssignPointer>(a.range);
+        n->target = target;
+        n->value = step;
+        out.node = n;
+        return out;
+    }
     if (!lhs.type.is_scalar() || !rhs.type.is_scalar())
         throw_error(a.op_range, std::string("invalid operands to '") + ast::assign_op_spelling(a.op) + "' ('" +
                                     type_name(lhs.type) + "' and '" + type_name(rhs.type) + "')");
