@@ -68,19 +68,6 @@ ScalarKind kind_of_ast(ast::Scalar s) {
     }
 }
 
-std::uint64_t scalar_size(ScalarKind k) {
-    switch (k) {
-        case ScalarKind::i8:
-        case ScalarKind::u8: return 1;
-        case ScalarKind::i16:
-        case ScalarKind::u16: return 2;
-        case ScalarKind::i32:
-        case ScalarKind::u32:
-        case ScalarKind::f32: return 4;
-        default: return 8;
-    }
-}
-
 /// The C type a builtin parameter character stands for, as a glim Type.
 Type builtin_param_as_type(char c) {
     switch (c) {
