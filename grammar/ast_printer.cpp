@@ -28,10 +28,37 @@ const char* scalar_short_name(Scalar s) {
     return "?";
 }
 
+std::string expr_text(const Expression& e);
+
+std::string enum_text(const EnumSpec& e) {
+    std::string out = "(enum" + (e.tag.empty() ? std::string() : " " + e.tag);
+    if (e.has_body) {
+        for (const Enumerator& v : e.enumerators)
+            out += " " + (v.value ? "(" + v.name.name + " " + expr_text(*v.value) + ")" : v.name.name);
+    }
+    return out + ")";
+}
+
+std::string declaration_text(const Declaration& d);
+
+std::string struct_text(const StructSpec& e) {
+    std::string out = std::string(e.is_union ? "(union" : "(struct") + (e.tag.empty() ? std::string() : " " + e.tag);
+    if (e.has_body) {
+        out += " {";
+        for (const Declaration& m : e.members) out += " " + declaration_text(m);
+        out += " }";
+    }
+    return out + ")";
+}
+
 std::string type_text(const TypeSpec& t) {
     std::string out;
+    if (t.is_typedef) out += "typedef ";
     if (t.is_static) out += "static ";
     if (t.is_const) out += "const ";
+    if (t.enum_spec) return out + enum_text(*t.enum_spec);
+    if (t.struct_spec) return out + struct_text(*t.struct_spec);
+    if (!t.typedef_name.empty()) return out + "(typedef-name " + t.typedef_name + ")";
     out += t.spelling;
     const char* resolved = scalar_short_name(t.scalar);
     if (t.spelling != resolved) out += std::string(":") + resolved;
@@ -104,6 +131,9 @@ const char* unary_name(UnaryOp op) {
 std::string expr_text(const Expression& e);
 
 struct ExprPrinter {
+    std::string operator()(const Member& n) const {
+        return std::string(n.arrow ? "(-> " : "(. ") + expr_text(n.base) + " " + n.member.name + ")";
+    }
     std::string operator()(const IntLiteral& n) const { return std::to_string(n.value) + int_suffix(n.type); }
     std::string operator()(const FloatLiteral& n) const { return float_text(n.value, n.is_float); }
     std::string operator()(const CharLiteral& n) const { return n.spelling + "=" + std::to_string(n.value); }
@@ -165,7 +195,8 @@ std::string init_text(const Initializer& init) { return visit(InitPrinter{}, ini
 std::string declaration_text(const Declaration& d) {
     std::string out = "(decl " + type_text(d.type);
     for (const Declarator& v : d.declarators) {
-        out += " (var " + stars(v.pointer_depth) + v.name + dims_text(v.array_sizes);
+        const std::string name = v.pointer_to_array ? "(*" + v.name + ")" : v.name;
+        out += " (var " + stars(v.pointer_depth) + name + dims_text(v.array_sizes);
         if (v.init) out += " = " + init_text(*v.init);
         out += ")";
     }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -279,22 +280,31 @@ void index_out_of_bounds(SourceRange where, std::int64_t index, std::uint64_t co
 Ptr IndexRow::region(Machine& m) const {
     Ptr b = base->region(m);
     std::int64_t i = index->eval(m).l;
-    std::uint64_t rows = b.len / stride;
-    if (i < 0 || static_cast<std::uint64_t>(i) >= rows) index_out_of_bounds(range, i, rows);
-    return {b.addr + static_cast<std::uint32_t>(i) * stride, stride};
+    const std::uint64_t rows = count ? count : b.len / stride;
+    if (i < 0 || static_cast<std::uint64_t>(i) >= rows) {
+        if (!count && is_null(b)) throw_error(range, "dereferencing a null pointer");
+        index_out_of_bounds(range, i, rows);
+    }
+    const std::uint32_t cells = static_cast<std::uint32_t>(i) * stride;
+    return {b.addr + cells, b.len - cells};
 }
 
 std::uint32_t IndexElement::address(Machine& m) const {
     Ptr b = base->region(m);
     std::int64_t i = index->eval(m).l;
-    if (i < 0 || static_cast<std::uint64_t>(i) >= b.len) index_out_of_bounds(range, i, b.len);
+    const std::uint64_t n = count ? count : b.len;
+    if (i < 0 || static_cast<std::uint64_t>(i) >= n) {
+        if (!count && is_null(b)) throw_error(range, "dereferencing a null pointer");
+        index_out_of_bounds(range, i, n);
+    }
     return b.addr + static_cast<std::uint32_t>(i);
 }
 
 Ptr AddressOfElement::region(Machine& m) const {
     Ptr b = element->base->region(m);
     std::int64_t i = element->index->eval(m).l;
-    if (i < 0 || static_cast<std::uint64_t>(i) >= b.len) index_out_of_bounds(element->range, i, b.len);
+    const std::uint64_t n = element->count ? element->count : b.len;
+    if (i < 0 || static_cast<std::uint64_t>(i) >= n) index_out_of_bounds(element->range, i, n);
     return {b.addr + static_cast<std::uint32_t>(i), b.len - static_cast<std::uint32_t>(i)};
 }
 
@@ -309,6 +319,74 @@ Ptr PointerOffset::region(Machine& m) const {
                     k < 0 ? "glim pointers cannot move before the start of the array they were taken from" : "");
     const std::uint32_t cells = static_cast<std::uint32_t>(k) * stride;
     return {b.addr + cells, b.len - cells};
+}
+
+void not_whole_struct(SourceRange where, const Record* record, Ptr p) {
+    if (is_null(p)) throw_error(where, "member access through a null pointer");
+    const std::uint32_t cells = p.len;
+    const std::string name = record->tag.empty() ? "struct (anonymous)" : "struct " + record->tag;
+    throw_error(where, "member access through a pointer that does not reach a whole '" + name + "'",
+                cells == 0 ? "the pointer is one past the end of its array" : "the pointer reaches only " + std::to_string(cells) + " cells");
+}
+
+Value PointerStep::eval(Machine& m) const {
+    const std::uint32_t a = target->address(m);
+    Cell& c = m.mem[a];
+    if (!c.init) target->uninitialized(m);
+    const Ptr old = c.v.p;
+    if (old.len < stride)
+        throw_error(range, is_null(old) ? "incrementing a null pointer"
+                                        : "incrementing a pointer that is already one past the end of its array");
+    Value v{};
+    v.p = {old.addr + stride, old.len - stride};
+    c.v = v;
+    if (!yields_old) return v;
+    Value o{};
+    o.p = old;
+    return o;
+}
+
+Value PointerCompare::eval(Machine& m) const {
+    const Ptr a = lhs->region(m), b = rhs->region(m);
+    if (op != ArithOp::eq && op != ArithOp::ne && a.addr + a.len != b.addr + b.len)
+        throw_error(range, "ordering pointers into different objects",
+                    "C compares pointers only within one array; compare indices instead");
+    switch (op) {
+        case ArithOp::eq: return make_int(a.addr == b.addr && a.len == b.len);
+        case ArithOp::ne: return make_int(!(a.addr == b.addr && a.len == b.len));
+        case ArithOp::lt: return make_int(a.addr < b.addr);
+        case ArithOp::gt: return make_int(a.addr > b.addr);
+        case ArithOp::le: return make_int(a.addr <= b.addr);
+        default: return make_int(a.addr >= b.addr);
+    }
+}
+
+Value PointerDiff::eval(Machine& m) const {
+    const Ptr a = lhs->region(m), b = rhs->region(m);
+    if (is_null(a) || is_null(b) || a.addr + a.len != b.addr + b.len)
+        throw_error(range, "subtracting pointers into different objects",
+                    "C subtracts pointers only within one array");
+    Value v{};
+    v.l = (static_cast<std::int64_t>(a.addr) - static_cast<std::int64_t>(b.addr)) / stride;
+    return v;
+}
+
+Value AssignRecord::eval(Machine& m) const {
+    const Ptr to = target->region(m);
+    const Ptr from = value->region(m);
+    m.charge(cells, range);
+    if (to.addr < m.fp)
+        for (std::uint32_t c : *pointer_cells)
+            if (m.mem[from.addr + c].init) m.check_pointer_store(to.addr + c, m.mem[from.addr + c].v.p, range);
+    std::memmove(m.mem + to.addr, m.mem + from.addr, sizeof(Cell) * cells);
+    return Value{};
+}
+
+Flow InitCopy::exec(Machine& m) const {
+    const Ptr from = value->region(m);
+    m.charge(len, range);
+    std::memmove(m.mem + (local ? m.fp + base : base), m.mem + from.addr, sizeof(Cell) * len);
+    return Flow::normal;
 }
 
 Value CompoundAssign::eval(Machine& m) const {
@@ -337,7 +415,9 @@ Value call_function(Machine& m, const Function& f, const Value* args, std::size_
     m.sp = static_cast<std::uint32_t>(top);
     m.fp = base;
     ++m.depth;
+    m.frames.push_back(base);
     Flow flow = f.body->exec(m);
+    m.frames.pop_back();
     --m.depth;
     m.fp = saved_fp;
     m.sp = base;
@@ -370,7 +450,9 @@ Value UserCall::eval(Machine& m) const {
     const std::uint32_t saved_fp = m.fp;
     m.fp = base;
     ++m.depth;
+    m.frames.push_back(base);
     Flow flow = f.body->exec(m);
+    m.frames.pop_back();
     --m.depth;
     m.fp = saved_fp;
     m.sp = base;

@@ -13,6 +13,9 @@
 
 namespace glim::interp {
 
+/// The null pointer is {0, 0}: no object's pointer can be (see NullPointer).
+inline bool is_null(Ptr p) { return p.addr == 0 && p.len == 0; }
+
 struct Expr {
     SourceRange range;
     virtual ~Expr() = default;
@@ -147,11 +150,61 @@ struct PointerTarget final : Region {
     Ptr region(Machine& m) const override { return pointer->eval(m).p; }
 };
 
-/// a[i] where a[i] is itself an array (a row of a 2-D array, or of a pointer to rows).
+// A Ptr's len runs to the end of the complete object it points into, so a pointer taken
+// from an element (`&m[1][2]`, a row `m[1]` decaying) reaches every cell after it, as the
+// flat layout of C's arrays and every GL program that passes `&ctrl[0][0][0]` assume. A
+// subscript of an array-typed expression is checked against its dimension (`count`); a
+// subscript of a pointer against the cells the pointer reaches.
+
+/// The null pointer: {0, 0}, which no object's pointer can be (an object at cell 0 has cells,
+/// and a pointer one past its end has an address above 0).
+struct NullPointer final : Region {
+    Ptr region(Machine&) const override { return {0, 0}; }
+};
+
+/// p++, ++p on a pointer variable: one element further, up to one past the end.
+struct PointerStep final : Expr {
+    const LValue* target = nullptr;
+    std::uint32_t stride = 1;
+    bool yields_old = false;
+    Value eval(Machine& m) const override;
+};
+
+/// p == q, p < q, ...: addresses compared; an ordering needs both in one object (the same end).
+struct PointerCompare final : Expr {
+    const Region* lhs = nullptr;
+    const Region* rhs = nullptr;
+    ArithOp op = ArithOp::eq;
+    Value eval(Machine& m) const override;
+};
+
+/// p - q in elements (a long): both must point into one object.
+struct PointerDiff final : Expr {
+    const Region* lhs = nullptr;
+    const Region* rhs = nullptr;
+    std::uint32_t stride = 1;
+    Value eval(Machine& m) const override;
+};
+
+/// A pointer as a truth value: 1 unless null.
+struct PointerTruth final : Expr {
+    const Region* operand = nullptr;
+    Value eval(Machine& m) const override { return make_int(!is_null(operand->region(m))); }
+};
+
+/// A pointer computed by an expression that is not an object (`(p = q)`, `(i++, p)`).
+struct PointerValue final : Region {
+    const Expr* value = nullptr;
+    Ptr region(Machine& m) const override { return value->eval(m).p; }
+};
+
+/// a[i] where a[i] is itself an array (a row of a 2-D array, a plane of a 3-D one, or the
+/// array a pointer to arrays points to).
 struct IndexRow final : Region {
     const Region* base = nullptr;
     const Expr* index = nullptr;  // converted to i64
-    std::uint32_t stride = 1;     // scalars per row
+    std::uint32_t stride = 1;     // cells per element
+    std::uint32_t count = 0;      // the base array's dimension; 0 for a pointer base
     Ptr region(Machine& m) const override;
 };
 
@@ -159,7 +212,67 @@ struct IndexRow final : Region {
 struct IndexElement final : LValue {
     const Region* base = nullptr;
     const Expr* index = nullptr;  // converted to i64
+    std::uint32_t count = 0;      // the base array's dimension; 0 for a pointer base
     std::uint32_t address(Machine& m) const override;
+};
+
+[[noreturn]] void not_whole_struct(SourceRange where, const Record* record, Ptr p);
+
+/// s.x, p->x where x is a scalar or pointer member. Through a pointer (`need` > 0) the
+/// pointer must reach a whole struct: one past the end of an array of structs does not.
+struct MemberLValue final : LValue {
+    const Region* base = nullptr;
+    std::uint32_t offset = 0;  // the member's first cell
+    std::uint32_t need = 0;    // the struct's cells, for a pointer base
+    const Record* record = nullptr;
+    std::uint32_t address(Machine& m) const override {
+        const Ptr b = base->region(m);
+        if (b.len < need) not_whole_struct(range, record, b);
+        return b.addr + offset;
+    }
+};
+
+/// s.v, p->inner where the member is an array or a struct: its cells (a pointer taken from
+/// a member reaches that member only).
+struct MemberRegion final : Region {
+    const Region* base = nullptr;
+    std::uint32_t offset = 0;
+    std::uint32_t cells = 0;
+    std::uint32_t need = 0;
+    const Record* record = nullptr;
+    Ptr region(Machine& m) const override {
+        const Ptr b = base->region(m);
+        if (b.len < need) not_whole_struct(range, record, b);
+        return {b.addr + offset, cells};
+    }
+};
+
+
+/// a = b for structs: copies b's cells (written or not, as C copies indeterminate members).
+struct AssignRecord final : Expr {
+    const Region* target = nullptr;
+    const Region* value = nullptr;
+    std::uint32_t cells = 0;
+    const std::vector<std::uint32_t>* pointer_cells = nullptr;  // checked like pointer stores
+    Value eval(Machine& m) const override;
+};
+
+/// `struct P q = p;`
+struct InitCopy final : Stmt {
+    bool local = true;
+    std::uint32_t base = 0, len = 0;
+    const Region* value = nullptr;
+    Flow exec(Machine& m) const override;
+};
+
+/// cond ? a : b where a and b are arrays or pointers: the pointer either decays to.
+struct ConditionalRegion final : Region {
+    const Expr* cond = nullptr;  // a Truth node
+    const Region* then_region = nullptr;
+    const Region* else_region = nullptr;
+    Ptr region(Machine& m) const override {
+        return cond->eval(m).i ? then_region->region(m) : else_region->region(m);
+    }
 };
 
 /// &x: a pointer to one scalar.
@@ -271,13 +384,15 @@ struct Assign final : Expr {
     }
 };
 
-/// Pointer assignment p = q: the same shape as Assign, with a Region on the right.
+/// Pointer assignment p = q: the same shape as Assign, with a Region on the right. A pointer
+/// to a local stored where it would outlive the local is an error (Machine::check_pointer_store).
 struct AssignPointer final : Expr {
     const LValue* target = nullptr;
     const Region* value = nullptr;
     Value eval(Machine& m) const override {
         std::uint32_t a = target->address(m);
         Value v = value->eval(m);
+        m.check_pointer_store(a, v.p, range);
         m.mem[a] = {v, true};
         return v;
     }

@@ -35,12 +35,18 @@ struct RExpr {
     SourceRange range;
 };
 
+/// What a name in a scope stands for: an object, a typedef's type, an enumerator (an int
+/// constant), or an enum tag (kept under the key "enum <tag>", which no identifier can be).
+enum class SymbolKind : std::uint8_t { object, type, constant, tag };
+
 struct Symbol {
     bool poisoned = false;  // its declaration failed: uses are silent errors, not cascades
     bool global = false;
     Type type;
     std::uint32_t slot = 0;
     const std::string* name = nullptr;
+    SymbolKind kind = SymbolKind::object;
+    Value value{};  // an enumerator's
 };
 
 ScalarKind kind_of_ast(ast::Scalar s) {
@@ -59,19 +65,6 @@ ScalarKind kind_of_ast(ast::Scalar s) {
         case ast::Scalar::float_: return ScalarKind::f32;
         case ast::Scalar::double_: return ScalarKind::f64;
         default: return ScalarKind::i32;
-    }
-}
-
-std::uint64_t scalar_size(ScalarKind k) {
-    switch (k) {
-        case ScalarKind::i8:
-        case ScalarKind::u8: return 1;
-        case ScalarKind::i16:
-        case ScalarKind::u16: return 2;
-        case ScalarKind::i32:
-        case ScalarKind::u32:
-        case ScalarKind::f32: return 4;
-        default: return 8;
     }
 }
 
@@ -154,18 +147,50 @@ class Resolver {
 
     // --- declarations ---------------------------------------------------------------
     void declare_functions(const ast::Program& program);
+    void declare_file_scope_types(const ast::TopLevel& item);
+    void define_macro(const ast::Define& d);
     Function* signature(const ast::FunctionDef& def);
     void resolve_function(const ast::FunctionDef& def);
+    struct BaseType {
+        Type type;                    // void_ for void
+        bool quadric_object = false;  // GLUquadric: only behind a pointer
+    };
+    BaseType base_type(const ast::TypeSpec& spec, SourceRange where);
+    void check_dims(const Type& t, SourceRange where);
+    Type array_type(const Type& elem, const std::vector<std::optional<ast::Expression>>& sizes,
+                    const ast::Initializer* init, SourceRange where);
+    Type derive(const BaseType& b, std::uint8_t pointer_depth, const std::vector<std::optional<ast::Expression>>& sizes,
+                const ast::Initializer* init, SourceRange where);
+    const Symbol* lookup(const std::string& name) const;
+    void declare_enum(const ast::EnumSpec& e);
+    void typedef_declaration(const ast::Declaration& d);
+    void declare_tags(const ast::Declaration& d);
+    std::unordered_set<const ast::EnumSpec*> declared_enums_;
     Type object_type(const ast::TypeSpec& spec, std::uint8_t pointer_depth,
                      const std::vector<std::optional<ast::Expression>>& sizes, const ast::Initializer* init,
                      SourceRange where);
     Type param_type(const ast::Param& p);
+    Type pointer_to_array_type(const ast::TypeSpec& spec, const ast::Declarator& d);
     std::uint32_t array_dimension(const ast::Expression& e);
     const Stmt* declaration(const ast::Declaration& d, bool global);
     const Stmt* declarator(const ast::TypeSpec& spec, const ast::Declarator& d, bool global);
     void check_redefinition(const std::string& name, SourceRange where);
-    void flatten_init(const ast::InitList& list, const Type& t, std::vector<std::uint32_t>& offsets,
-                      std::vector<const ast::Expression*>& exprs);
+    struct InitItems {
+        std::vector<std::uint32_t> offsets;  // cells from the object's start
+        std::vector<const ast::Expression*> exprs;
+        std::vector<Type> types;  // each value's target: a scalar, pointer or handle
+    };
+    std::uint64_t flatten_init(const ast::InitList& list, const Type& t, InitItems& out);
+    std::uint64_t init_array(const ast::InitList& list, std::size_t& pos, const Type& t, std::uint64_t base, bool whole,
+                             InitItems& out);
+    void init_item(const ast::InitList& list, std::size_t& pos, const Type& elem, std::uint64_t base, InitItems& out);
+    const Record* declare_struct(const ast::StructSpec& s);
+    void layout_member(Record& r, const ast::Declaration& d);
+    RExpr member(const ast::Member& m);
+    std::unordered_map<const ast::StructSpec*, const Record*> declared_structs_;
+    bool allow_incomplete_ = false;  // a typedef may name an incomplete struct
+    bool in_member_ = false;         // deriving a struct member's type
+    const ast::Expression* scalar_item(const ast::Initializer& item);
 
     // --- statements -----------------------------------------------------------------
     const Stmt* statement(const ast::Statement& s);
@@ -190,6 +215,7 @@ class Resolver {
     RExpr element(const RExpr& base, const RExpr& idx, SourceRange where);
     RExpr argv_element(const RExpr& idx, SourceRange where);
     RExpr size_of(const ast::SizeOf& s);
+    const Region* record_operand(const RExpr& e, const Type& to, const char* context);
 
     const Expr* convert(const RExpr& e, ScalarKind to);
     const Expr* convert_for(const RExpr& e, const Type& to, const char* context, SourceRange where);
@@ -253,6 +279,11 @@ const Expr* Resolver::convert(const RExpr& e, ScalarKind to) {
 }
 
 const Expr* Resolver::truth(const RExpr& e) {
+    if (e.type.is_indexable() && e.cat != Cat::string) {
+        auto* t = make<PointerTruth>(e.range);
+        t->operand = as_region(e);
+        return t;
+    }
     if (!e.type.is_scalar())
         throw_error(e.range, "value of type '" + type_name(e.type) + "' used where a number is required");
     // Every consumer of a truth value tests an int for nonzero, so ints pass as they are.
@@ -272,6 +303,12 @@ const Expr* Resolver::truth(const RExpr& e) {
 
 const Region* Resolver::as_region(const RExpr& e) {
     if (e.cat == Cat::region) return static_cast<const Region*>(e.node);
+    if (e.cat != Cat::lvalue) {
+        // A computed pointer value (`p = q` used as a value, `(i++, p)`).
+        auto* v = make<PointerValue>(e.range);
+        v->value = e.node;
+        return v;
+    }
     // A pointer object: what it points to is its value.
     auto* t = make<PointerTarget>(e.range);
     t->pointer = static_cast<const LValue*>(e.node);
@@ -282,11 +319,10 @@ const Region* Resolver::as_region(const RExpr& e) {
 /// assignment rules for pointers: same element type and row length, and no const dropped).
 bool pointer_compatible(const Type& from, const Type& to) {
     if (!from.is_indexable() || !to.is_pointer()) return false;
-    if (from.elem != to.elem) return false;
-    std::uint32_t from_row = from.is_array() ? (from.rank == 2 ? from.dims[1] : 0) : from.row;
-    if (from_row != to.row) return false;
-    if (from.is_const && !to.is_const) return false;
-    return true;
+    Type f = from.decayed();
+    if (f.is_const && !to.is_const) return false;
+    f.is_const = to.is_const;
+    return same_type(f, to);
 }
 
 /// Implicit conversion as for assignment, initialisation, argument passing and return.
@@ -298,6 +334,7 @@ const Expr* Resolver::convert_for(const RExpr& e, const Type& to, const char* co
         return convert(e, to.elem);
     }
     if (to.is_pointer()) {
+        if (is_null_constant(e)) return make<NullPointer>(e.range);
         if (!pointer_compatible(e.type, to)) {
             std::string hint;
             if (e.type.is_indexable() && e.type.is_const && !to.is_const && e.type.elem == to.elem)
@@ -325,7 +362,8 @@ const Expr* Resolver::convert_for(const RExpr& e, const Type& to, const char* co
 void Resolver::undeclared(const std::string& name, SourceRange where) {
     NearestName nearest(name);
     for (const auto& scope : scopes_)
-        for (const auto& [n, s] : scope) nearest.consider(n);
+        for (const auto& [n, s] : scope)
+            if (s.kind != SymbolKind::tag) nearest.consider(n);
     for (const auto& [n, d] : defines_) nearest.consider(n);
     if (const auto& map = m_.file.map())  // the preprocessor's macros, which expand before this
         for (const std::string& n : map->script_macros) nearest.consider(n);
@@ -353,52 +391,76 @@ std::uint32_t Resolver::array_dimension(const ast::Expression& e) {
     return static_cast<std::uint32_t>(v.l);
 }
 
-/// Rows a braced initializer fills in an array of rows of `cols` (C's brace elision).
-std::uint64_t initializer_rows(const ast::InitList& list, std::uint32_t cols) {
-    std::uint64_t pos = 0;
-    for (const ast::Initializer& item : list.items) {
-        if (item.get().which() == 1) {
-            pos = (pos + cols - 1) / cols * cols + cols;
-        } else {
-            ++pos;
-        }
+// The type the specifiers give before any declarator: a scalar, void, the GLUquadric object
+// (only behind a pointer), an enum (int), or a typedef's type, qualified by the specifiers'
+// const.
+Resolver::BaseType Resolver::base_type(const ast::TypeSpec& spec, SourceRange where) {
+    BaseType b;
+    if (spec.struct_spec) {
+        b.type = Type::of_record(declare_struct(*spec.struct_spec), spec.is_const);
+        return b;
     }
-    return (pos + cols - 1) / cols;
+    if (spec.enum_spec) {
+        declare_enum(*spec.enum_spec);
+        b.type = Type::scalar(ScalarKind::i32, spec.is_const);
+        return b;
+    }
+    if (!spec.typedef_name.empty()) {
+        const Symbol* sym = lookup(spec.typedef_name);
+        if (!sym || sym->kind != SymbolKind::type) {
+            if (sym && sym->poisoned) throw_error(where, "");
+            throw_error(spec.range, "unknown type name '" + spec.typedef_name + "'");
+        }
+        b.type = sym->type;
+        b.type.is_const = b.type.is_const || spec.is_const;
+        return b;
+    }
+    if (spec.scalar == ast::Scalar::quadric) {
+        b.quadric_object = true;
+        return b;
+    }
+    if (spec.scalar == ast::Scalar::void_) return b;
+    b.type = Type::scalar(kind_of_ast(spec.scalar), spec.is_const);
+    return b;
 }
 
-Type Resolver::object_type(const ast::TypeSpec& spec, std::uint8_t pointer_depth,
-                           const std::vector<std::optional<ast::Expression>>& sizes, const ast::Initializer* init,
-                           SourceRange where) {
-    if (spec.scalar == ast::Scalar::quadric) {
-        if (pointer_depth != 1 || !sizes.empty())
-            throw_error(where, "GLUquadric objects exist only behind a pointer: declare 'GLUquadric *q'");
-        return Type::opaque(Type::Shape::quadric);
+void Resolver::check_dims(const Type& t, SourceRange where) {
+    std::uint64_t cells = 1;
+    for (int i = t.rank - 1; i >= 0; --i) {
+        cells *= t.dims[i] ? t.dims[i] : 1;
+        if (cells > options_.max_array_elements)
+            throw_error(where, "array size " + std::to_string(cells) + " exceeds the limit of " +
+                                   std::to_string(options_.max_array_elements) + " elements");
     }
-    if (spec.scalar == ast::Scalar::void_) throw_error(where, "variable has incomplete type 'void'");
-    ScalarKind k = kind_of_ast(spec.scalar);
-    if (pointer_depth > 1) throw_error(where, "pointers to pointers are not supported");
-    if (pointer_depth == 1) {
-        if (!sizes.empty()) throw_error(where, "arrays of pointers are not supported");
-        return Type::pointer(k, 0, spec.is_const);
-    }
-    if (sizes.empty()) return Type::scalar(k, spec.is_const);
-    if (sizes.size() > 2) throw_error(where, "arrays of more than 2 dimensions are not supported");
-    Type t;
+}
+
+// The array `sizes` of elements of type `elem` (a scalar or an array, whose dimensions follow
+// the declarator's); a missing first size comes from the initializer.
+Type Resolver::array_type(const Type& elem, const std::vector<std::optional<ast::Expression>>& sizes,
+                          const ast::Initializer* init, SourceRange where) {
+    const std::size_t rank = sizes.size() + (elem.is_array() ? elem.rank : 0);
+    if (rank > static_cast<std::size_t>(max_rank))
+        throw_error(where, "arrays of more than " + std::to_string(max_rank) + " dimensions are not supported by glim");
+    Type t = elem;
     t.shape = Type::Shape::array;
-    t.elem = k;
-    t.is_const = spec.is_const;
-    t.rank = static_cast<std::uint8_t>(sizes.size());
+    t.rank = static_cast<std::uint8_t>(rank);
+    for (std::size_t i = 0; i < max_rank; ++i) t.dims[i] = 0;
+    if (elem.is_array())
+        for (int i = 0; i < elem.rank; ++i) t.dims[sizes.size() + i] = elem.dims[i];
     for (std::size_t i = 1; i < sizes.size(); ++i) {
         if (!sizes[i]) throw_error(where, "only the first array dimension may be left out");
         t.dims[i] = array_dimension(*sizes[i]);
     }
+    check_dims(t, where);
     if (sizes[0]) {
         t.dims[0] = array_dimension(*sizes[0]);
     } else {
         const ast::InitList* list = nullptr;
         if (init && init->get().which() == 1) list = &ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(init->get()));
         if (!list) throw_error(where, "array size missing: give a size or an initializer list");
-        std::uint64_t n = t.rank == 1 ? list->items.size() : initializer_rows(*list, t.dims[1]);
+        // The initializer decides the size: run the brace elision once to count the elements.
+        InitItems counted;
+        const std::uint64_t n = flatten_init(*list, t, counted);
         if (n == 0) throw_error(where, "zero-size arrays are not allowed");
         if (n > options_.max_array_elements)
             throw_error(where, "array size " + std::to_string(n) + " exceeds the limit of " +
@@ -411,41 +473,106 @@ Type Resolver::object_type(const ast::TypeSpec& spec, std::uint8_t pointer_depth
     return t;
 }
 
+/// A pointer to objects of type `t` (a scalar, an array or a struct).
+Type pointer_to(const Type& t) {
+    Type p = t;
+    p.shape = Type::Shape::pointer;
+    return p;
+}
+
+// A declarator applied to the base type: `*p`, `v[3]`, `m[][4]` (with an initializer).
+Type Resolver::derive(const BaseType& b, std::uint8_t pointer_depth,
+                      const std::vector<std::optional<ast::Expression>>& sizes, const ast::Initializer* init,
+                      SourceRange where) {
+    if (b.quadric_object) {
+        if (pointer_depth != 1 || !sizes.empty())
+            throw_error(where, "GLUquadric objects exist only behind a pointer: declare 'GLUquadric *q'");
+        return Type::opaque(Type::Shape::quadric);
+    }
+    const Type& t = b.type;
+    if (t.is_void()) throw_error(where, "variable has incomplete type 'void'");
+    const bool handle = t.is_pointer() || t.shape == Type::Shape::quadric;
+    if (pointer_depth > 1 || (pointer_depth == 1 && handle)) throw_error(where, "pointers to pointers are not supported");
+    if (pointer_depth == 1) {
+        if (!sizes.empty()) throw_error(where, "arrays of pointers are not supported");
+        return pointer_to(t);
+    }
+    if (t.record && !t.record->complete && !(allow_incomplete_ && sizes.empty()))
+        throw_error(where, std::string(in_member_ ? "field" : "variable") + " has incomplete type '" +
+                               type_name(Type::of_record(t.record)) + "'",
+                    in_member_ ? "a struct can hold a pointer to itself, not itself"
+                               : "only a pointer to a struct may be declared before the struct's members are");
+    if (sizes.empty()) return t;
+    if (handle) throw_error(where, "arrays of pointers are not supported");
+    return array_type(t, sizes, init, where);
+}
+
+Type Resolver::object_type(const ast::TypeSpec& spec, std::uint8_t pointer_depth,
+                           const std::vector<std::optional<ast::Expression>>& sizes, const ast::Initializer* init,
+                           SourceRange where) {
+    return derive(base_type(spec, where), pointer_depth, sizes, init, where);
+}
+
+// `float (*p)[4]`: every size is given, and the element type is a scalar or an array.
+Type Resolver::pointer_to_array_type(const ast::TypeSpec& spec, const ast::Declarator& d) {
+    const BaseType b = base_type(spec, d.name_range);
+    if (b.quadric_object || b.type.is_void() || !(b.type.is_scalar() || b.type.is_array()) || d.pointer_depth > 0)
+        throw_error(d.name_range, "pointers to arrays of '" + spec.spelling + std::string(d.pointer_depth, '*') +
+                                      "' are not supported by glim");
+    if (d.array_sizes.empty()) throw_error(d.name_range, "parenthesized pointer declarators are supported only for pointers to arrays",
+                                           "declare '*" + d.name + "' without the parentheses");
+    for (const auto& size : d.array_sizes)
+        if (!size) throw_error(d.name_range, "the array a pointer points to must have every size given");
+    return pointer_to(array_type(b.type, d.array_sizes, nullptr, d.name_range));
+}
+
 Type Resolver::param_type(const ast::Param& p) {
-    const ast::TypeSpec& spec = p.type;
-    if (spec.scalar == ast::Scalar::quadric) {
+    const BaseType b = base_type(p.type, p.range);
+    if (b.quadric_object) {
         if (p.pointer_depth != 1 || !p.array_sizes.empty())
             throw_error(p.range, "GLUquadric parameters must be 'GLUquadric *'");
         return Type::opaque(Type::Shape::quadric);
     }
-    if (spec.scalar == ast::Scalar::void_) throw_error(p.range, "parameter has incomplete type 'void'");
-    ScalarKind k = kind_of_ast(spec.scalar);
+    if (b.type.is_void()) throw_error(p.range, "parameter has incomplete type 'void'");
     const int depth = p.pointer_depth + static_cast<int>(p.array_sizes.size() > 0 && p.pointer_depth > 0 ? 1 : 0);
     // char **argv and char *argv[] are main's argument vector.
-    if (k == ScalarKind::i8 && depth == 2) return Type::opaque(Type::Shape::argv);
-    if (p.pointer_depth > 1 || (p.pointer_depth == 1 && !p.array_sizes.empty()))
-        throw_error(p.range, "pointers to pointers are not supported");
-    if (p.pointer_depth == 1) return Type::pointer(k, 0, spec.is_const);
-    if (p.array_sizes.empty()) return Type::scalar(k, spec.is_const);
-    if (p.array_sizes.size() > 2) throw_error(p.range, "arrays of more than 2 dimensions are not supported");
-    // An array parameter is a pointer to its first element (C99 6.7.5.3).
-    std::uint32_t row = 0;
-    if (p.array_sizes.size() == 2) {
-        if (!p.array_sizes[1]) throw_error(p.range, "only the first array dimension may be left out");
-        row = array_dimension(*p.array_sizes[1]);
+    if (b.type.is_scalar() && b.type.elem == ScalarKind::i8 && depth == 2) return Type::opaque(Type::Shape::argv);
+    if (p.array_sizes.empty()) {
+        // An array typedef as a parameter's type decays too: `void f(Vec3 v)` takes a float *.
+        const Type t = derive(b, p.pointer_depth, p.array_sizes, nullptr, p.range);
+        if (t.is_record())
+            throw_error(p.range, "passing structs by value is not supported by glim yet",
+                        "pass a pointer: '" + type_name(t) + " *'");
+        return t.is_array() ? t.decayed() : t;
     }
+    // An array parameter is a pointer to its first element (C99 6.7.5.3): `float m[][4][4]`
+    // is `float (*m)[4][4]`.
+    if (p.pointer_depth > 0 || b.type.is_pointer() || b.type.shape == Type::Shape::quadric)
+        throw_error(p.range, "pointers to pointers are not supported");
+    const std::vector<std::optional<ast::Expression>> inner(p.array_sizes.begin() + 1, p.array_sizes.end());
+    const Type elem = inner.empty() ? b.type : array_type(b.type, inner, nullptr, p.range);
+    if (elem.is_array() && elem.rank + 1 > max_rank)
+        throw_error(p.range, "arrays of more than " + std::to_string(max_rank) + " dimensions are not supported by glim");
     if (p.array_sizes[0]) array_dimension(*p.array_sizes[0]);  // checked, then decays
-    return Type::pointer(k, row, spec.is_const);
+    return pointer_to(elem);
 }
 
 Function* Resolver::signature(const ast::FunctionDef& def) {
     auto f = std::make_unique<Function>();
     f->name = def.name.name;
     f->range = def.name.range;
-    const ast::TypeSpec& rt = def.return_type;
-    if (def.return_pointer_depth > 0) throw_error(def.name.range, "functions returning pointers are not supported");
-    if (rt.scalar == ast::Scalar::quadric) throw_error(def.name.range, "functions returning GLUquadric are not supported");
-    f->return_type = rt.scalar == ast::Scalar::void_ ? Type::void_type() : Type::scalar(kind_of_ast(rt.scalar));
+    const BaseType rt = base_type(def.return_type, def.name.range);
+    if (def.return_pointer_depth > 0 || rt.type.is_pointer())
+        throw_error(def.name.range, "functions returning pointers are not supported");
+    if (rt.quadric_object || rt.type.shape == Type::Shape::quadric)
+        throw_error(def.name.range, "functions returning GLUquadric are not supported");
+    if (rt.type.is_array())
+        throw_error(def.name.range, "function cannot return array type '" + type_name(rt.type) + "'");
+    if (rt.type.is_record())
+        throw_error(def.name.range, "functions returning structs are not supported by glim yet",
+                    "fill a struct the caller passes by pointer");
+    f->return_type = rt.type;
+    f->return_type.is_const = false;  // a qualifier on a returned value has no effect (C99 6.7.3p4)
     for (const ast::Param& p : def.params) f->params.push_back(param_type(p));
     f->is_main = f->name == "main";
     if (def.body) f->end_range = {def.body->range.end - 1, def.body->range.end};
@@ -465,9 +592,40 @@ bool same_signature(const Function& a, const Function& b) {
     return true;
 }
 
+// The file-scope names a function's signature may use, in source order: macros, typedefs,
+// enums; then the function itself.
+void Resolver::declare_file_scope_types(const ast::TopLevel& item) {
+    try {
+        if (item.get().which() == 4) {
+            define_macro(boost::get<ast::Define>(item.get()));
+            return;
+        }
+        if (item.get().which() != 1) return;
+        const auto& d = boost::get<ast::Declaration>(item.get());
+        if (d.type.is_typedef) typedef_declaration(d);
+        else if (d.declarators.empty()) declare_tags(d);
+        else if (d.type.enum_spec) base_type(d.type, d.range);
+    } catch (const RuntimeError& e) {
+        report(e);
+    }
+}
+
+void Resolver::define_macro(const ast::Define& d) {
+    if (const auto it = defines_.find(d.name.name); it != defines_.end()) {
+        // C99 6.10.3p2: a redefinition must repeat the replacement list exactly.
+        if (replacement_text(*it->second) == replacement_text(d)) return;
+        throw_error(d.name.range, "'" + d.name.name + "' macro redefined",
+                    "a macro may be defined again only with the same replacement list");
+    }
+    defines_[d.name.name] = &d;
+}
+
 void Resolver::declare_functions(const ast::Program& program) {
     for (const ast::TopLevel& item : program.items) {
-        if (item.get().which() != 0) continue;
+        if (item.get().which() != 0) {
+            declare_file_scope_types(item);
+            continue;
+        }
         const auto& def = boost::get<ast::FunctionDef>(item.get());
         try {
             std::unique_ptr<Function> f(signature(def));
@@ -499,59 +657,290 @@ void Resolver::declare_functions(const ast::Program& program) {
     }
 }
 
+const Symbol* Resolver::lookup(const std::string& name) const {
+    for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s)
+        if (auto it = s->find(name); it != s->end()) return &it->second;
+    return nullptr;
+}
+
+// C99 6.7.2.2: each enumerator is an int constant, the previous one plus 1 unless given; an
+// enum with a body declares its tag in the current scope; one without names a declared enum.
+void Resolver::declare_enum(const ast::EnumSpec& e) {
+    if (!declared_enums_.insert(&e).second) return;
+    const std::string key = "enum " + e.tag;
+    if (!e.has_body) {
+        const Symbol* tag = lookup(key);
+        if (!tag) throw_error(e.tag_range, "enum '" + e.tag + "' is not declared", "declare it with its enumerators first");
+        return;
+    }
+    if (!e.tag.empty()) {
+        if (scopes_.back().count(key)) throw_error(e.tag_range, "redefinition of 'enum " + e.tag + "'");
+        Symbol tag;
+        tag.kind = SymbolKind::tag;
+        scopes_.back()[key] = tag;
+    }
+    std::int64_t next = 0;
+    for (const ast::Enumerator& en : e.enumerators) {
+        if (en.value) {
+            const RExpr v = expr(*en.value);
+            if (!v.constant || !v.type.is_scalar() || !is_integer(v.type.elem))
+                throw_error(v.range, "enumerator value for '" + en.name.name + "' is not an integer constant");
+            const auto* folded = dynamic_cast<const Constant*>(convert(v, ScalarKind::i64));
+            if (!folded) throw_error(v.range, "enumerator value for '" + en.name.name + "' is not an integer constant");
+            next = v.type.elem == ScalarKind::u64 && folded->value.l < 0 ? INT64_MAX : folded->value.l;
+            if (next < INT32_MIN || next > INT32_MAX)
+                throw_error(v.range, "enumerator value " + value_text(folded->value, v.type.elem) +
+                                         " is not representable in 'int'");
+        } else if (next > INT32_MAX) {
+            throw_error(en.name.range, "overflow in enumeration values: '" + en.name.name + "' would be 2147483648");
+        }
+        check_redefinition(en.name.name, en.name.range);
+        Symbol c;
+        c.kind = SymbolKind::constant;
+        c.type = Type::scalar(ScalarKind::i32);
+        c.value = make_int(static_cast<std::int32_t>(next));
+        scopes_.back()[en.name.name] = c;
+        ++next;
+    }
+}
+
+// A struct's tag is declared in the current scope: by its body, or by `struct tag` naming a
+// struct not yet declared (an incomplete type, completed by a later body in the same scope).
+const Record* Resolver::declare_struct(const ast::StructSpec& s) {
+    if (auto it = declared_structs_.find(&s); it != declared_structs_.end()) return it->second;
+    if (s.is_union)
+        throw_error(s.range.begin == s.tag_range.begin ? s.range : SourceRange{s.range.begin, s.range.begin + 5},
+                    "unions are not supported by glim",
+                    "glim's memory holds typed values, so members sharing storage cannot be represented exactly");
+    const std::string key = "struct " + s.tag;
+    Record* r = nullptr;
+    if (!s.tag.empty()) {
+        if (auto it = scopes_.back().find(key); it != scopes_.back().end()) {
+            r = const_cast<Record*>(it->second.type.record);
+            if (s.has_body && r->complete) throw_error(s.tag_range, "redefinition of 'struct " + s.tag + "'");
+        } else if (!s.has_body) {
+            if (const Symbol* outer = lookup(key)) r = const_cast<Record*>(outer->type.record);
+        }
+    }
+    if (!r) {
+        out_.records.push_back(std::make_unique<Record>());
+        r = out_.records.back().get();
+        r->tag = s.tag;
+        if (!s.tag.empty()) {
+            Symbol tag;
+            tag.kind = SymbolKind::tag;
+            tag.type = Type::of_record(r);
+            scopes_.back()[key] = tag;
+        }
+    }
+    declared_structs_[&s] = r;
+    if (!s.has_body) return r;
+    if (s.members.empty()) throw_error(s.range, "a struct must have at least one member");
+    for (const ast::Declaration& d : s.members) layout_member(*r, d);
+    // C's LP64 layout: each member at its alignment, the size a multiple of the largest one.
+    r->bytes = (r->bytes + r->align - 1) / r->align * r->align;
+    r->complete = true;
+    return r;
+}
+
+void Resolver::layout_member(Record& r, const ast::Declaration& d) {
+    if (d.type.is_typedef || d.type.is_static)
+        throw_error(d.type.range, std::string("'") + (d.type.is_typedef ? "typedef" : "static") +
+                                      "' is not allowed on a struct member");
+    if (d.declarators.empty()) {
+        base_type(d.type, d.range);  // a nested struct or enum declared for its own sake
+        if (!(d.type.struct_spec && !d.type.struct_spec->tag.empty()) && !d.type.enum_spec)
+            throw_error(d.range, "anonymous struct members are not supported by glim", "give the member a name");
+        return;
+    }
+    for (const ast::Declarator& dd : d.declarators) {
+        if (dd.init) throw_error(dd.name_range, "a struct member cannot have an initializer");
+        if (r.find(dd.name)) throw_error(dd.name_range, "duplicate member '" + dd.name + "'");
+        in_member_ = true;
+        Type t;
+        try {
+            t = dd.pointer_to_array ? pointer_to_array_type(d.type, dd)
+                                    : object_type(d.type, dd.pointer_depth, dd.array_sizes, nullptr, dd.name_range);
+        } catch (...) {
+            in_member_ = false;
+            throw;
+        }
+        in_member_ = false;
+        if (r.cells + t.cell_count() > options_.max_array_elements)
+            throw_error(dd.name_range, "struct size exceeds the limit of " + std::to_string(options_.max_array_elements) + " cells");
+        Member m;
+        m.name = dd.name;
+        m.type = t;
+        m.cell = r.cells;
+        const std::uint64_t align = byte_align(t);
+        m.byte_offset = (r.bytes + align - 1) / align * align;
+        r.bytes = m.byte_offset + byte_size(t);
+        r.align = std::max(r.align, align);
+        // Where the pointers are, so that a struct copy can check them as pointer stores.
+        if (t.is_pointer()) r.pointer_cells.push_back(r.cells);
+        if (t.record && !t.is_pointer()) {
+            const std::uint64_t n = t.cell_count() / t.record->cells;
+            for (std::uint64_t k = 0; k < n; ++k)
+                for (std::uint32_t c : t.record->pointer_cells)
+                    r.pointer_cells.push_back(r.cells + static_cast<std::uint32_t>(k * t.record->cells) + c);
+        }
+        r.cells += static_cast<std::uint32_t>(t.cell_count());
+        r.members.push_back(std::move(m));
+    }
+}
+
+// `typedef float Vec3[3], *FloatPtr;`: each declarator names its type in the current scope.
+// A typedef may be repeated with the same type (C11 6.7p3, which gcc accepts in C99 too).
+void Resolver::typedef_declaration(const ast::Declaration& d) {
+    base_type(d.type, d.range);  // declares an enum in the specifiers even without declarators
+    for (const ast::Declarator& dd : d.declarators) {
+        try {
+            if (dd.init) throw_error(dd.name_range, "illegal initializer: '" + dd.name + "' is a typedef, not a variable");
+            allow_incomplete_ = true;
+            Type t;
+            try {
+                t = dd.pointer_to_array ? pointer_to_array_type(d.type, dd)
+                                        : object_type(d.type, dd.pointer_depth, dd.array_sizes, nullptr, dd.name_range);
+            } catch (...) {
+                allow_incomplete_ = false;
+                throw;
+            }
+            allow_incomplete_ = false;
+            if (auto it = scopes_.back().find(dd.name); it != scopes_.back().end()) {
+                const Symbol& prev = it->second;
+                if (prev.kind == SymbolKind::type && same_type(prev.type, t)) continue;
+                if (prev.kind == SymbolKind::type)
+                    throw_error(dd.name_range, "typedef redefinition with different types ('" + type_name(t) + "' vs '" +
+                                                   type_name(prev.type) + "')");
+            }
+            check_redefinition(dd.name, dd.name_range);
+            Symbol sym;
+            sym.kind = SymbolKind::type;
+            sym.type = t;
+            sym.name = &dd.name;
+            scopes_.back()[dd.name] = sym;
+        } catch (const RuntimeError& e) {
+            report(e);
+            poison(dd.name);
+        }
+    }
+}
+
+// `enum color { RED, GREEN };`: a declaration with no declarator must declare a tag or enumerators.
+void Resolver::declare_tags(const ast::Declaration& d) {
+    if (const auto& st = d.type.struct_spec) {
+        // `struct point { ... };` or `struct node;` (a forward declaration, which C has for structs).
+        if (st->tag.empty() && st->has_body) throw_error(d.range, "declaration does not declare anything",
+                                                         "an anonymous struct needs a variable or a typedef");
+        if (!st->has_body) {
+            if (!scopes_.back().count("struct " + st->tag)) {
+                out_.records.push_back(std::make_unique<Record>());
+                Record* r = out_.records.back().get();
+                r->tag = st->tag;
+                Symbol tag;
+                tag.kind = SymbolKind::tag;
+                tag.type = Type::of_record(r);
+                scopes_.back()["struct " + st->tag] = tag;
+                declared_structs_[st.get()] = r;
+            }
+            return;
+        }
+        base_type(d.type, d.range);
+        return;
+    }
+    if (!d.type.enum_spec || (!d.type.enum_spec->has_body && d.type.enum_spec->tag.empty()))
+        throw_error(d.range, "declaration does not declare anything");
+    if (!d.type.enum_spec->has_body) {
+        // `enum tag;` alone: a forward declaration, which C does not have for enums.
+        throw_error(d.type.enum_spec->tag_range, "forward declarations of enums are not supported",
+                    "declare the enum with its enumerators");
+    }
+    base_type(d.type, d.range);
+}
+
 void Resolver::check_redefinition(const std::string& name, SourceRange where) {
     if (scopes_.back().count(name)) throw_error(where, "redefinition of '" + name + "'");
     if (scopes_.size() == 1 && function_index_.count(name))
         throw_error(where, "redefinition of '" + name + "' as a different kind of symbol");
 }
 
-void Resolver::flatten_init(const ast::InitList& list, const Type& t, std::vector<std::uint32_t>& offsets,
-                            std::vector<const ast::Expression*>& exprs) {
-    auto scalar_item = [&](const ast::Initializer& item) -> const ast::Expression* {
-        if (item.get().which() == 0) return &boost::get<ast::Expression>(item.get());
+SourceRange initializer_range(const ast::Initializer& item) {
+    if (item.get().which() == 0) return ast::range_of(boost::get<ast::Expression>(item.get()));
+    return ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(item.get())).range;
+}
+
+// One element or member of type `elem` at cell `base` from list.items[pos...].
+void Resolver::init_item(const ast::InitList& list, std::size_t& pos, const Type& elem, std::uint64_t base,
+                         InitItems& out) {
+    const ast::Initializer& item = list.items[pos];
+    if (!elem.is_array() && !elem.is_record()) {
+        out.offsets.push_back(static_cast<std::uint32_t>(base));
+        out.exprs.push_back(scalar_item(item));
+        out.types.push_back(elem);
+        ++pos;
+    } else if (item.get().which() == 1) {
         const auto& inner = ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(item.get()));
-        if (inner.items.size() != 1 || inner.items[0].get().which() != 0)
-            throw_error(inner.range, "braces around a scalar initializer must hold exactly one value");
-        return &boost::get<ast::Expression>(inner.items[0].get());
-    };
-    if (t.rank == 1) {
-        for (std::size_t i = 0; i < list.items.size(); ++i) {
-            if (i >= t.dims[0]) throw_error(list.range, "excess elements in array initializer");
-            offsets.push_back(static_cast<std::uint32_t>(i));
-            exprs.push_back(scalar_item(list.items[i]));
-        }
-        return;
+        std::size_t inner_pos = 0;
+        init_array(inner, inner_pos, elem, base, true, out);
+        ++pos;
+    } else {
+        init_array(list, pos, elem, base, false, out);
     }
-    const std::uint64_t rows = t.dims[0], cols = t.dims[1];
-    std::uint64_t pos = 0;
-    for (const ast::Initializer& item : list.items) {
-        if (item.get().which() == 1) {
-            const auto& row = ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(item.get()));
-            std::uint64_t r = (pos + cols - 1) / cols;
-            if (r >= rows) throw_error(row.range, "excess elements in array initializer");
-            if (row.items.size() > cols) throw_error(row.range, "excess elements in array initializer");
-            for (std::size_t j = 0; j < row.items.size(); ++j) {
-                offsets.push_back(static_cast<std::uint32_t>(r * cols + j));
-                exprs.push_back(scalar_item(row.items[j]));
-            }
-            pos = (r + 1) * cols;
-        } else {
-            if (pos >= rows * cols) throw_error(list.range, "excess elements in array initializer");
-            offsets.push_back(static_cast<std::uint32_t>(pos++));
-            exprs.push_back(&boost::get<ast::Expression>(item.get()));
+}
+
+// C99 6.7.8p17-22: the items of a braced list initialize the array's elements (the struct's
+// members) in order; one that is itself an array or a struct takes a braced list of its own,
+// or, with the braces elided, as many of the enclosing list's items as it has scalars.
+std::uint64_t Resolver::init_array(const ast::InitList& list, std::size_t& pos, const Type& t, std::uint64_t base,
+                                   bool whole, InitItems& out) {
+    std::uint64_t k = 0;
+    if (t.is_record()) {
+        if (!t.record->complete) throw_error(list.range, "initializing an object of incomplete type '" + type_name(t) + "'");
+        for (; k < t.record->members.size() && pos < list.items.size(); ++k) {
+            const Member& mem = t.record->members[k];
+            Type mt = mem.type;
+            mt.is_const = mt.is_const || t.is_const;
+            init_item(list, pos, mt, base + mem.cell, out);
         }
+        if (whole && pos < list.items.size())
+            throw_error(initializer_range(list.items[pos]), "excess elements in struct initializer",
+                        "'" + type_name(t) + "' has " + std::to_string(t.record->members.size()) +
+                            (t.record->members.size() == 1 ? " member" : " members"));
+        return k;
     }
+    const Type elem = t.element();
+    const std::uint64_t stride = elem.cell_count();
+    const bool unsized = t.dims[0] == 0;
+    for (; (unsized || k < t.dims[0]) && pos < list.items.size(); ++k) {
+        init_item(list, pos, elem, base + k * stride, out);
+        if (unsized && k >= options_.max_array_elements) break;
+    }
+    if (whole && pos < list.items.size())
+        throw_error(initializer_range(list.items[pos]), "excess elements in array initializer",
+                    "the array '" + type_name(t) + "' has " + std::to_string(t.dims[0]) +
+                        (t.dims[0] == 1 ? " element" : " elements") + " here");
+    return k;
+}
+
+std::uint64_t Resolver::flatten_init(const ast::InitList& list, const Type& t, InitItems& out) {
+    std::size_t pos = 0;
+    return init_array(list, pos, t, 0, true, out);
+}
+
+const ast::Expression* Resolver::scalar_item(const ast::Initializer& item) {
+    if (item.get().which() == 0) return &boost::get<ast::Expression>(item.get());
+    const auto& inner = ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(item.get()));
+    if (inner.items.size() != 1 || inner.items[0].get().which() != 0)
+        throw_error(inner.range, "braces around a scalar initializer must hold exactly one value");
+    return &boost::get<ast::Expression>(inner.items[0].get());
 }
 
 const Stmt* Resolver::declarator(const ast::TypeSpec& spec, const ast::Declarator& d, bool global) {
     const ast::Initializer* init = d.init ? &*d.init : nullptr;
-    Type t = object_type(spec, d.pointer_depth, d.array_sizes, init, d.name_range);
+    Type t = d.pointer_to_array ? pointer_to_array_type(spec, d) : object_type(spec, d.pointer_depth, d.array_sizes, init, d.name_range);
     check_redefinition(d.name, d.name_range);
     const bool is_static = spec.is_static && !global;
     const bool in_global_memory = global || is_static;
-    if (t.is_pointer() && in_global_memory)
-        throw_error(d.name_range, "pointer variables must be local in glim",
-                    "a global or static pointer could outlive the array it points to");
     const std::uint64_t cells = t.cell_count();
     std::uint32_t slot;
     if (in_global_memory) {
@@ -570,7 +959,18 @@ const Stmt* Resolver::declarator(const ast::TypeSpec& spec, const ast::Declarato
     scopes_.back()[d.name] = Symbol{false, in_global_memory, t, slot, &d.name};
 
     const bool local = !in_global_memory;
-    if (t.is_array()) {
+    if (t.is_record() && init && init->get().which() == 0) {
+        // `struct P q = p;`: a copy of another struct of the same type.
+        RExpr r = expr(boost::get<ast::Expression>(init->get()));
+        if (is_static && !r.constant) throw_error(r.range, "initializer of a static variable must be constant");
+        auto* s = make<InitCopy>(d.range);
+        s->local = local;
+        s->base = slot;
+        s->value = record_operand(r, t, "initializing");
+        s->len = static_cast<std::uint32_t>(cells);
+        return s;
+    }
+    if (t.is_array() || t.is_record()) {
         auto* s = make<InitObject>(d.range);
         s->local = local;
         s->base = slot;
@@ -584,13 +984,16 @@ const Stmt* Resolver::declarator(const ast::TypeSpec& spec, const ast::Declarato
         }
         if (init->get().which() != 1) throw_error(d.range, "array initializer must be an initializer list");
         const auto& list = ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(init->get()));
-        std::vector<const ast::Expression*> exprs;
-        flatten_init(list, t, s->offsets, exprs);
-        Type elem = Type::scalar(t.elem);
-        for (const ast::Expression* e : exprs) {
-            RExpr r = expr(*e);
-            if (is_static && !r.constant) throw_error(r.range, "initializer of a static variable must be constant");
-            s->values.push_back(convert_for(r, elem, "initializing", r.range));
+        InitItems items;
+        flatten_init(list, t, items);
+        s->offsets = std::move(items.offsets);
+        for (std::size_t i = 0; i < items.exprs.size(); ++i) {
+            RExpr r = expr(*items.exprs[i]);
+            if (is_static && !r.constant)
+                throw_error(r.range, "initializer of a static variable must be constant");
+            Type target = items.types[i];
+            target.is_const = false;  // initializing is not assigning
+            s->values.push_back(convert_for(r, target, "initializing", r.range));
         }
         return s;
     }
@@ -630,6 +1033,14 @@ const Stmt* Resolver::declarator(const ast::TypeSpec& spec, const ast::Declarato
 
 const Stmt* Resolver::declaration(const ast::Declaration& d, bool global) {
     auto* seq = make<Sequence>(d.range);
+    if (d.type.is_typedef) {
+        typedef_declaration(d);
+        return seq;
+    }
+    if (d.declarators.empty()) {
+        declare_tags(d);
+        return seq;
+    }
     for (const ast::Declarator& dd : d.declarators) {
         const Stmt* s = nullptr;
         try {
@@ -901,6 +1312,7 @@ RExpr Resolver::expr(const ast::Expression& e) {
         RExpr operator()(const ast::Call& x) { return r.call(x); }
         RExpr operator()(const ast::Index& x) { return r.index(x); }
         RExpr operator()(const ast::SizeOf& x) { return r.size_of(x); }
+        RExpr operator()(const ast::Member& x) { return r.member(x); }
     };
     RExpr r = ast::visit(Visitor{*this}, e);
     r.range = ast::range_of(e);
@@ -938,10 +1350,13 @@ RExpr Resolver::identifier(const ast::Identifier& id) {
         if (it == s->end()) continue;
         const Symbol& sym = it->second;
         if (sym.poisoned) throw_error(id.range, "");
+        if (sym.kind == SymbolKind::constant) return constant(sym.value, ScalarKind::i32, id.range);
+        if (sym.kind == SymbolKind::type)
+            throw_error(id.range, "unexpected type name '" + name + "': expected an expression");
         RExpr r;
         r.type = sym.type;
         r.range = id.range;
-        if (sym.type.is_array()) {
+        if (sym.type.is_array() || sym.type.is_record()) {
             const std::uint32_t len = static_cast<std::uint32_t>(sym.type.cell_count());
             if (sym.global) {
                 auto* n = make<GlobalArray>(id.range);
@@ -1028,11 +1443,23 @@ RExpr Resolver::unary(const ast::Unary& u) {
         case UnaryOp::post_dec: {
             RExpr a = expr(u.operand);
             const char* sp = ast::unary_op_spelling(u.op);
-            if (a.cat != Cat::lvalue || !a.type.is_scalar()) {
-                if (a.type.is_pointer())
-                    throw_error(u.range, std::string("pointer arithmetic ('") + sp + "' on a pointer) is not supported");
-                throw_error(u.range, std::string("expression is not assignable (operand of '") + sp + "')");
+            if (a.cat == Cat::lvalue && a.type.is_pointer()) {
+                if (u.op == UnaryOp::pre_dec || u.op == UnaryOp::post_dec)
+                    throw_error(u.range, std::string("moving a pointer backwards ('") + sp + "') is not supported by glim",
+                                "glim pointers cannot move before where they point; keep an index instead");
+                auto* n = make<PointerStep>(u.range);
+                n->target = static_cast<const LValue*>(a.node);
+                n->stride = static_cast<std::uint32_t>(a.type.stride());
+                n->yields_old = u.op == UnaryOp::post_inc;
+                RExpr r;
+                r.node = n;
+                r.type = a.type;
+                r.type.is_const = false;
+                r.range = u.range;
+                return r;
             }
+            if (a.cat != Cat::lvalue || !a.type.is_scalar())
+                throw_error(u.range, std::string("expression is not assignable (operand of '") + sp + "')");
             if (a.type.is_const)
                 throw_error(u.range, "cannot modify '" + (static_cast<const LValue*>(a.node)->name
                                                               ? *static_cast<const LValue*>(a.node)->name
@@ -1075,8 +1502,18 @@ RExpr Resolver::unary(const ast::Unary& u) {
         }
         case UnaryOp::address_of: {
             RExpr a = expr(u.operand);
+            if (a.cat == Cat::region && (a.type.is_array() || a.type.is_record()) && a.node) {
+                // &array, &m[i]: a pointer to the whole array, at the same cells.
+                RExpr r;
+                r.type = a.type;
+                r.type.shape = Type::Shape::pointer;
+                r.range = u.range;
+                r.cat = Cat::region;
+                r.node = a.node;
+                return r;
+            }
             if (a.cat != Cat::lvalue || !a.type.is_scalar())
-                throw_error(u.range, "cannot take the address of this expression (only of a scalar variable or element)");
+                throw_error(u.range, "cannot take the address of this expression (only of a variable or an element)");
             RExpr r;
             r.type = Type::pointer(a.type.elem, 0, a.type.is_const);
             r.range = u.range;
@@ -1102,34 +1539,33 @@ RExpr Resolver::element(const RExpr& base, const RExpr& idx, SourceRange where) 
         throw_error(idx.range, "array subscript is not an integer");
     const Expr* i = convert(idx, ScalarKind::i64);
     const Region* b = as_region(base);
-    const bool rows = base.type.is_array() ? base.type.rank == 2 : base.type.row != 0;
-    if (const auto* c = dynamic_cast<const Constant*>(i); c && base.type.is_array()) {
+    const std::uint32_t count = base.type.is_array() ? base.type.dims[0] : 0;
+    if (const auto* c = dynamic_cast<const Constant*>(i); c && count) {
         // Out of bounds with a constant index: caught before running.
         const std::int64_t k = c->value.l;
-        if (k < 0 || static_cast<std::uint64_t>(k) >= base.type.dims[0]) index_out_of_bounds(idx.range, k, base.type.dims[0]);
+        if (k < 0 || static_cast<std::uint64_t>(k) >= count) index_out_of_bounds(idx.range, k, count);
     }
     RExpr r;
     r.range = where;
-    if (rows) {
+    r.type = base.type.element();
+    if (r.type.record && !r.type.record->complete)
+        throw_error(where, "subscript of a pointer to incomplete type '" + type_name(r.type) + "'");
+    if (r.type.is_array() || r.type.is_record()) {
         auto* n = make<IndexRow>(where);
         n->base = b;
         n->index = i;
-        n->stride = base.type.is_array() ? base.type.dims[1] : base.type.row;
+        n->stride = static_cast<std::uint32_t>(r.type.cell_count());
+        n->count = count;
         r.node = n;
         r.cat = Cat::region;
-        r.type.shape = Type::Shape::array;
-        r.type.elem = base.type.elem;
-        r.type.is_const = base.type.is_const;
-        r.type.rank = 1;
-        r.type.dims[0] = n->stride;
         return r;
     }
     auto* n = make<IndexElement>(where);
     n->base = b;
     n->index = i;
+    n->count = count;
     r.node = n;
     r.cat = Cat::lvalue;
-    r.type = Type::scalar(base.type.elem, base.type.is_const);
     return r;
 }
 
@@ -1160,6 +1596,73 @@ std::string Resolver::replacement_text(const ast::Define& d) const {
     while (!out.empty() && out.back() == ' ') out.pop_back();
     if (!out.empty() && out.front() == ' ') out.erase(0, 1);
     return out;
+}
+
+// The right operand of a struct assignment or copy: an object of the same struct type.
+const Region* Resolver::record_operand(const RExpr& e, const Type& to, const char* context) {
+    Type from = e.type, target = to;
+    from.is_const = target.is_const = false;
+    if (!e.type.is_record() || e.cat != Cat::region || !same_type(from, target))
+        throw_error(e.range, std::string(context) + " '" + type_name(to) + "' from incompatible type '" +
+                                 type_name(e.type) + "'");
+    return static_cast<const Region*>(e.node);
+}
+
+RExpr Resolver::member(const ast::Member& m) {
+    RExpr base = expr(m.base);
+    const Record* rec = nullptr;
+    if (m.arrow) {
+        if (!(base.type.is_pointer() && base.type.rank == 0 && base.type.record)) {
+            std::string hint;
+            if (base.type.is_record()) hint = "did you mean to use '.'?";
+            throw_error(m.op_range, "member reference type '" + type_name(base.type) + "' is not a pointer to a struct",
+                        hint);
+        }
+        rec = base.type.record;
+    } else {
+        if (!base.type.is_record()) {
+            std::string hint;
+            if (base.type.is_pointer() && base.type.rank == 0 && base.type.record) hint = "did you mean to use '->'?";
+            throw_error(m.op_range, "member reference base type '" + type_name(base.type) + "' is not a struct", hint);
+        }
+        rec = base.type.record;
+    }
+    const std::string rec_name = type_name(Type::of_record(rec));
+    if (!rec->complete) throw_error(m.op_range, "incomplete definition of type '" + rec_name + "'");
+    const Member* mem = rec->find(m.member.name);
+    if (!mem) {
+        NearestName nearest(m.member.name);
+        for (const Member& other : rec->members) nearest.consider(other.name);
+        std::string hint;
+        if (auto best = nearest.best()) hint = "did you mean '" + *best + "'?";
+        throw_error(m.member.range, "no member named '" + m.member.name + "' in '" + rec_name + "'", hint);
+    }
+    const Region* b = as_region(base);
+    const std::uint32_t need = m.arrow ? rec->cells : 0;
+    RExpr r;
+    r.range = m.range;
+    r.type = mem->type;
+    r.type.is_const = r.type.is_const || (m.arrow ? base.type.is_const : base.type.is_const);
+    if (mem->type.is_array() || mem->type.is_record()) {
+        auto* n = make<MemberRegion>(m.range);
+        n->base = b;
+        n->offset = mem->cell;
+        n->cells = static_cast<std::uint32_t>(mem->type.cell_count());
+        n->need = need;
+        n->record = rec;
+        r.node = n;
+        r.cat = Cat::region;
+        return r;
+    }
+    auto* n = make<MemberLValue>(m.range);
+    n->base = b;
+    n->offset = mem->cell;
+    n->need = need;
+    n->record = rec;
+    n->name = &mem->name;
+    r.node = n;
+    r.cat = Cat::lvalue;
+    return r;
 }
 
 RExpr Resolver::index(const ast::Index& ix) {
@@ -1202,11 +1705,13 @@ RExpr Resolver::argv_element(const RExpr& idx, SourceRange where) {
 RExpr Resolver::cast(const ast::Cast& c) {
     RExpr a = expr(c.operand);
     const ast::TypeName& tn = c.type;
-    if (tn.pointer_depth > 0 || tn.spec.scalar == ast::Scalar::quadric)
+    const BaseType b = base_type(tn.spec, c.range);
+    if (tn.pointer_depth > 0 || b.quadric_object || b.type.is_pointer() || b.type.shape == Type::Shape::quadric)
         throw_error(c.range, "casts to pointer types are not supported");
+    if (b.type.is_array()) throw_error(c.range, "cast to array type '" + type_name(b.type) + "'");
     RExpr r;
     r.range = c.range;
-    if (tn.spec.scalar == ast::Scalar::void_) {
+    if (b.type.is_void()) {
         // (void)x evaluates x and discards it.
         if (a.cat == Cat::string || a.cat == Cat::function) throw_error(a.range, "expression result unused");
         r.node = a.node;
@@ -1215,7 +1720,7 @@ RExpr Resolver::cast(const ast::Cast& c) {
     }
     if (!a.type.is_scalar())
         throw_error(c.range, "cannot cast '" + type_name(a.type) + "' to '" + tn.spec.spelling + "'");
-    const ScalarKind k = kind_of_ast(tn.spec.scalar);
+    const ScalarKind k = b.type.elem;
     r.type = Type::scalar(k);
     r.constant = a.constant;
     r.node = convert(a, k);
@@ -1238,27 +1743,57 @@ RExpr Resolver::arith(ArithOp op, const RExpr& l, const RExpr& r, SourceRange wh
     if (ptr_left || ptr_right) {
         const RExpr& p = ptr_left ? l : r;
         const RExpr& k = ptr_left ? r : l;
-        const std::uint32_t row = p.type.is_array() ? (p.type.rank == 2 ? p.type.dims[1] : 0) : p.type.row;
         auto* n = make<PointerOffset>(where);
         n->base = as_region(p);
         n->offset = convert(k, ScalarKind::i64);
-        n->stride = row ? row : 1;
+        n->stride = static_cast<std::uint32_t>(p.type.stride());
         n->subtract = op == ArithOp::sub;
         RExpr out;
         out.node = n;
         out.cat = Cat::region;
-        out.type = Type::pointer(p.type.elem, row, p.type.is_const);
+        out.type = p.type.decayed();
         out.range = where;
         return out;
     }
-    if (!l.type.is_scalar() || !r.type.is_scalar()) {
-        std::string hint;
-        if (l.type.is_indexable() && r.type.is_indexable() && op == ArithOp::sub)
-            hint = "glim does not subtract pointers; keep the index instead";
-        throw_error(op_range, "invalid operands to binary expression ('" + type_name(l.type) + "' and '" +
-                                  type_name(r.type) + "')",
-                    hint);
+    const bool comparison = op == ArithOp::lt || op == ArithOp::gt || op == ArithOp::le || op == ArithOp::ge ||
+                            op == ArithOp::eq || op == ArithOp::ne;
+    const bool equality = op == ArithOp::eq || op == ArithOp::ne;
+    if ((l.type.is_indexable() || r.type.is_indexable()) && (comparison || op == ArithOp::sub)) {
+        // Pointers of one type (qualifiers aside) compare and subtract; a pointer compares
+        // equal or unequal to the null pointer constant.
+        Type a = l.type.decayed(), b = r.type.decayed();
+        a.is_const = b.is_const = false;
+        const bool l_null = !l.type.is_indexable() && is_null_constant(l);
+        const bool r_null = !r.type.is_indexable() && is_null_constant(r);
+        const bool same = l.type.is_indexable() && r.type.is_indexable() && same_type(a, b);
+        if (same || (equality && (l_null || r_null))) {
+            const Region* lr = l_null ? make<NullPointer>(l.range) : as_region(l);
+            const Region* rr = r_null ? make<NullPointer>(r.range) : as_region(r);
+            RExpr out;
+            out.range = where;
+            if (op == ArithOp::sub) {
+                auto* n = make<PointerDiff>(where);
+                n->lhs = lr;
+                n->rhs = rr;
+                n->stride = static_cast<std::uint32_t>(std::max<std::uint64_t>(1, l.type.stride()));
+                out.node = n;
+                out.type = Type::scalar(ScalarKind::i64);  // ptrdiff_t
+                return out;
+            }
+            auto* n = make<PointerCompare>(where);
+            n->lhs = lr;
+            n->rhs = rr;
+            n->op = op;
+            out.node = n;
+            out.type = Type::scalar(ScalarKind::i32);
+            return out;
+        }
+        if (l.type.is_indexable() && r.type.is_indexable())
+            throw_error(op_range, "comparison of distinct pointer types ('" + type_name(a) + "' and '" + type_name(b) + "')");
     }
+    if (!l.type.is_scalar() || !r.type.is_scalar())
+        throw_error(op_range, "invalid operands to binary expression ('" + type_name(l.type) + "' and '" +
+                                  type_name(r.type) + "')");
     const bool integer_only = op == ArithOp::mod || op == ArithOp::shl || op == ArithOp::shr ||
                               op == ArithOp::bit_and || op == ArithOp::bit_or || op == ArithOp::bit_xor;
     if (integer_only && (!is_integer(l.type.elem) || !is_integer(r.type.elem)))
@@ -1278,8 +1813,6 @@ RExpr Resolver::arith(ArithOp op, const RExpr& l, const RExpr& r, SourceRange wh
     } else {
         const ScalarKind k = usual_arithmetic(l.type.elem, r.type.elem);
         n = make_binary(arena_, op, rep_of(k), convert(l, k), convert(r, k), where);
-        const bool comparison = op == ArithOp::lt || op == ArithOp::gt || op == ArithOp::le || op == ArithOp::ge ||
-                                op == ArithOp::eq || op == ArithOp::ne;
         out.type = Type::scalar(comparison ? ScalarKind::i32 : k);
     }
     out.node = out.constant ? fold(n) : n;
@@ -1334,8 +1867,8 @@ RExpr Resolver::binary(const ast::Binary& b) {
     }
     if (b.op == BinaryOp::comma) {
         RExpr l = scalar_or_void(b.lhs), r = scalar_or_void(b.rhs);
-        if (!r.type.is_scalar() && !r.type.is_void())
-            throw_error(r.range, "the right operand of ',' must be a number here");
+        if (!r.type.is_scalar() && !r.type.is_void() && !r.type.is_pointer())
+            throw_error(r.range, "the right operand of ',' must be a number or a pointer here");
         auto* n = make<Comma>(b.range);
         n->lhs = l.node;
         n->rhs = r.node;
@@ -1373,6 +1906,22 @@ RExpr Resolver::conditional(const ast::Conditional& c) {
         out.type = a.type;
         return out;
     }
+    if (a.type.is_indexable() && b.type.is_indexable()) {
+        // Both decay to pointers (C99 6.5.15p6): of the same type, or one more qualified.
+        Type ta = a.type.decayed(), tb = b.type.decayed();
+        const bool is_const = ta.is_const || tb.is_const;
+        ta.is_const = tb.is_const = is_const;
+        if (!same_type(ta, tb))
+            throw_error(c.range, "pointer type mismatch ('" + type_name(a.type.decayed()) + "' and '" + type_name(b.type.decayed()) + "')");
+        auto* rn = make<ConditionalRegion>(c.range);
+        rn->cond = n->cond;
+        rn->then_region = as_region(a);
+        rn->else_region = as_region(b);
+        out.node = rn;
+        out.cat = Cat::region;
+        out.type = ta;
+        return out;
+    }
     if (a.type.is_void() && b.type.is_void()) {
         n->then_expr = a.node;
         n->else_expr = b.node;
@@ -1386,6 +1935,24 @@ RExpr Resolver::conditional(const ast::Conditional& c) {
 RExpr Resolver::assign(const ast::Assign& a) {
     RExpr lhs = expr(a.lhs);
     if (lhs.type.is_array()) throw_error(a.op_range, "array type '" + type_name(lhs.type) + "' is not assignable");
+    if (lhs.type.is_record() && lhs.cat == Cat::region) {
+        if (a.op != ast::AssignOp::assign)
+            throw_error(a.op_range, std::string("invalid operands to '") + ast::assign_op_spelling(a.op) + "' ('" +
+                                        type_name(lhs.type) + "')");
+        if (lhs.type.is_const)
+            throw_error(range_of(a.lhs), "cannot assign to an object of const-qualified type '" + type_name(lhs.type) + "'");
+        RExpr rhs = expr(a.rhs);
+        auto* n = make<AssignRecord>(a.range);
+        n->target = static_cast<const Region*>(lhs.node);
+        n->value = record_operand(rhs, lhs.type, "assigning to");
+        n->cells = static_cast<std::uint32_t>(lhs.type.cell_count());
+        n->pointer_cells = &lhs.type.record->pointer_cells;
+        RExpr out;
+        out.node = n;
+        out.type = Type::void_type();  // glim does not chain struct assignments
+        out.range = a.range;
+        return out;
+    }
     if (lhs.cat != Cat::lvalue) throw_error(range_of(a.lhs), "expression is not assignable");
     const auto* target = static_cast<const LValue*>(lhs.node);
     if (lhs.type.is_const && (lhs.type.is_scalar())) {
@@ -1415,6 +1982,20 @@ RExpr Resolver::assign(const ast::Assign& a) {
     }
     const ast::BinaryOp bop = *ast::compound_binary_op(a.op);
     const ArithOp op = arith_op_of(bop);
+    if (lhs.type.is_pointer() && (op == ArithOp::add || op == ArithOp::sub) && rhs.type.is_scalar() &&
+        is_integer(rhs.type.elem)) {
+        // p += k is p = p + k: forward only, within what p reaches.
+        auto* step = make<PointerOffset>(a.range);
+        step->base = as_region(lhs);
+        step->offset = convert(rhs, ScalarKind::i64);
+        step->stride = static_cast<std::uint32_t>(lhs.type.stride());
+        step->subtract = op == ArithOp::sub;
+        auto* n = make<AssignPointer>(a.range);
+        n->target = target;
+        n->value = step;
+        out.node = n;
+        return out;
+    }
     if (!lhs.type.is_scalar() || !rhs.type.is_scalar())
         throw_error(a.op_range, std::string("invalid operands to '") + ast::assign_op_spelling(a.op) + "' ('" +
                                     type_name(lhs.type) + "' and '" + type_name(rhs.type) + "')");
@@ -1445,15 +2026,17 @@ RExpr Resolver::size_of(const ast::SizeOf& s) {
     std::uint64_t size = 0;
     if (s.type) {
         const ast::TypeName& tn = *s.type;
-        if (tn.pointer_depth > 0) size = 8;
-        else if (tn.spec.scalar == ast::Scalar::void_ || tn.spec.scalar == ast::Scalar::quadric)
+        const BaseType b = base_type(tn.spec, s.range);
+        if (tn.pointer_depth > 0 || b.type.is_pointer() || b.type.shape == Type::Shape::quadric) size = 8;
+        else if (b.type.is_void() || b.quadric_object)
             throw_error(s.range, "invalid application of 'sizeof' to an incomplete type");
-        else size = scalar_size(kind_of_ast(tn.spec.scalar));
+        else if (b.type.record && !b.type.record->complete)
+            throw_error(s.range, "invalid application of 'sizeof' to an incomplete type '" + type_name(b.type) + "'");
+        else size = byte_size(b.type);
     } else {
         // The operand is resolved for its type only; it is never evaluated.
         RExpr e = expr(*s.operand);
-        if (e.type.is_scalar()) size = scalar_size(e.type.elem);
-        else if (e.type.is_array()) size = scalar_size(e.type.elem) * e.type.cell_count();
+        if (e.type.is_scalar() || e.type.is_array() || e.type.is_record()) size = byte_size(e.type);
         else if (e.type.is_pointer() || e.type.shape == Type::Shape::quadric || e.type.shape == Type::Shape::argv) size = 8;
         else throw_error(s.range, "invalid application of 'sizeof' to '" + type_name(e.type) + "'");
     }
@@ -1555,12 +2138,10 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
                 Type t = builtin_param_as_type(p);
                 // Rows of 2-D arrays and pointers to rows pass their scalars in order, as in C
                 // after a cast; glim accepts them only where the element type matches.
-                Type at = a.type;
-                if (at.is_array() && at.rank == 2) {
-                    at.rank = 1;
-                    at.dims[0] = static_cast<std::uint32_t>(a.type.cell_count());
-                }
-                if (!at.is_indexable() || at.elem != t.elem) mismatch();
+                // Arrays of any rank and pointers to arrays pass their scalars in order: C's
+                // layout is flat, and GL reads `&ctrl[0][0][0]` or `image` as one run of values.
+                const Type& at = a.type;
+                if (!at.is_indexable() || at.record || at.elem != t.elem) mismatch();
                 if (at.is_const && !t.is_const) mismatch();
                 node = as_region(a);
                 break;
@@ -1756,6 +2337,7 @@ bool Resolver::run(const ast::Program& program) {
                 }
                 case 1: {
                     const auto& d = boost::get<ast::Declaration>(item.get());
+                    if (d.type.is_typedef || d.declarators.empty()) break;  // declared with the functions
                     function_ = nullptr;
                     frame_ = &script_frame;
                     // Each global's initializer runs in order with the top-level statements.
@@ -1777,17 +2359,7 @@ bool Resolver::run(const ast::Program& program) {
                     out_.prelude.push_back({guarded(boost::get<ast::Statement>(item.get())), false});
                     break;
                 }
-                case 4: {
-                    const auto& d = boost::get<ast::Define>(item.get());
-                    if (const auto it = defines_.find(d.name.name); it != defines_.end()) {
-                        // C99 6.10.3p2: a redefinition must repeat the replacement list exactly.
-                        if (replacement_text(*it->second) == replacement_text(d)) break;
-                        throw_error(d.name.range, "'" + d.name.name + "' macro redefined",
-                                    "a macro may be defined again only with the same replacement list");
-                    }
-                    defines_[d.name.name] = &d;
-                    break;
-                }
+                case 4: break;  // defines were registered with the declarations
                 default: break;  // #include and #pragma: GL, GLU, GLUT and math are built in
             }
         } catch (const RuntimeError& e) {
