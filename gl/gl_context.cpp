@@ -587,6 +587,11 @@ GlStatus GlContext::begin(GLenum mode) {
     switch (mode) {
         case GL_TRIANGLES: case GL_TRIANGLE_STRIP: case GL_TRIANGLE_FAN: case GL_QUADS:
         case GL_QUAD_STRIP: case GL_POLYGON:
+            // Mesa stipples outlines with a count that restarts per polygon; glim does not yet.
+            if (state_.line_stipple && (state_.polygon_mode_front == render::PolygonMode::line ||
+                                        state_.polygon_mode_back == render::PolygonMode::line))
+                return fail(GlError::unsupported, "stippled polygon outlines (glPolygonMode GL_LINE with "
+                                                  "GL_LINE_STIPPLE enabled) are not implemented yet");
             begin_triangle_batch();
             break;
         case GL_LINES: case GL_LINE_STRIP: case GL_LINE_LOOP:
