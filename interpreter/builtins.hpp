@@ -76,4 +76,16 @@ void check_room(const BuiltinCall& call, int arg, Ptr p, int n);
 /// GL_INVALID_VALUE, reported like any GL error. False when the call must be skipped.
 bool check_finite(Machine& m, const BuiltinCall& call, const double* v, int n);
 
+/// What the files of builtin thunks share: their argument and call types,
+/// and how a GL entry point tells the context where it is called and reports
+/// the GL error it raises there.
+namespace thunk {
+using Args = const Value*;
+using Call = const BuiltinCall&;
+inline void at(Machine& m, Call c) { m.set_call_position(c.loc); }
+inline void check(Machine& m, Call c, const gl::GlStatus& s) {
+    if (!s) m.gl_failed(s, c.name, c.range);
+}
+}  // namespace thunk
+
 }  // namespace glim::interp

@@ -6,8 +6,7 @@ namespace glim::interp {
 
 namespace {
 
-using Args = const Value*;
-using Call = const BuiltinCall&;
+using namespace thunk;
 
 inline void run(Machine& m, Call c, const gl::GlStatus& s) {
     if (!s) m.gl_failed(s, c.name, c.range);

@@ -14,13 +14,8 @@ namespace glim::interp {
 
 namespace {
 
-using Args = const Value*;
-using Call = const BuiltinCall&;
+using namespace thunk;
 
-inline void at(Machine& m, Call c) { m.set_call_position(c.loc); }
-inline void check(Machine& m, Call c, const gl::GlStatus& s) {
-    if (!s) m.gl_failed(s, c.name, c.range);
-}
 
 Value gen_lists(Machine& m, Args a, Call c) {
     at(m, c);

@@ -12,8 +12,7 @@ namespace glim::interp {
 
 namespace {
 
-using Args = const Value*;
-using Call = const BuiltinCall&;
+using namespace thunk;
 
 // glimVertexNormals(GLIM_WEIGHT_UNIFORM | GLIM_WEIGHT_AREA | GLIM_WEIGHT_ANGLE), or 0 (GL_NONE) to stop.
 Value vertex_normals(Machine& m, Args a, Call c) {

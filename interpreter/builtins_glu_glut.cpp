@@ -16,8 +16,7 @@ namespace glim::interp {
 
 namespace {
 
-using Args = const Value*;
-using Call = const BuiltinCall&;
+using namespace thunk;
 
 constexpr std::size_t max_quadrics = 100'000;
 
