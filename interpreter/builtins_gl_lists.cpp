@@ -105,21 +105,22 @@ std::uint64_t cell_bits(const Cell& cell, ScalarKind k) {
 /// the machine's byte order, GL_n_BYTES most significant byte first, floats truncated.
 /// False for a float glim refuses (NaN, infinity).
 bool name_of(GLenum type, const std::uint8_t* b, std::int32_t& id) {
-    const std::uint32_t le16 = b[0] | std::uint32_t{b[1]} << 8;
-    const std::uint32_t le32 = le16 | std::uint32_t{b[2]} << 16 | std::uint32_t{b[3]} << 24;
+    // Only the bytes of the type are read: the last name may end the buffer.
+    const auto le16 = [b] { return b[0] | std::uint32_t{b[1]} << 8; };
+    const auto le32 = [b, le16] { return le16() | std::uint32_t{b[2]} << 16 | std::uint32_t{b[3]} << 24; };
     switch (type) {
         case gl::GL_BYTE: id = static_cast<std::int8_t>(b[0]); return true;
         case gl::GL_UNSIGNED_BYTE: id = b[0]; return true;
-        case gl::GL_SHORT: id = static_cast<std::int16_t>(le16); return true;
-        case gl::GL_UNSIGNED_SHORT: id = static_cast<std::int32_t>(le16); return true;
-        case gl::GL_INT: case gl::GL_UNSIGNED_INT: id = static_cast<std::int32_t>(le32); return true;
+        case gl::GL_SHORT: id = static_cast<std::int16_t>(le16()); return true;
+        case gl::GL_UNSIGNED_SHORT: id = static_cast<std::int32_t>(le16()); return true;
+        case gl::GL_INT: case gl::GL_UNSIGNED_INT: id = static_cast<std::int32_t>(le32()); return true;
         case gl::GL_2_BYTES: id = static_cast<std::int32_t>(b[0] << 8 | b[1]); return true;
         case gl::GL_3_BYTES: id = static_cast<std::int32_t>(b[0] << 16 | b[1] << 8 | b[2]); return true;
         case gl::GL_4_BYTES:
             id = static_cast<std::int32_t>(std::uint32_t{b[0]} << 24 | std::uint32_t{b[1]} << 16 | b[2] << 8 | b[3]);
             return true;
         case gl::GL_FLOAT: {
-            const float f = std::bit_cast<float>(le32);
+            const float f = std::bit_cast<float>(le32());
             if (!std::isfinite(f)) return false;
             // C's conversion; out of range, the x86 conversion's answer (INT_MIN) rather than UB.
             id = f > -2147483649.0f && f < 2147483648.0f ? static_cast<std::int32_t>(f) : INT32_MIN;
