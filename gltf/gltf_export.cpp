@@ -79,14 +79,29 @@ class Builder {
     tinygltf::Model build() {
         const render::RenderState* last = nullptr;
         for (const render::Command& c : scene_.commands) {
-            if (c.kind == render::Command::Kind::lines || c.kind == render::Command::Kind::points) {
-                note("points and lines are not exported yet (glTF has POINTS and LINES modes; glim writes triangles only)");
+            const render::PrimitiveBatch* p = nullptr;
+            if (c.kind == render::Command::Kind::lines && c.index < scene_.line_batches.size()) {
+                p = &scene_.line_batches[c.index];
+                if (p->count == 0 || scene_.line_indices.size() < 2 * (std::size_t{p->first} + p->count)) continue;
+                add_primitives(scene_.line_indices.data() + 2 * std::size_t{p->first}, 2 * std::size_t{p->count},
+                               p->state, p->source_line, TINYGLTF_MODE_LINE);
+            } else if (c.kind == render::Command::Kind::points && c.index < scene_.point_batches.size()) {
+                p = &scene_.point_batches[c.index];
+                if (p->count == 0 || scene_.point_indices.size() < std::size_t{p->first} + p->count) continue;
+                add_primitives(scene_.point_indices.data() + p->first, p->count, p->state, p->source_line,
+                               TINYGLTF_MODE_POINTS);
+            }
+            if (p) {
+                note("points and lines are exported as glTF POINTS and LINES: viewers draw them one pixel wide, "
+                     "without glLineWidth, glPointSize or stipple");
+                last = &scene_.states[p->state];
                 continue;
             }
             if (c.kind != render::Command::Kind::draw) continue;
             const render::DrawBatch& b = scene_.batches[c.index];
             if (b.index_count == 0) continue;
-            add_batch(b);
+            add_primitives(scene_.indices.data() + b.first_index, b.index_count, b.state, b.source_line,
+                           TINYGLTF_MODE_TRIANGLES);
             last = &scene_.states[b.state];
         }
         if (!last && !scene_.states.empty()) last = &scene_.states.back();
@@ -157,15 +172,17 @@ class Builder {
         return static_cast<int>(materials_.size() - 1);
     }
 
-    void add_batch(const render::DrawBatch& b) {
-        const render::RenderState& st = scene_.states[b.state];
+    /// One mesh of `count` scene indices drawn as `mode` (triangles, lines or points).
+    void add_primitives(const std::uint32_t* scene_indices, std::size_t count, std::uint32_t state,
+                        std::uint32_t source_line, int mode) {
+        const render::RenderState& st = scene_.states[state];
         const render::VertexArrays& va = scene_.vertices;
         std::unordered_map<std::uint32_t, std::uint32_t> local;
         std::vector<glm::vec3> positions, normals;
         std::vector<std::uint32_t> indices;
-        indices.reserve(b.index_count);
-        for (std::uint32_t i = b.first_index; i < b.first_index + b.index_count; ++i) {
-            const std::uint32_t v = scene_.indices[i];
+        indices.reserve(count);
+        for (std::size_t i = 0; i < count; ++i) {
+            const std::uint32_t v = scene_indices[i];
             auto [it, inserted] = local.try_emplace(v, static_cast<std::uint32_t>(positions.size()));
             if (inserted) {
                 const glm::vec4& p = va.position_eye[v];
@@ -202,11 +219,11 @@ class Builder {
         prim.attributes["POSITION"] = pos;
         prim.attributes["NORMAL"] = nor;
         prim.indices = idx;
-        prim.mode = TINYGLTF_MODE_TRIANGLES;
-        const glm::vec4 first_color = va.color[scene_.indices[b.first_index]];
+        prim.mode = mode;
+        const glm::vec4 first_color = va.color[scene_indices[0]];
         prim.material = material_index(effective_material(st, first_color), st.light_model.two_side);
         tinygltf::Mesh mesh;
-        mesh.name = "batch" + std::to_string(model_.meshes.size()) + " (line " + std::to_string(b.source_line) + ")";
+        mesh.name = "batch" + std::to_string(model_.meshes.size()) + " (line " + std::to_string(source_line) + ")";
         mesh.primitives.push_back(std::move(prim));
         model_.meshes.push_back(std::move(mesh));
         tinygltf::Node node;

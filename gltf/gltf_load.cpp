@@ -342,7 +342,7 @@ struct Omissions {
     void report(Model& out) const {
         if (!lines.places.empty())
             out.warnings.push_back(lines.subject("primitives", "draws", "draw") +
-                                   " points or lines, which glim does not rasterize; skipped");
+                                   " points or lines, which glim's glTF reader does not draw yet; skipped");
         if (!colors.places.empty())
             out.warnings.push_back(colors.subject("primitives", "has", "have") +
                                    " vertex colours (COLOR_0), which glim does not draw; the material or current "

@@ -624,8 +624,8 @@ TEST_CASE("dropped content: vertex colours and skins each named in one warning p
     INFO(error);
     REQUIRE(lines);
     REQUIRE(lines->warnings.size() == 1);
-    CHECK(lines->warnings[0] == "meshes[0].primitives[0] and 1 more primitives draw points or lines, which glim does "
-                                "not rasterize; skipped");
+    CHECK(lines->warnings[0] == "meshes[0].primitives[0] and 1 more primitives draw points or lines, which glim's glTF "
+                                "reader does not draw yet; skipped");
 }
 
 TEST_CASE("EXT_mesh_gpu_instancing: one instance per element, in the node's space") {

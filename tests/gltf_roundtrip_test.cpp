@@ -259,6 +259,25 @@ TEST_CASE("export: a script that draws nothing gives a valid glTF without meshes
     CHECK(m.buffers.empty());
 }
 
+TEST_CASE("export: points and lines become glTF POINTS and LINES primitives with their vertices") {
+    const render::Scene scene = run("lines.glim",
+                                    "glBegin(GL_LINE_LOOP); glVertex2f(0, 0); glVertex2f(1, 0); glVertex2f(1, 1); glEnd();"
+                                    "glBegin(GL_POINTS); glVertex2f(0.5f, 0.5f); glVertex2f(0.25f, 0.75f); glEnd();");
+    std::string error;
+    auto ex = gltf::export_gltf(scene, false, error);
+    REQUIRE(ex);
+    const tinygltf::Model m = parse_export(*ex);
+    REQUIRE(m.meshes.size() == 2);
+    const tinygltf::Primitive& lines = m.meshes[0].primitives.at(0);
+    const tinygltf::Primitive& points = m.meshes[1].primitives.at(0);
+    CHECK(lines.mode == TINYGLTF_MODE_LINE);
+    CHECK(points.mode == TINYGLTF_MODE_POINTS);
+    // The loop's three segments, closing back to the first vertex; the vertices shared.
+    CHECK(m.accessors.at(static_cast<std::size_t>(lines.indices)).count == 6);
+    CHECK(m.accessors.at(static_cast<std::size_t>(lines.attributes.at("POSITION"))).count == 3);
+    CHECK(m.accessors.at(static_cast<std::size_t>(points.indices)).count == 2);
+}
+
 // ------------------------------------------------------------------ builtins
 
 namespace {
