@@ -256,6 +256,17 @@ void glim_ref_glut_idle_func(void (*callback)(void)) { (void)callback; }
 
 void glim_ref_glut_keyboard_func(void (*callback)(unsigned char, int, int)) { (void)callback; }
 
+int glim_ref_glut_create_menu(void (*callback)(int))
+{
+    static int menus;
+    (void)callback;
+    return ++menus;
+}
+
+void glim_ref_glut_menu_item(const char* label, int value) { (void)label; (void)value; }
+
+void glim_ref_glut_attach_menu(int button) { (void)button; }
+
 /* GLUT's loop never returns: it draws the frame, then the driver writes the
  * image and exits, as closing the window would. */
 void glim_ref_glut_main_loop(void)

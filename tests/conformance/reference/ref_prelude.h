@@ -70,6 +70,10 @@ void glim_ref_glut_display_func(void (*callback)(void));
 void glim_ref_glut_reshape_func(void (*callback)(int, int));
 void glim_ref_glut_idle_func(void (*callback)(void));
 void glim_ref_glut_keyboard_func(void (*callback)(unsigned char, int, int));
+/* Menus: freeglut's need a real window; the first frame never shows one. */
+int glim_ref_glut_create_menu(void (*callback)(int));
+void glim_ref_glut_menu_item(const char* label, int value);
+void glim_ref_glut_attach_menu(int button);
 void glim_ref_glut_main_loop(void);
 void glim_ref_glut_swap_buffers(void);
 void glim_ref_glut_post_redisplay(void);
@@ -178,6 +182,10 @@ static inline void glim_ref_vertex3iv(const GLint *v)
 #define glutReshapeFunc(f) glim_ref_glut_reshape_func(f)
 #define glutIdleFunc(f) glim_ref_glut_idle_func(f)
 #define glutKeyboardFunc(f) glim_ref_glut_keyboard_func(f)
+#define glutCreateMenu(f) glim_ref_glut_create_menu(f)
+#define glutAddMenuEntry(label, value) glim_ref_glut_menu_item(label, value)
+#define glutAddSubMenu(label, menu) glim_ref_glut_menu_item(label, menu)
+#define glutAttachMenu(button) glim_ref_glut_attach_menu(button)
 #define glutMainLoop() glim_ref_glut_main_loop()
 #define glutSwapBuffers() glim_ref_glut_swap_buffers()
 #define glutPostRedisplay() glim_ref_glut_post_redisplay()
