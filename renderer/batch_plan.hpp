@@ -83,6 +83,9 @@ inline bool batch_indices_valid(const Scene& scene, const DrawBatch& batch) {
     return batch.first_index <= scene.indices.size() && batch.index_count <= scene.indices.size() - batch.first_index;
 }
 
+/// Widens `range` to the values below vcount among idx[0..n), with the kernels' index_range.
+void widen_index_range(const std::uint32_t* idx, std::size_t n, std::uint32_t vcount, SimdKernels kernels,
+                       VertexRange& range);
 /// Widens `range` to the vertices below the vertex count that triangles
 /// [first, last) of `batch` (batch_indices_valid) reference, their
 /// provoking vertices included: those need vertex-stage colours too.

@@ -3,6 +3,8 @@
 // space is linear in eye space, so this is exact for any projection).
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 
 #include <glm/geometric.hpp>
@@ -26,6 +28,25 @@ struct ClipPlanes {
     static constexpr int count = 7;
     glm::vec4 plane[count];
 };
+
+/// The part [t0, t1] of the segment a + t (b - a), t in [0, 1], that lies
+/// inside every plane (Liang-Barsky in homogeneous coordinates); false when
+/// no part does. Lines and the teaching overlays clip their segments here.
+template <std::size_t N>
+bool segment_inside(const glm::vec4 (&planes)[N], const glm::vec4& a, const glm::vec4& b, float& t0, float& t1) {
+    t0 = 0.0f;
+    t1 = 1.0f;
+    for (const glm::vec4& p : planes) {
+        const float da = glm::dot(p, a), db = glm::dot(p, b);
+        if (da < 0.0f && db < 0.0f) return false;
+        if (da >= 0.0f && db >= 0.0f) continue;
+        const float t = da / (da - db);  // da and db differ in sign: no division by 0
+        if (da < 0.0f) t0 = std::max(t0, t);
+        else t1 = std::min(t1, t);
+        if (t0 > t1) return false;
+    }
+    return true;
+}
 
 /// Bit i set when `clip` is outside plane i.
 inline std::uint32_t outcode(const ClipPlanes& planes, const glm::vec4& clip) {

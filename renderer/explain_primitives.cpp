@@ -15,11 +15,9 @@ void explain_vertex(const Scene& scene, const PrimitivePlan& plan, std::uint32_t
     const VertexArrays& va = scene.vertices;
     ve.index = v;
     ve.position_eye = va.position_eye[v];
-    const glm::vec4 clip = plan.state->clip_from_eye * va.position_eye[v];
-    if (clip.w > 0.0f) {
-        const ViewportTransform& xf = plan.viewport;
-        ve.window = {clip.x / clip.w * xf.sx + xf.tx, clip.y / clip.w * xf.sy + xf.ty, clip.z / clip.w * xf.sz + xf.tz};
-    }
+    float x, y, z, oow;
+    if (to_window(plan.state->clip_from_eye * va.position_eye[v], plan.viewport, x, y, z, oow))
+        ve.window = {x + 0.5f, y + 0.5f, z};  // to_window's x and y are shifted by -0.5
     const glm::vec3 n = face == 1 ? -va.normal_eye[v] : va.normal_eye[v];
     ve.lighting = plan.lighting ? explain_lighting(*plan.state, plan.lighting_context, face,
                                                    eye_point(va.position_eye[v]), n, va.color[v])
@@ -27,13 +25,8 @@ void explain_vertex(const Scene& scene, const PrimitivePlan& plan, std::uint32_t
 }
 
 void finish(PixelExplanation& e, const glm::vec4& color) {
-    e.final_color = glm::vec4(clamp01(color.r), clamp01(color.g), clamp01(color.b), clamp01(color.a));
-    e.rgba8 = RGBA8{unorm8_from_float(color.r), unorm8_from_float(color.g), unorm8_from_float(color.b),
-                    unorm8_from_float(color.a)};
-}
-
-bool in_view_volume(const glm::vec4& c) {
-    return std::fabs(c.x) <= c.w && std::fabs(c.y) <= c.w && std::fabs(c.z) <= c.w;
+    e.final_color = clamp01(color);
+    e.rgba8 = to_rgba8(color);
 }
 
 /// The perspective-correct weights of the line's two vertices at major
@@ -62,7 +55,7 @@ void explain_line_fragment(const Scene& scene, const PrimitivePlan& plan, const 
     const int m = s.x_major ? e.x : e.y;
     for (int k = 0; k < 2; ++k)
         e.clipped = e.clipped ||
-                    !in_view_volume(plan.state->clip_from_eye * scene.vertices.position_eye[e.vertices[k].index]);
+                    !inside_view_volume(plan.state->clip_from_eye * scene.vertices.position_eye[e.vertices[k].index]);
     if (!e.clipped) e.barycentric = line_weights(scene, plan, e, s.x_major, m);
     e.depth = s.depth_at(m);
     e.interpolated = s.color_at(m);

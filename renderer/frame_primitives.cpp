@@ -11,6 +11,7 @@
 #include "renderer/primitive_pass.hpp"
 #include "renderer/raster.hpp"
 #include "renderer/run_slices.hpp"
+#include "renderer/shaders.hpp"
 
 namespace glim::render {
 
@@ -25,8 +26,7 @@ inline void write_fragment(Framebuffer& fb, const FragmentOps& ops, bool depth_t
         if (!depth_passes(ops.depth_func, z, fb.depth[i])) return;
         if (ops.depth_write) fb.depth[i] = z;
     }
-    fb.color[i] = RGBA8{unorm8_from_float(color.r), unorm8_from_float(color.g), unorm8_from_float(color.b),
-                        unorm8_from_float(color.a)};
+    fb.color[i] = to_rgba8(color);
 }
 
 }  // namespace
@@ -100,15 +100,13 @@ void Frame::light_primitive_vertices(PrimitivePlan& plan, std::uint32_t begin, s
 
 namespace {
 
-/// The vertices a range of indices uses, as [begin, end) (empty when none is valid).
-void index_span(const std::uint32_t* idx, std::size_t n, std::uint32_t vcount, std::uint32_t& begin, std::uint32_t& end) {
-    begin = vcount;
-    end = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-        if (idx[k] >= vcount) continue;
-        begin = std::min(begin, idx[k]);
-        end = std::max(end, idx[k] + 1);
-    }
+/// The vertices indices idx[0..n) use, as [begin, end) (empty when none is valid).
+void index_span(const std::uint32_t* idx, std::size_t n, std::uint32_t vcount, SimdKernels kernels,
+                std::uint32_t& begin, std::uint32_t& end) {
+    VertexRange range;
+    widen_index_range(idx, n, vcount, kernels, range);
+    begin = range.lo;
+    end = range.lo > range.hi ? range.lo : range.hi + 1;
 }
 
 }  // namespace
@@ -147,7 +145,7 @@ void Frame::draw_lines(std::uint32_t index) {
     settle();
     std::uint32_t begin, end;
     index_span(scene_.line_indices.data() + 2 * std::size_t{batch.first}, 2 * std::size_t{batch.count},
-               static_cast<std::uint32_t>(scene_.vertices.size()), begin, end);
+               static_cast<std::uint32_t>(scene_.vertices.size()), usable_kernels(options_.kernels), begin, end);
     light_primitive_vertices(plan, begin, end);
     // The stipple count runs on from line to line: one slice keeps it.
     draw_line_setups(plan, batch.count, plan.state->line_stipple,
@@ -165,7 +163,7 @@ void Frame::draw_points(std::uint32_t index) {
     settle();
     std::uint32_t begin, end;
     index_span(scene_.point_indices.data() + batch.first, batch.count,
-               static_cast<std::uint32_t>(scene_.vertices.size()), begin, end);
+               static_cast<std::uint32_t>(scene_.vertices.size()), usable_kernels(options_.kernels), begin, end);
     light_primitive_vertices(plan, begin, end);
     draw_point_setups(plan, batch.count, false, [&](std::uint32_t b, std::uint32_t e, std::vector<PointSetup>& out) {
         setup_point_batch(scene_, batch, plan, out, nullptr, b, e);

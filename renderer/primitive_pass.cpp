@@ -32,13 +32,15 @@ glm::vec4 vertex_color(const Scene& scene, const PrimitivePlan& plan, std::uint3
     return light_face<lf_all>(plan.lighting_context, face, eye_point(va.position_eye[v]), n, va.color[v]);
 }
 
-LitClipVertex shade_vertex(const Scene& scene, const PrimitivePlan& plan, std::uint32_t v) {
+/// Vertex v after the per-vertex operations, lit for `face` (the back face
+/// only for a two-sided polygon's outline or vertices, its normal negated).
+LitClipVertex shade_vertex(const Scene& scene, const PrimitivePlan& plan, std::uint32_t v, int face = 0) {
     const VertexArrays& va = scene.vertices;
     LitClipVertex out;
     out.clip = plan.state->clip_from_eye * va.position_eye[v];
     out.eye = eye_point(va.position_eye[v]);
-    out.normal = va.normal_eye[v];
-    out.color = vertex_color(scene, plan, v, 0);
+    out.normal = face == 1 ? -va.normal_eye[v] : va.normal_eye[v];
+    out.color = vertex_color(scene, plan, v, face);
     return out;
 }
 
@@ -48,25 +50,21 @@ constexpr glm::vec4 view_volume[] = {
     {0, 0, 1, 1}, {0, 0, -1, 1}, {1, 0, 0, 1}, {-1, 0, 0, 1}, {0, 1, 0, 1}, {0, -1, 0, 1},
 };
 
+}  // namespace
+
 bool inside_view_volume(const glm::vec4& c) {
     for (const glm::vec4& p : view_volume)
         if (!(glm::dot(p, c) >= 0.0f)) return false;
     return true;
 }
 
-/// Liang-Barsky in homogeneous coordinates; the new ends take the colour
+namespace {
+
+/// Cuts the segment at the view volume; the new ends take the attributes
 /// interpolated in clip space. False when nothing is left.
 bool clip_segment(LitClipVertex& a, LitClipVertex& b) {
-    float t0 = 0.0f, t1 = 1.0f;
-    for (const glm::vec4& p : view_volume) {
-        const float da = glm::dot(p, a.clip), db = glm::dot(p, b.clip);
-        if (da < 0.0f && db < 0.0f) return false;
-        if (da >= 0.0f && db >= 0.0f) continue;
-        const float t = da / (da - db);  // opposite signs: da - db != 0
-        if (da < 0.0f) t0 = std::max(t0, t);
-        else t1 = std::min(t1, t);
-        if (t0 > t1) return false;
-    }
+    float t0, t1;
+    if (!segment_inside(view_volume, a.clip, b.clip, t0, t1)) return false;
     const LitClipVertex a0 = a;
     const auto at = [&](float t) {
         return LitClipVertex{a0.clip + t * (b.clip - a0.clip), a0.color + t * (b.color - a0.color),
@@ -89,6 +87,21 @@ bool to_primitive_vertex(const LitClipVertex& c, const ViewportTransform& xf, Pr
     v.normal = c.normal;
     constexpr float limit = 1 << 24;
     return std::fabs(v.x) < limit && std::fabs(v.y) < limit && std::isfinite(v.z) && std::isfinite(v.oow);
+}
+
+/// A segment clipped and in window coordinates; false when nothing is left to draw.
+bool segment_to_window(const PrimitivePlan& plan, LitClipVertex a, LitClipVertex b, PrimitiveVertex& wa,
+                       PrimitiveVertex& wb) {
+    return clip_segment(a, b) && to_primitive_vertex(a, plan.viewport, wa) && to_primitive_vertex(b, plan.viewport, wb);
+}
+
+/// A point in window coordinates with its colour, or false when its centre
+/// leaves the view volume. Lit per pixel, each fragment has the vertex's
+/// position and normal, so the point is lit once there.
+bool point_to_window(const PrimitivePlan& plan, const LitClipVertex& c, int face, PrimitiveVertex& v) {
+    if (!inside_view_volume(c.clip) || !to_primitive_vertex(c, plan.viewport, v)) return false;
+    if (plan.per_pixel) v.color = light_face<lf_all>(plan.lighting_context, face, v.eye, safe_normalize(v.normal), v.color);
+    return true;
 }
 
 PrimitiveVertex lerp(const PrimitiveVertex& a, const PrimitiveVertex& b, float t) {
@@ -182,8 +195,7 @@ void setup_line_batch(const Scene& scene, const PrimitiveBatch& batch, const Pri
         if (plan.flat) a.color = b.color;
         const bool restart = scene.line_flags[k] & line_restarts_stipple;
         PrimitiveVertex wa, wb;
-        if (!clip_segment(a, b) || !to_primitive_vertex(a, plan.viewport, wa) ||
-            !to_primitive_vertex(b, plan.viewport, wb)) {
+        if (!segment_to_window(plan, a, b, wa, wb)) {
             if (restart) stippler.restart();
             continue;
         }
@@ -202,13 +214,9 @@ void setup_point_batch(const Scene& scene, const PrimitiveBatch& batch, const Pr
     for (std::uint32_t k = batch.first + std::min(begin, batch.count); k < batch.first + std::min(end, batch.count); ++k) {
         const std::uint32_t i = scene.point_indices[k];
         if (i >= vcount) continue;
-        const LitClipVertex c = shade_vertex(scene, plan, i);
         PrimitiveVertex v;
         PointSetup p;
-        if (!inside_view_volume(c.clip) || !to_primitive_vertex(c, plan.viewport, v)) continue;
-        // Per pixel, every fragment of a point has the vertex's position and normal.
-        if (plan.per_pixel) v.color = light_face<lf_all>(plan.lighting_context, 0, v.eye, safe_normalize(v.normal), v.color);
-        if (!setup_point(v, size, plan.scissor, p)) continue;
+        if (!point_to_window(plan, shade_vertex(scene, plan, i), 0, v) || !setup_point(v, size, plan.scissor, p)) continue;
         out.push_back(p);
         if (sources) sources->push_back(k - batch.first);
     }
@@ -224,28 +232,13 @@ glm::vec4 line_fragment_color(const LineSetup& s, const PrimitivePlan& plan, int
 
 namespace {
 
-/// A triangle's vertex as an unfilled polygon draws it: lit for the
-/// triangle's face (per pixel: the vertex colour and the face's normal).
-LitClipVertex shade_face_vertex(const Scene& scene, const PrimitivePlan& plan, std::uint32_t v, int face) {
-    const VertexArrays& va = scene.vertices;
-    LitClipVertex out;
-    out.clip = plan.state->clip_from_eye * va.position_eye[v];
-    out.eye = eye_point(va.position_eye[v]);
-    out.normal = face == 1 ? -va.normal_eye[v] : va.normal_eye[v];
-    out.color = vertex_color(scene, plan, v, face);
-    return out;
-}
-
 void unfilled_edges(const PrimitivePlan& plan, const LitClipVertex* v, std::uint8_t edges, int face,
                     std::vector<LineSetup>& lines, std::uint32_t source, std::vector<std::uint32_t>* sources) {
     const int width = line_pixel_width(plan.state->line_width);
     for (int e : {2, 0, 1}) {
         if (!(edges >> e & 1)) continue;
-        LitClipVertex a = v[e], b = v[(e + 1) % 3];
         PrimitiveVertex wa, wb;
-        if (!clip_segment(a, b) || !to_primitive_vertex(a, plan.viewport, wa) ||
-            !to_primitive_vertex(b, plan.viewport, wb))
-            continue;
+        if (!segment_to_window(plan, v[e], v[(e + 1) % 3], wa, wb)) continue;
         LineSetup s;
         // Flat: the colours are already the provoking vertex's.
         if (!setup_line(wa, wb, width, false, plan.per_pixel, plan.fb_height, plan.scissor, s)) continue;
@@ -262,9 +255,7 @@ void unfilled_points(const PrimitivePlan& plan, const LitClipVertex* v, std::uin
         if (!(edges >> k & 1) && !(edges >> ((k + 2) % 3) & 1)) continue;  // a vertex of no polygon edge
         PrimitiveVertex w;
         PointSetup p;
-        if (!inside_view_volume(v[k].clip) || !to_primitive_vertex(v[k], plan.viewport, w)) continue;
-        if (plan.per_pixel) w.color = light_face<lf_all>(plan.lighting_context, face, w.eye, safe_normalize(w.normal), w.color);
-        if (!setup_point(w, size, plan.scissor, p)) continue;
+        if (!point_to_window(plan, v[k], face, w) || !setup_point(w, size, plan.scissor, p)) continue;
         p.face = face;
         points.push_back(p);
         if (sources) sources->push_back(source + static_cast<std::uint32_t>(k));
@@ -292,7 +283,7 @@ void setup_unfilled_batch(const Scene& scene, const BatchPlan& tri_plan, const P
         const PolygonMode mode = back ? st.polygon_mode_back : st.polygon_mode_front;
         if (mode == PolygonMode::fill) continue;
         const int face = plan.lighting && plan.lighting_context.two_side && back ? 1 : 0;
-        for (int k = 0; k < 3; ++k) v[k] = shade_face_vertex(scene, plan, idx[k], face);
+        for (int k = 0; k < 3; ++k) v[k] = shade_vertex(scene, plan, idx[k], face);
         if (plan.flat) {
             const std::uint32_t pv = provoking ? provoking[t] : idx[2];
             const glm::vec4 c = pv < vcount ? vertex_color(scene, plan, pv, face) : v[2].color;

@@ -38,6 +38,9 @@ struct PrimitivePlan {
 void light_vertices(const Scene& scene, const PrimitivePlan& plan, std::uint32_t begin, std::uint32_t end,
                     glm::vec4* lit0, glm::vec4* lit1);
 
+/// Whether a clip position lies inside the view volume, where a point is kept.
+bool inside_view_volume(const glm::vec4& clip);
+
 /// False when the batch can draw nothing (bad state index, empty viewport).
 bool plan_primitives(const Scene& scene, std::uint32_t state, const RenderOptions& options, PrimitivePlan& plan);
 

@@ -24,15 +24,20 @@ constexpr float guard_band_pixels = 4096.0f;
 
 }  // namespace
 
+void widen_index_range(const std::uint32_t* idx, std::size_t n, std::uint32_t vcount, SimdKernels kernels,
+                       VertexRange& range) {
+    const auto index_range = kernels == SimdKernels::sse2 ? &index_range_baseline : &index_range_avx2;
+    index_range(idx, n, vcount, range.lo, range.hi);
+}
+
 void widen_vertex_range(const Scene& scene, const DrawBatch& batch, std::uint32_t first, std::uint32_t last,
                         SimdKernels kernels, VertexRange& range) {
     if (first >= last) return;
     const std::uint32_t vcount = static_cast<std::uint32_t>(scene.vertices.size());
-    const auto index_range = kernels == SimdKernels::sse2 ? &index_range_baseline : &index_range_avx2;
-    index_range(scene.indices.data() + batch.first_index + 3 * std::size_t{first}, 3 * std::size_t{last - first},
-                vcount, range.lo, range.hi);
+    widen_index_range(scene.indices.data() + batch.first_index + 3 * std::size_t{first}, 3 * std::size_t{last - first},
+                      vcount, kernels, range);
     if (const std::uint32_t* provoking = batch_provoking(scene, batch))
-        index_range(provoking + first, last - first, vcount, range.lo, range.hi);
+        widen_index_range(provoking + first, last - first, vcount, kernels, range);
 }
 
 bool plan_window(const Scene& scene, const RenderState& st, Scissor& scissor, ViewportTransform& xf) {

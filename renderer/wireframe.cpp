@@ -12,19 +12,10 @@ namespace glim::render {
 
 namespace {
 
-/// Clips segment a-b against the plan's clip planes (Liang-Barsky in
-/// homogeneous coordinates); false when nothing is left.
+/// Clips segment a-b against the plan's clip planes; false when nothing is left.
 bool clip_segment(const ClipPlanes& planes, glm::vec4& a, glm::vec4& b) {
-    float t0 = 0.0f, t1 = 1.0f;
-    for (const glm::vec4& p : planes.plane) {
-        const float da = glm::dot(p, a), db = glm::dot(p, b);
-        if (da < 0.0f && db < 0.0f) return false;
-        if (da >= 0.0f && db >= 0.0f) continue;
-        const float t = da / (da - db);  // da and db differ in sign: no division by 0
-        if (da < 0.0f) t0 = std::max(t0, t);
-        else t1 = std::min(t1, t);
-        if (t0 > t1) return false;
-    }
+    float t0, t1;
+    if (!segment_inside(planes.plane, a, b, t0, t1)) return false;
     const glm::vec4 a0 = a;
     a = a0 + t0 * (b - a0);
     b = a0 + t1 * (b - a0);
