@@ -164,6 +164,11 @@ void versus_llvmpipe(const Config& c) {
     // The wireframe of the same grid (glPolygonMode GL_LINE): issue 24's target.
     compare_scene(c, "heavy_grid_wire", "glim_bench_ref_heavy_grid_wire", {{"gouraud", "", "0.5x", {}, {}, {}}}, size,
                   rounds);
+    // Fog and blending on the same grid: the fragment path.
+    compare_scene(c, "heavy_grid_fog", "glim_bench_ref_heavy_grid_fog", {{"gouraud", "", "0.5x", {}, {}, {}}}, size,
+                  rounds);
+    compare_scene(c, "heavy_grid_blend", "glim_bench_ref_heavy_grid_blend", {{"gouraud", "", "0.5x", {}, {}, {}}}, size,
+                  rounds);
 
     const fs::path lecture = fs::path(GLIM_SOURCE_DIR) / "examples/lecture/lecture_sphere.glim";
     if (auto p = time_process(c, lecture, "512x512", c.quick ? 5 : 11))

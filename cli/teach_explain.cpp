@@ -141,6 +141,40 @@ void append_primitive(std::string& out, const render::Scene& scene, const render
     }
 }
 
+const char* fog_mode_name(render::FogMode m) {
+    return m == render::FogMode::linear ? "GL_LINEAR" : m == render::FogMode::exp ? "GL_EXP" : "GL_EXP2";
+}
+
+std::string factors(const std::uint32_t* f) { return format("(%u, %u, %u, %u)/255", f[0], f[1], f[2], f[3]); }
+
+/// The fragment's colour through fog, blending, logic op and colour mask, to the pixel.
+void append_fragment(std::string& out, const render::PixelExplanation& e) {
+    const render::FragmentOpsExplanation& x = e.ops;
+    if (!x.fog && !x.reads_destination) {
+        out += format("fragment colour %s -> 8 bits (x 255, rounded to nearest even) %s\n", v4(e.final_color).c_str(),
+                      rgba(e.rgba8).c_str());
+    } else {
+        out += format("fragment colour %s\n", v4(e.final_color).c_str());
+        if (x.fog)
+            out += format("fog %s at fog coordinate %.6g: f = %.6g; f C + (1 - f) fog colour %s = %s\n",
+                          fog_mode_name(x.fog_mode), x.fog_coordinate, x.fog_factor, v4(x.fog_color).c_str(),
+                          v4(x.after_fog).c_str());
+        out += format("-> 8 bits (x 255, rounded to nearest even) %s\n", rgba(x.source).c_str());
+        if (x.logic_op)
+            out += format("logic op with the destination %s\n", rgba(x.destination).c_str());
+        else if (x.blend)
+            out += format("blending: source %s x %s + destination %s x %s (8-bit products, saturating)\n",
+                          rgba(x.source).c_str(), factors(x.source_factor).c_str(), rgba(x.destination).c_str(),
+                          factors(x.destination_factor).c_str());
+        if (x.color_mask != 0xF)
+            out += format("colour mask %c%c%c%c keeps the destination's other channels %s\n", (x.color_mask & 1) ? 'R' : '-',
+                          (x.color_mask & 2) ? 'G' : '-', (x.color_mask & 4) ? 'B' : '-', (x.color_mask & 8) ? 'A' : '-',
+                          rgba(x.destination).c_str());
+        out += format("written: %s\n", rgba(e.rgba8).c_str());
+    }
+    out += format("rendered pixel: %s%s\n", rgba(e.rendered).c_str(), e.rgba8 == e.rendered ? " (match)" : " (MISMATCH)");
+}
+
 }  // namespace
 
 std::string format_explanation(const render::Scene& scene, const render::PixelExplanation& e,
@@ -159,10 +193,7 @@ std::string format_explanation(const render::Scene& scene, const render::PixelEx
     }
     if (e.source.kind != render::SourceKind::triangle || e.unfilled_edge >= 0) {
         append_primitive(out, scene, e, scene_name, source);
-        out += format("fragment colour %s -> 8 bits (x 255, rounded to nearest even) %s\n", v4(e.final_color).c_str(),
-                      rgba(e.rgba8).c_str());
-        out += format("rendered pixel: %s%s\n", rgba(e.rendered).c_str(),
-                      e.rgba8 == e.rendered ? " (match)" : " (MISMATCH)");
+        append_fragment(out, e);
         return out;
     }
     const render::DrawBatch& b = scene.batches[e.source.batch];
@@ -206,9 +237,7 @@ std::string format_explanation(const render::Scene& scene, const render::PixelEx
             break;
         }
     }
-    out += format("fragment colour %s -> 8 bits (x 255, rounded to nearest even) %s\n", v4(e.final_color).c_str(),
-                  rgba(e.rgba8).c_str());
-    out += format("rendered pixel: %s%s\n", rgba(e.rendered).c_str(), e.rgba8 == e.rendered ? " (match)" : " (MISMATCH)");
+    append_fragment(out, e);
     return out;
 }
 

@@ -6,6 +6,7 @@ add_library(glim_gl STATIC
   display_list.cpp
   gl_context.cpp
   gl_context_attrib.cpp
+  gl_context_fragment.cpp
   gl_context_lists.cpp
   gl_context_normals.cpp
   gl_sink_adapter.cpp)

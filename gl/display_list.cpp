@@ -161,6 +161,54 @@ GlStatus run_command(GlContext& gl, ListOp op, Reader& r) {
             return gl.polygon_mode(face, r.u());
         }
         case ListOp::edge_flag: return gl.edge_flag(r.b());
+        case ListOp::scissor: {
+            const int x = r.i(), y = r.i(), w = r.i();
+            return gl.scissor(x, y, w, r.i());
+        }
+        case ListOp::color_mask: {
+            const bool cr = r.b(), cg = r.b(), cb = r.b();
+            return gl.color_mask(cr, cg, cb, r.b());
+        }
+        case ListOp::alpha_func: {
+            const GLenum func = r.u();
+            return gl.alpha_func(func, r.f());
+        }
+        case ListOp::stencil_func: {
+            const GLenum func = r.u();
+            const std::int32_t ref = r.i();
+            return gl.stencil_func(func, ref, r.u());
+        }
+        case ListOp::stencil_op: {
+            const GLenum a = r.u(), b = r.u();
+            return gl.stencil_op(a, b, r.u());
+        }
+        case ListOp::stencil_mask: return gl.stencil_mask(r.u());
+        case ListOp::clear_stencil: return gl.clear_stencil(r.i());
+        case ListOp::blend_func: {
+            const GLenum a = r.u(), b = r.u(), c = r.u();
+            return gl.blend_func_separate(a, b, c, r.u());
+        }
+        case ListOp::blend_equation: return gl.blend_equation(r.u());
+        case ListOp::blend_color:
+        case ListOp::clear_accum: {
+            const float x = r.f(), y = r.f(), z = r.f(), w = r.f();
+            return op == ListOp::blend_color ? gl.blend_color(x, y, z, w) : gl.clear_accum(x, y, z, w);
+        }
+        case ListOp::logic_op: return gl.logic_op(r.u());
+        case ListOp::fog: {
+            const GLenum pname = r.u();
+            float v[16];
+            const int n = r.floats(v);
+            return gl.fog(pname, v, n);
+        }
+        case ListOp::polygon_offset: {
+            const float factor = r.f();
+            return gl.polygon_offset(factor, r.f());
+        }
+        case ListOp::accum: {
+            const GLenum a = r.u();
+            return gl.accum(a, r.f());
+        }
     }
     return gl_ok;
 }
@@ -218,6 +266,21 @@ std::string_view list_op_name(ListOp op) {
         case ListOp::line_stipple: return "glLineStipple";
         case ListOp::polygon_mode: return "glPolygonMode";
         case ListOp::edge_flag: return "glEdgeFlag";
+        case ListOp::scissor: return "glScissor";
+        case ListOp::color_mask: return "glColorMask";
+        case ListOp::alpha_func: return "glAlphaFunc";
+        case ListOp::stencil_func: return "glStencilFunc";
+        case ListOp::stencil_op: return "glStencilOp";
+        case ListOp::stencil_mask: return "glStencilMask";
+        case ListOp::clear_stencil: return "glClearStencil";
+        case ListOp::blend_func: return "glBlendFunc";
+        case ListOp::blend_equation: return "glBlendEquation";
+        case ListOp::blend_color: return "glBlendColor";
+        case ListOp::logic_op: return "glLogicOp";
+        case ListOp::fog: return "glFog";
+        case ListOp::polygon_offset: return "glPolygonOffset";
+        case ListOp::accum: return "glAccum";
+        case ListOp::clear_accum: return "glClearAccum";
     }
     return "a GL command";
 }

@@ -32,6 +32,8 @@ enum class ListOp : std::uint8_t {
     vertex_array_draw_begin, vertex_array_draw_end,
     push_attrib, pop_attrib,
     point_size, line_width, line_stipple, polygon_mode, edge_flag,
+    scissor, color_mask, alpha_func, stencil_func, stencil_op, stencil_mask, clear_stencil,
+    blend_func, blend_equation, blend_color, logic_op, fog, polygon_offset, accum, clear_accum,
 };
 
 /// The GL function a command came from, for messages ("glEnable").

@@ -110,6 +110,11 @@ GlStatus GlContext::enable(GLenum cap, bool on) {
         state_changed();
         return gl_ok;
     }
+    if (bool* flag = fragment_capability(state_.fragment, cap)) {
+        *flag = on;
+        state_changed();
+        return gl_ok;
+    }
     switch (cap) {
         case GL_LIGHTING: state_.lighting = on; break;
         case GL_DEPTH_TEST: state_.depth_test = on; break;
@@ -125,11 +130,9 @@ GlStatus GlContext::enable(GLenum cap, bool on) {
         case GL_DITHER:
             // Enabled by default in GL; llvmpipe does not dither 8-bit colour, nor do we.
             return gl_ok;
-        case GL_TEXTURE_2D: case GL_TEXTURE_1D: case GL_BLEND: case GL_FOG: case GL_ALPHA_TEST:
-        case GL_SCISSOR_TEST: case GL_STENCIL_TEST: case GL_POLYGON_SMOOTH: case GL_LINE_SMOOTH:
-        case GL_POINT_SMOOTH: case GL_POLYGON_OFFSET_FILL: case GL_POLYGON_STIPPLE:
-        case GL_COLOR_LOGIC_OP: case GL_CLIP_PLANE0:
-        case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T:
+        case GL_TEXTURE_2D: case GL_TEXTURE_1D: case GL_POLYGON_SMOOTH: case GL_LINE_SMOOTH:
+        case GL_POINT_SMOOTH: case GL_POLYGON_STIPPLE: case GL_CLIP_PLANE0:
+        case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
             if (!on) return gl_ok;  // disabling what glim never does is exact
             return fail(GlError::unsupported, "this capability is valid GL but glim does not implement it");
         default: return fail(GlError::invalid_enum, "not a capability glEnable/glDisable accepts");
@@ -147,6 +150,10 @@ GlStatus GlContext::is_enabled(GLenum cap, bool& out) const {
         out = state_.lights[i].enabled;
         return gl_ok;
     }
+    if (render::FragmentState f = state_.fragment; const bool* flag = fragment_capability(f, cap)) {
+        out = *flag;
+        return gl_ok;
+    }
     switch (cap) {
         case GL_LIGHTING: out = state_.lighting; return gl_ok;
         case GL_DEPTH_TEST: out = state_.depth_test; return gl_ok;
@@ -156,11 +163,9 @@ GlStatus GlContext::is_enabled(GLenum cap, bool& out) const {
         case GL_RESCALE_NORMAL: out = rescale_normal_; return gl_ok;
         case GL_COLOR_MATERIAL: out = state_.color_material; return gl_ok;
         case GL_DITHER: out = true; return gl_ok;
-        case GL_TEXTURE_2D: case GL_TEXTURE_1D: case GL_BLEND: case GL_FOG: case GL_ALPHA_TEST:
-        case GL_SCISSOR_TEST: case GL_STENCIL_TEST: case GL_POLYGON_SMOOTH: case GL_LINE_SMOOTH:
-        case GL_POINT_SMOOTH: case GL_POLYGON_OFFSET_FILL: case GL_POLYGON_STIPPLE:
-        case GL_COLOR_LOGIC_OP: case GL_CLIP_PLANE0:
-        case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T:
+        case GL_TEXTURE_2D: case GL_TEXTURE_1D: case GL_POLYGON_SMOOTH: case GL_LINE_SMOOTH:
+        case GL_POINT_SMOOTH: case GL_POLYGON_STIPPLE: case GL_CLIP_PLANE0:
+        case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
             out = false;
             return gl_ok;
         default: return fail(GlError::invalid_enum, "not a capability glIsEnabled accepts");
@@ -972,19 +977,29 @@ GlStatus GlContext::clear(std::uint32_t mask) {
     if (auto s = outside_begin_end("glClear"); !s) return s;
     constexpr std::uint32_t known = GL_COLOR_BUFFER_BIT_ | GL_DEPTH_BUFFER_BIT_ | GL_ACCUM_BUFFER_BIT_ | GL_STENCIL_BUFFER_BIT_;
     if (mask & ~known) return fail(GlError::invalid_value, "glClear takes GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT (| stencil, accum)");
+    // A buffer the surface lacks is not cleared (GL 1.x section 4.2.3).
+    const render::SurfaceBuffers& b = scene_.buffers;
     render::ClearOp op;
     op.color = (mask & GL_COLOR_BUFFER_BIT_) != 0;
-    op.depth = (mask & GL_DEPTH_BUFFER_BIT_) != 0;
+    op.depth = (mask & GL_DEPTH_BUFFER_BIT_) != 0 && b.depth_bits > 0;
+    op.stencil = (mask & GL_STENCIL_BUFFER_BIT_) != 0 && b.stencil_bits > 0;
+    op.accum = (mask & GL_ACCUM_BUFFER_BIT_) != 0 && b.accum_bits > 0;
     op.clear_color = vec4_of(clear_color_);
     op.clear_depth = clear_depth_;
-    if (!op.color && !op.depth) return gl_ok;  // stencil and accum buffers do not exist here
+    op.clear_stencil = clear_stencil_;
+    op.clear_accum = clear_accum_;
+    op.scissor_test = state_.fragment.scissor_test;
+    op.scissor_box = state_.fragment.scissor_box;
+    op.color_mask = state_.fragment.color_mask;
+    op.depth_write = state_.depth_write;
+    op.stencil_write_mask = state_.fragment.stencil_write_mask;
+    if (!op.color && !op.depth && !op.stencil && !op.accum) return gl_ok;
     scene_.clears.push_back(op);
     scene_.commands.push_back({render::Command::Kind::clear, static_cast<std::uint32_t>(scene_.clears.size() - 1)});
     return gl_ok;
 }
 
-namespace {
-bool depth_func_of(GLenum f, render::DepthFunc& out) {
+bool compare_func_of(GLenum f, render::DepthFunc& out) {
     using D = render::DepthFunc;
     switch (f) {
         case GL_NEVER: out = D::never; return true;
@@ -998,12 +1013,11 @@ bool depth_func_of(GLenum f, render::DepthFunc& out) {
         default: return false;
     }
 }
-}  // namespace
 
 GlStatus GlContext::depth_func(GLenum func) {
     if (GlStatus s; compiled_only(s, ListOp::depth_func, func)) return s;
     if (auto s = outside_begin_end("glDepthFunc"); !s) return s;
-    if (!depth_func_of(func, state_.depth_func)) return fail(GlError::invalid_enum, "not a depth function (GL_NEVER ... GL_ALWAYS)");
+    if (!compare_func_of(func, state_.depth_func)) return fail(GlError::invalid_enum, "not a depth function (GL_NEVER ... GL_ALWAYS)");
     state_changed();
     return gl_ok;
 }
@@ -1179,6 +1193,7 @@ GlStatus GlContext::get_floats(GLenum pname, float* out, int& count) const {
         default: {
             if (lists_.get(pname, out, count)) break;
             if (get_attrib_stack(pname, out, count)) break;
+            if (get_fragment(pname, out, count)) break;
             // Every capability is also a glGet name.
             bool on = false;
             if (is_enabled(pname, on)) {

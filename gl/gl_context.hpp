@@ -60,6 +60,9 @@ struct GlLimits {
     std::size_t max_list_words = 32'000'000;  // display-list storage, in 32-bit words (display_list.hpp)
 };
 
+/// GL's comparison functions (glDepthFunc, glAlphaFunc, glStencilFunc); false for other enums.
+bool compare_func_of(GLenum f, render::DepthFunc& out);
+
 class GlContext {
   public:
     static constexpr int modelview_stack_depth = 32;
@@ -116,6 +119,30 @@ class GlContext {
     GlStatus line_stipple(std::int32_t factor, std::uint16_t pattern);
     GlStatus cull_face(GLenum mode);
     GlStatus front_face(GLenum mode);
+
+    // Per-fragment operations and the stencil and accumulation buffers
+    // (gl_context_fragment.cpp): GL 1.x sections 3.10, 4.1 and 4.2.
+    GlStatus scissor(int x, int y, int width, int height);
+    GlStatus color_mask(bool r, bool g, bool b, bool a);
+    GlStatus alpha_func(GLenum func, float ref);
+    GlStatus stencil_func(GLenum func, std::int32_t ref, std::uint32_t mask);
+    GlStatus stencil_op(GLenum sfail, GLenum dpfail, GLenum dppass);
+    GlStatus stencil_mask(std::uint32_t mask);
+    GlStatus clear_stencil(std::int32_t value);
+    GlStatus blend_func(GLenum src, GLenum dst);
+    GlStatus blend_func_separate(GLenum src_rgb, GLenum dst_rgb, GLenum src_alpha, GLenum dst_alpha);
+    GlStatus blend_equation(GLenum mode);
+    GlStatus blend_color(float r, float g, float b, float a);
+    GlStatus logic_op(GLenum op);
+    /// glFog*: `values` holds `count` floats (enums as their values).
+    GlStatus fog(GLenum pname, const float* values, int count);
+    static int fog_value_count(GLenum pname);
+    GlStatus polygon_offset(float factor, float units);
+    GlStatus accum(GLenum op, float value);
+    GlStatus clear_accum(float r, float g, float b, float a);
+    /// The buffers of the drawing surface (glutInitDisplayMode); without a
+    /// call, OSMesa's RGBA with 24 depth, 8 stencil and 16 accumulation bits.
+    void set_surface_buffers(const render::SurfaceBuffers& buffers);
 
     // glGetFloatv / glGetIntegerv: writes up to 16 values and sets `count`.
     GlStatus get_floats(GLenum pname, float* out, int& count) const;
@@ -245,6 +272,8 @@ class GlContext {
     GLenum color_material_face_, color_material_mode_;
     float clear_color_[4] = {0, 0, 0, 0};
     float clear_depth_ = 1;
+    std::int32_t clear_stencil_ = 0;
+    glm::vec4 clear_accum_{0, 0, 0, 0};
     bool viewport_explicit_ = false;
     bool window_size_locked_ = false;
 
@@ -283,12 +312,17 @@ class GlContext {
         GLenum color_material_face = 0, color_material_mode = 0, matrix_mode = 0;
         float clear_color[4] = {};
         float clear_depth = 1;
+        std::int32_t clear_stencil = 0;
+        glm::vec4 clear_accum{0};
         std::uint32_t list_base = 0;
     };
     std::vector<AttribFrame> attrib_stack_;
     int client_attrib_depth_ = 0;
     void restore_attrib(const AttribFrame& f);
     bool get_attrib_stack(GLenum pname, float* out, int& count) const;
+    /// The flag of `f` that glEnable(cap) sets, or null when cap is not one of them.
+    static bool* fragment_capability(render::FragmentState& f, GLenum cap);
+    bool get_fragment(GLenum pname, float* out, int& count) const;
     glm::vec3 vertex_array_normal_{0, 0, 1};  // the current normal a GLUT solid puts back
 };
 

@@ -1,8 +1,7 @@
 // glPushAttrib/glPopAttrib (GL 1.x section 6.1.14, table 6.x "attribute" column): a push
 // saves the context's state, a pop restores the groups the push named, in the order Mesa's
-// _mesa_PopAttrib restores them. Groups glim has no state for (fog, stencil, accumulation,
-// pixel modes, textures, scissor, hints) save nothing, which is exact: nothing in them
-// can change. glPushClientAttrib has no client state to save yet
+// _mesa_PopAttrib restores them. Groups glim has no state for (pixel modes, textures,
+// hints) save nothing, which is exact: nothing in them can change. glPushClientAttrib has no client state to save yet
 // (no vertex arrays or pixel store), so its stack only counts.
 #include "gl/gl_constants.hpp"
 #include "gl/gl_context.hpp"
@@ -37,6 +36,8 @@ GlStatus GlContext::push_attrib(std::uint32_t mask) {
     f.matrix_mode = matrix_mode_;
     for (int i = 0; i < 4; ++i) f.clear_color[i] = clear_color_[i];
     f.clear_depth = clear_depth_;
+    f.clear_stencil = clear_stencil_;
+    f.clear_accum = clear_accum_;
     f.list_base = lists_.base();
     attrib_stack_.push_back(f);
     return gl_ok;
@@ -56,8 +57,49 @@ void GlContext::restore_attrib(const AttribFrame& f) {
     const std::uint32_t m = f.mask;
     const render::RenderState& s = f.state;
     const bool tracking_before = state_.color_material;
-    if (m & GL_COLOR_BUFFER_BIT)
+    render::FragmentState& fs = state_.fragment;
+    const render::FragmentState& saved = s.fragment;
+    if (m & GL_COLOR_BUFFER_BIT) {
         for (int i = 0; i < 4; ++i) clear_color_[i] = f.clear_color[i];
+        fs.alpha_test = saved.alpha_test;
+        fs.alpha_func = saved.alpha_func;
+        fs.alpha_ref = saved.alpha_ref;
+        fs.blend = saved.blend;
+        fs.blend_src_rgb = saved.blend_src_rgb;
+        fs.blend_dst_rgb = saved.blend_dst_rgb;
+        fs.blend_src_alpha = saved.blend_src_alpha;
+        fs.blend_dst_alpha = saved.blend_dst_alpha;
+        fs.blend_equation_rgb = saved.blend_equation_rgb;
+        fs.blend_equation_alpha = saved.blend_equation_alpha;
+        fs.blend_color = saved.blend_color;
+        fs.logic_op = saved.logic_op;
+        fs.logic_op_mode = saved.logic_op_mode;
+        fs.color_mask = saved.color_mask;
+    }
+    if (m & GL_ACCUM_BUFFER_BIT) clear_accum_ = f.clear_accum;
+    if (m & GL_FOG_BIT) {
+        fs.fog = saved.fog;
+        fs.fog_mode = saved.fog_mode;
+        fs.fog_density = saved.fog_density;
+        fs.fog_start = saved.fog_start;
+        fs.fog_end = saved.fog_end;
+        fs.fog_color = saved.fog_color;
+    }
+    if (m & GL_SCISSOR_BIT) {
+        fs.scissor_test = saved.scissor_test;
+        fs.scissor_box = saved.scissor_box;
+    }
+    if (m & GL_STENCIL_BUFFER_BIT) {
+        fs.stencil_test = saved.stencil_test;
+        fs.stencil_func = saved.stencil_func;
+        fs.stencil_ref = saved.stencil_ref;
+        fs.stencil_value_mask = saved.stencil_value_mask;
+        fs.stencil_write_mask = saved.stencil_write_mask;
+        fs.stencil_fail = saved.stencil_fail;
+        fs.stencil_depth_fail = saved.stencil_depth_fail;
+        fs.stencil_depth_pass = saved.stencil_depth_pass;
+        clear_stencil_ = f.clear_stencil;
+    }
     if (m & GL_CURRENT_BIT) {
         // Mesa restores the current values without passing them through colour material.
         current_color_ = f.color;
@@ -82,6 +124,10 @@ void GlContext::restore_attrib(const AttribFrame& f) {
         rescale_normal_ = f.rescale_normal;
         evaluator_enables_ = f.evaluator_enables;
         n_eye_valid_ = false;
+        render::FragmentState enables = saved;
+        for (GLenum cap : {GL_SCISSOR_TEST, GL_ALPHA_TEST, GL_STENCIL_TEST, GL_BLEND, GL_FOG, GL_COLOR_LOGIC_OP,
+                           GL_POLYGON_OFFSET_FILL})
+            *fragment_capability(fs, cap) = *fragment_capability(enables, cap);
     }
     if (m & GL_EVAL_BIT) evaluator_enables_ = f.evaluator_enables;
     if (m & GL_LIGHTING_BIT) {
@@ -117,6 +163,9 @@ void GlContext::restore_attrib(const AttribFrame& f) {
         state_.front_face = s.front_face;
         state_.polygon_mode_front = s.polygon_mode_front;
         state_.polygon_mode_back = s.polygon_mode_back;
+        fs.offset_fill = saved.offset_fill;
+        fs.offset_factor = saved.offset_factor;
+        fs.offset_units = saved.offset_units;
     }
     if (m & GL_TRANSFORM_BIT) {
         matrix_mode_ = f.matrix_mode;

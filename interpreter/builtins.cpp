@@ -16,7 +16,7 @@ struct Tables {
     std::vector<std::string_view> constant_names;
 
     Tables() {
-        for (auto list : {math_builtins(), printf_builtins(), gl_builtins(), gl_list_builtins(), gl_attrib_builtins(), glu_glut_builtins(), glim_builtins()})
+        for (auto list : {math_builtins(), printf_builtins(), gl_builtins(), gl_list_builtins(), gl_attrib_builtins(), gl_fragment_builtins(), glu_glut_builtins(), glim_builtins()})
             for (const BuiltinInfo& b : list) {
                 builtins.emplace(b.name, &b);
                 builtin_list.push_back(&b);

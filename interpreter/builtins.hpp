@@ -47,6 +47,7 @@ std::span<const BuiltinInfo> printf_builtins();
 std::span<const BuiltinInfo> gl_builtins();
 std::span<const BuiltinInfo> gl_list_builtins();  // builtins_gl_lists.cpp (display lists)
 std::span<const BuiltinInfo> gl_attrib_builtins();  // builtins_gl_attrib.cpp (glPushAttrib)
+std::span<const BuiltinInfo> gl_fragment_builtins();  // builtins_gl_fragment.cpp (blending, fog, stencil, ...)
 std::span<const BuiltinInfo> glu_glut_builtins();
 std::span<const BuiltinInfo> glim_builtins();  // builtins_glim.cpp (glTF engineer)
 
@@ -85,6 +86,12 @@ using Call = const BuiltinCall&;
 inline void at(Machine& m, Call c) { m.set_call_position(c.loc); }
 inline void check(Machine& m, Call c, const gl::GlStatus& s) {
     if (!s) m.gl_failed(s, c.name, c.range);
+}
+// GL 1.x (table 2.9) maps signed integer colour components linearly onto [-1, 1]:
+// c -> (2c + 1) / (2^32 - 1). The arithmetic is Mesa's INT_TO_FLOAT, so values match it.
+inline float int_to_float(std::int32_t i) {
+    const float t = 2.0f * static_cast<float>(i) + 1.0f;
+    return static_cast<float>(static_cast<double>(t) * (1.0 / 4294967294.0));
 }
 }  // namespace thunk
 

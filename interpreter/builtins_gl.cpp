@@ -17,12 +17,6 @@ inline bool finite(Machine& m, Call c, std::initializer_list<double> v) {
     return check_finite(m, c, v.begin(), static_cast<int>(v.size()));
 }
 
-// GL 1.x (table 2.9) maps signed integer colour components linearly onto [-1, 1]:
-// c -> (2c + 1) / (2^32 - 1). The arithmetic is Mesa's INT_TO_FLOAT, so values match it.
-inline float int_to_float(std::int32_t i) {
-    const float t = 2.0f * static_cast<float>(i) + 1.0f;
-    return static_cast<float>(static_cast<double>(t) * (1.0 / 4294967294.0));
-}
 inline float ubyte_to_float(std::uint32_t u) { return static_cast<float>(u & 0xFFu) / 255.0f; }
 
 bool is_light_color(GLenum pname) {

@@ -233,6 +233,19 @@ Value init_window_size(Machine& m, Args a, Call c) {
     if (!s) m.gl_failed(s, c.name, c.range);
     return {};
 }
+/// The buffers freeglut's window gets under Mesa for a display mode: it asks
+/// for exactly the named buffers and takes the first matching visual, which
+/// has 32 depth bits for GLUT_DEPTH alone and 24 beside a stencil buffer.
+render::SurfaceBuffers glut_surface_buffers(std::uint32_t mode) {
+    constexpr std::uint32_t accum = 4, alpha = 8, depth = 16, stencil = 32;
+    render::SurfaceBuffers b;
+    b.stencil_bits = (mode & stencil) ? 8 : 0;
+    b.depth_bits = (mode & depth) ? (b.stencil_bits ? 24 : 32) : 0;
+    b.accum_bits = (mode & accum) ? 16 : 0;
+    b.alpha = (mode & alpha) != 0;
+    return b;
+}
+
 Value create_window(Machine& m, Args, Call c) {
     if (m.glut.window != 0)
         throw_error(c.range, "glim renders one window, and this program creates a second one",
@@ -243,6 +256,7 @@ Value create_window(Machine& m, Args, Call c) {
     m.glut.window_x = placed ? m.glut.init_x : 0;
     m.glut.window_y = placed ? m.glut.init_y : 0;
     m.glut.cursor = glut_cursor_inherit;
+    m.gl.set_surface_buffers(glut_surface_buffers(m.glut.display_mode));
     return make_int(1);
 }
 

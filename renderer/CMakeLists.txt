@@ -2,6 +2,8 @@
 add_library(glim_render STATIC
   bin_stage.cpp
   framebuffer.cpp
+  fragment_ops.cpp
+  accumulation.cpp
   lighting.cpp
   png.cpp
   position_lanes.cpp
@@ -18,6 +20,7 @@ add_library(glim_render STATIC
   # built on the pipeline's public headers, with the same floating-point flags.
   explain.cpp
   explain_primitives.cpp
+  explain_fragment.cpp
   wireframe.cpp
   normals_overlay.cpp
   compose.cpp

@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "renderer/clip.hpp"
+#include "renderer/fragment_ops.hpp"
 #include "renderer/deferred/small_walk.hpp"
 #include "renderer/frame_arrays.hpp"
 #include "renderer/lighting.hpp"
@@ -40,7 +41,9 @@ struct BatchPlan {
     ClipPlanes planes;
     Scissor scissor;
     ViewportTransform viewport;
-    bool depth_test = false;
+    bool depth_test = false;  // enabled, and the surface has a depth buffer
+    FragmentOps ops;           // the per-fragment operations (fragment_ops.hpp)
+    float depth_offset = 0;    // glPolygonOffset for filled triangles: the factor is per triangle
     bool cull_front = false, cull_back = false;
     bool front_is_ccw = true;
     bool needs_back_colors = false;

@@ -1,5 +1,7 @@
 #include "renderer/explain.hpp"
 
+#include "renderer/fragment_ops.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -7,6 +9,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "renderer/clip.hpp"
+#include "renderer/fragment_ops.hpp"
 #include "renderer/lighting.hpp"
 #include "renderer/batch_plan.hpp"
 #include "renderer/primitive_assembly.hpp"
@@ -28,13 +31,17 @@ Scene scene_with_terms(const Scene& scene, unsigned keep) {
         if (!st.lighting) {
             if (keep & term_emission) continue;
             // Lighting with nothing to light it: every term is zero, so the
-            // geometry still covers (and hides) what it covers, in black.
+            // geometry still covers (and hides) what it covers, in black;
+            // colour material on the (unlit) diffuse keeps the vertex alpha,
+            // which the alpha test and blending read.
             st.lighting = true;
             for (Light& l : st.lights) l.enabled = false;
             zero_rgb(st.light_model.ambient);
             zero_rgb(st.front.emission);
             zero_rgb(st.back.emission);
-            st.color_material = false;
+            st.color_material = true;
+            st.color_material_front = st.color_material_back = true;
+            st.color_material_mode = ColorMaterialMode::diffuse;
             continue;
         }
         if (!(keep & term_ambient)) {
@@ -83,8 +90,40 @@ PixelSource PixelSources::at(int x, int y) const {
 
 namespace {
 
-glm::vec4 id_color(std::uint32_t id) {
-    return {byte_float(id), byte_float(id >> 8), byte_float(id >> 16), byte_float(id >> 24)};
+/// How the id pass spells a primitive's number: in all four bytes, or, when
+/// some batch has the alpha test on, in the three colour bytes, the alpha
+/// byte keeping the fragment's own alpha so that the test rejects the same
+/// fragments as in the image.
+struct IdSpelling {
+    bool alpha_test = false;
+    std::optional<ShadeModel> shading_override;
+    std::uint32_t none() const { return alpha_test ? 0xffffffu : no_triangle_id; }
+    bool flat(const RenderState& st) const { return shading_override.value_or(st.shade_model) == ShadeModel::flat; }
+};
+
+glm::vec4 id_color(std::uint32_t id, const IdSpelling& spelling, float alpha) {
+    return {byte_float(id), byte_float(id >> 8), byte_float(id >> 16),
+            spelling.alpha_test ? alpha : byte_float(id >> 24)};
+}
+
+/// The alpha of the fragments at vertex v under `st`: the lit alpha is the
+/// diffuse material's (the vertex colour's under colour material), front
+/// face (GL 1.x section 2.13.1); unlit, the vertex colour's.
+float vertex_alpha(const Scene& scene, const RenderState& st, std::uint32_t v) {
+    if (v >= scene.vertices.size()) return 1.0f;
+    const float vertex = clamp01(scene.vertices.color[v].a);
+    if (!st.lighting) return vertex;
+    const bool tracked = st.color_material && st.color_material_front &&
+                         (st.color_material_mode == ColorMaterialMode::diffuse ||
+                          st.color_material_mode == ColorMaterialMode::ambient_and_diffuse);
+    return tracked ? vertex : clamp01(st.front.diffuse.a);
+}
+
+/// The id colour of vertex v of a primitive numbered `id` drawn with state `state`.
+glm::vec4 id_vertex_color(const Scene& scene, std::uint32_t state, std::uint32_t v, std::uint32_t id,
+                          const IdSpelling& spelling) {
+    const float alpha = spelling.alpha_test && state < scene.states.size() ? vertex_alpha(scene, scene.states[state], v) : 1.0f;
+    return id_color(id, spelling, alpha);
 }
 
 /// A vertex of the id scene: the source's position (or the origin for an
@@ -97,21 +136,30 @@ std::uint32_t add_id_vertex(const Scene& scene, std::uint32_t v, const glm::vec4
     return index;
 }
 
-bool add_triangle_ids(const Scene& scene, std::uint32_t ci, Scene& ids, std::uint32_t& next_id, PixelSources& out) {
+bool add_triangle_ids(const Scene& scene, std::uint32_t ci, Scene& ids, std::uint32_t& next_id, const IdSpelling& spelling,
+                      PixelSources& out) {
     const Command& cmd = scene.commands[ci];
     if (cmd.index >= scene.batches.size()) return true;
     const DrawBatch& b = scene.batches[cmd.index];
     if (b.first_index > scene.indices.size() || b.index_count > scene.indices.size() - b.first_index) return true;
     const std::uint32_t tris = b.index_count / 3;
-    if (static_cast<std::uint64_t>(next_id) + tris >= no_triangle_id) return false;
+    if (static_cast<std::uint64_t>(next_id) + tris >= spelling.none()) return false;
     out.ranges.push_back({next_id, ci, cmd.index, SourceKind::triangle});
     DrawBatch nb = b;
     nb.first_index = static_cast<std::uint32_t>(ids.indices.size());
     nb.index_count = tris * 3;
     const bool has_flags = scene.edge_flags.size() * 3 == scene.indices.size();
+    const std::uint32_t* provoking = batch_provoking(scene, b);
+    const bool flat = b.state < scene.states.size() && spelling.flat(scene.states[b.state]);
     for (std::uint32_t t = 0; t < tris; ++t, ++next_id) {
-        for (int k = 0; k < 3; ++k)
-            ids.indices.push_back(add_id_vertex(scene, scene.indices[b.first_index + 3 * t + k], id_color(next_id), ids));
+        // Flat shading takes every fragment's alpha from the provoking vertex.
+        const std::uint32_t* tri = scene.indices.data() + b.first_index + 3 * t;
+        std::uint32_t alpha_vertex = tri[2];
+        if (provoking && provoking[t] < scene.vertices.size()) alpha_vertex = provoking[t];
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t v = flat ? alpha_vertex : tri[k];
+            ids.indices.push_back(add_id_vertex(scene, tri[k], id_vertex_color(scene, b.state, v, next_id, spelling), ids));
+        }
         ids.edge_flags.push_back(has_flags ? scene.edge_flags[b.first_index / 3 + t] : std::uint8_t{7});
     }
     ids.batches.push_back(nb);
@@ -119,18 +167,21 @@ bool add_triangle_ids(const Scene& scene, std::uint32_t ci, Scene& ids, std::uin
     return true;
 }
 
-bool add_line_ids(const Scene& scene, std::uint32_t ci, Scene& ids, std::uint32_t& next_id, PixelSources& out) {
+bool add_line_ids(const Scene& scene, std::uint32_t ci, Scene& ids, std::uint32_t& next_id, const IdSpelling& spelling,
+                  PixelSources& out) {
     const Command& cmd = scene.commands[ci];
     if (cmd.index >= scene.line_batches.size() || scene.line_indices.size() != 2 * scene.line_flags.size()) return true;
     const PrimitiveBatch& b = scene.line_batches[cmd.index];
     if (b.first > scene.line_flags.size() || b.count > scene.line_flags.size() - b.first) return true;
-    if (static_cast<std::uint64_t>(next_id) + b.count >= no_triangle_id) return false;
+    if (static_cast<std::uint64_t>(next_id) + b.count >= spelling.none()) return false;
     out.ranges.push_back({next_id, ci, cmd.index, SourceKind::line});
     PrimitiveBatch nb = b;
     nb.first = static_cast<std::uint32_t>(ids.line_flags.size());
     for (std::uint32_t k = b.first; k < b.first + b.count; ++k, ++next_id) {
-        for (int e = 0; e < 2; ++e)
-            ids.line_indices.push_back(add_id_vertex(scene, scene.line_indices[2 * std::size_t{k} + e], id_color(next_id), ids));
+        for (int e = 0; e < 2; ++e) {
+            const std::uint32_t v = scene.line_indices[2 * std::size_t{k} + e];
+            ids.line_indices.push_back(add_id_vertex(scene, v, id_vertex_color(scene, b.state, v, next_id, spelling), ids));
+        }
         ids.line_flags.push_back(scene.line_flags[k]);
     }
     ids.line_batches.push_back(nb);
@@ -138,17 +189,20 @@ bool add_line_ids(const Scene& scene, std::uint32_t ci, Scene& ids, std::uint32_
     return true;
 }
 
-bool add_point_ids(const Scene& scene, std::uint32_t ci, Scene& ids, std::uint32_t& next_id, PixelSources& out) {
+bool add_point_ids(const Scene& scene, std::uint32_t ci, Scene& ids, std::uint32_t& next_id, const IdSpelling& spelling,
+                   PixelSources& out) {
     const Command& cmd = scene.commands[ci];
     if (cmd.index >= scene.point_batches.size()) return true;
     const PrimitiveBatch& b = scene.point_batches[cmd.index];
     if (b.first > scene.point_indices.size() || b.count > scene.point_indices.size() - b.first) return true;
-    if (static_cast<std::uint64_t>(next_id) + b.count >= no_triangle_id) return false;
+    if (static_cast<std::uint64_t>(next_id) + b.count >= spelling.none()) return false;
     out.ranges.push_back({next_id, ci, cmd.index, SourceKind::point});
     PrimitiveBatch nb = b;
     nb.first = static_cast<std::uint32_t>(ids.point_indices.size());
-    for (std::uint32_t k = b.first; k < b.first + b.count; ++k, ++next_id)
-        ids.point_indices.push_back(add_id_vertex(scene, scene.point_indices[k], id_color(next_id), ids));
+    for (std::uint32_t k = b.first; k < b.first + b.count; ++k, ++next_id) {
+        const std::uint32_t v = scene.point_indices[k];
+        ids.point_indices.push_back(add_id_vertex(scene, v, id_vertex_color(scene, b.state, v, next_id, spelling), ids));
+    }
     ids.point_batches.push_back(nb);
     ids.commands.push_back({Command::Kind::points, static_cast<std::uint32_t>(ids.point_batches.size() - 1)});
     return true;
@@ -162,12 +216,27 @@ PixelSources find_pixel_sources(const Scene& scene, const RenderOptions& options
     ids.width = scene.width;
     ids.height = scene.height;
     ids.states = scene.states;
+    ids.buffers = scene.buffers;
+    IdSpelling spelling;
+    spelling.alpha_test = std::any_of(scene.states.begin(), scene.states.end(),
+                                      [](const RenderState& st) { return st.fragment.alpha_test; });
+    spelling.shading_override = options.shading_override;
     for (RenderState& st : ids.states) {
+        // With the alpha in the id, it is interpolated as the image's is; the
+        // three id bytes are equal at every vertex, so interpolation keeps them.
+        st.shade_model = spelling.alpha_test && !spelling.flat(st) ? ShadeModel::smooth : ShadeModel::flat;
         st.lighting = false;
-        st.shade_model = ShadeModel::flat;
+        // The operations that change a fragment's colour would garble its id;
+        // those that decide whether it is written (scissor, alpha and stencil tests, depth) stay.
+        FragmentState& f = st.fragment;
+        f.fog = f.blend = f.logic_op = false;
+        f.color_mask = 0xF;
     }
     ids.clears = scene.clears;
-    for (ClearOp& c : ids.clears) c.clear_color = glm::vec4(1.0f);  // all bytes 255: no_triangle_id
+    for (ClearOp& c : ids.clears) {
+        c.clear_color = glm::vec4(1.0f);  // all bytes 255: no_triangle_id
+        c.color_mask = 0xF;
+    }
 
     // Every primitive gets vertices of its own whose colour spells its number
     // in RGBA bytes; flat shading writes exactly that colour.
@@ -177,15 +246,16 @@ PixelSources find_pixel_sources(const Scene& scene, const RenderOptions& options
         bool room = true;
         switch (cmd.kind) {
             case Command::Kind::clear: ids.commands.push_back(cmd); break;
-            case Command::Kind::draw: room = add_triangle_ids(scene, ci, ids, next_id, out); break;
-            case Command::Kind::lines: room = add_line_ids(scene, ci, ids, next_id, out); break;
-            case Command::Kind::points: room = add_point_ids(scene, ci, ids, next_id, out); break;
+            case Command::Kind::draw: room = add_triangle_ids(scene, ci, ids, next_id, spelling, out); break;
+            case Command::Kind::lines: room = add_line_ids(scene, ci, ids, next_id, spelling, out); break;
+            case Command::Kind::points: room = add_point_ids(scene, ci, ids, next_id, spelling, out); break;
+            case Command::Kind::accum: break;  // glAccum moves colours, not which primitive drew them
         }
         if (!room) break;
     }
 
     RenderOptions id_options = options;
-    id_options.shading_override = ShadeModel::flat;
+    id_options.shading_override.reset();  // each id state has its shading
     const Framebuffer fb = render(ids, id_options);
     out.width = fb.width;
     out.height = fb.height;
@@ -194,7 +264,8 @@ PixelSources find_pixel_sources(const Scene& scene, const RenderOptions& options
         for (int x = 0; x < fb.width; ++x) {
             const RGBA8 c = fb.at(x, y);
             const std::uint32_t id = static_cast<std::uint32_t>(c.r) | static_cast<std::uint32_t>(c.g) << 8 |
-                                     static_cast<std::uint32_t>(c.b) << 16 | static_cast<std::uint32_t>(c.a) << 24;
+                                     static_cast<std::uint32_t>(c.b) << 16 |
+                                     (spelling.alpha_test ? 0u : static_cast<std::uint32_t>(c.a) << 24);
             out.ids[static_cast<std::size_t>(y) * fb.width + x] = id < next_id ? id : no_triangle_id;
         }
     return out;
@@ -366,6 +437,17 @@ struct BarycentricShader {
     void load(std::uint32_t index, float* out) const {
         for (int k = 0; k < 3; ++k) out[k] = index == v[k] ? 1.0f : 0.0f;
     }
+    RGBA8 shade(const float*) const { return {}; }
+};
+
+/// The fog coordinate as the fragment path interpolates it (one varying of its own:
+/// each varying's plane and interpolation depend on nothing but its own values).
+struct FogCoordinateShader {
+    static constexpr int varyings = 1;
+    static constexpr bool deferred = false;
+    const VertexArrays* vertices;
+    void begin_triangle(std::uint32_t, int) {}
+    void load(std::uint32_t index, float* out) const { out[0] = fog_coordinate(vertices->position_eye[index]); }
     RGBA8 shade(const float*) const { return {}; }
 };
 
@@ -579,8 +661,11 @@ void explain_gouraud_fragment(const BatchPlan& plan, const Scene& scene, FrameAr
 
 }  // namespace
 
-PixelExplanation explain_pixel(const Scene& scene, const RenderOptions& options, const PixelSources& sources,
-                               const Framebuffer& rendered, int x, int y) {
+namespace {
+
+/// explain_pixel up to the fragment's shaded colour.
+PixelExplanation explain_shaded_pixel(const Scene& scene, const RenderOptions& options, const PixelSources& sources,
+                                      const Framebuffer& rendered, int x, int y) {
     PixelExplanation e;
     e.x = x;
     e.y = y;
@@ -616,6 +701,12 @@ PixelExplanation explain_pixel(const Scene& scene, const RenderOptions& options,
     e.clipped = facts.clipped;
     e.back_facing = facts.back;
     e.depth = facts.depth;
+    if (plan.state->fragment.fog) {
+        FogCoordinateShader fog{&scene.vertices};
+        Probe<FogCoordinateShader> fog_probe;
+        ProbeFacts fog_facts;
+        if (run_probe(plan, scene, arrays, tri, x, y, scratch, fog_probe, fog, fog_facts)) e.fog_coordinate = fog_probe.values[0];
+    }
 
     const int face = plan.lighting && plan.lighting_context.two_side && facts.back ? 1 : 0;
     explain_vertices(plan, scene, tri, arrays, face, phong, e);
@@ -627,6 +718,25 @@ PixelExplanation explain_pixel(const Scene& scene, const RenderOptions& options,
         explain_flat_fragment(plan, scene, arrays, tri, x, y, face, scratch, e);
     else
         explain_gouraud_fragment(plan, scene, arrays, tri, x, y, scratch, e);
+    return e;
+}
+
+}  // namespace
+
+PixelExplanation explain_pixel(const Scene& scene, const RenderOptions& options, const PixelSources& sources,
+                               const Framebuffer& rendered, int x, int y) {
+    PixelExplanation e = explain_shaded_pixel(scene, options, sources, rendered, x, y);
+    if (e.source.drawn) {
+        const std::uint32_t state = e.source.kind == SourceKind::triangle ? scene.batches[e.source.batch].state
+                                    : e.source.kind == SourceKind::line   ? scene.line_batches[e.source.batch].state
+                                                                          : scene.point_batches[e.source.batch].state;
+        if (state < scene.states.size()) explain_fragment_ops(scene, options, scene.states[state], e);
+    } else {
+        // The clears are replayed on the pixel, from GL's initial colour.
+        e.cleared = false;
+        e.clear_color = glm::vec4(0.0f);
+    }
+    explain_later_writes(scene, options, e);
     return e;
 }
 

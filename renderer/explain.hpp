@@ -127,6 +127,32 @@ struct VertexExplanation {
     LightingExplanation lighting;   // its lit colour (flat and Gouraud)
 };
 
+/// How the per-fragment operations (fragment_ops.hpp) turned the fragment's
+/// shaded colour into the pixel, for the operations that change a colour.
+struct FragmentOpsExplanation {
+    bool fog = false;
+    FogMode fog_mode = FogMode::exp;
+    float fog_coordinate = 0;       // |z_eye|, interpolated perspective-correctly
+    float fog_factor = 1;           // f: the share of the fragment's colour
+    glm::vec4 fog_color{0};
+    glm::vec4 before_fog{0}, after_fog{0};
+    RGBA8 source;                   // the fragment as 8 bits, after fog
+    bool reads_destination = false; // blending, logic op or a colour mask
+    RGBA8 destination;              // the pixel before this fragment
+    bool blend = false, logic_op = false;
+    std::uint32_t source_factor[4] = {}, destination_factor[4] = {};  // 8-bit blend factors
+    std::uint8_t color_mask = 0xF;
+};
+
+/// One glAccum that touched the pixel, replayed on it (GL 1.x section 4.2.4).
+struct AccumStep {
+    std::uint32_t command = 0;  // into Scene::commands
+    AccumOp op = AccumOp::accum;
+    float value = 0;
+    RGBA8 color;                // the colour buffer's pixel when it ran (LOAD, ACCUM, RETURN's result)
+    std::int16_t accum[4] = {}; // the accumulation buffer's pixel after it, x 32767
+};
+
 struct PixelExplanation {
     int x = 0, y = 0;               // window coordinates, row 0 at the bottom
     PixelSource source;
@@ -142,7 +168,13 @@ struct PixelExplanation {
     float depth = 0;                // the fragment's window depth
     LightingExplanation fragment;   // Phong: the equation at the pixel
     glm::vec4 interpolated{0};      // Gouraud: the interpolated colour
-    glm::vec4 final_color{0};       // the colour the fragment writes, in [0,1]
+    glm::vec4 final_color{0};       // the fragment's shaded colour, in [0,1]
+    float fog_coordinate = 0;       // the fragment's fog coordinate, as the rasterizer interpolated it
+    FragmentOpsExplanation ops;     // fog, blending, logic op and colour mask, where they apply
+    /// The accumulation buffer's history at the pixel when a glAccum(GL_RETURN)
+    /// wrote it after the fragment (or the clear) explained above; empty otherwise.
+    std::vector<AccumStep> accum_steps;
+    int masked_clears = 0;          // colour clears under a colour mask that wrote the pixel later
     RGBA8 rgba8;                    // ... as 8 bits: the explanation's answer
     RGBA8 rendered;                 // the pixel as render() draws it
     glm::vec4 clear_color{0};       // when not drawn: the last clear (or GL's 0)
@@ -170,6 +202,19 @@ struct BatchPlan;
 /// point and returns true.
 bool explain_unfilled_pixel(const Scene& scene, const RenderOptions& options, const BatchPlan& tri_plan,
                             PixelExplanation& e);
+
+/// Applies the batch's fog, blending, logic op and colour mask to the
+/// explained fragment (e.final_color, e.fog_coordinate), as the renderer
+/// does, reading the destination colour from a render of everything drawn
+/// before the fragment; updates e.rgba8 and fills e.ops.
+void explain_fragment_ops(const Scene& scene, const RenderOptions& options, const RenderState& state,
+                          PixelExplanation& e);
+
+/// What the commands after the explained fragment (or, for a background
+/// pixel, every command) did to its colour: clears under a colour mask or
+/// the scissor, and glAccum(GL_RETURN), replayed on the pixel with the
+/// accumulation buffer's history. Sets e.rgba8 (and the background's clear).
+void explain_later_writes(const Scene& scene, const RenderOptions& options, PixelExplanation& e);
 
 /// The same with the frame's sources and render already at hand (for many
 /// pixels of one frame); (x, y) must be inside the image.

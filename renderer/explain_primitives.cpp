@@ -58,6 +58,7 @@ void explain_line_fragment(const Scene& scene, const PrimitivePlan& plan, const 
                     !inside_view_volume(plan.state->clip_from_eye * scene.vertices.position_eye[e.vertices[k].index]);
     if (!e.clipped) e.barycentric = line_weights(scene, plan, e, s.x_major, m);
     e.depth = s.depth_at(m);
+    e.fog_coordinate = s.fog_at(m);
     e.interpolated = s.color_at(m);
     if (s.per_pixel) {
         glm::vec3 eye, normal;
@@ -86,6 +87,7 @@ void explain_point(const Scene& scene, const PrimitivePlan& plan, const Primitiv
     for (std::size_t k = 0; k < setups.size(); ++k) {
         if (sources[k] != e.source.element) continue;
         e.depth = setups[k].z;
+        e.fog_coordinate = setups[k].fog;
         e.interpolated = setups[k].color;
         e.barycentric = {1.0f, 0.0f, 0.0f};  // a point has its one vertex's attributes
         finish(e, setups[k].color);
@@ -145,6 +147,7 @@ bool explain_unfilled_pixel(const Scene& scene, const RenderOptions& options, co
         e.back_facing = face == 1;
         explain_vertex(scene, plan, idx[k], e.vertices[0], face);
         e.depth = points[static_cast<std::size_t>(point)].z;
+        e.fog_coordinate = points[static_cast<std::size_t>(point)].fog;
         e.interpolated = points[static_cast<std::size_t>(point)].color;
         e.barycentric = {1.0f, 0.0f, 0.0f};
         finish(e, e.interpolated);

@@ -3,34 +3,83 @@
 //   1. pixel ownership   (always owned: glim draws off-screen)
 //   2. scissor test      the plan's scissor rectangle, which set-up already
 //                        turns into the rows and columns a triangle may touch
-//   3. alpha test        not yet
-//   4. stencil test      not yet
+//   3. alpha test        alpha_passes
+//   4. stencil test      stencil_passes, and stencil_update after the depth test
 //   5. depth test        depth_passes / depth_passes_lanes below, and the
 //                        depth write (glDepthMask)
-//   6. blending          not yet
-//   7. dithering         not yet (GL allows none; llvmpipe does none on RGBA8)
-//   8. logical operation not yet
-//   then the colour write.
+//   6. blending          blend_rgba8, on 8-bit values as llvmpipe blends
+//   7. dithering         none (GL allows none; llvmpipe does none on RGBA8)
+//   8. logical operation logic_op_rgba8 (it replaces blending when enabled)
+//   then the colour write under the colour mask.
+// Fog (GL 1.x section 3.10) comes before them, on the fragment's colour.
 // Every rasterizer (raster.hpp's spans, raster_lanes.hpp's lanes, the
-// deferred walk in deferred/small_walk.cpp) reads a batch's FragmentOps and
-// applies them through the functions here, so an operation added here is
-// added to all of them.
+// deferred walk in deferred/small_walk.cpp) reads a batch's FragmentOps; a
+// batch that needs more than the depth test (FragmentOps::general) is drawn
+// fragment by fragment through process_fragment, as points and lines always
+// are, so each operation exists once, here.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <type_traits>
 
+#include "renderer/framebuffer.hpp"
 #include "renderer/scene.hpp"
 #include "renderer/simd.hpp"
 
 namespace glim::render {
 
+/// The operations after rasterization that the depth-only fast paths cannot
+/// do, with their constants prepared once per batch.
+struct FragmentProgram {
+    bool fog = false;
+    FogMode fog_mode = FogMode::exp;
+    float fog_scale = 0, fog_bias = 0;  // linear: f = c scale + bias; exp, exp2: the exponent's factor
+    glm::vec4 fog_color{0};
+    bool alpha_test = false;
+    DepthFunc alpha_func = DepthFunc::always;
+    std::uint8_t alpha_ref = 0;  // compared as 8-bit values, as llvmpipe does on RGBA8
+    bool stencil_test = false;   // and a stencil buffer exists
+    DepthFunc stencil_func = DepthFunc::always;
+    std::uint8_t stencil_ref = 0, stencil_value_mask = 0xFF, stencil_write_mask = 0xFF;
+    StencilOp stencil_fail = StencilOp::keep, stencil_depth_fail = StencilOp::keep,
+              stencil_depth_pass = StencilOp::keep;
+    bool blend = false;
+    BlendFactor src_rgb = BlendFactor::one, dst_rgb = BlendFactor::zero;
+    BlendFactor src_alpha = BlendFactor::one, dst_alpha = BlendFactor::zero;
+    BlendEquation equation_rgb = BlendEquation::add, equation_alpha = BlendEquation::add;
+    RGBA8 blend_color;
+    bool dst_has_alpha = true;  // without an alpha buffer, destination alpha reads as 1
+    bool logic_op = false;
+    LogicOp logic_op_mode = LogicOp::copy;
+    std::uint8_t color_mask = 0xF;
+
+    bool reads_color() const { return blend || logic_op || color_mask != 0xF; }
+};
+
 /// A batch's per-fragment state, from its RenderState.
 struct FragmentOps {
     DepthFunc depth_func = DepthFunc::less;
     bool depth_write = true;  // glDepthMask
+    /// Some operation beyond the depth test is on, or polygon offset: the
+    /// batch is drawn by the fragment path (fragment_raster.hpp) with `program`.
+    bool general = false;
+    FragmentProgram program;
 };
 
-inline FragmentOps fragment_ops_of(const RenderState& state) { return {state.depth_func, state.depth_write}; }
+/// GL's fog factor constants (GL 1.x section 3.10) in the form Mesa's
+/// fixed-function shader evaluates them per fragment.
+FragmentProgram fragment_program_of(const FragmentState& f, const SurfaceBuffers& buffers);
+
+inline FragmentOps fragment_ops_of(const RenderState& state, const SurfaceBuffers& buffers) {
+    FragmentOps ops;
+    ops.depth_func = state.depth_func;
+    ops.depth_write = state.depth_write;
+    ops.general = state.fragment.any_per_fragment() || state.fragment.offset_fill;
+    if (ops.general) ops.program = fragment_program_of(state.fragment, buffers);
+    return ops;
+}
 
 /// f(std::integral_constant<DepthFunc, func>{}): a loop that takes the depth
 /// function as a template parameter, chosen once per triangle or span.
@@ -84,6 +133,120 @@ inline simd::I<W> depth_passes_lanes(simd::F<W> z, simd::F<W> stored) {
     } else {
         return depth_passes_lanes<W>(Func, z, stored);
     }
+}
+
+/// glPolygonOffset's depth offset of a polygon with window-depth slopes
+/// dz/dx, dz/dy: factor max(|dz/dx|, |dz/dy|) + units 2 / (2^bits - 1), as
+/// llvmpipe computes it (the larger slope, not the gradient's length).
+inline float polygon_offset(float factor, float units, float dzdx, float dzdy, int depth_bits) {
+    const float slope = std::max(std::fabs(dzdx), std::fabs(dzdy));
+    const double mrd = 1.0 / (std::ldexp(1.0, std::clamp(depth_bits, 1, 32)) - 1.0);
+    const float offset = factor * slope + units * static_cast<float>(2.0 * mrd);
+    return std::isfinite(offset) ? offset : 0.0f;
+}
+
+// ---- The fragment path: one fragment at a time, every operation in order.
+
+/// The fog coordinate of a vertex: the eye-space distance along z, as Mesa's
+/// fixed-function vertex program computes it (no divide by w).
+inline float fog_coordinate(const glm::vec4& position_eye) { return std::fabs(position_eye.z); }
+
+/// The fog factor f (GL 1.x section 3.10) at fog coordinate c, clamped to [0, 1].
+inline float fog_factor(const FragmentProgram& p, float coord) {
+    float f;
+    switch (p.fog_mode) {
+        case FogMode::linear: f = coord * p.fog_scale + p.fog_bias; break;
+        case FogMode::exp: f = std::exp2(-(coord * p.fog_scale)); break;
+        default: {
+            const float t = coord * p.fog_scale;
+            f = std::exp2(-(t * t));
+        }
+    }
+    return f > 0.0f ? (f < 1.0f ? f : 1.0f) : 0.0f;  // NaN gives 0
+}
+
+/// Fog's blend of a fragment colour (alpha kept), with the factor computed
+/// per fragment from the interpolated coordinate.
+inline glm::vec4 apply_fog(const FragmentProgram& p, glm::vec4 c, float coord) {
+    const float f = fog_factor(p, coord);
+    for (int k = 0; k < 3; ++k) c[k] = p.fog_color[k] + f * (c[k] - p.fog_color[k]);
+    return c;
+}
+
+/// a b / 255 on 8-bit values, rounded as llvmpipe's lp_build_mul_norm.
+inline std::uint32_t mul_norm8(std::uint32_t a, std::uint32_t b) {
+    const std::uint32_t ab = a * b;
+    return (ab + (ab >> 8) + 128) >> 8;
+}
+
+/// The 8-bit blend factor for channel k (3: alpha) of source s and destination d.
+std::uint32_t blend_factor8(BlendFactor f, RGBA8 s, RGBA8 d, RGBA8 constant, int k);
+
+/// GL 1.x section 4.1.7 on 8-bit values (the sum saturates).
+RGBA8 blend_rgba8(const FragmentProgram& p, RGBA8 s, RGBA8 d);
+/// GL 1.x section 4.1.10, on each channel's bits.
+RGBA8 logic_op_rgba8(LogicOp op, RGBA8 s, RGBA8 d);
+/// The stencil value after `op` (GL 1.x section 4.1.5), before the write mask.
+std::uint8_t stencil_after(StencilOp op, std::uint8_t s, std::uint8_t ref);
+
+inline bool stencil_passes(const FragmentProgram& p, std::uint8_t stored) {
+    const std::uint32_t m = p.stencil_value_mask;
+    return depth_compare(p.stencil_func, p.stencil_ref & m, stored & m, true, false);
+}
+inline void stencil_update(const FragmentProgram& p, StencilOp op, std::uint8_t& stored) {
+    if (op == StencilOp::keep) return;
+    const std::uint8_t v = stencil_after(op, stored, p.stencil_ref);
+    stored = static_cast<std::uint8_t>((stored & ~p.stencil_write_mask) | (v & p.stencil_write_mask));
+}
+
+/// `s` written under glColorMask's `mask` over `d`.
+inline RGBA8 masked_color(RGBA8 s, RGBA8 d, std::uint8_t mask) {
+    return RGBA8{(mask & 1) ? s.r : d.r, (mask & 2) ? s.g : d.g, (mask & 4) ? s.b : d.b, (mask & 8) ? s.a : d.a};
+}
+
+/// Whether a clear overwrites every colour of the window.
+inline bool clears_every_color(const ClearOp& op, const Framebuffer& fb) {
+    if (!op.color || op.color_mask != 0xF) return false;
+    if (!op.scissor_test) return true;
+    const Viewport& b = op.scissor_box;
+    return b.x <= 0 && b.y <= 0 && static_cast<long long>(b.x) + b.width >= fb.width &&
+           static_cast<long long>(b.y) + b.height >= fb.height;
+}
+
+/// The planes of one pixel a fragment may touch (stencil null: no stencil buffer).
+struct PixelRef {
+    RGBA8* color;
+    float* depth;
+    std::uint8_t* stencil;
+};
+
+/// Fog, alpha test, stencil test, depth test, blending or logic op and the
+/// masked colour write of one fragment of window depth z (clamped) and
+/// colour c; true when it reached the colour write.
+inline bool process_fragment(const FragmentOps& ops, bool depth_test, const PixelRef& px, float z, glm::vec4 c,
+                             float fog_coord) {
+    const FragmentProgram& p = ops.program;
+    if (p.fog) c = apply_fog(p, c, fog_coord);
+    RGBA8 s{unorm8_from_float(c.r), unorm8_from_float(c.g), unorm8_from_float(c.b), unorm8_from_float(c.a)};
+    if (p.alpha_test && !depth_compare(p.alpha_func, s.a, p.alpha_ref, true, false)) return false;
+    const bool stencil = p.stencil_test && px.stencil;
+    if (stencil && !stencil_passes(p, *px.stencil)) {
+        stencil_update(p, p.stencil_fail, *px.stencil);
+        return false;
+    }
+    if (depth_test) {
+        if (!depth_passes(ops.depth_func, z, *px.depth)) {
+            if (stencil) stencil_update(p, p.stencil_depth_fail, *px.stencil);
+            return false;
+        }
+        if (ops.depth_write) *px.depth = z;
+    }
+    if (stencil) stencil_update(p, p.stencil_depth_pass, *px.stencil);
+    const RGBA8 d = *px.color;
+    if (p.logic_op) s = logic_op_rgba8(p.logic_op_mode, s, d);
+    else if (p.blend) s = blend_rgba8(p, s, d);
+    *px.color = p.color_mask == 0xF ? s : masked_color(s, d, p.color_mask);
+    return true;
 }
 
 }  // namespace glim::render

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <mutex>
 
+#include "renderer/accumulation.hpp"
 #include "renderer/deferred/resolve.hpp"
 #include "renderer/run_slices.hpp"
 
@@ -11,16 +12,48 @@ namespace glim::render {
 
 namespace {
 
-/// glClear on the rows of one band (the whole width: glClear ignores the viewport).
+/// glClear on the rows of one band, within the scissor box and under the
+/// colour, depth and stencil write masks (glClear ignores the viewport).
 void clear_band(Framebuffer& fb, const ClearOp& op, int band) {
     const RGBA8 c{unorm8_from_float(op.clear_color.r), unorm8_from_float(op.clear_color.g),
                   unorm8_from_float(op.clear_color.b), unorm8_from_float(op.clear_color.a)};
     const float d = op.clear_depth > 0.0f ? std::min(op.clear_depth, 1.0f) : 0.0f;
     const RowBand rows = RowBand::of(band);
-    const std::size_t first = static_cast<std::size_t>(rows.begin) * fb.pitch;
-    const std::size_t last = static_cast<std::size_t>(std::min(fb.height, rows.end)) * fb.pitch;
-    if (op.color) std::fill(fb.color.begin() + first, fb.color.begin() + last, c);
-    if (op.depth) std::fill(fb.depth.begin() + first, fb.depth.begin() + last, d);
+    const PixelRect r = scissored_rect(fb, op.scissor_test, op.scissor_box);
+    const int y0 = std::max(r.y0, rows.begin), y1 = std::min(r.y1, rows.end);
+    if (y0 >= y1 || r.x0 >= r.x1) return;
+    const bool color = op.color && op.color_mask != 0;
+    const bool depth = op.depth && op.depth_write;
+    if (r.x0 == 0 && r.x1 == fb.width && (!color || op.color_mask == 0xF)) {
+        // Whole rows: one fill of each plane, padding included.
+        const std::size_t first = static_cast<std::size_t>(y0) * fb.pitch;
+        const std::size_t last = static_cast<std::size_t>(y1) * fb.pitch;
+        if (color) std::fill(fb.color.begin() + first, fb.color.begin() + last, c);
+        if (depth) std::fill(fb.depth.begin() + first, fb.depth.begin() + last, d);
+    } else {
+        for (int y = y0; y < y1; ++y) {
+            for (int x = r.x0; x < r.x1; ++x) {
+                const std::size_t i = fb.index(x, y);
+                if (color) fb.color[i] = masked_color(c, fb.color[i], op.color_mask);
+                if (depth) fb.depth[i] = d;
+            }
+        }
+    }
+    if (op.stencil && !fb.stencil.empty()) {
+        const std::uint8_t wm = static_cast<std::uint8_t>(op.stencil_write_mask & 0xFFu);
+        const std::uint8_t v = static_cast<std::uint8_t>(op.clear_stencil & 0xFF);
+        for (int y = y0; y < y1; ++y)
+            for (int x = r.x0; x < r.x1; ++x) {
+                std::uint8_t& s = fb.stencil[fb.index(x, y)];
+                s = static_cast<std::uint8_t>((s & ~wm) | (v & wm));
+            }
+    }
+    if (op.accum && !fb.accum.empty()) {
+        const std::int16_t a[4] = {accum_clear_value(op.clear_accum.r), accum_clear_value(op.clear_accum.g),
+                                   accum_clear_value(op.clear_accum.b), accum_clear_value(op.clear_accum.a)};
+        for (int y = y0; y < y1; ++y)
+            for (int x = r.x0; x < r.x1; ++x) std::copy(a, a + 4, fb.accum.begin() + 4 * fb.index(x, y));
+    }
 }
 
 /// Frame scratch kept between render() calls: re-touching fresh pages costs
@@ -123,6 +156,7 @@ Frame::Frame(const Scene& scene, Framebuffer& fb, const RenderOptions& options, 
         c.arrays = &arrays_;
         c.target.color = fb.color.data();
         c.target.depth = fb.depth.data();
+        c.target.stencil = fb.stencil.empty() ? nullptr : fb.stencil.data();
         c.target.width = fb.width;
         c.target.pitch = fb.pitch;
         if (uses_deferred_) {
@@ -139,7 +173,7 @@ Frame::~Frame() {
 }
 
 void Frame::clear(const ClearOp& op) {
-    const bool discards_deferred = op.color && uses_deferred_;
+    const bool discards_deferred = clears_every_color(op, fb_) && uses_deferred_;
     flush_run(!discards_deferred);
     clear_now();  // an earlier clear that no draw followed
     if (discards_deferred) {
@@ -171,6 +205,16 @@ void Frame::draw(std::uint32_t index) {
         }
     }
     if (run_.size() == BinnedTriangle::max_plans) flush_run(false);
+    // Blending, logic op and the colour mask read the colour a pixel has:
+    // pixels still waiting for deferred shading get it first.
+    if (plan.ops.general && plan.ops.program.reads_color()) {
+        const bool deferred_pending =
+            ids_dirty_ || std::any_of(run_.begin(), run_.end(), [](const BatchPlan* p) { return p->deferred; });
+        if (deferred_pending) {
+            flush_run(true);
+            resolve();
+        }
+    }
     // glPolygonMode: the filled faces go through the triangle passes, the
     // others are drawn as edges or vertices once the run so far is drawn.
     const RenderState& st = *plan.state;
@@ -187,6 +231,18 @@ void Frame::draw(std::uint32_t index) {
         run_.push_back(&filled);
     }
     draw_unfilled(plan);
+}
+
+void Frame::accum(std::uint32_t index) {
+    if (index >= scene_.accum_ops.size() || fb_.accum.size() != 4 * fb_.color.size()) return;
+    settle();
+    const AccumCommand& op = scene_.accum_ops[index];
+    pool_.run([&](int w) {
+        for (int band = w; band < band_count_; band += workers_) {
+            const RowBand rows = RowBand::of(band);
+            accumulate_rows(fb_, op, rows.begin, std::min(rows.end, fb_.height));
+        }
+    });
 }
 
 RenderStats Frame::finish() {
@@ -330,7 +386,7 @@ void Frame::draw_band(DrawContext& ctx, int band) {
             const std::uint32_t k = tris[first].plan;
             while (last < tris.size() && tris[last].plan == k) ++last;
             const BatchPlan& plan = *run_[k];
-            ctx.target.ops = fragment_ops_of(*plan.state);
+            ctx.target.ops = plan.ops;
             plan.draw(plan, ctx, tris.data() + first, last - first);
         }
     }

@@ -48,6 +48,8 @@ class Frame {
     /// everything drawn so far (primitive_pass.hpp, line_raster.hpp).
     void draw_lines(std::uint32_t index);
     void draw_points(std::uint32_t index);
+    /// Carries out scene.accum_ops[index] (glAccum) after everything drawn so far.
+    void accum(std::uint32_t index);
     /// Draws the last run, carries out a trailing clear, shades the deferred
     /// pixels, and returns the frame's counts.
     RenderStats finish();

@@ -20,13 +20,10 @@ namespace {
 /// The fragment operations (fragment_ops.hpp) and the colour write of one
 /// fragment of a point or line.
 inline void write_fragment(Framebuffer& fb, const FragmentOps& ops, bool depth_test, int x, int y, float z,
-                           const glm::vec4& color) {
+                           const glm::vec4& color, float fog) {
     const std::size_t i = fb.index(x, y);
-    if (depth_test) {
-        if (!depth_passes(ops.depth_func, z, fb.depth[i])) return;
-        if (ops.depth_write) fb.depth[i] = z;
-    }
-    fb.color[i] = to_rgba8(color);
+    const PixelRef px{&fb.color[i], &fb.depth[i], fb.stencil.empty() ? nullptr : &fb.stencil[i]};
+    process_fragment(ops, depth_test, px, z, color, fog);
 }
 
 }  // namespace
@@ -67,7 +64,9 @@ void Frame::draw_sliced(std::vector<SetupSlice<Setup>>& parts, std::uint32_t cou
     if (in_order) make(0);
     else run_slices(pool_, [&](int, int s) { make(s); });
 
-    const FragmentOps ops = fragment_ops_of(st);
+    FragmentOps ops = fragment_ops_of(st, scene_.buffers);
+    ops.program = fragment_program_of(st.fragment, scene_.buffers);
+    const bool depth_test = st.depth_test && scene_.buffers.depth_bits > 0;
     pool_.run([&](int w) {
         for (int band = w; band < band_count_; band += workers_) {
             const RowBand rows = RowBand::of(band);
@@ -76,7 +75,7 @@ void Frame::draw_sliced(std::vector<SetupSlice<Setup>>& parts, std::uint32_t cou
                 for (std::uint32_t k : part.bins[static_cast<std::size_t>(band)]) {
                     const Setup& s = part.setups[k];
                     const int lo = std::max(s.row_lo, rows.begin), hi = std::min(s.row_hi, rows.end - 1);
-                    for (int j = lo; j <= hi; ++j) row(s, j, ops, st.depth_test);
+                    for (int j = lo; j <= hi; ++j) row(s, j, ops, depth_test);
                 }
             }
         }
@@ -120,7 +119,7 @@ void Frame::draw_line_setups(const PrimitivePlan& plan, std::uint32_t count, boo
                                for (int i = lo; i <= hi; ++i) {
                                    const int m = s.x_major ? i : j;
                                    write_fragment(fb_, ops, depth_test, i, j, s.depth_at(m),
-                                                  line_fragment_color(s, plan, m));
+                                                  line_fragment_color(s, plan, m), s.fog_at(m));
                                }
                            });
 }
@@ -130,7 +129,7 @@ void Frame::draw_point_setups(const PrimitivePlan& plan, std::uint32_t count, bo
     draw_sliced<PointSetup>(arrays_.point_slices, count, in_order, *plan.state, setup,
                             [&](const PointSetup& p, int j, const FragmentOps& ops, bool depth_test) {
                                 for (int i = p.col_lo; i <= p.col_hi; ++i)
-                                    write_fragment(fb_, ops, depth_test, i, j, p.z, p.color);
+                                    write_fragment(fb_, ops, depth_test, i, j, p.z, p.color, p.fog);
                             });
 }
 

@@ -1,4 +1,5 @@
-// The render target: RGBA8 colour and float depth, in GL window coordinates
+// The render target: RGBA8 colour, float depth and, when the scene uses them,
+// an 8-bit stencil plane and a 16-bit signed accumulation buffer, in GL window coordinates
 // (row 0 is the BOTTOM row, as glReadPixels and OSMesa return it).
 #pragma once
 
@@ -54,10 +55,13 @@ inline int plane_pitch(int width) {
 
 /// Colour and depth planes, row-major, row 0 at the bottom; row y starts at
 /// element y * pitch (the pixels between width and pitch are padding).
+/// The stencil and accumulation planes are empty unless the scene uses them.
 struct Framebuffer {
     int width = 0, height = 0, pitch = 0;
     HugeVector<RGBA8> color;
     HugeVector<float> depth;
+    HugeVector<std::uint8_t> stencil;
+    HugeVector<std::int16_t> accum;  // 4 per pixel: r, g, b, a, scaled by 32767 (Mesa's RGBA_SNORM16)
 
     Framebuffer() = default;
     /// GL's initial contents: colour (0,0,0,0), depth 1.

@@ -69,6 +69,8 @@ void set_ramps(const PrimitiveVertex& v1, const PrimitiveVertex& v2, bool x_majo
         s.color_w[c] = v1.color[c] * v1.oow;
         s.dcolor_w[c] = ramp_slope(s.color_w[c], v2.color[c] * v2.oow, m1, m2);
     }
+    s.fog_w = v1.fog * v1.oow;
+    s.dfog_w = ramp_slope(s.fog_w, v2.fog * v2.oow, m1, m2);
     s.flat = flat;
     s.flat_color = v2.color;
     s.per_pixel = per_pixel;
@@ -112,6 +114,11 @@ glm::vec4 LineSetup::color_at(int m) const {
     if (flat) return flat_color;
     const float t = static_cast<float>(m) + 0.5f - origin;
     return (color_w + dcolor_w * t) * w_at(*this, t);
+}
+
+float LineSetup::fog_at(int m) const {
+    const float t = static_cast<float>(m) + 0.5f - origin;
+    return (fog_w + dfog_w * t) * w_at(*this, t);
 }
 
 void LineSetup::surface_at(int m, glm::vec3& eye, glm::vec3& normal) const {
@@ -240,6 +247,7 @@ bool setup_point(const PrimitiveVertex& v, int size, const Scissor& scissor, Poi
     p.row_hi = std::min(y0 + size - 1, scissor.y1);
     p.z = std::clamp(v.z, 0.0f, 1.0f);
     p.color = v.color;
+    p.fog = v.fog;
     return p.col_lo <= p.col_hi && p.row_lo <= p.row_hi;
 }
 

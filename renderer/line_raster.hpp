@@ -21,6 +21,7 @@ struct PrimitiveVertex {
     glm::vec4 color{0};
     // For lighting per pixel (GL_PHONG_WIN): the eye position and normal.
     glm::vec3 eye{0}, normal{0};
+    float fog = 0;  // the fog coordinate, interpolated like a colour
 };
 
 /// Widths and sizes as llvmpipe rasterizes them: at least 1, at most 255.
@@ -46,10 +47,12 @@ struct LineSetup {
     bool per_pixel = false;  // with eye position and normal ramps (/ w)
     int face = 0;            // the material lit per pixel: 1 for a two-sided polygon's back
     glm::vec3 eye_w{0}, deye_w{0}, normal_w{0}, dnormal_w{0};
+    float fog_w = 0, dfog_w = 0;  // fog coordinate / w
 
     /// The attributes at the centre of pixel column or row m (the major axis).
     float depth_at(int m) const;
     glm::vec4 color_at(int m) const;
+    float fog_at(int m) const;
     /// With per_pixel: the eye position and normal there (not normalized).
     void surface_at(int m, glm::vec3& eye, glm::vec3& normal) const;
 };
@@ -69,6 +72,7 @@ struct PointSetup {
     int col_lo = 0, col_hi = -1, row_lo = 0, row_hi = -1;
     float z = 0;
     glm::vec4 color{0};  // every fragment's: a point's attributes are its vertex's
+    float fog = 0;
     int face = 0;        // 1: a vertex of a two-sided polygon's back face (glPolygonMode)
 };
 

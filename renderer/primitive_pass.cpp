@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include "renderer/batch_plan.hpp"
+#include "renderer/fragment_ops.hpp"
 #include "renderer/primitive_assembly.hpp"
 #include "renderer/render.hpp"
 #include "renderer/shaders.hpp"
@@ -18,6 +19,7 @@ struct LitClipVertex {
     glm::vec4 clip;
     glm::vec4 color;  // lit, or the vertex colour when lit per pixel
     glm::vec3 eye, normal;
+    float fog = 0;  // the fog coordinate (fragment_ops.hpp)
 };
 
 /// Vertex v's colour for `face`: lit (once, by light_vertices, when the plan
@@ -41,6 +43,7 @@ LitClipVertex shade_vertex(const Scene& scene, const PrimitivePlan& plan, std::u
     out.eye = eye_point(va.position_eye[v]);
     out.normal = face == 1 ? -va.normal_eye[v] : va.normal_eye[v];
     out.color = vertex_color(scene, plan, v, face);
+    out.fog = fog_coordinate(va.position_eye[v]);
     return out;
 }
 
@@ -68,7 +71,8 @@ bool clip_segment(LitClipVertex& a, LitClipVertex& b) {
     const LitClipVertex a0 = a;
     const auto at = [&](float t) {
         return LitClipVertex{a0.clip + t * (b.clip - a0.clip), a0.color + t * (b.color - a0.color),
-                             a0.eye + t * (b.eye - a0.eye), a0.normal + t * (b.normal - a0.normal)};
+                             a0.eye + t * (b.eye - a0.eye), a0.normal + t * (b.normal - a0.normal),
+                             a0.fog + t * (b.fog - a0.fog)};
     };
     if (t1 < 1.0f) b = at(t1);
     if (t0 > 0.0f) a = at(t0);
@@ -85,6 +89,7 @@ bool to_primitive_vertex(const LitClipVertex& c, const ViewportTransform& xf, Pr
     v.color = c.color;
     v.eye = c.eye;
     v.normal = c.normal;
+    v.fog = c.fog;
     constexpr float limit = 1 << 24;
     return std::fabs(v.x) < limit && std::fabs(v.y) < limit && std::isfinite(v.z) && std::isfinite(v.oow);
 }
@@ -108,7 +113,7 @@ PrimitiveVertex lerp(const PrimitiveVertex& a, const PrimitiveVertex& b, float t
     return {a.x + t * (b.x - a.x),          a.y + t * (b.y - a.y),
             a.z + t * (b.z - a.z),          a.oow + t * (b.oow - a.oow),
             a.color + t * (b.color - a.color), a.eye + t * (b.eye - a.eye),
-            a.normal + t * (b.normal - a.normal)};
+            a.normal + t * (b.normal - a.normal), a.fog + t * (b.fog - a.fog)};
 }
 
 /// Line stipple: the segment is cut in window space into its "on" runs, one

@@ -45,6 +45,7 @@ struct RowBand {
 struct RasterTarget {
     RGBA8* color = nullptr;
     float* depth = nullptr;
+    std::uint8_t* stencil = nullptr;  // null: the surface has no stencil plane
     int width = 0;
     int pitch = 0;  // elements from one row to the next, in every plane (Framebuffer::pitch)
     FragmentOps ops;  // the batch's per-fragment operations

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <optional>
 
+#include "renderer/fragment_ops.hpp"
 #include "renderer/frame.hpp"
 #include "renderer/batch_plan.hpp"
 #include "renderer/shaders.hpp"
@@ -47,6 +48,14 @@ bool plan_window(const Scene& scene, const RenderState& st, Scissor& scissor, Vi
     scissor.y0 = std::max(vp.y, 0);
     scissor.x1 = static_cast<int>(std::min<long long>(static_cast<long long>(vp.x) + vp.width, scene.width) - 1);
     scissor.y1 = static_cast<int>(std::min<long long>(static_cast<long long>(vp.y) + vp.height, scene.height) - 1);
+    if (st.fragment.scissor_test) {
+        // glScissor: the pixels drawn are also those of the scissor box.
+        const Viewport& box = st.fragment.scissor_box;
+        scissor.x0 = std::max(scissor.x0, box.x);
+        scissor.y0 = std::max(scissor.y0, box.y);
+        scissor.x1 = static_cast<int>(std::min<long long>(scissor.x1, static_cast<long long>(box.x) + box.width - 1));
+        scissor.y1 = static_cast<int>(std::min<long long>(scissor.y1, static_cast<long long>(box.y) + box.height - 1));
+    }
     if (scissor.x0 > scissor.x1 || scissor.y0 > scissor.y1) return false;
 
     xf.sx = static_cast<float>(vp.width) * 0.5f;
@@ -89,7 +98,8 @@ bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions&
     cp.plane[5] = glm::vec4(0, -1, 0, gy1);
     cp.plane[6] = glm::vec4(0, 0, 0, 1);     // w >= 0; w == 0 is rejected at the divide
 
-    plan.depth_test = st.depth_test;
+    plan.depth_test = st.depth_test && scene.buffers.depth_bits > 0;
+    plan.ops = fragment_ops_of(st, scene.buffers);
     plan.front_is_ccw = st.front_face == FrontFace::ccw;
     plan.cull_front = st.cull && (st.cull_mode == CullMode::front || st.cull_mode == CullMode::front_and_back);
     plan.cull_back = st.cull && (st.cull_mode == CullMode::back || st.cull_mode == CullMode::front_and_back);
@@ -114,8 +124,20 @@ bool vertex_data_consistent(const Scene& scene) {
     return scene.vertices.normal_eye.size() == n && scene.vertices.color.size() == n;
 }
 
-/// Gives `fb` the scene's size and GL's initial contents (colour 0, depth 1),
-/// reusing its storage when the size already matches.
+bool uses_stencil(const Scene& scene) {
+    if (scene.buffers.stencil_bits <= 0) return false;
+    return std::any_of(scene.states.begin(), scene.states.end(), [](const RenderState& s) { return s.fragment.stencil_test; }) ||
+           std::any_of(scene.clears.begin(), scene.clears.end(), [](const ClearOp& c) { return c.stencil; });
+}
+bool uses_accum(const Scene& scene) {
+    if (scene.buffers.accum_bits <= 0) return false;
+    return !scene.accum_ops.empty() ||
+           std::any_of(scene.clears.begin(), scene.clears.end(), [](const ClearOp& c) { return c.accum; });
+}
+
+/// Gives `fb` the scene's size and GL's initial contents (colour 0, depth 1,
+/// stencil 0, accumulation 0), reusing its storage when the size already
+/// matches; the stencil and accumulation planes only when the scene uses them.
 void prepare_framebuffer(const Scene& scene, Framebuffer& fb) {
     if (fb.width != std::max(scene.width, 0) || fb.height != std::max(scene.height, 0) ||
         fb.pitch != plane_pitch(fb.width) || fb.color.size() != static_cast<std::size_t>(fb.pitch) * fb.height ||
@@ -127,13 +149,19 @@ void prepare_framebuffer(const Scene& scene, Framebuffer& fb) {
         const bool first_clears_all = !scene.commands.empty() &&
                                       scene.commands.front().kind == Command::Kind::clear &&
                                       scene.commands.front().index < scene.clears.size() &&
-                                      scene.clears[scene.commands.front().index].color &&
-                                      scene.clears[scene.commands.front().index].depth;
+                                      clears_every_color(scene.clears[scene.commands.front().index], fb) &&
+                                      scene.clears[scene.commands.front().index].depth &&
+                                      !scene.clears[scene.commands.front().index].scissor_test &&
+                                      scene.clears[scene.commands.front().index].depth_write;
         if (!first_clears_all) {
             std::fill(fb.color.begin(), fb.color.end(), RGBA8{});
             std::fill(fb.depth.begin(), fb.depth.end(), 1.0f);
         }
     }
+    if (uses_stencil(scene)) fb.stencil.assign(fb.color.size(), 0);
+    else fb.stencil.clear();
+    if (uses_accum(scene)) fb.accum.assign(4 * fb.color.size(), 0);
+    else fb.accum.clear();
 }
 
 }  // namespace
@@ -159,6 +187,7 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
             case Command::Kind::draw: frame.draw(cmd.index); break;
             case Command::Kind::lines: frame.draw_lines(cmd.index); break;
             case Command::Kind::points: frame.draw_points(cmd.index); break;
+            case Command::Kind::accum: frame.accum(cmd.index); break;
         }
     }
     const RenderStats counts = frame.finish();

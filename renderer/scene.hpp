@@ -22,6 +22,22 @@ enum class FrontFace : std::uint8_t { ccw, cw };
 enum class PolygonMode : std::uint8_t { point, line, fill };  // glPolygonMode, per face
 enum class SpecularModel : std::uint8_t { halfway, reflection };  // GL's Blinn H, or Phong's R.V
 
+/// The per-fragment operations beyond the depth test (GL 1.x section 4.1).
+/// The comparison functions of the alpha and stencil tests are DepthFunc's.
+enum class BlendFactor : std::uint8_t {
+    zero, one, src_color, one_minus_src_color, dst_color, one_minus_dst_color, src_alpha, one_minus_src_alpha,
+    dst_alpha, one_minus_dst_alpha, constant_color, one_minus_constant_color, constant_alpha,
+    one_minus_constant_alpha, src_alpha_saturate
+};
+enum class BlendEquation : std::uint8_t { add, subtract, reverse_subtract, min, max };
+enum class StencilOp : std::uint8_t { keep, zero, replace, incr, decr, invert, incr_wrap, decr_wrap };
+enum class FogMode : std::uint8_t { linear, exp, exp2 };
+/// glLogicOp's sixteen functions, in the order of their GL values (GL_CLEAR 0x1500 ... GL_SET 0x150F).
+enum class LogicOp : std::uint8_t {
+    clear, and_, and_reverse, copy, and_inverted, noop, xor_, or_, nor, equiv, invert, or_reverse, copy_inverted,
+    or_inverted, nand, set
+};
+
 /// Which material parameters follow the vertex colour (glColorMaterial mode).
 enum class ColorMaterialMode : std::uint8_t { ambient, diffuse, specular, emission, ambient_and_diffuse };
 
@@ -60,6 +76,44 @@ struct Viewport {
     int x = 0, y = 0, width = 0, height = 0;
 };
 
+/// The fragment state of a batch, as set; the renderer applies it in the
+/// specification's order (renderer/fragment_ops.hpp).
+struct FragmentState {
+    bool scissor_test = false;
+    Viewport scissor_box;  // glScissor (x, y, width, height)
+    bool alpha_test = false;
+    DepthFunc alpha_func = DepthFunc::always;
+    float alpha_ref = 0;  // clamped to [0, 1] by glAlphaFunc
+    bool stencil_test = false;
+    DepthFunc stencil_func = DepthFunc::always;
+    std::int32_t stencil_ref = 0;
+    std::uint32_t stencil_value_mask = ~0u, stencil_write_mask = ~0u;
+    StencilOp stencil_fail = StencilOp::keep, stencil_depth_fail = StencilOp::keep,
+              stencil_depth_pass = StencilOp::keep;
+    bool blend = false;
+    BlendFactor blend_src_rgb = BlendFactor::one, blend_dst_rgb = BlendFactor::zero;
+    BlendFactor blend_src_alpha = BlendFactor::one, blend_dst_alpha = BlendFactor::zero;
+    BlendEquation blend_equation_rgb = BlendEquation::add, blend_equation_alpha = BlendEquation::add;
+    glm::vec4 blend_color{0, 0, 0, 0};
+    bool fog = false;
+    FogMode fog_mode = FogMode::exp;
+    float fog_density = 1, fog_start = 0, fog_end = 1;
+    glm::vec4 fog_color{0, 0, 0, 0};
+    bool logic_op = false;
+    LogicOp logic_op_mode = LogicOp::copy;
+    std::uint8_t color_mask = 0xF;  // bit 0 red ... bit 3 alpha (glColorMask)
+    // glPolygonOffset for filled polygons (GL_POLYGON_OFFSET_FILL).
+    bool offset_fill = false;
+    float offset_factor = 0, offset_units = 0;
+
+    /// Whether some operation besides the scissor and depth tests is on.
+    bool any_per_fragment() const {
+        return alpha_test || stencil_test || blend || fog || logic_op || color_mask != 0xF;
+    }
+    /// Whether the colour written depends on the colour already there.
+    bool reads_color() const { return blend || logic_op || color_mask != 0xF; }
+};
+
 /// State snapshot shared by every batch drawn while it did not change.
 struct RenderState {
     glm::mat4 clip_from_eye{1.0f};  // the projection matrix
@@ -89,6 +143,8 @@ struct RenderState {
     bool line_stipple = false;
     std::int32_t line_stipple_factor = 1;   // clamped to [1, 256] by glLineStipple
     std::uint16_t line_stipple_pattern = 0xFFFF;
+
+    FragmentState fragment;
 };
 
 /// Vertex data as structure of arrays, in eye space. Normals are final eye
@@ -129,16 +185,42 @@ struct PrimitiveBatch {
 /// segment, and the first segment of a strip or loop; GL 1.x section 3.4.2).
 enum LineFlag : std::uint8_t { line_restarts_stipple = 1 };
 
+/// glClear: the buffers named, their clear values, and the pixel-ownership,
+/// scissor and mask state it obeys (GL 1.x section 4.2.3).
 struct ClearOp {
-    bool color = false, depth = false;
+    bool color = false, depth = false, stencil = false, accum = false;
     glm::vec4 clear_color{0, 0, 0, 0};
     float clear_depth = 1;
+    std::int32_t clear_stencil = 0;
+    glm::vec4 clear_accum{0, 0, 0, 0};
+    bool scissor_test = false;
+    Viewport scissor_box;
+    std::uint8_t color_mask = 0xF;
+    bool depth_write = true;
+    std::uint32_t stencil_write_mask = ~0u;
+};
+
+/// glAccum (GL 1.x section 4.2.4): one operation on the accumulation buffer.
+enum class AccumOp : std::uint8_t { accum, load, return_, mult, add };
+struct AccumCommand {
+    AccumOp op = AccumOp::accum;
+    float value = 0;
+    bool scissor_test = false;  // RETURN writes only inside the scissor box, under the colour mask
+    Viewport scissor_box;
+    std::uint8_t color_mask = 0xF;
+};
+
+/// The buffers of the drawing surface (what glutInitDisplayMode or the
+/// OSMesa context asked for): 0 bits means the buffer does not exist.
+struct SurfaceBuffers {
+    int depth_bits = 24, stencil_bits = 8, accum_bits = 16;
+    bool alpha = true;
 };
 
 /// Clears and draws in the order the script issued them.
 struct Command {
-    enum class Kind : std::uint8_t { clear, draw, lines, points } kind;
-    std::uint32_t index;  // into Scene::clears, batches, line_batches or point_batches
+    enum class Kind : std::uint8_t { clear, draw, lines, points, accum } kind;
+    std::uint32_t index;  // into Scene::clears, batches, line_batches, point_batches or accum_ops
 };
 
 struct Scene {
@@ -167,6 +249,9 @@ struct Scene {
     std::vector<PrimitiveBatch> line_batches;
     HugeVector<std::uint32_t> point_indices;  // 1 per point
     std::vector<PrimitiveBatch> point_batches;
+
+    std::vector<AccumCommand> accum_ops;
+    SurfaceBuffers buffers;
 
     std::size_t triangle_count() const { return indices.size() / 3; }
 };

@@ -51,11 +51,17 @@ struct FlatShader {
     static constexpr bool deferred = false;
     const glm::vec4* lit[2];
     RGBA8 color;
+    glm::vec4 color_f{0};
 
     FlatShader(const BatchPlan&, const Scene&, const FrameArrays& a) : lit{a.lit[0].data(), a.lit[1].data()} {}
-    void begin_triangle(std::uint32_t provoking, int face) { color = to_rgba8(lit[face][provoking]); }
+    void begin_triangle(std::uint32_t provoking, int face) {
+        color_f = lit[face][provoking];
+        color = to_rgba8(color_f);
+    }
     void load(std::uint32_t, float*) const {}
     RGBA8 shade(const float*) const { return color; }
+    /// The fragment's colour before conversion, for the fragment path (fragment_raster.hpp).
+    glm::vec4 fragment_color(const float*) const { return color_f; }
     template <int W>
     simd::U<W> shade_lanes(const simd::F<W>*) const {
         return simd::U<W>{} + packed_rgba(color);
@@ -82,6 +88,7 @@ struct GouraudShader {
         return RGBA8{unorm8_from_float(v[0]), unorm8_from_float(v[1]), unorm8_from_float(v[2]),
                      unorm8_from_float(v[3])};
     }
+    glm::vec4 fragment_color(const float* v) const { return {v[0], v[1], v[2], v[3]}; }
     template <int W>
     simd::U<W> shade_lanes(const simd::F<W>* v) const {
         return pack_rgba_lanes<W>(v[0], v[1], v[2], v[3]);
@@ -144,6 +151,18 @@ struct PhongShader {
         if constexpr (HasColor) c = Color4<L>{{v[6], v[7], v[8]}, v[9]};
         const Color4<L> lit = light_lanes<F, L>(lc, face, p, n, c);
         return pack_rgba_lanes<L>(lit.rgb.x, lit.rgb.y, lit.rgb.z, lit.a);
+    }
+    /// The lit colour of one fragment (lane 0 of a W-lane evaluation).
+    glm::vec4 fragment_color(const float* v) const {
+        simd::F<W> lanes[varyings];
+        for (int k = 0; k < varyings; ++k) lanes[k] = simd::splat<W>(v[k]);
+        const simd::Vec3<W> p{lanes[0], lanes[1], lanes[2]};
+        const simd::Vec3<W> n =
+            safe_normalize<W>(simd::Vec3<W>{lanes[3], lanes[4], lanes[5]}) * simd::splat<W>(face == 1 ? -1.0f : 1.0f);
+        Color4<W> c{simd::splat3<W>(1.0f, 1.0f, 1.0f), simd::splat<W>(1.0f)};
+        if constexpr (HasColor) c = Color4<W>{{lanes[6], lanes[7], lanes[8]}, lanes[9]};
+        const Color4<W> lit = light_lanes<F, W>(*lc, face, p, n, c);
+        return {lit.rgb.x[0], lit.rgb.y[0], lit.rgb.z[0], lit.a[0]};
     }
     RGBA8 shade(const float* v) const {
         simd::F<W> lanes[varyings];

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "renderer/batch_plan.hpp"
+#include "renderer/fragment_raster.hpp"
 #include "renderer/position_lanes.hpp"
 #include "renderer/primitive_assembly.hpp"
 #include "renderer/raster_small.hpp"
@@ -127,18 +128,25 @@ void setup_and_raster(const SetupVertex<Shader::varyings>& a, const SetupVertex<
                       const Shader& shader, DrawContext& ctx) {
     TriSetup<Shader::varyings> t;
     if (!setup_triangle(a, b, c, area, plan.scissor, t)) return;
-    if constexpr (Shader::deferred) {
-        if (t.small && plan.deferred_small) {
-            const std::uint32_t id = push_deferred(*ctx.target.deferred, shader, t);
-            raster_deferred_small_triangle(plan.deferred_small, small_triangle_from(t), id, ctx.target, ctx.band,
-                                           DepthTest, ctx.counters);
-            return;
+    if constexpr (requires { Shader::per_fragment; }) {
+        const FragmentState& f = plan.state->fragment;
+        if (f.offset_fill)
+            t.z.base += polygon_offset(f.offset_factor, f.offset_units, t.z.dx, t.z.dy, ctx.scene->buffers.depth_bits);
+        raster_triangle_fragments<Shader, DepthTest>(t, shader, ctx.target, ctx.band, ctx.counters);
+    } else {
+        if constexpr (Shader::deferred) {
+            if (t.small && plan.deferred_small) {
+                const std::uint32_t id = push_deferred(*ctx.target.deferred, shader, t);
+                raster_deferred_small_triangle(plan.deferred_small, small_triangle_from(t), id, ctx.target, ctx.band,
+                                               DepthTest, ctx.counters);
+                return;
+            }
         }
+        if (t.small && t.col_hi - t.col_lo < 2 * W)
+            raster_small_triangle<Shader, DepthTest, W>(t, shader, ctx.target, ctx.band, ctx.counters);
+        else
+            raster_span_triangle<Shader, DepthTest, W>(t, shader, ctx.target, ctx.band, ctx.counters);
     }
-    if (t.small && t.col_hi - t.col_lo < 2 * W)
-        raster_small_triangle<Shader, DepthTest, W>(t, shader, ctx.target, ctx.band, ctx.counters);
-    else
-        raster_span_triangle<Shader, DepthTest, W>(t, shader, ctx.target, ctx.band, ctx.counters);
 }
 
 template <class Shader, bool DepthTest, int W>
@@ -272,6 +280,14 @@ DrawFn pick_draw(bool depth_test, bool avx2) {
     if (avx2) return depth_test ? &draw_batch_avx2<Shader<8>, true> : &draw_batch_avx2<Shader<8>, false>;
     return depth_test ? &draw_batch_baseline<Shader<4>, true> : &draw_batch_baseline<Shader<4>, false>;
 }
+/// The fragment path's draw functions (fragment_raster.hpp): one walk for
+/// every instruction set, since it goes one fragment at a time.
+template <class Base>
+DrawFn pick_fragment_draw(bool depth_test) {
+    return depth_test ? &draw_batch_baseline<FragmentShader<Base>, true>
+                      : &draw_batch_baseline<FragmentShader<Base>, false>;
+}
+
 template <int>
 using Flat = FlatShader;
 template <int>
@@ -376,7 +392,19 @@ void select_stages(BatchPlan& plan) {
     constexpr auto features = std::make_integer_sequence<unsigned, lf_all + 1>{};
     const bool phong = plan.shading == ShadeModel::phong && plan.lighting;
     plan.lighting_stage = nullptr;
-    plan.deferred = phong;
+    plan.deferred = phong && !plan.ops.general;
+    if (plan.ops.general) {
+        plan.vertex_stage = plan.lighting ? &position_stage<false> : &position_stage<true>;
+        if (phong) {
+            plan.draw = plan.lighting_context.color_material ? pick_fragment_draw<PhongShader<lf_all, true>>(plan.depth_test)
+                                                             : pick_fragment_draw<PhongShader<lf_all, false>>(plan.depth_test);
+            return;
+        }
+        if (plan.lighting) plan.lighting_stage = lighting_table(features, plan.kernels)[f];
+        plan.draw = plan.shading == ShadeModel::flat ? pick_fragment_draw<FlatShader>(plan.depth_test)
+                                                     : pick_fragment_draw<GouraudShader>(plan.depth_test);
+        return;
+    }
     if (phong) {
         plan.vertex_stage = &position_stage<false>;
         const bool has_color = plan.lighting_context.color_material;

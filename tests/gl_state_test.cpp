@@ -203,7 +203,7 @@ TEST_CASE("light and material parameters are validated as GL", "[gl_state]") {
     CHECK(f.gl.material(GL_FRONT, GL_SHININESS, &big_shine, 1).error == GlError::invalid_value);
     CHECK(f.gl.material(GL_LEFT, GL_SHININESS, &ok_cut, 1).error == GlError::invalid_enum);
     CHECK(f.gl.shade_model(GL_LINE).error == GlError::invalid_enum);
-    CHECK(f.gl.enable(GL_BLEND, true).error == GlError::unsupported);
+    CHECK(f.gl.enable(GL_POLYGON_STIPPLE, true).error == GlError::unsupported);
     CHECK(f.gl.enable(GL_BLEND, false));
     // Light and material colours are not clamped (TinyGL's mistake).
     float bright[4] = {2, -1, 0.5f, 1};

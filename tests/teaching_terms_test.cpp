@@ -74,12 +74,27 @@ void check_terms(const render::Scene& scene, render::ShadeModel mode, Figures& f
 
 }  // namespace
 
+namespace {
+
+/// Whether the image is a sum of its lighting terms: fog, blending, logic op,
+/// colour masks and the accumulation buffer are not additive.
+bool terms_add_up(const render::Scene& scene) {
+    if (!scene.accum_ops.empty()) return false;
+    for (const render::RenderState& st : scene.states) {
+        const render::FragmentState& f = st.fragment;
+        if (f.fog || f.blend || f.logic_op || f.color_mask != 0xF) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
 TEST_CASE("lighting terms add up to the render") {
     Figures f;
     int scenes = 0;
     for (const std::string& path : test::teaching_scene_paths()) {
         std::optional<render::Scene> scene = test::load_scene(path, 96, 96);
-        if (!scene) continue;
+        if (!scene || !terms_add_up(*scene)) continue;
         ++scenes;
         for (render::ShadeModel mode : {render::ShadeModel::flat, render::ShadeModel::smooth, render::ShadeModel::phong}) {
             INFO(test::short_name(path) << " shading " << static_cast<int>(mode));

@@ -37,7 +37,7 @@ extern void display(void) __attribute__((weak));
 extern void init(void) __attribute__((weak));
 extern int glim_ref_scene_main(int argc, char **argv) __attribute__((weak));
 
-GlimRefWindow glim_ref_window;
+GlimRefWindow glim_ref_window = {.display_mode = 0x10 /* GLUT_RGBA | GLUT_SINGLE | GLUT_DEPTH */};
 const char *glim_ref_unsupported_feature = NULL;
 int glim_ref_force_glsl = 0;
 GLenum glim_ref_forced_shade_model = 0;
@@ -79,7 +79,17 @@ int glim_ref_create_context(void)
     } else {
         width = height = default_size;
     }
-    context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    /* A scene gets 24 depth, 8 stencil and 16 accumulation bits; a GLUT
+     * program the buffers freeglut's window would get under Mesa: exactly
+     * those its display mode names, 32 depth bits for GLUT_DEPTH alone. */
+    int depth = 24, stencil = 8, accum = 16;
+    if (glim_ref_window.glut_window) {
+        const unsigned int mode = glim_ref_window.display_mode;
+        stencil = (mode & 0x20) ? 8 : 0;
+        depth = (mode & 0x10) ? (stencil ? 24 : 32) : 0;
+        accum = (mode & 0x04) ? 16 : 0;
+    }
+    context = OSMesaCreateContextExt(OSMESA_RGBA, depth, stencil, accum, NULL);
     if (!context) {
         fprintf(stderr, "glim_ref: OSMesaCreateContextExt failed\n");
         return 0;

@@ -14,6 +14,8 @@ typedef struct GlimRefWindow {
     int requested_width, requested_height; /* glutInitWindowSize, 0 if never called */
     int forced_width, forced_height;       /* --size, 0 if not given */
     int created;                           /* the OSMesa context exists and is current */
+    int glut_window;                       /* glutCreateWindow made it: buffers by display_mode */
+    unsigned int display_mode;             /* glutInitDisplayMode, freeglut's default until called */
     void (*display)(void);                 /* glutDisplayFunc */
     void (*reshape)(int, int);             /* glutReshapeFunc */
 } GlimRefWindow;

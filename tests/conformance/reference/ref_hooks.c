@@ -117,6 +117,9 @@ static int glim_light_model(GLenum pname, GLint param)
     return 1;
 }
 
+/* The GLSL programs read the fog mode from a uniform. */
+void glim_ref_fog_changed(void) { glim_ref_sync_program(); }
+
 void glim_ref_light_modeli(GLenum pname, GLint param)
 {
     if (glim_light_model(pname, param)) return;
@@ -227,7 +230,7 @@ void glim_ref_glut_init(int *argc, char **argv)
     (void)argv;
 }
 
-void glim_ref_glut_init_display_mode(unsigned int mode) { (void)mode; }
+void glim_ref_glut_init_display_mode(unsigned int mode) { glim_ref_window.display_mode = mode; }
 
 void glim_ref_glut_init_window_size(int width, int height)
 {
@@ -244,6 +247,7 @@ void glim_ref_glut_init_window_position(int x, int y)
 int glim_ref_glut_create_window(const char *title)
 {
     (void)title;
+    glim_ref_window.glut_window = 1;
     if (!glim_ref_window.created && !glim_ref_create_context()) exit(1);
     return 1;
 }

@@ -63,6 +63,7 @@ void glim_ref_pop_attrib(void);
 
 void glim_ref_glut_init(int *argc, char **argv);
 void glim_ref_glut_init_display_mode(unsigned int mode);
+void glim_ref_fog_changed(void);
 void glim_ref_glut_init_window_size(int width, int height);
 void glim_ref_glut_init_window_position(int x, int y);
 int glim_ref_glut_create_window(const char *title);
@@ -134,6 +135,10 @@ static inline void glim_ref_vertex3iv(const GLint *v)
 #define glMaterialfv(face, pname, params) glim_ref_materialfv(face, pname, params)
 #define glMaterialiv(face, pname, params) glim_ref_materialiv(face, pname, params)
 #define glClear(mask) glim_ref_clear(mask)
+#define glFogi(pname, param) (glFogi(pname, param), glim_ref_fog_changed())
+#define glFogf(pname, param) (glFogf(pname, param), glim_ref_fog_changed())
+#define glFogiv(pname, params) (glFogiv(pname, params), glim_ref_fog_changed())
+#define glFogfv(pname, params) (glFogfv(pname, params), glim_ref_fog_changed())
 #define glPopAttrib() glim_ref_pop_attrib()
 #define glLightf(light, pname, param) (glim_ref_state_change("glLight in a glimVertexNormals group"), glLightf(light, pname, param))
 #define glLighti(light, pname, param) (glim_ref_state_change("glLight in a glimVertexNormals group"), glLighti(light, pname, param))

@@ -27,6 +27,17 @@ static const char lighting_glsl[] =
     "uniform int u_cm_mode;\n"
     "uniform bool u_normalize;\n"
     "uniform bool u_rescale;\n"
+    "uniform bool u_fog;\n"
+    "uniform int u_fog_mode;\n" /* 0 linear, 1 exp, 2 exp2 */
+    /* Fog as GL 1.x section 3.10 defines it, from the fog coordinate the vertex shader passes. */
+    "vec4 apply_fog(vec4 c) {\n"
+    "  if (!u_fog) return c;\n"
+    "  float z = gl_FogFragCoord, f;\n"
+    "  if (u_fog_mode == 0) f = (gl_Fog.end - z) * gl_Fog.scale;\n"
+    "  else if (u_fog_mode == 1) f = exp(-gl_Fog.density * z);\n"
+    "  else f = exp(-(gl_Fog.density * z) * (gl_Fog.density * z));\n"
+    "  return vec4(mix(gl_Fog.color.rgb, c.rgb, clamp(f, 0.0, 1.0)), c.a);\n"
+    "}\n"
     "struct Surface { vec4 emission; vec4 ambient; vec4 diffuse; vec4 specular; float shininess; };\n"
     "vec3 safe_normalize(vec3 v) { float l = length(v); return l > 0.0 ? v / l : v; }\n"
     /* The material of one face, with the colour-material parameters replaced
@@ -125,6 +136,7 @@ static const char per_fragment_vs[] =
     "  v_position_eye = p.xyz / p.w;\n"
     "  v_normal_eye = eye_normal();\n"
     "  v_color = gl_Color;\n"
+    "  gl_FogFragCoord = abs(p.z);\n"
     "}\n";
 
 static const char per_fragment_fs[] =
@@ -132,14 +144,14 @@ static const char per_fragment_fs[] =
     "varying vec3 v_normal_eye;\n"
     "varying vec4 v_color;\n"
     "void main() {\n"
-    "  if (!u_lighting) { gl_FragColor = clamp(v_color, 0.0, 1.0); return; }\n"
+    "  if (!u_lighting) { gl_FragColor = apply_fog(clamp(v_color, 0.0, 1.0)); return; }\n"
     /* Two-sided lighting: back faces take the back material and -n. */
     "  bool back = u_two_side && !gl_FrontFacing;\n"
     "  vec3 n = safe_normalize(v_normal_eye);\n"
     "  if (back) n = -n;\n"
     "  vec4 primary, secondary;\n"
     "  light(v_position_eye, n, surface(back, v_color), primary, secondary);\n"
-    "  gl_FragColor = clamp(primary + secondary, 0.0, 1.0);\n"
+    "  gl_FragColor = apply_fog(clamp(primary + secondary, 0.0, 1.0));\n"
     "}\n";
 
 /* Front and back colours per vertex; GL_VERTEX_PROGRAM_TWO_SIDE makes Mesa
@@ -148,6 +160,7 @@ static const char per_fragment_fs[] =
 static const char per_vertex_vs[] =
     "void main() {\n"
     "  gl_Position = ftransform();\n"
+    "  gl_FogFragCoord = abs((gl_ModelViewMatrix * gl_Vertex).z);\n"
     "  if (!u_lighting) {\n"
     "    gl_FrontColor = gl_BackColor = clamp(gl_Color, 0.0, 1.0);\n"
     "    gl_FrontSecondaryColor = gl_BackSecondaryColor = vec4(0.0);\n"
@@ -165,7 +178,7 @@ static const char per_vertex_vs[] =
 
 static const char per_vertex_fs[] =
     "void main() {\n"
-    "  gl_FragColor = clamp(vec4(gl_Color.rgb + gl_SecondaryColor.rgb, gl_Color.a), 0.0, 1.0);\n"
+    "  gl_FragColor = apply_fog(clamp(vec4(gl_Color.rgb + gl_SecondaryColor.rgb, gl_Color.a), 0.0, 1.0));\n"
     "}\n";
 
 static GLuint programs[3];
@@ -260,4 +273,7 @@ void glim_ref_update_uniforms(int reflection_specular)
     glUniform1i(glGetUniformLocation(program, "u_cm_mode"), mode_index);
     set_bool(program, "u_normalize", glIsEnabled(GL_NORMALIZE));
     set_bool(program, "u_rescale", glIsEnabled(GL_RESCALE_NORMAL));
+    set_bool(program, "u_fog", glIsEnabled(GL_FOG));
+    GLint fog_mode = get_int(GL_FOG_MODE);
+    glUniform1i(glGetUniformLocation(program, "u_fog_mode"), fog_mode == GL_LINEAR ? 0 : fog_mode == GL_EXP ? 1 : 2);
 }
