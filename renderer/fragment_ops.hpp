@@ -151,19 +151,40 @@ inline float polygon_offset(float factor, float units, float dzdx, float dzdy, i
 /// fixed-function vertex program computes it (no divide by w).
 inline float fog_coordinate(const glm::vec4& position_eye) { return std::fabs(position_eye.z); }
 
-/// The fog factor f (GL 1.x section 3.10) at fog coordinate c, clamped to [0, 1].
-inline float fog_factor(const FragmentProgram& p, float coord) {
-    float f;
+/// 2^x for x <= 0 on W lanes (x below -126 gives 0): 2^x = 2^n 2^f with n the
+/// integer part and f in (-1, 0], 2^f by its Taylor series to degree 8
+/// (relative error below 2e-8), the same operations at every lane width.
+template <int W>
+inline simd::F<W> exp2_nonpositive(simd::F<W> x) {
+    using F = simd::F<W>;
+    const simd::I<W> zero = (x < -126.0f) | ~(x == x);  // below the range, or NaN
+    x = simd::select<W>((x > 0.0f) | zero, simd::splat<W>(0.0f), x);
+    const simd::I<W> n = simd::to_int<W>(x);  // toward zero: n >= x
+    const F t = (x - simd::to_float<W>(n)) * 0.693147180559945309f;
+    F p = simd::splat<W>(1.0f / 40320.0f);
+    constexpr float inverse_factorials[] = {1.0f / 5040.0f, 1.0f / 720.0f, 1.0f / 120.0f, 1.0f / 24.0f,
+                                            1.0f / 6.0f,    0.5f,           1.0f,          1.0f};
+    for (float c : inverse_factorials) p = p * t + c;
+    const F scale = reinterpret_cast<F>((n + 127) << 23);
+    return simd::select<W>(zero, simd::splat<W>(0.0f), p * scale);
+}
+
+/// The fog factor f (GL 1.x section 3.10) at fog coordinates c, clamped to [0, 1].
+template <int W>
+inline simd::F<W> fog_factor_lanes(const FragmentProgram& p, simd::F<W> c) {
+    simd::F<W> f;
     switch (p.fog_mode) {
-        case FogMode::linear: f = coord * p.fog_scale + p.fog_bias; break;
-        case FogMode::exp: f = std::exp2(-(coord * p.fog_scale)); break;
+        case FogMode::linear: f = c * p.fog_scale + p.fog_bias; break;
+        case FogMode::exp: f = exp2_nonpositive<W>(-(c * p.fog_scale)); break;
         default: {
-            const float t = coord * p.fog_scale;
-            f = std::exp2(-(t * t));
+            const simd::F<W> t = c * p.fog_scale;
+            f = exp2_nonpositive<W>(-(t * t));
         }
     }
-    return f > 0.0f ? (f < 1.0f ? f : 1.0f) : 0.0f;  // NaN gives 0
+    return simd::select<W>(f > 0.0f, simd::select<W>(f < 1.0f, f, simd::splat<W>(1.0f)), simd::splat<W>(0.0f));
 }
+
+inline float fog_factor(const FragmentProgram& p, float coord) { return fog_factor_lanes<1>(p, simd::splat<1>(coord))[0]; }
 
 /// Fog's blend of a fragment colour (alpha kept), with the factor computed
 /// per fragment from the interpolated coordinate.
@@ -171,6 +192,13 @@ inline glm::vec4 apply_fog(const FragmentProgram& p, glm::vec4 c, float coord) {
     const float f = fog_factor(p, coord);
     for (int k = 0; k < 3; ++k) c[k] = p.fog_color[k] + f * (c[k] - p.fog_color[k]);
     return c;
+}
+
+/// Fog on W lanes of rgb (the same operations as apply_fog).
+template <int W>
+inline void apply_fog_lanes(const FragmentProgram& p, simd::F<W>* rgb, simd::F<W> coord) {
+    const simd::F<W> f = fog_factor_lanes<W>(p, coord);
+    for (int k = 0; k < 3; ++k) rgb[k] = p.fog_color[k] + f * (rgb[k] - p.fog_color[k]);
 }
 
 /// a b / 255 on 8-bit values, rounded as llvmpipe's lp_build_mul_norm.
@@ -197,6 +225,79 @@ inline void stencil_update(const FragmentProgram& p, StencilOp op, std::uint8_t&
     if (op == StencilOp::keep) return;
     const std::uint8_t v = stencil_after(op, stored, p.stencil_ref);
     stored = static_cast<std::uint8_t>((stored & ~p.stencil_write_mask) | (v & p.stencil_write_mask));
+}
+
+/// blend_factor8 on W lanes of unpacked channels s[k], d[k], constant[k].
+template <int W>
+inline simd::U<W> blend_factor_lanes(BlendFactor f, const simd::U<W>* s, const simd::U<W>* d, const simd::U<W>* c,
+                                     int k) {
+    using U = simd::U<W>;
+    const U one = U{} + 255u;
+    using B = BlendFactor;
+    switch (f) {
+        case B::zero: return U{};
+        case B::one: return one;
+        case B::src_color: return s[k];
+        case B::one_minus_src_color: return one - s[k];
+        case B::dst_color: return d[k];
+        case B::one_minus_dst_color: return one - d[k];
+        case B::src_alpha: return s[3];
+        case B::one_minus_src_alpha: return one - s[3];
+        case B::dst_alpha: return d[3];
+        case B::one_minus_dst_alpha: return one - d[3];
+        case B::constant_color: return c[k];
+        case B::one_minus_constant_color: return one - c[k];
+        case B::constant_alpha: return c[3];
+        case B::one_minus_constant_alpha: return one - c[3];
+        case B::src_alpha_saturate: {
+            if (k == 3) return one;
+            const U m = one - d[3];
+            return simd::select<W>(s[3] < m, s[3], m);
+        }
+    }
+    return one;
+}
+
+/// blend_rgba8 on W lanes of packed RGBA8 (the same integer operations).
+template <int W>
+inline simd::U<W> blend_lanes(const FragmentProgram& p, simd::U<W> src, simd::U<W> dst) {
+    using U = simd::U<W>;
+    if (!p.dst_has_alpha) dst |= 0xFF000000u;
+    U s[4], d[4], c[4];
+    const std::uint8_t constant[4] = {p.blend_color.r, p.blend_color.g, p.blend_color.b, p.blend_color.a};
+    for (int k = 0; k < 4; ++k) {
+        s[k] = (src >> (8 * k)) & 0xFFu;
+        d[k] = (dst >> (8 * k)) & 0xFFu;
+        c[k] = U{} + constant[k];
+    }
+    const auto mul = [](U a, U b) {
+        const U ab = a * b;
+        return (ab + (ab >> 8) + 128u) >> 8;
+    };
+    U out{};
+    for (int k = 0; k < 4; ++k) {
+        const bool alpha = k == 3;
+        const BlendEquation eq = alpha ? p.equation_alpha : p.equation_rgb;
+        U r;
+        if (eq == BlendEquation::min) {
+            r = simd::select<W>(s[k] < d[k], s[k], d[k]);
+        } else if (eq == BlendEquation::max) {
+            r = simd::select<W>(s[k] > d[k], s[k], d[k]);
+        } else {
+            const U a = mul(s[k], blend_factor_lanes<W>(alpha ? p.src_alpha : p.src_rgb, s, d, c, k));
+            const U b = mul(d[k], blend_factor_lanes<W>(alpha ? p.dst_alpha : p.dst_rgb, s, d, c, k));
+            if (eq == BlendEquation::add) r = simd::select<W>(a + b > 255u, U{} + 255u, a + b);
+            else if (eq == BlendEquation::subtract) r = simd::select<W>(a > b, a - b, U{});
+            else r = simd::select<W>(b > a, b - a, U{});
+        }
+        out |= r << (8 * k);
+    }
+    return out;
+}
+
+/// The bytes glColorMask lets through, as a packed RGBA8 mask.
+inline std::uint32_t color_mask_bits(std::uint8_t mask) {
+    return (mask & 1 ? 0xFFu : 0u) | (mask & 2 ? 0xFF00u : 0u) | (mask & 4 ? 0xFF0000u : 0u) | (mask & 8 ? 0xFF000000u : 0u);
 }
 
 /// `s` written under glColorMask's `mask` over `d`.

@@ -26,15 +26,29 @@ struct FragmentShader {
     static constexpr bool per_fragment = true;
     Base base;
     const VertexArrays* vertices;
+    const FragmentProgram* program;
 
     FragmentShader(const BatchPlan& plan, const Scene& scene, const FrameArrays& arrays)
-        : base(plan, scene, arrays), vertices(&scene.vertices) {}
+        : base(plan, scene, arrays), vertices(&scene.vertices), program(&plan.ops.program) {}
     void begin_triangle(std::uint32_t provoking, int face) { base.begin_triangle(provoking, face); }
     void load(std::uint32_t v, float* out) const {
         if constexpr (base_varyings > 0) base.load(v, out);
         out[base_varyings] = fog_coordinate(vertices->position_eye[v]);
     }
+    /// W fragments' colours after fog, packed as RGBA8 (the lane walk's
+    /// LaneShading::group_fragments does the operations after it).
+    template <int W>
+    simd::U<W> shade_lanes(const simd::F<W>* v) const {
+        simd::F<W> c[4];
+        base.template color_lanes<W>(v, c);
+        if (program->fog) apply_fog_lanes<W>(*program, c, v[varyings - 1]);
+        return pack_rgba_lanes<W>(c[0], c[1], c[2], c[3]);
+    }
 };
+
+/// Whether the lane walk can do a batch's operations: all but the stencil
+/// test and the logic op, which take raster_triangle_fragments.
+inline bool lanes_serve(const FragmentProgram& p) { return !p.stencil_test && !p.logic_op; }
 
 /// Rasterizes the rows of `t` in `band` through every fragment operation.
 template <class Shader, bool DepthTest>

@@ -58,6 +58,10 @@ public:
 
     /// Pixels gx + k of the row for the lanes set in `pass` (covered).
     void group(const RowStart<N>& rs, int gx, I pass) {
+        if constexpr (requires { Shader::per_fragment; }) {
+            group_fragments(rs, gx, pass);
+            return;
+        }
         constexpr unsigned all_lanes = (1u << W) - 1;
         const I x = simd::lane_index<W>() + gx;
         unsigned lanes = simd::sign_bits<W>(pass);
@@ -94,6 +98,44 @@ public:
             }
             store_passing(rs.color + gx, rgba, pass, whole, fits);
         }
+    }
+
+    /// group() for the fragment path's shaders (fragment_raster.hpp): the
+    /// colour first, as the alpha test reads it, then the depth test, then
+    /// blending and the colour mask with what the buffer holds
+    /// (fragment_ops.hpp's order; lanes_serve says which batches may).
+    void group_fragments(const RowStart<N>& rs, int gx, I pass) {
+        const FragmentProgram& p = target_.ops.program;
+        const I x = simd::lane_index<W>() + gx;
+        fragments += static_cast<std::uint64_t>(std::popcount(simd::sign_bits<W>(pass)));
+        const bool fits = gx + W <= target_.width;
+        const F xr = simd::to_float<W>(x) - x0_;
+        const F w = simd::reciprocal_or_zero<W>(rs.oow + oow_dx_ * xr);
+        F v[N];
+        for (int k = 0; k < N; ++k) v[k] = (rs.var[k] + var_dx_[k] * xr) * w;
+        U rgba = shader_.template shade_lanes<W>(v);
+        if (p.alpha_test) {
+            const I all = simd::lane_index<W>() == simd::lane_index<W>();
+            pass &= depth_compare<U, I>(p.alpha_func, rgba >> 24, U{} + p.alpha_ref, all, ~all);
+        }
+        if constexpr (DepthTest) {
+            const F z = depth_at(rs, xr);
+            const F stored = load_lanes<F>(rs.depth + gx, fits, pass);
+            pass &= depth_passes_lanes<W>(depth_func_, z, stored);
+            if (depth_write_) store_lanes<F>(rs.depth + gx, simd::select<W>(pass, z, stored), fits, pass);
+        }
+        const unsigned lanes = simd::sign_bits<W>(pass);
+        if (lanes == 0) return;
+        shaded += static_cast<std::uint64_t>(std::popcount(lanes));
+        const bool whole = fits && lanes == (1u << W) - 1;
+        if (rs.ids) store_passing(rs.ids + gx, U{} + no_deferred, pass, whole, fits);
+        if (p.reads_color()) {
+            const U dst = load_lanes<U>(rs.color + gx, fits, pass);
+            if (p.blend) rgba = blend_lanes<W>(p, rgba, dst);
+            const std::uint32_t keep = color_mask_bits(p.color_mask);
+            rgba = (rgba & keep) | (dst & ~keep);
+        }
+        store_passing(rs.color + gx, rgba, pass, whole, fits);
     }
 
     /// Deferred shading of the span x_lo .. x_hi of a row: W pixels at a

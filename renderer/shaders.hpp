@@ -63,6 +63,10 @@ struct FlatShader {
     /// The fragment's colour before conversion, for the fragment path (fragment_raster.hpp).
     glm::vec4 fragment_color(const float*) const { return color_f; }
     template <int W>
+    void color_lanes(const simd::F<W>*, simd::F<W>* c) const {
+        for (int k = 0; k < 4; ++k) c[k] = simd::splat<W>(color_f[k]);
+    }
+    template <int W>
     simd::U<W> shade_lanes(const simd::F<W>*) const {
         return simd::U<W>{} + packed_rgba(color);
     }
@@ -89,6 +93,10 @@ struct GouraudShader {
                      unorm8_from_float(v[3])};
     }
     glm::vec4 fragment_color(const float* v) const { return {v[0], v[1], v[2], v[3]}; }
+    template <int W>
+    void color_lanes(const simd::F<W>* v, simd::F<W>* c) const {
+        for (int k = 0; k < 4; ++k) c[k] = v[k];
+    }
     template <int W>
     simd::U<W> shade_lanes(const simd::F<W>* v) const {
         return pack_rgba_lanes<W>(v[0], v[1], v[2], v[3]);
@@ -151,6 +159,20 @@ struct PhongShader {
         if constexpr (HasColor) c = Color4<L>{{v[6], v[7], v[8]}, v[9]};
         const Color4<L> lit = light_lanes<F, L>(lc, face, p, n, c);
         return pack_rgba_lanes<L>(lit.rgb.x, lit.rgb.y, lit.rgb.z, lit.a);
+    }
+    /// The lit colours of L fragments, unpacked.
+    template <int L>
+    void color_lanes(const simd::F<L>* v, simd::F<L>* out) const {
+        const simd::Vec3<L> p{v[0], v[1], v[2]};
+        const simd::Vec3<L> n =
+            safe_normalize<L>(simd::Vec3<L>{v[3], v[4], v[5]}) * simd::splat<L>(face == 1 ? -1.0f : 1.0f);
+        Color4<L> c{simd::splat3<L>(1.0f, 1.0f, 1.0f), simd::splat<L>(1.0f)};
+        if constexpr (HasColor) c = Color4<L>{{v[6], v[7], v[8]}, v[9]};
+        const Color4<L> lit = light_lanes<F, L>(*lc, face, p, n, c);
+        out[0] = lit.rgb.x;
+        out[1] = lit.rgb.y;
+        out[2] = lit.rgb.z;
+        out[3] = lit.a;
     }
     /// The lit colour of one fragment (lane 0 of a W-lane evaluation).
     glm::vec4 fragment_color(const float* v) const {

@@ -132,7 +132,12 @@ void setup_and_raster(const SetupVertex<Shader::varyings>& a, const SetupVertex<
         const FragmentState& f = plan.state->fragment;
         if (f.offset_fill)
             t.z.base += polygon_offset(f.offset_factor, f.offset_units, t.z.dx, t.z.dy, ctx.scene->buffers.depth_bits);
-        raster_triangle_fragments<Shader, DepthTest>(t, shader, ctx.target, ctx.band, ctx.counters);
+        if (!lanes_serve(ctx.target.ops.program))
+            raster_triangle_fragments<Shader, DepthTest>(t, shader, ctx.target, ctx.band, ctx.counters);
+        else if (t.small && t.col_hi - t.col_lo < 2 * W)
+            raster_small_triangle<Shader, DepthTest, W>(t, shader, ctx.target, ctx.band, ctx.counters);
+        else
+            raster_span_triangle<Shader, DepthTest, W>(t, shader, ctx.target, ctx.band, ctx.counters);
     } else {
         if constexpr (Shader::deferred) {
             if (t.small && plan.deferred_small) {
@@ -280,14 +285,6 @@ DrawFn pick_draw(bool depth_test, bool avx2) {
     if (avx2) return depth_test ? &draw_batch_avx2<Shader<8>, true> : &draw_batch_avx2<Shader<8>, false>;
     return depth_test ? &draw_batch_baseline<Shader<4>, true> : &draw_batch_baseline<Shader<4>, false>;
 }
-/// The fragment path's draw functions (fragment_raster.hpp): one walk for
-/// every instruction set, since it goes one fragment at a time.
-template <class Base>
-DrawFn pick_fragment_draw(bool depth_test) {
-    return depth_test ? &draw_batch_baseline<FragmentShader<Base>, true>
-                      : &draw_batch_baseline<FragmentShader<Base>, false>;
-}
-
 template <int>
 using Flat = FlatShader;
 template <int>
@@ -297,6 +294,15 @@ struct Phong {
     template <int W>
     using Shader = PhongShader<F, HasColor, W>;
 };
+
+/// The fragment path's draw functions (fragment_raster.hpp): Base<4> and Base<8> are its two widths.
+template <template <int> class Base>
+DrawFn pick_fragment_draw(bool depth_test, bool avx2) {
+    if (avx2)
+        return depth_test ? &draw_batch_avx2<FragmentShader<Base<8>>, true> : &draw_batch_avx2<FragmentShader<Base<8>>, false>;
+    return depth_test ? &draw_batch_baseline<FragmentShader<Base<4>>, true>
+                      : &draw_batch_baseline<FragmentShader<Base<4>>, false>;
+}
 
 // Tables over the specialised feature bits (lf_all).
 template <unsigned... Fs>
@@ -396,13 +402,14 @@ void select_stages(BatchPlan& plan) {
     if (plan.ops.general) {
         plan.vertex_stage = plan.lighting ? &position_stage<false> : &position_stage<true>;
         if (phong) {
-            plan.draw = plan.lighting_context.color_material ? pick_fragment_draw<PhongShader<lf_all, true>>(plan.depth_test)
-                                                             : pick_fragment_draw<PhongShader<lf_all, false>>(plan.depth_test);
+            plan.draw = plan.lighting_context.color_material
+                            ? pick_fragment_draw<Phong<lf_all, true>::template Shader>(plan.depth_test, avx2)
+                            : pick_fragment_draw<Phong<lf_all, false>::template Shader>(plan.depth_test, avx2);
             return;
         }
         if (plan.lighting) plan.lighting_stage = lighting_table(features, plan.kernels)[f];
-        plan.draw = plan.shading == ShadeModel::flat ? pick_fragment_draw<FlatShader>(plan.depth_test)
-                                                     : pick_fragment_draw<GouraudShader>(plan.depth_test);
+        plan.draw = plan.shading == ShadeModel::flat ? pick_fragment_draw<Flat>(plan.depth_test, avx2)
+                                                     : pick_fragment_draw<Gouraud>(plan.depth_test, avx2);
         return;
     }
     if (phong) {

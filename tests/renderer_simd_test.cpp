@@ -34,6 +34,8 @@ std::size_t differing_pixels(const render::Framebuffer& a, const render::Framebu
 TEST_CASE("the SSE2, AVX2 and AVX-512 kernels and every thread count render the same bits", "[renderer][simd]") {
     std::vector<std::string> paths = test::teaching_scene_paths();
     paths.push_back(std::string(GLIM_SOURCE_DIR) + "/bench/scenes/heavy_grid.glim");
+    paths.push_back(std::string(GLIM_SOURCE_DIR) + "/bench/scenes/heavy_grid_fog.glim");
+    paths.push_back(std::string(GLIM_SOURCE_DIR) + "/bench/scenes/heavy_grid_blend.glim");
     using render::SimdKernels;
     std::vector<SimdKernels> kernels{SimdKernels::sse2};
     if (render::cpu_has_avx2()) kernels.push_back(SimdKernels::avx2);
