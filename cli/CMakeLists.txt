@@ -11,7 +11,7 @@ if(NOT (TARGET glim_grammar AND TARGET glim_interp AND TARGET glim_render))
 endif()
 
 add_executable(glim main.cpp commands.cpp export_command.cpp version.cpp
-  teach_outputs.cpp teach_explain.cpp teach_watch.cpp)  # the teaching tools
+  teach_outputs.cpp teach_explain.cpp teach_watch.cpp teach_diff.cpp)  # the teaching tools
 target_link_libraries(glim PRIVATE glim_cli_support glim_grammar glim_interp glim_render glim_gltf)
 
 # glim --version (cli/version.cpp): the versions go into a generated header so

@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/export_command.hpp"
 #include "cli/options.hpp"
+#include "cli/teach_diff.hpp"
 #include "cli/teach_explain.hpp"
 #include "cli/teach_watch.hpp"
 #include "cli/version.hpp"
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
         case Command::check: return run_check(o);
         case Command::render: return o.watch ? run_watch(o) : run_render(o);
         case Command::explain: return run_explain(o);
+        case Command::diff: return run_diff(o);
         case Command::export_gltf: return run_export(o);
     }
     return exit_usage;

@@ -33,6 +33,7 @@ const char* usage_text() {
            "       glim check SCENE                        report the script's errors only\n"
            "       glim export SCENE -o OUT.gltf|OUT.glb   write what the script draws as glTF 2.0\n"
            "       glim explain SCENE X Y [options]        how pixel (X, Y) got its colour\n"
+           "       glim diff A B [-o HEAT.png] [options]   compare two scenes' renders (exit 0 same, 1 not)\n"
            "       glim --help | --version\n"
            "\n"
            "SCENE is a scene script (.glim or .c), or - for standard input.\n"
@@ -71,7 +72,8 @@ ParseResult parse_options(const std::vector<std::string>& args) {
     else if (cmd == "check") o.command = Command::check;
     else if (cmd == "export") o.command = Command::export_gltf;
     else if (cmd == "explain") o.command = Command::explain;
-    else return usage("unknown command '" + cmd + "' (expected render, check, export or explain)");
+    else if (cmd == "diff") o.command = Command::diff;
+    else return usage("unknown command '" + cmd + "' (expected render, check, export, explain or diff)");
 
     for (std::size_t i = 1; i < args.size(); ++i) {
         const std::string& a = args[i];
@@ -146,6 +148,11 @@ ParseResult parse_options(const std::vector<std::string>& args) {
         } else if (o.command == Command::explain && !o.scene_path.empty() && !a.empty() && a[0] != '-') {
             if (!parse_explain_coordinate(a, o, v)) return usage(v);
             continue;
+        } else if (o.command == Command::diff && !o.scene_path.empty() && (a == "-" || a.empty() || a[0] != '-')) {
+            if (!o.other_scene_path.empty())
+                return usage("glim diff compares two scenes ('" + a + "' is a third)");
+            o.other_scene_path = a;
+            continue;
         } else if (a == "-" || a.empty() || a[0] != '-') {
             if (!o.scene_path.empty()) return usage("more than one scene given ('" + o.scene_path + "' and '" + a + "')");
             o.scene_path = a;
@@ -155,11 +162,14 @@ ParseResult parse_options(const std::vector<std::string>& args) {
         }
         const bool export_option = name == "-o" || name == "--output" || name == "--size";
         const bool explain_option = name == "--size" || name == "--shading" || name == "--threads";
+        const bool diff_option = explain_option || name == "-o" || name == "--output";
         if (render_only && o.command != Command::render && !(o.command == Command::export_gltf && export_option) &&
-            !(o.command == Command::explain && explain_option))
+            !(o.command == Command::explain && explain_option) && !(o.command == Command::diff && diff_option))
             return usage("option " + name + " is for glim render only");
     }
     if (o.scene_path.empty()) return usage("no scene given");
+    if (o.command == Command::diff && o.other_scene_path.empty())
+        return usage("glim diff needs two scenes: glim diff A B (A the reference, B the one to check)");
     if (o.command == Command::render && o.output_path.empty()) return usage("glim render needs -o OUT.png");
     if (std::string error; !validate_teach_options(o, error)) return usage(error);
     if (o.command == Command::export_gltf) {

@@ -10,7 +10,7 @@
 
 namespace glim::cli {
 
-enum class Command { help, version, render, check, export_gltf, explain };
+enum class Command { help, version, render, check, export_gltf, explain, diff };
 enum class GlErrorMode { stop, warn };
 
 struct Options {
@@ -36,6 +36,13 @@ struct Options {
     int watch_iterations = 0;                 // --watch-iterations N (hidden, for tests): stop after N renders
     std::optional<int> explain_x, explain_y;  // glim explain SCENE X Y
     bool y_down = false;                      // --y-down: Y counts image rows from the top
+    std::string draw_path;                    // explain --draw OUT.png: the vectors at the pixel
+    float vector_length = 0;                  // explain --vector-length L (0: the default)
+
+    // glim diff A B (cli/teach_diff.cpp): A is scene_path, B other_scene_path; output_path the heat map.
+    std::string other_scene_path;
+    int diff_tolerance = 2;                   // --tolerance T: channel units a pixel may differ by
+    double diff_max_share = 0.1;              // --max-share P: percent of pixels allowed to differ
 };
 
 struct ParseResult {

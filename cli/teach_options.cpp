@@ -18,6 +18,14 @@ bool parse_count(const std::string& text, long long lo, long long hi, long long&
     return ec == std::errc() && end == last && out >= lo && out <= hi;
 }
 
+/// A real number, the whole text (strtod accepts what a user types: 0.25, 1e-2); finite.
+bool parse_real(const std::string& text, double& out) {
+    if (text.empty()) return false;
+    char* end = nullptr;
+    out = std::strtod(text.c_str(), &end);
+    return end == text.c_str() + text.size() && std::isfinite(out);
+}
+
 /// Splits "a,b,c"; empty items are kept (and rejected by the callers).
 std::vector<std::string> split_list(const std::string& text) {
     std::vector<std::string> items;
@@ -151,6 +159,52 @@ TeachOption parse_teach_option(const std::string& name, bool has_inline_value,
         o.watch_iterations = static_cast<int>(n);
         return TeachOption::ok;
     }
+    auto only_for = [&](Command c, const char* what) {
+        if (o.command == c) return true;
+        error = "option " + name + " is for " + what + " only";
+        return false;
+    };
+    if (name == "--tolerance") {
+        long long n;
+        if (!only_for(Command::diff, "glim diff") || !value(v)) return TeachOption::error;
+        if (!parse_count(v, 0, 255, n)) {
+            error = "--tolerance takes the channel difference a pixel may have, from 0 to 255 ('" + v + "' is not one)";
+            return TeachOption::error;
+        }
+        o.diff_tolerance = static_cast<int>(n);
+        return TeachOption::ok;
+    }
+    if (name == "--max-share") {
+        if (!only_for(Command::diff, "glim diff") || !value(v)) return TeachOption::error;
+        double share = 0;
+        if (!parse_real(v, share) || share < 0.0 || share > 100.0) {
+            error = "--max-share takes the percentage of pixels allowed to differ, from 0 to 100 ('" + v +
+                    "' is not one)";
+            return TeachOption::error;
+        }
+        o.diff_max_share = share;
+        return TeachOption::ok;
+    }
+    if (name == "--draw") {
+        if (!only_for(Command::explain, "glim explain") || !value(v)) return TeachOption::error;
+        if (v.empty() || v[0] == '-') {
+            error = "--draw needs the PNG to write, e.g. --draw vectors.png";
+            return TeachOption::error;
+        }
+        o.draw_path = v;
+        return TeachOption::ok;
+    }
+    if (name == "--vector-length") {
+        if (!only_for(Command::explain, "glim explain") || !value(v)) return TeachOption::error;
+        double length = 0;
+        if (!parse_real(v, length) || !(length > 0.0) || length > 1e6) {
+            error = "--vector-length takes a length in eye-space units, greater than 0 and at most 1e6 ('" + v +
+                    "' is not one)";
+            return TeachOption::error;
+        }
+        o.vector_length = static_cast<float>(length);
+        return TeachOption::ok;
+    }
     if (name == "--y-down") {
         if (o.command != Command::explain) {
             error = "option --y-down is for glim explain only";
@@ -187,6 +241,14 @@ bool validate_teach_options(const Options& o, std::string& error) {
             error = "glim explain needs a scene file (it quotes its lines), not standard input";
             return false;
         }
+    }
+    if (o.command == Command::diff && o.scene_path == "-" && o.other_scene_path == "-") {
+        error = "glim diff can read one scene from standard input, not both";
+        return false;
+    }
+    if (o.vector_length > 0.0f && o.draw_path.empty()) {
+        error = "--vector-length needs --draw";
+        return false;
     }
     if (o.watch && o.scene_path == "-") {
         error = "--watch needs a scene file to watch, not standard input";
@@ -227,7 +289,17 @@ const char* teach_usage_text() {
            "  --watch                 render again whenever SCENE changes (Ctrl-C ends)\n"
            "explain options: --size WxH, --shading MODE, --threads N, --gl-errors, --max-steps,\n"
            "  --y-down                Y counts rows from the image's top (default: GL's window\n"
-           "                          coordinates, row 0 at the bottom)\n";
+           "                          coordinates, row 0 at the bottom)\n"
+           "  --draw OUT.png          also write the image with N, L, V, R and H drawn at the\n"
+           "                          pixel's surface point for each enabled light, labelled\n"
+           "  --vector-length L       their length in eye-space units (default: 0.5 x the\n"
+           "                          scene's bounding radius in eye space)\n"
+           "diff options (A is the reference, B the scene checked against it): -o HEAT.png,\n"
+           "  --size WxH (default: A's size, for both), --shading MODE, --threads N,\n"
+           "  --tolerance T           a pixel differs when a channel differs by more than T\n"
+           "                          (0-255, default 2)\n"
+           "  --max-share P           B passes when at most P percent of the pixels differ\n"
+           "                          (default 0.1); exit 0 passes, 1 differs, 2 error\n";
 }
 
 }  // namespace glim::cli

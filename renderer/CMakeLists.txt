@@ -14,10 +14,12 @@ add_library(glim_render STATIC
   deferred/small_setup.cpp
   stages.cpp
   thread_pool.cpp
-  # Teaching tools (glim explain, --terms, --wireframe, --normals, --compare):
+  # Teaching tools (glim explain, --terms, --wireframe, --normals, --compare, glim diff):
   # built on the pipeline's public headers, with the same floating-point flags.
   explain.cpp
   explain_primitives.cpp
+  explain_diff.cpp
+  explain_diff_image.cpp
   wireframe.cpp
   normals_overlay.cpp
   compose.cpp

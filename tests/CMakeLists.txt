@@ -102,6 +102,10 @@ if(TARGET glim)
   glim_add_test(teaching_normals_test SOURCES teaching_normals_test.cpp
     LIBS glim_interp glim_render glim_cli_support glim_sphere_reference)
   add_dependencies(teaching_normals_test glim)
+  # glim diff on pairs of scripts that differ in one thing, and the example class end to end.
+  glim_add_test(teaching_diff_test SOURCES teaching_diff_test.cpp
+    LIBS glim_interp glim_render glim_cli_support glim_sphere_reference)
+  add_dependencies(teaching_diff_test glim)
 endif()
 
 # Robustness (robustness engineer): the numerical stress suite, watertight
