@@ -7,6 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/file_io.hpp"
+#include "renderer/explain_draw.hpp"
 
 namespace glim::cli {
 
@@ -141,6 +142,28 @@ void append_primitive(std::string& out, const render::Scene& scene, const render
     }
 }
 
+/// explain --draw: the vector figure to o.draw_path, and what it drew at the end of the report.
+int write_vector_figure(const Options& o, const render::Scene& scene, const render::RenderOptions& ro,
+                        const render::PixelExplanation& e, std::string& report) {
+    const render::VectorFigure fig = render::draw_vector_figure(scene, ro, e, o.vector_length);
+    if (!fig.ok) {
+        std::fprintf(stderr, "glim: error: --draw: pixel (%d, %d) shows no lit surface (the background, or lighting "
+                             "off): there are no vectors to draw\n", *o.explain_x, *o.explain_y);
+        return exit_usage;
+    }
+    std::vector<unsigned char> png = render::encode_png(fig.image);
+    std::string error;
+    if (png.empty() || !write_atomically(o.draw_path, png, o.scene_path, error)) {
+        std::fprintf(stderr, "glim: error: %s\n", png.empty() ? "cannot encode the PNG" : error.c_str());
+        return exit_io;
+    }
+    report += format("vectors drawn at eye %s, %.6g eye units long, into %s (beside a side view):\n",
+                     v3(fig.point).c_str(), fig.length, o.draw_path.c_str());
+    for (const render::FigureVector& v : fig.vectors)
+        report += format("  %-3s %s\n", v.label.c_str(), v3(v.direction).c_str());
+    return exit_ok;
+}
+
 }  // namespace
 
 std::string format_explanation(const render::Scene& scene, const render::PixelExplanation& e,
@@ -233,7 +256,12 @@ int run_explain(const Options& o) {
                      scene.width, scene.height);
         return exit_usage;
     }
-    const std::string report = format_explanation(scene, *e, o.scene_path, *source, o.y_down);
+    std::string report = format_explanation(scene, *e, o.scene_path, *source, o.y_down);
+    if (!o.draw_path.empty()) {
+        const int status = write_vector_figure(o, scene, ro, *e, report);
+        std::fwrite(report.data(), 1, report.size(), stdout);
+        return status;
+    }
     std::fwrite(report.data(), 1, report.size(), stdout);
     return exit_ok;
 }

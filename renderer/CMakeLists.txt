@@ -20,6 +20,7 @@ add_library(glim_render STATIC
   explain_primitives.cpp
   explain_diff.cpp
   explain_diff_image.cpp
+  explain_draw.cpp
   wireframe.cpp
   normals_overlay.cpp
   compose.cpp

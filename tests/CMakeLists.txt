@@ -106,6 +106,10 @@ if(TARGET glim)
   glim_add_test(teaching_diff_test SOURCES teaching_diff_test.cpp
     LIBS glim_interp glim_render glim_cli_support glim_sphere_reference)
   add_dependencies(teaching_diff_test glim)
+  # explain --draw: the vectors at a pixel against the lecture's formulas, projected by hand.
+  glim_add_test(teaching_draw_test SOURCES teaching_draw_test.cpp
+    LIBS glim_interp glim_render glim_cli_support glim_sphere_reference)
+  add_dependencies(teaching_draw_test glim)
 endif()
 
 # Robustness (robustness engineer): the numerical stress suite, watertight
