@@ -32,6 +32,7 @@ struct Options {
     bool wireframe_all = false;               // --wireframe=all: ignore depth
     unsigned normals = 0;                     // --normals: render::NormalKind bits
     float normal_length = 0;                  // --normal-length L (0: render::default_normal_length)
+    std::vector<std::string> labels;          // --labels "A|B|...": one per panel (viewport), under it
     bool watch = false;                       // --watch
     int watch_iterations = 0;                 // --watch-iterations N (hidden, for tests): stop after N renders
     std::optional<int> explain_x, explain_y;  // glim explain SCENE X Y

@@ -144,6 +144,30 @@ TeachOption parse_teach_option(const std::string& name, bool has_inline_value,
         o.normal_length = static_cast<float>(length);
         return TeachOption::ok;
     }
+    if (name == "--labels") {
+        if (!render_only() || !value(v)) return TeachOption::error;
+        o.labels.clear();
+        std::size_t start = 0;
+        while (true) {
+            const std::size_t bar = v.find('|', start);
+            std::string item = v.substr(start, bar == std::string::npos ? std::string::npos : bar - start);
+            // Spaces around the bars are for the reader, not the label.
+            const std::size_t first = item.find_first_not_of(' '), last = item.find_last_not_of(' ');
+            item = first == std::string::npos ? std::string() : item.substr(first, last - first + 1);
+            if (item.empty() || item.size() > 80) {
+                error = "--labels takes labels separated by '|', each 1 to 80 characters, e.g. --labels 'm = 2|m = 8'";
+                return TeachOption::error;
+            }
+            o.labels.push_back(item);
+            if (bar == std::string::npos) break;
+            start = bar + 1;
+        }
+        if (o.labels.size() > 64) {
+            error = "--labels takes at most 64 labels";
+            return TeachOption::error;
+        }
+        return TeachOption::ok;
+    }
     if (name == "--watch") {
         if (!render_only()) return TeachOption::error;
         o.watch = true;
@@ -262,6 +286,10 @@ bool validate_teach_options(const Options& o, std::string& error) {
         error = "--watch-iterations needs --watch";
         return false;
     }
+    if (!o.compare.empty() && !o.labels.empty()) {
+        error = "--compare labels its panels itself; it cannot be combined with --labels";
+        return false;
+    }
     if (!o.compare.empty() && o.shading) {
         error = "--compare chooses the shading of each panel; it cannot be combined with --shading";
         return false;
@@ -286,6 +314,8 @@ const char* teach_usage_text() {
            "                          and vertex normals (green) over the image, depth-tested\n"
            "  --normal-length L       their length in eye-space units (default: 0.2 x the\n"
            "                          scene's bounding radius in eye space)\n"
+           "  --labels 'A|B|...'      cut the image into the scene's panels (its viewports, rows\n"
+           "                          from the top, left to right) and label each underneath\n"
            "  --watch                 render again whenever SCENE changes (Ctrl-C ends)\n"
            "explain options: --size WxH, --shading MODE, --threads N, --gl-errors, --max-steps,\n"
            "  --y-down                Y counts rows from the image's top (default: GL's window\n"

@@ -76,6 +76,25 @@ int apply_teaching_outputs(const Options& o, const render::Scene& scene, const r
         return exit_ok;
     }
     overlay(o, scene, ro, fb);
+    if (!o.labels.empty()) {
+        const std::vector<render::Viewport> panels = render::scene_panels(scene);
+        if (panels.size() != o.labels.size()) {
+            std::fprintf(stderr, "glim: error: --labels gives %zu label%s, but the scene draws %zu panel%s (viewports):",
+                         o.labels.size(), o.labels.size() == 1 ? "" : "s", panels.size(), panels.size() == 1 ? "" : "s");
+            for (const render::Viewport& v : panels) std::fprintf(stderr, " %dx%d at (%d, %d)", v.width, v.height, v.x, v.y);
+            std::fprintf(stderr, "\n");
+            return exit_usage;
+        }
+        for (std::size_t i = 0; i < panels.size(); ++i) {
+            const int width = render::text_width(o.labels[i], render::label_scale_for(panels[i].width));
+            if (width > panels[i].width) {
+                std::fprintf(stderr, "glim: error: --labels: '%s' is %d pixels wide, wider than its %d-pixel panel\n",
+                             o.labels[i].c_str(), width, panels[i].width);
+                return exit_usage;
+            }
+        }
+        fb = render::label_panels(fb, panels, o.labels);
+    }
     return exit_ok;
 }
 

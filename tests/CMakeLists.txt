@@ -110,6 +110,10 @@ if(TARGET glim)
   glim_add_test(teaching_draw_test SOURCES teaching_draw_test.cpp
     LIBS glim_interp glim_render glim_cli_support glim_sphere_reference)
   add_dependencies(teaching_draw_test glim)
+  # The gallery: tools/render_gallery.sh against the committed docs/images, and docs/gallery.md's quotes.
+  glim_add_test(teaching_gallery_test SOURCES teaching_gallery_test.cpp
+    LIBS glim_interp glim_render glim_sphere_reference)
+  add_dependencies(teaching_gallery_test glim)
 endif()
 
 # Robustness (robustness engineer): the numerical stress suite, watertight

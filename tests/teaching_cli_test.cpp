@@ -134,7 +134,7 @@ TEST_CASE("explain prints the report and checks its own answer") {
     REQUIRE(run("explain " + sphere + " 128 128 --size 256x256", out) == 0);
     const std::string text = slurp(out);
     CHECK(text.find("gluSphere(sphere, 1.5, 48, 24);") != std::string::npos);  // the drawing call's line
-    CHECK(text.find("lecture_sphere.glim:55:") != std::string::npos);
+    CHECK(text.find("lecture_sphere.glim:56:") != std::string::npos);
     CHECK(text.find("GL_LIGHT0 (directional)") != std::string::npos);
     CHECK(text.find("N.L = ") != std::string::npos);
     CHECK(text.find("(match)") != std::string::npos);

@@ -95,16 +95,16 @@ TEST_CASE("lighting terms add up to the render") {
 
 TEST_CASE("each term image holds only its term") {
     std::optional<render::Scene> scene =
-        test::load_scene(std::string(GLIM_SOURCE_DIR) + "/examples/lecture/phong_terms.glim", 512, 128);
+        test::load_scene(std::string(GLIM_SOURCE_DIR) + "/examples/lecture/phong_terms.glim", 1280, 320);
     REQUIRE(scene);
-    // Four 128x128 panels: ambient-only, diffuse-only, specular-only and all three materials.
+    // Four 320x320 panels: ambient-only, diffuse-only, specular-only and all three materials.
     const render::Framebuffer specular = render::render(render::scene_with_terms(*scene, render::term_specular));
     const render::Framebuffer diffuse = render::render(render::scene_with_terms(*scene, render::term_diffuse));
     const render::Framebuffer ambient = render::render(render::scene_with_terms(*scene, render::term_ambient));
     auto panel_max = [](const render::Framebuffer& fb, int panel) {
         int m = 0;
         for (int y = 0; y < fb.height; ++y)
-            for (int x = 128 * panel; x < 128 * panel + 128; ++x) m = std::max({m, int(fb.at(x, y).r), int(fb.at(x, y).g)});
+            for (int x = 320 * panel; x < 320 * panel + 320; ++x) m = std::max({m, int(fb.at(x, y).r), int(fb.at(x, y).g)});
         return m;
     };
     CHECK(panel_max(ambient, 0) > 0);
