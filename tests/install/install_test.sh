@@ -171,7 +171,7 @@ run_bash_cases() {
 
 bash_cases() {
     cat <<'EOF'
-glim |--help --version check explain export render
+glim |--help --version check diff explain export render
 glim re|render
 glim render --sh|--shading
 glim render --shading |flat gouraud phong smooth
@@ -191,6 +191,14 @@ glim export a.glim -o |model.glb model.gltf sub
 glim check --|--gl-errors --max-steps
 glim explain a.glim |
 glim explain a.glim 10 20 --y|--y-down
+glim explain a.glim 10 20 --dr|--draw
+glim explain a.glim 10 20 --draw |d.png sub
+glim render a.glim --la|--labels
+glim diff |a.glim b.c c.cpp sub
+glim diff a.glim |a.glim b.c c.cpp sub
+glim diff a.glim b.c --to|--tolerance
+glim diff a.glim b.c --max-s|--max-share --max-steps
+glim diff a.glim b.c -o |d.png sub
 EOF
 }
 

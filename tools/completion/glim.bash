@@ -45,14 +45,15 @@ _glim_list()
     compopt -o nospace 2>/dev/null
 }
 
-# Prints how many positional arguments (the scene, then explain's X and Y) come before the
-# word being completed.
+# Prints how many positional arguments (the scene, then explain's X and Y or diff's second
+# scene) come before the word being completed.
 _glim_positionals()
 {
     local i n=0
     for ((i = 2; i < cword; i++)); do
         case ${words[i]} in
-            -o | --output | --size | --shading | --threads | --repeat | --gl-errors | --max-steps | --terms | --compare)
+            -o | --output | --size | --shading | --threads | --repeat | --gl-errors | --max-steps | --terms | --compare | \
+                --normal-length | --labels | --draw | --vector-length | --tolerance | --max-share)
                 # Its value follows, as the next word or (without bash-completion) after a "=" word.
                 if [[ ${words[i + 1]-} == = ]]; then ((i += 2)); else ((i++)); fi
                 ;;
@@ -88,23 +89,24 @@ _glim()
 
     local command=${words[1]-}
     if ((cword == 1)); then
-        COMPREPLY=($(compgen -W 'render check export explain --help --version' -- "$cur"))
+        COMPREPLY=($(compgen -W 'render check export explain diff --help --version' -- "$cur"))
         return
     fi
 
     local options
     case $command in
         render) options='-o --output --size --shading --threads --repeat --stats --terms --compare
-                         --wireframe --wireframe= --normals --normals= --normal-length --watch
+                         --wireframe --wireframe= --normals --normals= --normal-length --labels --watch
                          --gl-errors --max-steps' ;;
         check) options='--gl-errors --max-steps' ;;
         export) options='-o --output --size --gl-errors --max-steps' ;;
-        explain) options='--size --shading --threads --y-down --gl-errors --max-steps' ;;
+        explain) options='--size --shading --threads --y-down --draw --vector-length --gl-errors --max-steps' ;;
+        diff) options='-o --output --size --shading --threads --tolerance --max-share --gl-errors --max-steps' ;;
         *) return ;;
     esac
 
     case $prev in
-        -o | --output)
+        -o | --output | --draw)
             if [[ $command == export ]]; then _glim_filedir 'gltf|glb'; else _glim_filedir png; fi
             return
             ;;
@@ -124,8 +126,9 @@ _glim()
             _glim_list 'flat smooth gouraud phong'
             return
             ;;
-        --size | --threads | --repeat | --max-steps | --normal-length)
-            return # a number or WxH: nothing to offer
+        --size | --threads | --repeat | --max-steps | --normal-length | --vector-length | --tolerance | --max-share | \
+            --labels)
+            return # a number, WxH or labels: nothing to offer
             ;;
         --wireframe)
             # Only "--wireframe=VALUE" takes a value: after "--wireframe " comes the next argument.
@@ -146,14 +149,16 @@ _glim()
 
     local positionals
     positionals=$(_glim_positionals)
-    if [[ $cur == -* ]] || { ((positionals >= 1)) && [[ $command != explain ]]; }; then
-        # Only one scene is allowed, so after it come options.
+    local scenes=1
+    [[ $command == diff ]] && scenes=2
+    if [[ $cur == -* ]] || { ((positionals >= scenes)) && [[ $command != explain ]]; }; then
+        # One scene (two for diff), so after it come options.
         COMPREPLY=($(compgen -W "$options" -- "$cur"))
         [[ ${#COMPREPLY[@]} -eq 1 && ${COMPREPLY[0]} == *= ]] && compopt -o nospace 2>/dev/null
         return
     fi
     # glim explain SCENE X Y: after the scene come the pixel's coordinates.
-    ((positionals >= 1)) && return
+    [[ $command == explain ]] && ((positionals >= 1)) && return
     _glim_filedir 'glim|c|cpp'
 } &&
     complete -F _glim glim
