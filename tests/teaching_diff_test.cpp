@@ -326,3 +326,42 @@ TEST_CASE("glim diff's options") {
     CHECK_FALSE(parse({"render", "a.glim", "-o", "o.png", "--tolerance", "3"}).options);
     CHECK_FALSE(parse({"diff", "a", "b", "--terms", "diffuse"}).options);
 }
+
+TEST_CASE("glim diff compares unlit colours, lines and the background") {
+    const std::string base = R"(void display(void) {
+    glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glLineWidth(5.0f);
+    glColor3f(1.0f, 0.5f, 0.0f);
+    glBegin(GL_LINES);
+    glVertex2f(-0.8f, 0.0f); glVertex2f(0.8f, 0.0f);
+    glEnd();
+    glBegin(GL_TRIANGLES);
+    glVertex2f(-0.5f, 0.2f); glVertex2f(0.5f, 0.2f); glVertex2f(0.0f, 0.9f);
+    glEnd();
+}
+)";
+    auto first = [&](const std::string& from, const std::string& to) {
+        std::string text = base;
+        REQUIRE(text.find(from) != std::string::npos);
+        text.replace(text.find(from), from.size(), to);
+        std::optional<render::Scene> a = scene_of("a.glim", base), b = scene_of("b.glim", text);
+        REQUIRE(a);
+        REQUIRE(b);
+        const render::Framebuffer fa = render::render(*a), fb = render::render(*b);
+        const render::ImageDifference d = render::compare_images(fa, fb, 2);
+        REQUIRE(d.has_worst);
+        const render::PixelExplanation ea = render::explain_pixel(*a, {}, d.worst_x, d.worst_y).value();
+        const render::PixelExplanation eb = render::explain_pixel(*b, {}, d.worst_x, d.worst_y).value();
+        const std::vector<render::PixelDifference> diffs = render::compare_pixels(*a, ea, *b, eb);
+        REQUIRE_FALSE(diffs.empty());
+        return diffs[0].quantity;
+    };
+    // A colour given with lighting off: on the line and the triangle alike.
+    CHECK(first("glColor3f(1.0f, 0.5f, 0.0f);", "glColor3f(0.0f, 0.5f, 1.0f);") == DiffQuantity::unlit_color);
+    CHECK(first("glClearColor(0.1f, 0.1f, 0.1f, 1.0f);", "glClearColor(0.5f, 0.1f, 0.1f, 1.0f);") ==
+          DiffQuantity::clear_color);
+    // A line moved: the pixel shows the line in one image and the background in the other.
+    CHECK(first("glVertex2f(-0.8f, 0.0f); glVertex2f(0.8f, 0.0f);", "glVertex2f(-0.8f, -0.3f); glVertex2f(0.8f, -0.3f);") ==
+          DiffQuantity::coverage);
+}
