@@ -60,7 +60,7 @@ TEST_CASE("render options parse and validate", "[cli]") {
 
 TEST_CASE("usage errors say what is wrong", "[cli]") {
     CHECK(parse({}).error == "no command given");
-    CHECK(parse({"draw", "a"}).error == "unknown command 'draw' (expected render, check, export or explain)");
+    CHECK(parse({"draw", "a"}).error == "unknown command 'draw' (expected render, check, export, explain or diff)");
     CHECK(parse({"render", "a.glim"}).error == "glim render needs -o OUT.png");
     CHECK(parse({"render", "-o", "x.png"}).error == "no scene given");
     CHECK(parse({"render", "a", "-o", "x.png", "--size", "0x10"}).error.find("--size takes WxH") == 0);
