@@ -285,6 +285,26 @@ TEST_CASE("glim diff grades the example class through the binary") {
         CHECK(img->width == 320);  // the reference's glutInitWindowSize
         CHECK(img->height == 320);
     }
+    // The binary's heat map is the library's, pixel for pixel.
+    {
+        std::optional<render::Scene> a = scene_of(reference, slurp(reference));
+        std::optional<render::Scene> b = scene_of(grading + "class/ben.glim", slurp(grading + "class/ben.glim"));
+        REQUIRE(a);
+        REQUIRE(b);
+        const render::Framebuffer fa = render::render(*a), fb = render::render(*b);
+        const render::Framebuffer heat = render::heat_map(fa, render::compare_images(fa, fb, 2));
+        std::optional<tools::Image> img = tools::read_png((dir / "ben.png").string());
+        REQUIRE(img);
+        REQUIRE(img->width == heat.width);
+        long differ = 0;
+        for (int y = 0; y < heat.height; ++y)
+            for (int x = 0; x < heat.width; ++x) {
+                const unsigned char* px = &img->rgba[(static_cast<std::size_t>(heat.height - 1 - y) * heat.width + x) * 4];
+                const render::RGBA8 c = heat.at(x, y);
+                differ += px[0] != c.r || px[1] != c.g || px[2] != c.b || px[3] != c.a;
+            }
+        CHECK(differ == 0);
+    }
     // --size renders both at that size; a generous --max-share passes ben.
     const fs::path log = dir / "log.txt";
     CHECK(run("diff " + reference + " " + grading + "class/ben.glim --size 64x64 --max-share 100", log) == 0);
