@@ -217,6 +217,7 @@ PixelSources find_pixel_sources(const Scene& scene, const RenderOptions& options
     ids.height = scene.height;
     ids.states = scene.states;
     ids.buffers = scene.buffers;
+    ids.buffers.alpha = true;  // the id needs all four bytes (blending, which reads alpha, is off)
     IdSpelling spelling;
     spelling.alpha_test = std::any_of(scene.states.begin(), scene.states.end(),
                                       [](const RenderState& st) { return st.fragment.alpha_test; });

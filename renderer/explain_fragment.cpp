@@ -139,6 +139,7 @@ void explain_later_writes(const Scene& scene, const RenderOptions& options, Pixe
     }
     if (!e.source.drawn) e.final_color = clamp01(e.clear_color);
     e.rgba8 = color;
+    if (!scene.buffers.alpha) e.rgba8.a = 255;  // no alpha bits: alpha reads back as 1
     // Only a RETURN after the fragment makes the history part of the explanation.
     const bool returned = std::any_of(e.accum_steps.begin(), e.accum_steps.end(),
                                       [](const AccumStep& s) { return s.op == AccumOp::return_; });

@@ -192,6 +192,9 @@ void render_into(const Scene& scene, Framebuffer& fb, const RenderOptions& optio
     }
     const RenderStats counts = frame.finish();
     if (stats) *stats = counts;
+    // A surface without alpha bits reads back alpha 1, as glReadPixels gives it.
+    if (!scene.buffers.alpha)
+        for (RGBA8& c : fb.color) c.a = 255;
 }
 
 }  // namespace glim::render

@@ -46,6 +46,11 @@ static const int default_size = 256;
 
 static OSMesaContext context;
 static unsigned char *color_buffer;
+/* 0: a GLUT window without GLUT_ALPHA, whose alpha reads back as 1. OSMesa's
+ * RGB surfaces do not render correctly here, so the context keeps alpha bits
+ * and only the image written says 1; blending with destination alpha still
+ * sees them (docs/accuracy.md). */
+static int alpha_bits = 1;
 static int width, height;
 static const char *output_path;
 static int repeat_count;
@@ -83,11 +88,13 @@ int glim_ref_create_context(void)
      * program the buffers freeglut's window would get under Mesa: exactly
      * those its display mode names, 32 depth bits for GLUT_DEPTH alone. */
     int depth = 24, stencil = 8, accum = 16;
+    alpha_bits = 1;
     if (glim_ref_window.glut_window) {
         const unsigned int mode = glim_ref_window.display_mode;
         stencil = (mode & 0x20) ? 8 : 0;
         depth = (mode & 0x10) ? (stencil ? 24 : 32) : 0;
         accum = (mode & 0x04) ? 16 : 0;
+        alpha_bits = (mode & 0x08) != 0; /* GLUT_ALPHA */
     }
     context = OSMesaCreateContextExt(OSMESA_RGBA, depth, stencil, accum, NULL);
     if (!context) {
@@ -170,6 +177,8 @@ int glim_ref_finish(void)
     }
     /* OSMesa's row 0 is the bottom of the image; PNG starts at the top. */
     stbi_flip_vertically_on_write(1);
+    if (!alpha_bits)
+        for (size_t i = 0; i < (size_t)width * (size_t)height; ++i) color_buffer[4 * i + 3] = 255;
     if (!stbi_write_png(output_path, width, height, 4, color_buffer, width * 4)) {
         fprintf(stderr, "glim_ref: cannot write %s\n", output_path);
         return 1;
@@ -177,6 +186,7 @@ int glim_ref_finish(void)
     double median = time_repeats();
     unsigned char bg[4];
     background_bytes(bg);
+    if (!alpha_bits) bg[3] = 255;
     printf("renderer=\"%s\" size=%dx%d background=%u,%u,%u,%u", (const char *)glGetString(GL_RENDERER), width,
            height, bg[0], bg[1], bg[2], bg[3]);
     if (median >= 0) printf(" repeat=%d median_ms=%.3f", repeat_count, median);
