@@ -148,6 +148,21 @@ const char* fog_mode_name(render::FogMode m) {
 
 std::string factors(const std::uint32_t* f) { return format("(%u, %u, %u, %u)/255", f[0], f[1], f[2], f[3]); }
 
+/// What clears under a colour mask and glAccum(GL_RETURN) did to the pixel afterwards.
+void append_later_writes(std::string& out, const render::PixelExplanation& e) {
+    if (e.masked_clears > 0)
+        out += format("then %d colour clear(s) under a colour mask wrote some of its channels\n", e.masked_clears);
+    if (!e.accum_steps.empty()) {
+        out += "then the accumulation buffer at this pixel (values x 32767), as glAccum replayed it:\n";
+        static const char* const names[] = {"GL_ACCUM", "GL_LOAD", "GL_RETURN", "GL_MULT", "GL_ADD"};
+        for (const render::AccumStep& a : e.accum_steps)
+            out += format("  command %u: glAccum(%s, %.6g) with the colour %s -> (%d, %d, %d, %d)\n", a.command,
+                          names[static_cast<int>(a.op)], a.value, rgba(a.color).c_str(), a.accum[0], a.accum[1],
+                          a.accum[2], a.accum[3]);
+        out += format("the last GL_RETURN wrote %s\n", rgba(e.rgba8).c_str());
+    }
+}
+
 /// The fragment's colour through fog, blending, logic op and colour mask, to the pixel.
 void append_fragment(std::string& out, const render::PixelExplanation& e) {
     const render::FragmentOpsExplanation& x = e.ops;
@@ -173,6 +188,7 @@ void append_fragment(std::string& out, const render::PixelExplanation& e) {
                           rgba(x.destination).c_str());
         out += format("written: %s\n", rgba(e.rgba8).c_str());
     }
+    append_later_writes(out, e);
     out += format("rendered pixel: %s%s\n", rgba(e.rendered).c_str(), e.rgba8 == e.rendered ? " (match)" : " (MISMATCH)");
 }
 
@@ -210,6 +226,7 @@ std::string format_explanation(const render::Scene& scene, const render::PixelEx
             out += format("no triangle: the pixel shows glClearColor %s\n", v4(e.clear_color).c_str());
         else
             out += "no triangle and no colour glClear: GL's initial colour (0, 0, 0, 0)\n";
+        append_later_writes(out, e);
         out += format("8-bit value: %s; rendered pixel: %s%s\n", rgba(e.rgba8).c_str(), rgba(e.rendered).c_str(),
                       e.rgba8 == e.rendered ? " (match)" : " (MISMATCH)");
         return out;
