@@ -110,11 +110,16 @@ public:
         fragments += static_cast<std::uint64_t>(std::popcount(simd::sign_bits<W>(pass)));
         const bool fits = gx + W <= target_.width;
         const F xr = simd::to_float<W>(x) - x0_;
-        const F w = simd::reciprocal_or_zero<W>(rs.oow + oow_dx_ * xr);
-        F v[N];
-        for (int k = 0; k < N; ++k) v[k] = (rs.var[k] + var_dx_[k] * xr) * w;
-        U rgba = shader_.template shade_lanes<W>(v);
+        const auto shade = [&] {
+            const F w = simd::reciprocal_or_zero<W>(rs.oow + oow_dx_ * xr);
+            F v[N];
+            for (int k = 0; k < N; ++k) v[k] = (rs.var[k] + var_dx_[k] * xr) * w;
+            return shader_.template shade_lanes<W>(v);
+        };
+        // Without the alpha test, fragments the depth test rejects need no colour.
+        U rgba{};
         if (p.alpha_test) {
+            rgba = shade();
             const I all = simd::lane_index<W>() == simd::lane_index<W>();
             pass &= depth_compare<U, I>(p.alpha_func, rgba >> 24, U{} + p.alpha_ref, all, ~all);
         }
@@ -126,6 +131,7 @@ public:
         }
         const unsigned lanes = simd::sign_bits<W>(pass);
         if (lanes == 0) return;
+        if (!p.alpha_test) rgba = shade();
         shaded += static_cast<std::uint64_t>(std::popcount(lanes));
         const bool whole = fits && lanes == (1u << W) - 1;
         if (rs.ids) store_passing(rs.ids + gx, U{} + no_deferred, pass, whole, fits);
