@@ -16,28 +16,6 @@ namespace {
 
 GlStatus fail(GlError e, std::string_view reason) { return GlStatus{e, reason}; }
 
-bool blend_factor_of(GLenum f, render::BlendFactor& out) {
-    using B = render::BlendFactor;
-    switch (f) {
-        case GL_ZERO: out = B::zero; return true;
-        case GL_ONE: out = B::one; return true;
-        case GL_SRC_COLOR: out = B::src_color; return true;
-        case GL_ONE_MINUS_SRC_COLOR: out = B::one_minus_src_color; return true;
-        case GL_DST_COLOR: out = B::dst_color; return true;
-        case GL_ONE_MINUS_DST_COLOR: out = B::one_minus_dst_color; return true;
-        case GL_SRC_ALPHA: out = B::src_alpha; return true;
-        case GL_ONE_MINUS_SRC_ALPHA: out = B::one_minus_src_alpha; return true;
-        case GL_DST_ALPHA: out = B::dst_alpha; return true;
-        case GL_ONE_MINUS_DST_ALPHA: out = B::one_minus_dst_alpha; return true;
-        case GL_CONSTANT_COLOR: out = B::constant_color; return true;
-        case GL_ONE_MINUS_CONSTANT_COLOR: out = B::one_minus_constant_color; return true;
-        case GL_CONSTANT_ALPHA: out = B::constant_alpha; return true;
-        case GL_ONE_MINUS_CONSTANT_ALPHA: out = B::one_minus_constant_alpha; return true;
-        case GL_SRC_ALPHA_SATURATE: out = B::src_alpha_saturate; return true;
-        default: return false;
-    }
-}
-
 constexpr GLenum blend_factor_enums[] = {
     GL_ZERO, GL_ONE, GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_DST_COLOR, GL_ONE_MINUS_DST_COLOR, GL_SRC_ALPHA,
     GL_ONE_MINUS_SRC_ALPHA, GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA, GL_CONSTANT_COLOR, GL_ONE_MINUS_CONSTANT_COLOR,
@@ -46,19 +24,12 @@ constexpr GLenum blend_equation_enums[] = {GL_FUNC_ADD, GL_FUNC_SUBTRACT, GL_FUN
 constexpr GLenum stencil_op_enums[] = {GL_KEEP, GL_ZERO, GL_REPLACE, GL_INCR, GL_DECR, GL_INVERT, GL_INCR_WRAP, GL_DECR_WRAP};
 constexpr GLenum compare_enums[] = {GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
 
-bool stencil_op_of(GLenum e, render::StencilOp& out) {
-    for (std::size_t k = 0; k < std::size(stencil_op_enums); ++k)
-        if (stencil_op_enums[k] == e) {
-            out = static_cast<render::StencilOp>(k);
-            return true;
-        }
-    return false;
-}
-
-bool blend_equation_of(GLenum e, render::BlendEquation& out) {
-    for (std::size_t k = 0; k < std::size(blend_equation_enums); ++k)
-        if (blend_equation_enums[k] == e) {
-            out = static_cast<render::BlendEquation>(k);
+/// The enum at the position of `e` in `table` (the order of the enum class), if it is there.
+template <class T, std::size_t N>
+bool enum_at(const GLenum (&table)[N], GLenum e, T& out) {
+    for (std::size_t k = 0; k < N; ++k)
+        if (table[k] == e) {
+            out = static_cast<T>(k);
             return true;
         }
     return false;
@@ -110,7 +81,7 @@ GlStatus GlContext::stencil_op(GLenum sfail, GLenum dpfail, GLenum dppass) {
     if (GlStatus s; compiled_only(s, ListOp::stencil_op, sfail, dpfail, dppass)) return s;
     if (auto s = outside_begin_end("glStencilOp"); !s) return s;
     render::StencilOp a, b, c;
-    if (!stencil_op_of(sfail, a) || !stencil_op_of(dpfail, b) || !stencil_op_of(dppass, c))
+    if (!enum_at(stencil_op_enums, sfail, a) || !enum_at(stencil_op_enums, dpfail, b) || !enum_at(stencil_op_enums, dppass, c))
         return fail(GlError::invalid_enum, "not a stencil operation (GL_KEEP, GL_ZERO, GL_REPLACE, GL_INCR, GL_DECR, GL_INVERT, GL_INCR_WRAP, GL_DECR_WRAP)");
     state_.fragment.stencil_fail = a;
     state_.fragment.stencil_depth_fail = b;
@@ -142,7 +113,7 @@ GlStatus GlContext::blend_func_separate(GLenum src_rgb, GLenum dst_rgb, GLenum s
     render::BlendFactor f[4];
     const GLenum e[4] = {src_rgb, dst_rgb, src_alpha, dst_alpha};
     for (int k = 0; k < 4; ++k)
-        if (!blend_factor_of(e[k], f[k]))
+        if (!enum_at(blend_factor_enums, e[k], f[k]))
             return fail(GlError::invalid_enum, "not a blend factor (GL_ZERO, GL_ONE, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, ...)");
     render::FragmentState& fs = state_.fragment;
     fs.blend_src_rgb = f[0];
@@ -157,7 +128,7 @@ GlStatus GlContext::blend_equation(GLenum mode) {
     if (GlStatus s; compiled_only(s, ListOp::blend_equation, mode)) return s;
     if (auto s = outside_begin_end("glBlendEquation"); !s) return s;
     render::BlendEquation eq;
-    if (!blend_equation_of(mode, eq))
+    if (!enum_at(blend_equation_enums, mode, eq))
         return fail(GlError::invalid_enum, "not a blend equation (GL_FUNC_ADD, GL_FUNC_SUBTRACT, GL_FUNC_REVERSE_SUBTRACT, GL_MIN, GL_MAX)");
     state_.fragment.blend_equation_rgb = state_.fragment.blend_equation_alpha = eq;
     state_changed();

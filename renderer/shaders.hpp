@@ -176,15 +176,10 @@ struct PhongShader {
     }
     /// The lit colour of one fragment (lane 0 of a W-lane evaluation).
     glm::vec4 fragment_color(const float* v) const {
-        simd::F<W> lanes[varyings];
+        simd::F<W> lanes[varyings], c[4];
         for (int k = 0; k < varyings; ++k) lanes[k] = simd::splat<W>(v[k]);
-        const simd::Vec3<W> p{lanes[0], lanes[1], lanes[2]};
-        const simd::Vec3<W> n =
-            safe_normalize<W>(simd::Vec3<W>{lanes[3], lanes[4], lanes[5]}) * simd::splat<W>(face == 1 ? -1.0f : 1.0f);
-        Color4<W> c{simd::splat3<W>(1.0f, 1.0f, 1.0f), simd::splat<W>(1.0f)};
-        if constexpr (HasColor) c = Color4<W>{{lanes[6], lanes[7], lanes[8]}, lanes[9]};
-        const Color4<W> lit = light_lanes<F, W>(*lc, face, p, n, c);
-        return {lit.rgb.x[0], lit.rgb.y[0], lit.rgb.z[0], lit.a[0]};
+        color_lanes<W>(lanes, c);
+        return {c[0][0], c[1][0], c[2][0], c[3][0]};
     }
     RGBA8 shade(const float* v) const {
         simd::F<W> lanes[varyings];
