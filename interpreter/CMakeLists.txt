@@ -9,6 +9,7 @@ add_library(glim_interp STATIC
   builtins.cpp
   builtins_math.cpp
   builtins_printf.cpp
+  builtins_string.cpp
   builtins_gl.cpp
   builtins_gl_lists.cpp
   builtins_gl_attrib.cpp

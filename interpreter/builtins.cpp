@@ -16,7 +16,7 @@ struct Tables {
     std::vector<std::string_view> constant_names;
 
     Tables() {
-        for (auto list : {math_builtins(), printf_builtins(), gl_builtins(), gl_list_builtins(), gl_attrib_builtins(), gl_fragment_builtins(), glu_glut_builtins(), glim_builtins()})
+        for (auto list : {math_builtins(), printf_builtins(), string_builtins(), gl_builtins(), gl_list_builtins(), gl_attrib_builtins(), gl_fragment_builtins(), glu_glut_builtins(), glim_builtins()})
             for (const BuiltinInfo& b : list) {
                 builtins.emplace(b.name, &b);
                 builtin_list.push_back(&b);
@@ -146,6 +146,11 @@ const char* builtin_param_type(char c) {
         case 'H': return "GLint *";
         case 'K': return "GLboolean *";
         case 's': return "const char *";
+        case 'c': return "char *";
+        case 'C': return "char *";
+        case 'z': return "size_t";
+        case 'P': return "void *";
+        case 'T': return "time_t *";
         case 'q': return "GLUquadric *";
         case 'v': return "char **";
         case 'l': return "long";
@@ -175,6 +180,30 @@ std::string builtin_prototype(const BuiltinInfo& b) {
     }
     s += ')';
     return s;
+}
+
+std::string read_c_string(Machine& m, const BuiltinCall& call, std::size_t arg, Ptr p) {
+    const SourceRange where = call.args[arg]->range;
+    if (is_null(p)) throw_error(where, std::string(call.name) + ": argument " + std::to_string(arg + 1) + " is a null pointer, not a string");
+    std::string out;
+    for (std::uint32_t i = 0; i < p.len; ++i) {
+        const Cell& c = m.mem[p.addr + i];
+        if (!c.init)
+            throw_error(where, std::string(call.name) + " reads character " + std::to_string(i) + " of argument " +
+                                   std::to_string(arg + 1) + ", which is uninitialized",
+                        "a string ends at its first NUL character ('\\0')");
+        const char ch = static_cast<char>(c.v.i);
+        if (ch == '\0') return out;
+        out += ch;
+    }
+    throw_error(where, std::string(call.name) + ": argument " + std::to_string(arg + 1) +
+                           " has no terminating NUL before the end of its array (" + std::to_string(p.len) + " characters)",
+                "the C program would read past the array; leave room for the '\\0'");
+}
+
+std::string BuiltinCall::text(Machine& m, const Value* a, std::size_t i) const {
+    if (i < texts.size() && texts[i]) return *texts[i];
+    return read_c_string(m, *this, i, a[i].p);
 }
 
 void read_floats(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, float* out) {

@@ -15,13 +15,16 @@ namespace glim::interp {
 ///   F const GLfloat *   D const GLdouble *   I const GLint *   B const GLubyte *
 ///   V const GLvoid * (any array; its element kind is in BuiltinCall::arg_kinds)
 ///   G GLfloat * (written)   H GLint * (written)   K GLboolean * (written)   W GLdouble * (written)
-///   l long   s string literal   q GLUquadric *   v char **argv (of main)
+///   l long   z size_t (unsigned long)   q GLUquadric *   v char **argv (of main)
+///   s const char *: a string (a literal, a char array or a pointer to char)
+///   c char * (written: a char array or pointer, not a literal)
+///   P void * (written: any array or pointer)   T time_t * that must be NULL
 ///   S a stdio stream: the names stdout or stderr   n char ** that must be NULL (strtol's endptr)
 ///   a GLUT callback, which may also be NULL (see builtin_callback_type):
 ///     0 void(void)   1 void(int)   2 void(int, int)   3 void(unsigned char, int, int)
 ///     4 void(int, int, int, int)   5 void(int, int, int)
 ///   . any number of further arguments (printf; the parameter before it is the format)
-/// The return type is one of v (void) i l u e b f d q.
+/// The return type is one of v (void) i l z u e b f d q, or C (char *: into an argument).
 struct BuiltinInfo {
     const char* name;
     char ret;
@@ -50,6 +53,7 @@ std::span<const BuiltinInfo> gl_attrib_builtins();  // builtins_gl_attrib.cpp (g
 std::span<const BuiltinInfo> gl_fragment_builtins();  // builtins_gl_fragment.cpp (blending, fog, stencil, ...)
 std::span<const BuiltinInfo> glu_glut_builtins();
 std::span<const BuiltinInfo> glim_builtins();  // builtins_glim.cpp (glTF engineer)
+std::span<const BuiltinInfo> string_builtins();  // builtins_string.cpp (string.h, ctype.h, sprintf)
 
 /// A named constant: GL/GLU/GLUT/GLIM enums (type int, or unsigned above INT_MAX) and M_PI & co.
 struct ConstantInfo {
@@ -70,6 +74,12 @@ void read_floats(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, flo
 void read_doubles(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, double* out);
 void read_ints(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, std::int32_t* out);
 void read_ubytes(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, std::uint8_t* out);
+/// The characters of the string at `p` up to its NUL: each cell must be written, and the NUL
+/// must lie inside the object (else the C program would read past it). Errors point at
+/// argument `arg` of `call`.
+std::string read_c_string(Machine& m, const BuiltinCall& call, std::size_t arg, Ptr p);
+/// The text of a printf-family call whose format (a string literal) is argument `format`.
+std::string format_text(Machine& m, const Value* args, const BuiltinCall& call, std::size_t format);
 /// Checks an output array argument has room for n elements.
 void check_room(const BuiltinCall& call, int arg, Ptr p, int n);
 /// GL accepts NaN and infinity, but glim rejects them at the call (they would poison

@@ -52,13 +52,13 @@ std::string resolve_path(const Machine& m, const std::string& path) {
     return dir.empty() ? path : (dir / p).string();
 }
 
-Value draw_gltf(Machine& m, Args, Call c) {
+Value draw_gltf(Machine& m, Args a, Call c) {
     // The model draws around state it reads first (material, normal, matrix mode); in a
     // list that would be the state at compile time, not at each call.
     if (m.gl.display_lists().compiling())
         throw_error(c.range, "glimDrawGLTF inside glNewList/glEndList is not supported",
                     "draw the model outside the display list");
-    const std::string path = resolve_path(m, *c.texts[0]);
+    const std::string path = resolve_path(m, c.text(m, a, 0));
     std::string error;
     std::optional<gltf::Model> model = gltf::load_gltf(path, error);
     if (!model) throw_error(c.range, "glimDrawGLTF: " + error);

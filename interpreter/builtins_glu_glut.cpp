@@ -246,12 +246,12 @@ render::SurfaceBuffers glut_surface_buffers(std::uint32_t mode) {
     return b;
 }
 
-Value create_window(Machine& m, Args, Call c) {
+Value create_window(Machine& m, Args a, Call c) {
     if (m.glut.window != 0)
         throw_error(c.range, "glim renders one window, and this program creates a second one",
                     "several windows and subwindows are not supported yet");
     m.glut.window = m.glut.current_window = 1;
-    m.glut.title = m.glut.icon_title = *c.texts[0];
+    m.glut.title = m.glut.icon_title = c.text(m, a, 0);
     const bool placed = m.glut.init_x >= 0 && m.glut.init_y >= 0;
     m.glut.window_x = placed ? m.glut.init_x : 0;
     m.glut.window_y = placed ? m.glut.init_y : 0;
@@ -311,7 +311,7 @@ Value create_menu(Machine& m, Args, Call c) {
 Value add_menu_entry(Machine& m, Args a, Call c) {
     GlutMenu& menu = current_menu(m, c);
     if (menu.items.size() >= 10'000) throw_error(c.range, "more than 10000 entries in one GLUT menu");
-    menu.items.push_back(GlutMenuItem{*c.texts[0], a[1].i, false});
+    menu.items.push_back(GlutMenuItem{c.text(m, a, 0), a[1].i, false});
     return {};
 }
 Value add_sub_menu(Machine& m, Args a, Call c) {
@@ -319,19 +319,19 @@ Value add_sub_menu(Machine& m, Args a, Call c) {
     menu_at(m, c, 1, a[1].i);
     if (a[1].i == m.glut.current_menu) throw_error(c.args[1]->range, "glutAddSubMenu: a menu cannot contain itself");
     if (menu.items.size() >= 10'000) throw_error(c.range, "more than 10000 entries in one GLUT menu");
-    menu.items.push_back(GlutMenuItem{*c.texts[0], a[1].i, true});
+    menu.items.push_back(GlutMenuItem{c.text(m, a, 0), a[1].i, true});
     return {};
 }
 Value change_to_menu_entry(Machine& m, Args a, Call c) {
     GlutMenu& menu = current_menu(m, c);
-    menu_item(m, c, menu, a[0].i) = GlutMenuItem{*c.texts[1], a[2].i, false};
+    menu_item(m, c, menu, a[0].i) = GlutMenuItem{c.text(m, a, 1), a[2].i, false};
     return {};
 }
 Value change_to_sub_menu(Machine& m, Args a, Call c) {
     GlutMenu& menu = current_menu(m, c);
     GlutMenuItem& item = menu_item(m, c, menu, a[0].i);
     menu_at(m, c, 2, a[2].i);
-    item = GlutMenuItem{*c.texts[1], a[2].i, true};
+    item = GlutMenuItem{c.text(m, a, 1), a[2].i, true};
     return {};
 }
 Value remove_menu_item(Machine& m, Args a, Call c) {
@@ -383,14 +383,14 @@ Value post_redisplay(Machine& m, Args, Call) {
     m.glut.redisplay = true;
     return {};
 }
-Value set_window_title(Machine& m, Args, Call c) {
+Value set_window_title(Machine& m, Args a, Call c) {
     require_window(m, c);
-    m.glut.title = *c.texts[0];
+    m.glut.title = c.text(m, a, 0);
     return {};
 }
-Value set_icon_title(Machine& m, Args, Call c) {
+Value set_icon_title(Machine& m, Args a, Call c) {
     require_window(m, c);
-    m.glut.icon_title = *c.texts[0];
+    m.glut.icon_title = c.text(m, a, 0);
     return {};
 }
 Value position_window(Machine& m, Args a, Call c) {

@@ -110,34 +110,36 @@ long parse_long(const std::string& text, int base, bool& overflow) {
     overflow = errno == ERANGE;
     return v;
 }
-Value atoi_builtin(Machine&, const Value*, const BuiltinCall& call) {
+Value atoi_builtin(Machine& m, const Value* a, const BuiltinCall& call) {
     bool overflow = false;
-    const long v = parse_long(*call.texts[0], 10, overflow);
+    const std::string text = call.text(m, a, 0);
+    const long v = parse_long(text, 10, overflow);
     // atoi of a value int cannot hold is undefined in C (glibc truncates strtol's result).
     if (overflow || v < std::numeric_limits<std::int32_t>::min() || v > std::numeric_limits<std::int32_t>::max())
         throw_error(call.args[0]->range,
-                    "atoi(\"" + *call.texts[0] + "\"): the value cannot be represented in type 'int'");
+                    "atoi(\"" + text + "\"): the value cannot be represented in type 'int'");
     return make_int(static_cast<std::int32_t>(v));
 }
-Value atol_builtin(Machine&, const Value*, const BuiltinCall& call) {
+Value atol_builtin(Machine& m, const Value* a, const BuiltinCall& call) {
     bool overflow = false;
+    const std::string text = call.text(m, a, 0);
     Value v;
-    v.l = parse_long(*call.texts[0], 10, overflow);
+    v.l = parse_long(text, 10, overflow);
     if (overflow)
-        throw_error(call.args[0]->range, std::string(call.name) + "(\"" + *call.texts[0] +
+        throw_error(call.args[0]->range, std::string(call.name) + "(\"" + text +
                                              "\"): the value cannot be represented in type 'long'");
     return v;
 }
-Value strtol_builtin(Machine&, const Value* a, const BuiltinCall& call) {
+Value strtol_builtin(Machine& m, const Value* a, const BuiltinCall& call) {
     // Defined for every input: out of range gives LONG_MIN or LONG_MAX, a bad base 0.
     bool overflow = false;
     Value v;
-    v.l = parse_long(*call.texts[0], a[2].i, overflow);
+    v.l = parse_long(call.text(m, a, 0), a[2].i, overflow);
     return v;
 }
-Value atof_builtin(Machine&, const Value*, const BuiltinCall& call) {
+Value atof_builtin(Machine& m, const Value* a, const BuiltinCall& call) {
     Value v;
-    v.d = std::strtod(call.texts[0]->c_str(), nullptr);
+    v.d = std::strtod(call.text(m, a, 0).c_str(), nullptr);
     return v;
 }
 Value rand_builtin(Machine& m, const Value*, const BuiltinCall&) { return make_int(m.random.next()); }

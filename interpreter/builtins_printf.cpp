@@ -37,8 +37,9 @@ void emit(Machine& m, const BuiltinCall& call, const std::string& text, int stre
     if (out) out->write(text.data(), static_cast<std::streamsize>(text.size()));
 }
 
-/// The text of a printf-family call whose format is argument `format`.
-std::string format_text(const Value* args, const BuiltinCall& call, std::size_t format) {
+}  // namespace
+
+std::string format_text(Machine& m, const Value* args, const BuiltinCall& call, std::size_t format) {
     const std::string& fmt = *call.texts[format];
     std::string out;
     std::size_t next = format + 1;
@@ -59,7 +60,7 @@ std::string format_text(const Value* args, const BuiltinCall& call, std::size_t 
         const char conv = fmt[i];
         const std::size_t a = next++;
         if (conv == 's') {
-            append(out, spec.c_str(), reinterpret_cast<const std::string*>(args[a].ul)->c_str());
+            append(out, spec.c_str(), call.text(m, args, a).c_str());
         } else if (std::strchr("fFeEgG", conv)) {
             append(out, spec.c_str(), args[a].d);
         } else {
@@ -74,25 +75,28 @@ std::string format_text(const Value* args, const BuiltinCall& call, std::size_t 
     return out;
 }
 
+namespace {
+
 Value printf_builtin(Machine& m, const Value* args, const BuiltinCall& call) {
-    const std::string out = format_text(args, call, 0);
+    const std::string out = format_text(m, args, call, 0);
     emit(m, call, out);
     return make_int(static_cast<std::int32_t>(out.size()));
 }
 
 Value fprintf_builtin(Machine& m, const Value* args, const BuiltinCall& call) {
-    const std::string out = format_text(args, call, 1);
+    const std::string out = format_text(m, args, call, 1);
     emit(m, call, out, args[0].i);
     return make_int(static_cast<std::int32_t>(out.size()));
 }
 
-Value puts_builtin(Machine& m, const Value*, const BuiltinCall& call) {
-    emit(m, call, *call.texts[0] + "\n");
-    return make_int(static_cast<std::int32_t>(call.texts[0]->size() + 1));
+Value puts_builtin(Machine& m, const Value* args, const BuiltinCall& call) {
+    const std::string line = call.text(m, args, 0) + "\n";
+    emit(m, call, line);
+    return make_int(static_cast<std::int32_t>(line.size()));
 }
 
 Value fputs_builtin(Machine& m, const Value* args, const BuiltinCall& call) {
-    emit(m, call, *call.texts[0], args[1].i);
+    emit(m, call, call.text(m, args, 0), args[1].i);
     return make_int(1);  // glibc's "a nonnegative number" on success
 }
 

@@ -66,6 +66,11 @@ void Machine::check_older_store(std::uint32_t target, Ptr v, SourceRange where) 
                 "the pointer would dangle when the local's function returns; point to a global or to a caller's object");
 }
 
+void Machine::readonly_store(SourceRange where) {
+    throw_error(where, "writing to a string literal",
+                "string literals are read-only in C; copy it into a char array first: char s[] = \"...\"");
+}
+
 void Machine::native_stack_exhausted(SourceRange where) {
     throw_error(where, "recursion too deep for the interpreter's stack (" + std::to_string(depth) + " nested calls)",
                 "unbounded recursion? each call here nests deeply inside an expression");

@@ -39,10 +39,12 @@ union Value {
 };
 static_assert(sizeof(Value) == 8);
 
-/// A memory cell: a value and whether it was ever written (reads of unwritten cells are errors).
+/// A memory cell: a value, whether it was ever written (reads of unwritten cells are errors)
+/// and whether it belongs to a string literal, which C forbids to modify.
 struct Cell {
     Value v;
     bool init;
+    bool readonly = false;
 };
 
 /// The one exception of the run-time path: thrown by a node, caught once in run_program.
@@ -223,6 +225,12 @@ class Machine {
         char probe;
         if (stack_base && static_cast<std::size_t>(stack_base - &probe) > stack_budget) native_stack_exhausted(where);
     }
+
+    /// Stores through a pointer check this: the cells of string literals are read-only.
+    void check_writable(std::uint32_t a, SourceRange where) const {
+        if (mem[a].readonly) [[unlikely]] readonly_store(where);
+    }
+    [[noreturn]] static void readonly_store(SourceRange where);
 
     /// Counts one step (a statement or loop iteration) against the budget.
     void tick(SourceRange where) {

@@ -396,6 +396,7 @@ Value CompoundAssign::eval(Machine& m) const {
     if (!c.init) target->uninitialized(m);
     Value old = c.v;
     Value result = to_target(op(to_common(old, m, range), rhs, m, range), m, range);
+    m.check_writable(a, range);
     m.mem[a] = {result, true};
     return yields_old ? old : result;
 }
@@ -494,14 +495,12 @@ Flow Loop::exec(Machine& m) const {
     return Flow::normal;
 }
 
-Value ArgvElement::eval(Machine& m) const {
+Ptr ArgvElement::region(Machine& m) const {
     const std::int64_t i = index->eval(m).l;
-    if (i != 0)
-        throw_error(range, "argv[" + std::to_string(i) + "] is past main's arguments: glim runs the program with argc = 1",
-                    "argv[0] is the script's file name; there are no command-line arguments");
-    Value v{};
-    v.ul = reinterpret_cast<std::uintptr_t>(argv0);
-    return v;
+    if (i == 0) return argv0;
+    if (i == 1) return {0, 0};  // argv[argc] is a null pointer (C99 5.1.2.2.1)
+    throw_error(range, "argv[" + std::to_string(i) + "] is past main's arguments: glim runs the program with argc = 1",
+                "argv[0] is the script's file name; there are no command-line arguments");
 }
 
 bool same_integer(Value a, Value b, Rep rep) {

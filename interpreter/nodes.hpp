@@ -112,11 +112,12 @@ struct Constant final : Expr {
 };
 
 /// argv[i] of main's argv: glim runs main with argc = 1, so argv[0], the script's name, is
-/// the only string; any other index is an error when it is evaluated.
-struct ArgvElement final : Expr {
+/// the only string and argv[1] is the null pointer that ends the list; any other index is an
+/// error when it is evaluated.
+struct ArgvElement final : Region {
     const Expr* index = nullptr;  // converted to long
-    const std::string* argv0 = nullptr;
-    Value eval(Machine& m) const override;
+    Ptr argv0{};                  // the char array holding the name
+    Ptr region(Machine& m) const override;
 };
 
 struct LocalVar final : LValue {
@@ -275,10 +276,12 @@ struct ConditionalRegion final : Region {
     }
 };
 
-/// &x: a pointer to one scalar.
+/// &x: a pointer to one scalar (or, for a struct member, to it and the members of its type
+/// that follow it contiguously).
 struct AddressOf final : Region {
     const LValue* target = nullptr;
-    Ptr region(Machine& m) const override { return {target->address(m), 1}; }
+    std::uint32_t len = 1;
+    Ptr region(Machine& m) const override { return {target->address(m), len}; }
 };
 
 /// &a[i]: a pointer into an array, which may index up to the array's end.
@@ -379,6 +382,7 @@ struct Assign final : Expr {
     Value eval(Machine& m) const override {
         std::uint32_t a = target->address(m);
         Value v = value->eval(m);
+        m.check_writable(a, range);
         m.mem[a] = {v, true};
         return v;
     }
@@ -392,6 +396,7 @@ struct AssignPointer final : Expr {
     Value eval(Machine& m) const override {
         std::uint32_t a = target->address(m);
         Value v = value->eval(m);
+        m.check_writable(a, range);
         m.check_pointer_store(a, v.p, range);
         m.mem[a] = {v, true};
         return v;
@@ -432,8 +437,12 @@ struct BuiltinCall final : Expr {
     std::vector<const Expr*> args;
     std::vector<ScalarKind> arg_kinds;  // each argument's kind as passed (printf needs them)
     std::vector<const std::string*> texts;  // string literal arguments by position (else null)
+    std::vector<const Record*> records;     // the struct an array argument holds (memset, memcpy)
     std::int32_t function_arg = -1;     // index into the resolved functions (glutDisplayFunc)
     Value eval(Machine& m) const override;
+    /// The string argument `i` (a `const char *` parameter): the literal's text, or the
+    /// characters read from memory up to the NUL, checked like any other read.
+    std::string text(Machine& m, const Value* args, std::size_t i) const;
 };
 
 // ---------------------------------------------------------------------------------------------

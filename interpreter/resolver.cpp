@@ -21,7 +21,6 @@ enum class Cat : std::uint8_t {
     rvalue,    // node evaluates to a value of `type`
     lvalue,    // node is an LValue (a scalar, pointer or handle object)
     region,    // node is a Region (an array, or a computed pointer)
-    string,    // a string literal: no node
     function,  // a user function's name: no node
 };
 
@@ -88,6 +87,10 @@ Type builtin_param_as_type(char c) {
         case 'K': return Type::pointer(ScalarKind::u8);
         case 'q': return Type::opaque(Type::Shape::quadric);
         case 'v': return Type::opaque(Type::Shape::argv);
+        case 'z': return Type::scalar(ScalarKind::u64);
+        case 's': return Type::pointer(ScalarKind::i8, 0, true);
+        case 'c':
+        case 'C': return Type::pointer(ScalarKind::i8);
         default: return Type::void_type();
     }
 }
@@ -95,6 +98,30 @@ Type builtin_param_as_type(char c) {
 Type builtin_return_type(char c) {
     if (c == 'v') return Type::void_type();
     return builtin_param_as_type(c);
+}
+
+/// Whether a value of type `t` can be passed as `const char *`: an array of char or a
+/// pointer to char (signed or unsigned char, as C passes them with a cast).
+bool is_string_type(const Type& t) {
+    if (!t.is_indexable() || t.record) return false;
+    const Type d = t.decayed();
+    return d.rank == 0 && (d.elem == ScalarKind::i8 || d.elem == ScalarKind::u8);
+}
+
+/// A one-dimensional array of characters, which a string literal may initialize.
+bool is_char_array(const Type& t) {
+    return t.is_array() && t.rank == 1 && !t.record &&
+           (t.elem == ScalarKind::i8 || t.elem == ScalarKind::u8);
+}
+
+/// The string literal an initializer is (`"abc"` or `{"abc"}`, C99 6.7.8p14), or null.
+const ast::StringLiteral* string_initializer(const ast::Initializer& item) {
+    if (item.get().which() == 1) {
+        const auto& inner = ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(item.get()));
+        if (inner.items.size() != 1 || inner.items[0].get().which() != 0) return nullptr;
+        return ast::get_if<ast::StringLiteral>(boost::get<ast::Expression>(inner.items[0].get()));
+    }
+    return ast::get_if<ast::StringLiteral>(boost::get<ast::Expression>(item.get()));
 }
 
 class Resolver {
@@ -177,9 +204,14 @@ class Resolver {
     void check_redefinition(const std::string& name, SourceRange where);
     struct InitItems {
         std::vector<std::uint32_t> offsets;  // cells from the object's start
-        std::vector<const ast::Expression*> exprs;
+        std::vector<const ast::Expression*> exprs;  // null: the character chars[i] of a string
         std::vector<Type> types;  // each value's target: a scalar, pointer or handle
+        std::vector<std::int32_t> chars;
     };
+    void string_chars(const ast::StringLiteral& lit, const Type& t, std::uint64_t base, InitItems& out);
+    RExpr string_object(const std::string* text, SourceRange r, bool readonly);
+    std::unordered_map<std::string, std::uint32_t> literal_addr_;
+    RExpr argv0_;
     std::uint64_t flatten_init(const ast::InitList& list, const Type& t, InitItems& out);
     std::uint64_t init_array(const ast::InitList& list, std::size_t& pos, const Type& t, std::uint64_t base, bool whole,
                              InitItems& out);
@@ -206,6 +238,7 @@ class Resolver {
     RExpr identifier(const ast::Identifier& id);
     RExpr unary(const ast::Unary& u);
     RExpr cast(const ast::Cast& c);
+    RExpr pointer_cast(const RExpr& a, const Type& to, const ast::Cast& c);
     RExpr binary(const ast::Binary& b);
     RExpr conditional(const ast::Conditional& c);
     RExpr assign(const ast::Assign& a);
@@ -279,7 +312,7 @@ const Expr* Resolver::convert(const RExpr& e, ScalarKind to) {
 }
 
 const Expr* Resolver::truth(const RExpr& e) {
-    if (e.type.is_indexable() && e.cat != Cat::string) {
+    if (e.type.is_indexable()) {
         auto* t = make<PointerTruth>(e.range);
         t->operand = as_region(e);
         return t;
@@ -456,6 +489,11 @@ Type Resolver::array_type(const Type& elem, const std::vector<std::optional<ast:
         t.dims[0] = array_dimension(*sizes[0]);
     } else {
         const ast::InitList* list = nullptr;
+        if (const ast::StringLiteral* lit = init && is_char_array(t) ? string_initializer(*init) : nullptr) {
+            t.dims[0] = static_cast<std::uint32_t>(std::min<std::size_t>(lit->value.size() + 1, 0xffffffffu));
+            check_dims(t, where);
+            return t;
+        }
         if (init && init->get().which() == 1) list = &ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(init->get()));
         if (!list) throw_error(where, "array size missing: give a size or an initializer list");
         // The initializer decides the size: run the brace elision once to count the elements.
@@ -471,6 +509,24 @@ Type Resolver::array_type(const Type& elem, const std::vector<std::optional<ast:
         throw_error(where, "array size " + std::to_string(t.cell_count()) + " exceeds the limit of " +
                                std::to_string(options_.max_array_elements) + " elements");
     return t;
+}
+
+/// The cells a pointer to the scalar member at `cell` reaches: that member and the members of
+/// the same type that follow it without padding, which C lays out as an array would be, so
+/// `glVertex2fv(&p->x)` of `struct { GLfloat x, y; }` reads x and y as the C program does.
+std::uint32_t scalar_run(const Record& r, std::uint32_t cell) {
+    std::uint32_t len = 0;
+    const Member* prev = nullptr;
+    for (const Member& m : r.members) {
+        if (!len && m.cell != cell) continue;
+        if (!m.type.is_scalar()) break;
+        if (prev && (m.type.elem != prev->type.elem ||
+                     m.byte_offset != prev->byte_offset + scalar_bytes(prev->type.elem)))
+            break;
+        ++len;
+        prev = &m;
+    }
+    return len ? len : 1;
 }
 
 /// A pointer to objects of type `t` (a scalar, an array or a struct).
@@ -864,6 +920,25 @@ void Resolver::check_redefinition(const std::string& name, SourceRange where) {
         throw_error(where, "redefinition of '" + name + "' as a different kind of symbol");
 }
 
+// C99 6.7.8p14: the characters of a string literal, and its NUL if there is room, initialize
+// a char array; an array of unknown size (dims[0] 0) gets the NUL too.
+void Resolver::string_chars(const ast::StringLiteral& lit, const Type& t, std::uint64_t base, InitItems& out) {
+    const std::size_t n = lit.value.size();
+    if (t.dims[0] && n > t.dims[0])
+        throw_error(lit.range, "initializer-string for char array is too long",
+                    "the array '" + type_name(t) + "' holds " + std::to_string(t.dims[0]) + " characters; the string has " +
+                        std::to_string(n) + " and its terminating NUL");
+    const std::size_t count = t.dims[0] ? std::min<std::size_t>(n + 1, t.dims[0]) : n + 1;
+    Type c = Type::scalar(t.elem);
+    for (std::size_t i = 0; i < count; ++i) {
+        out.offsets.push_back(static_cast<std::uint32_t>(base + i));
+        out.exprs.push_back(nullptr);
+        out.types.push_back(c);
+        out.chars.resize(out.exprs.size());
+        out.chars.back() = i < n ? static_cast<signed char>(lit.value[i]) : 0;
+    }
+}
+
 SourceRange initializer_range(const ast::Initializer& item) {
     if (item.get().which() == 0) return ast::range_of(boost::get<ast::Expression>(item.get()));
     return ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(item.get())).range;
@@ -873,7 +948,10 @@ SourceRange initializer_range(const ast::Initializer& item) {
 void Resolver::init_item(const ast::InitList& list, std::size_t& pos, const Type& elem, std::uint64_t base,
                          InitItems& out) {
     const ast::Initializer& item = list.items[pos];
-    if (!elem.is_array() && !elem.is_record()) {
+    if (const ast::StringLiteral* lit = is_char_array(elem) ? string_initializer(item) : nullptr) {
+        string_chars(*lit, elem, base, out);
+        ++pos;
+    } else if (!elem.is_array() && !elem.is_record()) {
         out.offsets.push_back(static_cast<std::uint32_t>(base));
         out.exprs.push_back(scalar_item(item));
         out.types.push_back(elem);
@@ -982,13 +1060,17 @@ const Stmt* Resolver::declarator(const ast::TypeSpec& spec, const ast::Declarato
             c->len = static_cast<std::uint32_t>(cells);
             return c;
         }
-        if (init->get().which() != 1) throw_error(d.range, "array initializer must be an initializer list");
-        const auto& list = ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(init->get()));
         InitItems items;
-        flatten_init(list, t, items);
+        if (const ast::StringLiteral* lit = is_char_array(t) ? string_initializer(*init) : nullptr) {
+            string_chars(*lit, t, 0, items);
+        } else {
+            if (init->get().which() != 1) throw_error(d.range, "array initializer must be an initializer list");
+            flatten_init(ast::unwrap(boost::get<x3::forward_ast<ast::InitList>>(init->get())), t, items);
+        }
         s->offsets = std::move(items.offsets);
         for (std::size_t i = 0; i < items.exprs.size(); ++i) {
-            RExpr r = expr(*items.exprs[i]);
+            RExpr r = items.exprs[i] ? expr(*items.exprs[i])
+                                     : constant(make_int(items.chars[i]), ScalarKind::i32, d.name_range);
             if (is_static && !r.constant)
                 throw_error(r.range, "initializer of a static variable must be constant");
             Type target = items.types[i];
@@ -1086,7 +1168,7 @@ const Stmt* Resolver::statement(const ast::Statement& st) {
         Resolver& r;
         const Stmt* operator()(const ast::ExprStmt& s) {
             RExpr e = r.expr(s.expr);
-            if (e.cat == Cat::string || e.cat == Cat::function)
+            if (e.cat == Cat::function)
                 throw_error(e.range, "expression result unused");
             auto* n = r.make<ExprStmt>(s.range);
             n->expr = e.node;
@@ -1263,7 +1345,7 @@ const Stmt* Resolver::substatement(const ast::Statement& s) {
 
 RExpr Resolver::scalar_or_void(const ast::Expression& e) {
     RExpr r = expr(e);
-    if (r.cat == Cat::string || r.cat == Cat::function) throw_error(r.range, "expression result unused");
+    if (r.cat == Cat::function) throw_error(r.range, "expression result unused");
     return r;
 }
 
@@ -1293,16 +1375,7 @@ RExpr Resolver::expr(const ast::Expression& e) {
             return r.constant(v, ScalarKind::f64, x.range);
         }
         RExpr operator()(const ast::CharLiteral& x) { return r.constant(make_int(x.value), ScalarKind::i32, x.range); }
-        RExpr operator()(const ast::StringLiteral& x) {
-            // The value is the literal's address; the AST outlives the run.
-            Value v{};
-            v.ul = reinterpret_cast<std::uintptr_t>(&x.value);
-            RExpr e = r.constant(v, ScalarKind::u64, x.range);
-            e.cat = Cat::string;
-            e.type = Type::opaque(Type::Shape::string);
-            e.text = &x.value;
-            return e;
-        }
+        RExpr operator()(const ast::StringLiteral& x) { return r.string_object(&x.value, x.range, true); }
         RExpr operator()(const ast::Identifier& x) { return r.identifier(x); }
         RExpr operator()(const ast::Unary& x) { return r.unary(x); }
         RExpr operator()(const ast::Cast& x) { return r.cast(x); }
@@ -1526,6 +1599,7 @@ RExpr Resolver::unary(const ast::Unary& u) {
             } else {
                 auto* n = make<AddressOf>(u.range);
                 n->target = static_cast<const LValue*>(a.node);
+                if (auto* mem = dynamic_cast<const MemberLValue*>(a.node)) n->len = scalar_run(*mem->record, mem->offset);
                 r.node = n;
             }
             return r;
@@ -1680,25 +1754,52 @@ RExpr Resolver::index(const ast::Index& ix) {
 RExpr Resolver::argv_element(const RExpr& idx, SourceRange where) {
     if (!idx.type.is_scalar() || !is_integer(idx.type.elem))
         throw_error(idx.range, "array subscript is not an integer");
-    if (out_.argv0.empty()) out_.argv0 = m_.file.name();
-    RExpr e;
-    e.cat = Cat::string;
-    e.type = Type::opaque(Type::Shape::string);
-    e.range = where;
-    const auto* folded = idx.constant ? dynamic_cast<const Constant*>(convert(idx, ScalarKind::i64)) : nullptr;
-    if (folded && folded->value.l == 0) {
-        Value v{};
-        v.ul = reinterpret_cast<std::uintptr_t>(&out_.argv0);
-        auto* c = make<Constant>(where);
-        c->value = v;
-        e.node = c;
-        e.text = &out_.argv0;
-        return e;
+    if (out_.argv0.empty()) {
+        out_.argv0 = m_.file.name();
+        argv0_ = string_object(&out_.argv0, where, false);
     }
+    RExpr e = argv0_;
+    e.range = where;
+    e.type = e.type.decayed();
+    const auto* folded = idx.constant ? dynamic_cast<const Constant*>(convert(idx, ScalarKind::i64)) : nullptr;
+    if (folded && folded->value.l == 0) return e;
     auto* n = make<ArgvElement>(where);
     n->index = convert(idx, ScalarKind::i64);
-    n->argv0 = &out_.argv0;
+    n->argv0 = static_cast<const Region*>(argv0_.node)->region(m_);
     e.node = n;
+    e.text = nullptr;
+    return e;
+}
+
+// A string literal is an array of char in static storage (C99 6.4.5p5), read-only; equal
+// literals share one object, as gcc merges them. `text` keeps the characters for the builtins
+// that need a string known before the program runs (printf's format).
+RExpr Resolver::string_object(const std::string* text, SourceRange r, bool readonly) {
+    const std::uint64_t cells = text->size() + 1;
+    std::uint32_t addr = 0;
+    auto known = readonly ? literal_addr_.find(*text) : literal_addr_.end();
+    if (known != literal_addr_.end()) {
+        addr = known->second;
+    } else {
+        if (out_.global_cells + cells > options_.max_memory_cells)
+            throw_error(r, "out of memory: globals exceed " + std::to_string(options_.max_memory_cells) + " cells");
+        addr = out_.global_cells;
+        out_.global_cells += static_cast<std::uint32_t>(cells);
+        out_.strings.push_back({addr, text, readonly});
+        if (readonly) literal_addr_.emplace(*text, addr);
+    }
+    auto* n = make<GlobalArray>(r);
+    n->addr = addr;
+    n->len = static_cast<std::uint32_t>(cells);
+    RExpr e;
+    e.node = n;
+    e.cat = Cat::region;
+    e.type.shape = Type::Shape::array;
+    e.type.elem = ScalarKind::i8;
+    e.type.rank = 1;
+    e.type.dims[0] = static_cast<std::uint32_t>(cells);
+    e.text = text;
+    e.range = r;
     return e;
 }
 
@@ -1706,14 +1807,17 @@ RExpr Resolver::cast(const ast::Cast& c) {
     RExpr a = expr(c.operand);
     const ast::TypeName& tn = c.type;
     const BaseType b = base_type(tn.spec, c.range);
+    if (tn.pointer_depth == 1 && !b.quadric_object && !b.type.is_void() && !b.type.is_pointer() &&
+        b.type.shape != Type::Shape::quadric)
+        return pointer_cast(a, pointer_to(b.type), c);
     if (tn.pointer_depth > 0 || b.quadric_object || b.type.is_pointer() || b.type.shape == Type::Shape::quadric)
-        throw_error(c.range, "casts to pointer types are not supported");
+        throw_error(c.range, "casts to pointer types other than 'T *' for an object type T are not supported");
     if (b.type.is_array()) throw_error(c.range, "cast to array type '" + type_name(b.type) + "'");
     RExpr r;
     r.range = c.range;
     if (b.type.is_void()) {
         // (void)x evaluates x and discards it.
-        if (a.cat == Cat::string || a.cat == Cat::function) throw_error(a.range, "expression result unused");
+        if (a.cat == Cat::function) throw_error(a.range, "expression result unused");
         r.node = a.node;
         r.type = Type::void_type();
         return r;
@@ -1731,6 +1835,35 @@ RExpr Resolver::cast(const ast::Cast& c) {
         n->fn = convert_fn(a.type.elem, k);
         r.node = n;
     }
+    return r;
+}
+
+// (T *)p: glim's memory holds typed values, so a pointer may be converted only to a pointer to
+// objects laid out as the ones it points to: the same type (a cast adding or removing const,
+// `(GLuint *)buffer` of a GLuint array), or between char and signed char, which are one type
+// here. Anything else would read a float cell as an int, which C defines by bytes and glim
+// cannot; it is an error naming both types.
+RExpr Resolver::pointer_cast(const RExpr& a, const Type& to, const ast::Cast& c) {
+    RExpr r;
+    r.range = c.range;
+    r.type = to;
+    if (is_null_constant(a)) {
+        r.node = make<NullPointer>(c.range);
+        r.cat = Cat::region;
+        r.constant = true;
+        return r;
+    }
+    if (!a.type.is_indexable())
+        throw_error(c.range, "cannot cast '" + type_name(a.type) + "' to '" + type_name(to) + "'",
+                    "glim converts only pointers (and the null pointer constant 0) to pointer types");
+    Type from = a.type.decayed();
+    from.is_const = to.is_const;
+    if (!same_type(from, to))
+        throw_error(c.range, "casting '" + type_name(a.type.decayed()) + "' to '" + type_name(to) + "' is not supported",
+                    "glim's memory holds typed values, so a pointer may be cast only to a pointer to the same type "
+                    "(const aside); reading the objects as another type has no exact meaning here");
+    r.node = as_region(a);
+    r.cat = Cat::region;
     return r;
 }
 
@@ -1896,14 +2029,6 @@ RExpr Resolver::conditional(const ast::Conditional& c) {
         out.type = Type::scalar(k);
         out.constant = cond.constant && a.constant && b.constant;
         out.node = out.constant ? fold(n) : n;
-        return out;
-    }
-    if (a.cat == Cat::string && b.cat == Cat::string) {
-        n->then_expr = a.node;
-        n->else_expr = b.node;
-        out.node = n;
-        out.cat = Cat::string;
-        out.type = a.type;
         return out;
     }
     if (a.type.is_indexable() && b.type.is_indexable()) {
@@ -2131,6 +2256,10 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
             case 'V': {
                 // const GLvoid *: any array of scalars, read by the builtin by its element kind.
                 if (!a.type.is_indexable()) mismatch();
+                if (a.type.record) {
+                    n->records.resize(c.args.size(), nullptr);
+                    n->records[i] = a.type.record;
+                }
                 node = as_region(a);
                 break;
             }
@@ -2147,10 +2276,41 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
                 break;
             }
             case 's':
-                if (a.cat != Cat::string) mismatch();
-                if (!a.text) throw_error(a.range, std::string(b.name) + " needs a string literal or argv[0] here");
+                if (!is_string_type(a.type)) mismatch();
                 n->texts.resize(c.args.size(), nullptr);
-                n->texts[i] = a.text;
+                n->texts[i] = a.text;  // null: read from memory when the call runs
+                node = as_region(a);
+                break;
+            case 'c':
+                // char *: a buffer the builtin writes; a string literal is read-only.
+                if (!is_string_type(a.type)) mismatch();
+                if (a.type.is_const)
+                    throw_error(a.range, std::string(b.name) + " writes to argument " + std::to_string(i + 1) +
+                                             ", which is const", builtin_prototype(b));
+                node = as_region(a);
+                break;
+            case 'P':
+                // void *: any object the builtin writes (memset, memcpy).
+                if (!a.type.is_indexable()) mismatch();
+                if (a.type.is_const)
+                    throw_error(a.range, std::string(b.name) + " writes to argument " + std::to_string(i + 1) +
+                                             ", which is const", builtin_prototype(b));
+                if (a.type.record) {
+                    n->records.resize(c.args.size(), nullptr);
+                    n->records[i] = a.type.record;
+                }
+                node = as_region(a);
+                break;
+            case 'z': {
+                if (!a.type.is_scalar()) mismatch();
+                node = convert(a, ScalarKind::u64);
+                kind = ScalarKind::u64;
+                break;
+            }
+            case 'T':
+                if (!is_null_constant(a))
+                    throw_error(a.range, std::string(b.name) + " accepts only NULL for parameter " + std::to_string(i + 1) +
+                                             " in glim", builtin_prototype(b));
                 node = make<Constant>(a.range);
                 break;
             case 'q':
@@ -2174,11 +2334,11 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
                 node = make<Constant>(a.range);
                 break;
             case '.': {
-                if (a.cat == Cat::string) {
-                    // A string (a literal or a choice between literals): evaluates to its address.
+                if (is_string_type(a.type)) {
+                    // A string: a pointer to its first character.
                     n->texts.resize(c.args.size(), nullptr);
                     n->texts[i] = a.text;
-                    node = a.node;
+                    node = as_region(a);
                     kind = ScalarKind::i8;  // no promoted argument has kind char: it marks strings
                     break;
                 }
@@ -2228,14 +2388,24 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
     r.node = n;
     r.type = builtin_return_type(b.ret);
     r.range = c.range;
+    if (r.type.is_pointer()) {
+        // strcpy, strchr, ...: a pointer into an argument's object, or null.
+        auto* v = make<PointerValue>(c.range);
+        v->value = n;
+        r.node = v;
+        r.cat = Cat::region;
+    }
     return r;
 }
 
 void Resolver::check_printf(const BuiltinCall& call, const ast::Call& c, const std::vector<RExpr>& args,
                             std::size_t format) {
+    const SourceRange fr = args[format].range;
+    if (format >= call.texts.size() || !call.texts[format])
+        throw_error(fr, std::string("the format of ") + call.name + " must be a string literal in glim",
+                    "glim checks the format against the arguments before the program runs");
     const std::string& fmt = *call.texts[format];
     std::size_t next = format + 1;
-    const SourceRange fr = args[format].range;
     for (std::size_t i = 0; i < fmt.size(); ++i) {
         if (fmt[i] != '%') continue;
         ++i;
@@ -2270,7 +2440,7 @@ void Resolver::check_printf(const BuiltinCall& call, const ast::Call& c, const s
         const SourceRange ar = args[next].range;
         ++next;
         if (conv == 's') {
-            if (!is_text) throw_error(ar, "format specifies type 'char *' but the argument is not a string literal");
+            if (!is_text) throw_error(ar, "format specifies type 'char *' but the argument is not a string");
             continue;
         }
         if (is_text) throw_error(ar, std::string("format '%") + conv + "' expects a number, but the argument is a string");

@@ -34,6 +34,14 @@ struct ResolvedProgram {
     const Function* display = nullptr;
     /// main's argv[0]: the script's file name (main runs with argc = 1).
     std::string argv0;
+    /// The char arrays of string literals and of argv[0], written into global memory before
+    /// the program runs; a literal's cells are read-only.
+    struct StringObject {
+        std::uint32_t addr;
+        const std::string* text;
+        bool readonly;
+    };
+    std::vector<StringObject> strings;
 };
 
 /// Resolves `program`; reports every error found (one per statement) and returns

@@ -16,6 +16,11 @@ void run_entry(Machine& m, const ResolvedProgram& rp) {
     m.globals_end = rp.global_cells;
     m.frames.reserve(64);
     m.frames.assign(1, rp.global_cells);  // the top-level script's frame
+    for (const ResolvedProgram::StringObject& s : rp.strings) {
+        const std::string& t = *s.text;
+        for (std::size_t i = 0; i <= t.size(); ++i)
+            m.mem[s.addr + i] = {make_int(i < t.size() ? static_cast<signed char>(t[i]) : 0), true, s.readonly};
+    }
     const bool has_entry = rp.main || rp.display || rp.init;
     // Globals and statics are initialised in source order; top-level statements
     // (quick scripts) run interleaved with them when there is no entry point.
