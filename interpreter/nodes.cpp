@@ -503,6 +503,11 @@ Ptr ArgvElement::region(Machine& m) const {
                 "argv[0] is the script's file name; there are no command-line arguments");
 }
 
+void ReturnPointer::returning_local() const {
+    throw_error(range, "returning a pointer to a local object of the function",
+                "the object ends when the function returns; return a pointer to a global, a static or a caller's object");
+}
+
 bool same_integer(Value a, Value b, Rep rep) {
     switch (rep) {
         case Rep::i32: return a.i == b.i;

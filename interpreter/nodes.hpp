@@ -521,6 +521,18 @@ struct Return final : Stmt {
     }
 };
 
+/// `return p;` from a function returning a pointer: a pointer into the returning call's own
+/// frame would dangle, so it is an error (C leaves using it undefined).
+struct ReturnPointer final : Stmt {
+    const Expr* value = nullptr;  // a Region
+    Flow exec(Machine& m) const override {
+        m.ret = value->eval(m);
+        if (m.ret.p.addr >= m.fp && m.ret.p.len != 0) returning_local();
+        return Flow::return_;
+    }
+    [[noreturn]] void returning_local() const;
+};
+
 /// Marks cells [slot, slot+len) of the frame unwritten: a declaration without
 /// initializer, executed again on every pass (the object's value is indeterminate).
 struct ClearLocal final : Stmt {

@@ -618,10 +618,17 @@ Function* Resolver::signature(const ast::FunctionDef& def) {
     f->name = def.name.name;
     f->range = def.name.range;
     const BaseType rt = base_type(def.return_type, def.name.range);
-    if (def.return_pointer_depth > 0 || rt.type.is_pointer())
-        throw_error(def.name.range, "functions returning pointers are not supported");
     if (rt.quadric_object || rt.type.shape == Type::Shape::quadric)
         throw_error(def.name.range, "functions returning GLUquadric are not supported");
+    if (def.return_pointer_depth > 0) {
+        // `const char *name(int k)`: the pointer's const is its pointee's and stays.
+        f->return_type = derive(rt, def.return_pointer_depth, {}, nullptr, def.name.range);
+        for (const ast::Param& p : def.params) f->params.push_back(param_type(p));
+        f->is_main = f->name == "main";
+        if (f->is_main) throw_error(def.name.range, "main must return int");
+        if (def.body) f->end_range = {def.body->range.end - 1, def.body->range.end};
+        return f.release();
+    }
     if (rt.type.is_array())
         throw_error(def.name.range, "function cannot return array type '" + type_name(rt.type) + "'");
     if (rt.type.is_record())
@@ -1252,6 +1259,11 @@ const Stmt* Resolver::statement(const ast::Statement& st) {
                     return blk;
                 }
                 n->value = r.convert_for(e, f->return_type, "returning", e.range);
+                if (f->return_type.is_pointer()) {
+                    auto* rp = r.make<ReturnPointer>(s.range);
+                    rp->value = n->value;
+                    return rp;
+                }
             } else if (!is_void) {
                 throw_error(s.range, "non-void function '" + fname + "' should return a value");
             }
@@ -2192,6 +2204,12 @@ RExpr Resolver::call(const ast::Call& c) {
         r.node = n;
         r.type = fn.return_type;
         r.range = c.range;
+        if (r.type.is_pointer()) {
+            auto* v = make<PointerValue>(c.range);
+            v->value = n;
+            r.node = v;
+            r.cat = Cat::region;
+        }
         return r;
     }
     if (const BuiltinInfo* b = find_builtin(name)) return builtin_call(c, *b);
