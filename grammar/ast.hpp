@@ -73,10 +73,13 @@ struct TypeSpec {
     SourceRange range;
 };
 
-/// A type in a cast or sizeof: specifiers plus pointer stars, `(const char *)`.
+/// A type in a cast or sizeof: specifiers plus pointer stars, `(const char *)`, or a pointer
+/// to a function, `(void (*)(int))`: then spec and pointer_depth are its result type.
 struct TypeName {
     TypeSpec spec;
     std::uint8_t pointer_depth = 0;
+    bool function_pointer = false;
+    std::vector<TypeName> function_params;  ///< empty for `()` and for `(void)`
     SourceRange range;
 };
 

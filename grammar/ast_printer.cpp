@@ -143,7 +143,17 @@ struct ExprPrinter {
         return std::string("(") + unary_name(n.op) + " " + expr_text(n.operand) + ")";
     }
     std::string operator()(const Cast& n) const {
-        return "(cast " + type_text(n.type.spec) + stars(n.type.pointer_depth) + " " + expr_text(n.operand) + ")";
+        std::string t = type_text(n.type.spec) + stars(n.type.pointer_depth);
+        if (n.type.function_pointer) {
+            t += "(*)(";
+            for (std::size_t i = 0; i < n.type.function_params.size(); ++i) {
+                if (i) t += ',';
+                t += type_text(n.type.function_params[i].spec);
+                t += stars(n.type.function_params[i].pointer_depth);
+            }
+            t += ")";
+        }
+        return "(cast " + t + " " + expr_text(n.operand) + ")";
     }
     std::string operator()(const Binary& n) const {
         return std::string("(") + binary_op_spelling(n.op) + " " + expr_text(n.lhs) + " " + expr_text(n.rhs) + ")";

@@ -126,6 +126,17 @@ inline auto make_type_name = [](auto& ctx) {
     val.pointer_depth = boost::fusion::at_c<1>(attr);
 };
 
+inline auto set_function_params = [](auto& ctx) {
+    auto& val = x3::_val(ctx);
+    val.function_pointer = true;
+    if (auto& params = x3::_attr(ctx)) val.function_params = std::move(*params);
+    // `(void)` declares no parameters.
+    if (val.function_params.size() == 1 && val.function_params[0].spec.scalar == ast::Scalar::void_ &&
+        val.function_params[0].pointer_depth == 0 && val.function_params[0].spec.typedef_name.empty() &&
+        !val.function_params[0].function_pointer)
+        val.function_params.clear();
+};
+
 inline auto make_number = [](auto& ctx) {
     const auto& raw = x3::_attr(ctx);
     x3::_val(ctx) = parse_number_literal(std::string_view(raw.begin(), static_cast<std::size_t>(raw.end() - raw.begin())),
@@ -171,7 +182,12 @@ const auto spec_item_def = struct_spec[actions::make_struct_word] | enum_spec[ac
                            })];
 const auto type_spec_def = (x3::eps[actions::begin_spec] >> +spec_item)[actions::resolve_spec];
 const auto stars_def = x3::eps[actions::zero_stars] >> *x3::lit('*')[actions::add_star];
-const auto type_name_def = ranged[(type_spec >> stars)[actions::make_type_name]];
+// `(*)(int, float)` after a type: the abstract declarator of a pointer to a function (C99
+// 6.7.6), as callbacks are cast for gluQuadricCallback and gluTessCallback.
+const auto function_pointer_suffix =
+    x3::lit('(') >> x3::lit('*') >> x3::lit(')') >> x3::lit('(') >> -(type_name % ',') >> x3::lit(')');
+const auto type_name_def =
+    ranged[(type_spec >> stars)[actions::make_type_name] >> -function_pointer_suffix[actions::set_function_params]];
 
 // A C "preprocessing number": anything that starts like a number and continues with letters,
 // digits, '.', or a sign after an exponent letter; parse_number_literal judges it.

@@ -103,11 +103,13 @@ const CallbackType* builtin_callback_type(char c) {
     static constexpr K key[] = {K::u8, K::i32, K::i32};
     static constexpr K i4[] = {K::i32, K::i32, K::i32, K::i32};
     static constexpr K i3[] = {K::i32, K::i32, K::i32};
+    static constexpr K glenum[] = {K::u32};
     static const CallbackType types[] = {
         {std::span<const K>(none, 0), "void"}, {i1, "int"},  {i2, "int, int"},
         {key, "unsigned char, int, int"},       {i4, "int, int, int, int"}, {i3, "int, int, int"},
+        {glenum, "GLenum"},
     };
-    if (c < '0' || c > '5') return nullptr;
+    if (c < '0' || c > '6') return nullptr;
     return &types[c - '0'];
 }
 
@@ -162,6 +164,7 @@ const char* builtin_param_type(char c) {
         case '3': return "void (*)(unsigned char, int, int)";
         case '4': return "void (*)(int, int, int, int)";
         case '5': return "void (*)(int, int, int)";
+        case '6': return "void (*)(GLenum)";
         case '.': return "...";
     }
     return "?";

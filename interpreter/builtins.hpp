@@ -22,7 +22,7 @@ namespace glim::interp {
 ///   S a stdio stream: the names stdout or stderr   n char ** that must be NULL (strtol's endptr)
 ///   a GLUT callback, which may also be NULL (see builtin_callback_type):
 ///     0 void(void)   1 void(int)   2 void(int, int)   3 void(unsigned char, int, int)
-///     4 void(int, int, int, int)   5 void(int, int, int)
+///     4 void(int, int, int, int)   5 void(int, int, int)   6 void(GLenum) (GLU's error callback)
 ///   . any number of further arguments (printf; the parameter before it is the format)
 /// The return type is one of v (void) i l z u e b f d q, or C (char *: into an argument).
 struct BuiltinInfo {

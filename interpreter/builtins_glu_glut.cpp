@@ -40,8 +40,20 @@ const char* glu_error_name(geometry::GluStatus s) {
     }
 }
 
-void check_glu(Machine& m, Call c, geometry::GluStatus s, const char* what) {
+/// The GLU error code libGLU reports for a status.
+std::uint32_t glu_error_code(geometry::GluStatus s) {
+    return s == geometry::GluStatus::invalid_enum ? 100900u : 100901u;  // GLU_INVALID_ENUM, GLU_INVALID_VALUE
+}
+
+void check_glu(Machine& m, Call c, geometry::GluStatus s, const char* what, const QuadricSlot* q = nullptr) {
     if (s == geometry::GluStatus::ok) return;
+    if (q && q->error_callback && s != geometry::GluStatus::unsupported_draw_style) {
+        // libGLU calls the quadric's error callback with the code instead of failing.
+        Value code{};
+        code.u = glu_error_code(s);
+        call_function(m, *q->error_callback, &code, 1, c.range);
+        return;
+    }
     if (s == geometry::GluStatus::unsupported_draw_style) {
         m.glu_failed(std::string(c.name) + ": glim draws only filled quadrics (GLU_FILL); GLU_POINT, GLU_LINE and "
                                            "GLU_SILHOUETTE are not supported",
@@ -95,64 +107,87 @@ Value delete_quadric(Machine& m, Args a, Call c) {
     return {};
 }
 Value quadric_normals(Machine& m, Args a, Call c) {
-    check_glu(m, c, geometry::glu_quadric_normals(quadric(m, c, a[0]).state, a[1].u), "normals must be GLU_NONE, GLU_FLAT or GLU_SMOOTH");
+    QuadricSlot& q = quadric(m, c, a[0]);
+    check_glu(m, c, geometry::glu_quadric_normals(q.state, a[1].u), "normals must be GLU_NONE, GLU_FLAT or GLU_SMOOTH", &q);
     return {};
 }
 Value quadric_orientation(Machine& m, Args a, Call c) {
-    check_glu(m, c, geometry::glu_quadric_orientation(quadric(m, c, a[0]).state, a[1].u),
-              "orientation must be GLU_OUTSIDE or GLU_INSIDE");
+    QuadricSlot& q = quadric(m, c, a[0]);
+    check_glu(m, c, geometry::glu_quadric_orientation(q.state, a[1].u), "orientation must be GLU_OUTSIDE or GLU_INSIDE", &q);
     return {};
 }
 Value quadric_draw_style(Machine& m, Args a, Call c) {
-    check_glu(m, c, geometry::glu_quadric_draw_style(quadric(m, c, a[0]).state, a[1].u),
-              "draw style must be GLU_FILL, GLU_LINE, GLU_POINT or GLU_SILHOUETTE");
+    QuadricSlot& q = quadric(m, c, a[0]);
+    check_glu(m, c, geometry::glu_quadric_draw_style(q.state, a[1].u),
+              "draw style must be GLU_FILL, GLU_LINE, GLU_POINT or GLU_SILHOUETTE", &q);
     return {};
+}
+Value quadric_callback(Machine& m, Args a, Call c) {
+    QuadricSlot& q = quadric(m, c, a[0]);
+    // GLU_ERROR is the only callback a quadric has; libGLU ignores any other `which`.
+    if (a[1].u != 100103u) return {};
+    q.error_callback = c.function_arg >= 0 ? (*m.functions)[static_cast<std::size_t>(c.function_arg)].get() : nullptr;
+    return {};
+}
+Value error_string(Machine& m, Args a, Call c) {
+    for (const auto& [code, p] : m.glu_error_strings)
+        if (code == a[0].u) {
+            Value v{};
+            v.p = p;
+            return v;
+        }
+    throw_error(c.args[0]->range, "gluErrorString(" + std::to_string(a[0].u) + "): glim knows the strings of the GL and GLU errors only",
+                "NURBS and tessellator error codes are not supported yet");
 }
 Value quadric_texture(Machine& m, Args a, Call c) {
     quadric(m, c, a[0]).state.texture = a[1].i != 0;
     return {};
 }
 Value sphere(Machine& m, Args a, Call c) {
-    const geometry::QuadricState q = quadric(m, c, a[0]).state;
+    const QuadricSlot& slot = quadric(m, c, a[0]);
+    const geometry::QuadricState q = slot.state;
     m.set_call_position(c.loc);
     if (!check_finite(m, c, &a[1].d, 1)) return {};
     gl::GlContextSink sink(m.gl);
     geometry::GluStatus s = geometry::glu_sphere(sink, q, a[1].d, a[2].i, a[3].i);
     finish(m, c, sink);
-    check_glu(m, c, s, "radius must be >= 0 and slices >= 2, stacks >= 1");
+    check_glu(m, c, s, "radius must be >= 0 and slices >= 2, stacks >= 1", &slot);
     return {};
 }
 Value cylinder(Machine& m, Args a, Call c) {
-    const geometry::QuadricState q = quadric(m, c, a[0]).state;
+    const QuadricSlot& slot = quadric(m, c, a[0]);
+    const geometry::QuadricState q = slot.state;
     m.set_call_position(c.loc);
     double v[3] = {a[1].d, a[2].d, a[3].d};
     if (!check_finite(m, c, v, 3)) return {};
     gl::GlContextSink sink(m.gl);
     geometry::GluStatus s = geometry::glu_cylinder(sink, q, v[0], v[1], v[2], a[4].i, a[5].i);
     finish(m, c, sink);
-    check_glu(m, c, s, "radii and height must be >= 0, slices >= 2 and stacks >= 1");
+    check_glu(m, c, s, "radii and height must be >= 0, slices >= 2 and stacks >= 1", &slot);
     return {};
 }
 Value disk(Machine& m, Args a, Call c) {
-    const geometry::QuadricState q = quadric(m, c, a[0]).state;
+    const QuadricSlot& slot = quadric(m, c, a[0]);
+    const geometry::QuadricState q = slot.state;
     m.set_call_position(c.loc);
     double v[2] = {a[1].d, a[2].d};
     if (!check_finite(m, c, v, 2)) return {};
     gl::GlContextSink sink(m.gl);
     geometry::GluStatus s = geometry::glu_disk(sink, q, v[0], v[1], a[3].i, a[4].i);
     finish(m, c, sink);
-    check_glu(m, c, s, "radii must be >= 0 with inner <= outer, slices >= 2 and loops >= 1");
+    check_glu(m, c, s, "radii must be >= 0 with inner <= outer, slices >= 2 and loops >= 1", &slot);
     return {};
 }
 Value partial_disk(Machine& m, Args a, Call c) {
-    const geometry::QuadricState q = quadric(m, c, a[0]).state;
+    const QuadricSlot& slot = quadric(m, c, a[0]);
+    const geometry::QuadricState q = slot.state;
     m.set_call_position(c.loc);
     double v[4] = {a[1].d, a[2].d, a[5].d, a[6].d};
     if (!check_finite(m, c, v, 4)) return {};
     gl::GlContextSink sink(m.gl);
     geometry::GluStatus s = geometry::glu_partial_disk(sink, q, v[0], v[1], a[3].i, a[4].i, v[2], v[3]);
     finish(m, c, sink);
-    check_glu(m, c, s, "radii must be >= 0 with inner <= outer, slices >= 2 and loops >= 1");
+    check_glu(m, c, s, "radii must be >= 0 with inner <= outer, slices >= 2 and loops >= 1", &slot);
     return {};
 }
 
@@ -644,6 +679,8 @@ const BuiltinInfo table[] = {
     {"gluQuadricOrientation", 'v', "qe", &quadric_orientation},
     {"gluQuadricDrawStyle", 'v', "qe", &quadric_draw_style},
     {"gluQuadricTexture", 'v', "qb", &quadric_texture},
+    {"gluQuadricCallback", 'v', "qe6", &quadric_callback},
+    {"gluErrorString", 'B', "e", &error_string},
     {"gluSphere", 'v', "qdii", &sphere},
     {"gluCylinder", 'v', "qdddii", &cylinder},
     {"gluDisk", 'v', "qddii", &disk},

@@ -78,6 +78,7 @@ struct Function {
 struct QuadricSlot {
     bool alive = true;
     geometry::QuadricState state;
+    const Function* error_callback = nullptr;  // gluQuadricCallback(q, GLU_ERROR, f)
 };
 
 /// A GLUT menu made by glutCreateMenu: its callback and entries, kept for the event loop.
@@ -214,6 +215,8 @@ class Machine {
     geometry::GlutTeapotCache teapot;
     GlutState glut;
     GlibcRandom random;
+    /// gluErrorString's strings by error code, in global memory (made by the resolver).
+    std::vector<std::pair<std::uint32_t, Ptr>> glu_error_strings;
     bool in_main_loop = false;
     SourceRange last_begin;  // the latest glBegin call, cited if the script never closes it
 

@@ -212,6 +212,7 @@ class Resolver {
     RExpr string_object(const std::string* text, SourceRange r, bool readonly);
     std::unordered_map<std::string, std::uint32_t> literal_addr_;
     RExpr argv0_;
+    void prepare_error_strings(SourceRange r);
     std::uint64_t flatten_init(const ast::InitList& list, const Type& t, InitItems& out);
     std::uint64_t init_array(const ast::InitList& list, std::size_t& pos, const Type& t, std::uint64_t base, bool whole,
                              InitItems& out);
@@ -1587,6 +1588,7 @@ RExpr Resolver::unary(const ast::Unary& u) {
         }
         case UnaryOp::address_of: {
             RExpr a = expr(u.operand);
+            if (a.cat == Cat::function) return a;  // &f is f (C99 6.5.3.2p3 with 6.3.2.1p4)
             if (a.cat == Cat::region && (a.type.is_array() || a.type.is_record()) && a.node) {
                 // &array, &m[i]: a pointer to the whole array, at the same cells.
                 RExpr r;
@@ -1786,6 +1788,22 @@ RExpr Resolver::argv_element(const RExpr& idx, SourceRange where) {
 // A string literal is an array of char in static storage (C99 6.4.5p5), read-only; equal
 // literals share one object, as gcc merges them. `text` keeps the characters for the builtins
 // that need a string known before the program runs (printf's format).
+// gluErrorString returns a pointer to a string of libGLU's: the strings are objects in global
+// memory like literals, made once when a program calls it.
+void Resolver::prepare_error_strings(SourceRange r) {
+    static const std::pair<std::uint32_t, std::string> table[] = {
+        {0x0000, "no error"},           {0x0500, "invalid enumerant"},      {0x0501, "invalid value"},
+        {0x0502, "invalid operation"},  {0x0503, "stack overflow"},         {0x0504, "stack underflow"},
+        {0x0505, "out of memory"},      {0x8031, "table too large"},        {0x0506, "invalid framebuffer operation"},
+        {100900, "invalid enumerant"},  {100901, "invalid value"},          {100902, "out of memory"},
+        {100903, "incompatible gl version"}, {100904, "invalid operation"},
+    };
+    for (const auto& [code, text] : table) {
+        const RExpr e = string_object(&text, r, true);
+        m_.glu_error_strings.push_back({code, static_cast<const Region*>(e.node)->region(m_)});
+    }
+}
+
 RExpr Resolver::string_object(const std::string* text, SourceRange r, bool readonly) {
     const std::uint64_t cells = text->size() + 1;
     std::uint32_t addr = 0;
@@ -1818,6 +1836,17 @@ RExpr Resolver::string_object(const std::string* text, SourceRange r, bool reado
 RExpr Resolver::cast(const ast::Cast& c) {
     RExpr a = expr(c.operand);
     const ast::TypeName& tn = c.type;
+    if (tn.function_pointer) {
+        // `(GLvoid (*)())errorCallback`: C programs cast callbacks to the type a GLU prototype
+        // names. The function stays what it is; whoever calls it (gluQuadricCallback's GLU)
+        // checks it against the type it calls it with, as the C program relies on.
+        if (is_null_constant(a)) return a;
+        if (a.cat != Cat::function)
+            throw_error(c.range, "only a function's name can be cast to a function pointer type in glim",
+                        "glim has no function pointer variables yet");
+        a.range = c.range;
+        return a;
+    }
     const BaseType b = base_type(tn.spec, c.range);
     if (tn.pointer_depth == 1 && !b.quadric_object && !b.type.is_void() && !b.type.is_pointer() &&
         b.type.shape != Type::Shape::quadric)
@@ -2248,6 +2277,7 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
                     builtin_prototype(b));
     }
     if (c.args.size() > 16) throw_error(c.range, std::string(b.name) + " takes at most 16 arguments in glim");
+    if (std::string_view(b.name) == "gluErrorString" && m_.glu_error_strings.empty()) prepare_error_strings(c.range);
     auto* n = make<BuiltinCall>(c.range);
     n->fn = b.fn;
     n->name = b.name;
