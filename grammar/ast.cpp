@@ -19,6 +19,7 @@ const char* scalar_name(Scalar scalar) {
         case Scalar::float_: return "float";
         case Scalar::double_: return "double";
         case Scalar::quadric: return "GLUquadric";
+        case Scalar::va_list_: return "va_list";
     }
     return "int";
 }

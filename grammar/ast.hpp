@@ -51,6 +51,7 @@ enum class Scalar : std::uint8_t {
     float_,      ///< float, GLfloat, GLclampf
     double_,     ///< double, GLdouble, GLclampd
     quadric,     ///< GLUquadric / GLUquadricObj (only meaningful behind a pointer)
+    va_list_,    ///< <stdarg.h>'s va_list
 };
 
 const char* scalar_name(Scalar scalar);
@@ -131,15 +132,17 @@ struct Call;
 struct Index;
 struct SizeOf;
 struct Member;
+struct VaArg;
 
 /// Alternatives in order (which() index): 0 IntLiteral, 1 FloatLiteral, 2 CharLiteral,
 /// 3 StringLiteral, 4 Identifier, 5 Unary, 6 Cast, 7 Binary, 8 Conditional, 9 Assign, 10 Call,
-/// 11 Index, 12 SizeOf, 13 Member.
+/// 11 Index, 12 SizeOf, 13 Member, 14 VaArg.
 struct Expression
     : x3::variant<IntLiteral, FloatLiteral, CharLiteral, StringLiteral, Identifier,
                   x3::forward_ast<Unary>, x3::forward_ast<Cast>, x3::forward_ast<Binary>,
                   x3::forward_ast<Conditional>, x3::forward_ast<Assign>, x3::forward_ast<Call>,
-                  x3::forward_ast<Index>, x3::forward_ast<SizeOf>, x3::forward_ast<Member>> {
+                  x3::forward_ast<Index>, x3::forward_ast<SizeOf>, x3::forward_ast<Member>,
+                  x3::forward_ast<VaArg>> {
     using base_type::base_type;
     using base_type::operator=;
 };
@@ -236,6 +239,13 @@ struct Member {
     Identifier member;
     bool arrow = false;
     SourceRange op_range;  ///< the '.' or '->'
+    SourceRange range;
+};
+
+/// va_arg(list, type): <stdarg.h>'s macro, whose second operand is a type name.
+struct VaArg {
+    Expression list;
+    TypeName type;
     SourceRange range;
 };
 
@@ -438,6 +448,7 @@ struct Param {
     std::vector<std::optional<Expression>> array_sizes;
     SourceRange range;
     std::int32_t slot = unresolved;
+    bool ellipsis = false;  ///< the `...` of a variadic function: the last entry, with no type
 };
 
 /// A definition (body set) or a prototype (body nullopt). `f(void)` has no params.

@@ -24,6 +24,7 @@ const char* scalar_short_name(Scalar s) {
         case Scalar::float_: return "float";
         case Scalar::double_: return "double";
         case Scalar::quadric: return "quadric";
+        case Scalar::va_list_: return "va_list";
     }
     return "?";
 }
@@ -172,6 +173,9 @@ struct ExprPrinter {
     std::string operator()(const Index& n) const {
         return "(index " + expr_text(n.base) + " " + expr_text(n.index) + ")";
     }
+    std::string operator()(const VaArg& n) const {
+        return "(va_arg " + expr_text(n.list) + " " + type_text(n.type.spec) + stars(n.type.pointer_depth) + ")";
+    }
     std::string operator()(const SizeOf& n) const {
         if (n.type) return "(sizeof-type " + type_text(n.type->spec) + stars(n.type->pointer_depth) + ")";
         return "(sizeof " + expr_text(*n.operand) + ")";
@@ -279,6 +283,7 @@ private:
 };
 
 std::string param_text(const Param& p) {
+    if (p.ellipsis) return "...";
     std::string out = "(param " + type_text(p.type) + stars(p.pointer_depth);
     if (!p.name.empty() || !p.array_sizes.empty()) out += " " + p.name + dims_text(p.array_sizes);
     return out + ")";

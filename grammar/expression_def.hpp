@@ -48,6 +48,8 @@ const x3::rule<postfix_op_class, OpToken> postfix_op = "'++' or '--'";
 const x3::rule<unary_class, ast::Expression> unary = "expression";
 const x3::rule<cast_class, ast::Expression> cast = "cast";
 const x3::rule<sizeof_class, ast::Expression> sizeof_expr = "sizeof";
+struct va_arg_class {};
+const x3::rule<va_arg_class, ast::Expression> va_arg_expr = "va_arg";
 const x3::rule<postfix_class, ast::Expression> postfix = "expression";
 struct member_name_class {};
 const x3::rule<member_name_class, ast::Identifier> member_name = "member name";
@@ -181,6 +183,16 @@ inline auto make_sizeof_expr = [](auto& ctx) {
     x3::_val(ctx) = ast::Expression(std::move(node));
 };
 
+inline auto make_va_arg = [](auto& ctx) {
+    auto& attr = x3::_attr(ctx);
+    ast::VaArg node;
+    node.list = std::move(boost::fusion::at_c<1>(attr));
+    node.type = std::move(boost::fusion::at_c<2>(attr));
+    node.range = {range_of_raw(ctx, boost::fusion::at_c<0>(attr)).begin, end_of_match(ctx)};
+    count_node(ctx, node.range);
+    x3::_val(ctx) = ast::Expression(std::move(node));
+};
+
 inline auto make_index = [](auto& ctx) {
     auto& val = x3::_val(ctx);
     ast::Index node;
@@ -279,16 +291,20 @@ const auto postfix_def = primary[actions::set] >>
 const auto args_def = assignment[actions::push_arg] >> *(x3::lit(',') > assignment[actions::push_arg]);
 const auto call_def = (identifier >> x3::lit('(') >> -args > close_paren)[actions::make_call];
 const auto paren_def = x3::lit('(') > deep[expression] > close_paren;
+// va_arg(ap, T) is a macro of <stdarg.h> taking a type: an expression of its own.
+const auto va_arg_keyword = raw_as<struct va_arg_tok>("'va_arg'", keyword("va_arg"));
+const auto va_arg_expr_def = (va_arg_keyword >> x3::lit('(') > assignment > x3::lit(',') > type_name > close_paren)[actions::make_va_arg];
 
 const auto primary_def = number[actions::set]
                        | char_literal[actions::set]
                        | string_literal[actions::set]
+                       | va_arg_expr[actions::set]
                        | call[actions::set]
                        | identifier[actions::set]
                        | paren[actions::set];
 
 BOOST_SPIRIT_DEFINE(member_name, conditional, binary, binary_tail, binary_op, assign_op, prefix_op, postfix_op, unary, cast,
-                    sizeof_expr, postfix, primary, call, args, paren, close_paren, close_bracket, colon)
+                    sizeof_expr, postfix, primary, call, args, paren, close_paren, close_bracket, colon, va_arg_expr)
 
 }  // namespace expr_rules
 

@@ -133,6 +133,18 @@ const auto unsupported_top_def = x3::raw[word][actions::reject_unsupported];
 
 const auto param_array_size_def = x3::lit('[') >> -expression[actions::set] > close_bracket;
 
+// `, ...` after the last parameter: a variadic function (C99 6.7.5.3).
+inline auto make_ellipsis = [](auto& ctx) {
+    ast::Param p;
+    p.ellipsis = true;
+    p.range = range_of_raw(ctx, x3::_attr(ctx));
+    p.type.scalar = ast::Scalar::void_;
+    x3::_val(ctx) = std::move(p);
+};
+struct ranged_ellipsis_class {};
+const x3::rule<ranged_ellipsis_class, ast::Param> ranged_ellipsis = "'...'";
+const auto ranged_ellipsis_def = x3::raw[x3::lit("...")][make_ellipsis];
+
 const auto param_def = ranged[type_spec[actions::assign<&ast::Param::type>] >>
                        stars[actions::assign<&ast::Param::pointer_depth>] >>
                        -identifier[actions::set_param_name] >>
@@ -142,7 +154,8 @@ const auto param_def = ranged[type_spec[actions::assign<&ast::Param::type>] >>
 const auto params_def = (keyword("void") >> &x3::lit(')'))
                       | &x3::lit(')')
                       | ((x3::eps > param[actions::push_param]) >>
-                         *(x3::lit(',') > param[actions::push_param]));
+                         *(x3::lit(',') >> !x3::lit("...") > param[actions::push_param]) >>
+                         -(x3::lit(',') >> ranged_ellipsis[actions::push_param]));
 
 const auto function_body_def = block[actions::set] | x3::lit(';');
 
@@ -171,7 +184,7 @@ const auto top_item_def = x3::eps[actions::reset_expression_budget] >> (directiv
 const auto program_def =
     *((!x3::eoi) > (prototypes[actions::push_prototypes] | top_item[actions::push_item]));
 
-BOOST_SPIRIT_DEFINE(top_item, directive, function_def, params, param, param_array_size, function_body, close_paren,
+BOOST_SPIRIT_DEFINE(top_item, directive, function_def, params, param, ranged_ellipsis, param_array_size, function_body, close_paren,
                     close_bracket, unsupported_top, prototypes, prototype_head, prototype_tail,
                     semi_after_prototypes)
 

@@ -153,6 +153,7 @@ const char* builtin_param_type(char c) {
         case 'z': return "size_t";
         case 'P': return "void *";
         case 'T': return "time_t *";
+        case 'A': return "va_list";
         case 'q': return "GLUquadric *";
         case 'v': return "char **";
         case 'l': return "long";

@@ -18,7 +18,7 @@ namespace glim::interp {
 ///   l long   z size_t (unsigned long)   q GLUquadric *   v char **argv (of main)
 ///   s const char *: a string (a literal, a char array or a pointer to char)
 ///   c char * (written: a char array or pointer, not a literal)
-///   P void * (written: any array or pointer)   T time_t * that must be NULL
+///   P void * (written: any array or pointer)   T time_t * that must be NULL   A va_list
 ///   S a stdio stream: the names stdout or stderr   n char ** that must be NULL (strtol's endptr)
 ///   a GLUT callback, which may also be NULL (see builtin_callback_type):
 ///     0 void(void)   1 void(int)   2 void(int, int)   3 void(unsigned char, int, int)
@@ -80,6 +80,9 @@ void read_ubytes(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, std
 std::string read_c_string(Machine& m, const BuiltinCall& call, std::size_t arg, Ptr p);
 /// The text of a printf-family call whose format (a string literal) is argument `format`.
 std::string format_text(Machine& m, const Value* args, const BuiltinCall& call, std::size_t format);
+/// The text of a vprintf-family call: the format (any string) is argument `format`, the
+/// va_list argument `list`; the conversions are checked against the variable arguments.
+std::string format_va_list(Machine& m, const Value* args, const BuiltinCall& call, std::size_t format, std::size_t list);
 /// Checks an output array argument has room for n elements.
 void check_room(const BuiltinCall& call, int arg, Ptr p, int n);
 /// GL accepts NaN and infinity, but glim rejects them at the call (they would poison

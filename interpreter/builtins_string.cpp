@@ -225,6 +225,17 @@ Value sprintf_builtin(Machine& m, Args a, Call c) {
     write_chars(m, c, a, 0, 0, out, true);
     return make_int(static_cast<std::int32_t>(out.size()));
 }
+Value vsprintf_builtin(Machine& m, Args a, Call c) {
+    const std::string out = format_va_list(m, a, c, 1, 2);
+    write_chars(m, c, a, 0, 0, out, true);
+    return make_int(static_cast<std::int32_t>(out.size()));
+}
+Value vsnprintf_builtin(Machine& m, Args a, Call c) {
+    const std::string out = format_va_list(m, a, c, 2, 3);
+    const std::uint64_t n = a[1].ul;
+    if (n > 0) write_chars(m, c, a, 0, 0, std::string_view(out).substr(0, static_cast<std::size_t>(std::min<std::uint64_t>(n - 1, out.size()))), true);
+    return make_int(static_cast<std::int32_t>(out.size()));
+}
 Value snprintf_builtin(Machine& m, Args a, Call c) {
     const std::string out = format_text(m, a, c, 2);
     const std::uint64_t n = a[1].ul;
@@ -304,6 +315,8 @@ const BuiltinInfo table[] = {
     {"memmove", 'v', "PVz", &memcpy_builtin},
     {"sprintf", 'i', "cs.", &sprintf_builtin},
     {"snprintf", 'i', "czs.", &snprintf_builtin},
+    {"vsprintf", 'i', "csA", &vsprintf_builtin},
+    {"vsnprintf", 'i', "czsA", &vsnprintf_builtin},
     {"isalpha", 'i', "i", &classify<alpha>},
     {"isdigit", 'i', "i", &classify<digit>},
     {"isalnum", 'i', "i", &classify<alnum>},

@@ -66,6 +66,7 @@ struct Function {
     std::string name;
     Type return_type;
     std::vector<Type> params;
+    bool variadic = false;  // `, ...` after params
     const Stmt* body = nullptr;
     std::uint32_t frame_size = 0;  // cells: parameters first, then every local of the body
     SourceRange range;             // the name in the definition
@@ -180,6 +181,15 @@ struct GlibcRandom {
     }
 };
 
+/// The variable arguments of one active call of a variadic function, in the order passed,
+/// each with its kind after the default argument promotions (i8 marks a char pointer).
+struct VarArgs {
+    std::uint32_t fp = 0;      // the call's frame
+    std::uint32_t serial = 0;  // tells a va_list of this call from one of an ended call
+    std::vector<Value> values;
+    std::vector<ScalarKind> kinds;
+};
+
 class Machine {
   public:
     Machine(gl::GlContext& gl, const RunOptions& options, DiagnosticSink& sink, const SourceFile& file);
@@ -215,6 +225,8 @@ class Machine {
     geometry::GlutTeapotCache teapot;
     GlutState glut;
     GlibcRandom random;
+    std::vector<VarArgs> varargs;  // one per active call of a variadic function, innermost last
+    std::uint32_t varargs_serial = 0;
     /// gluErrorString's strings by error code, in global memory (made by the resolver).
     std::vector<std::pair<std::uint32_t, Ptr>> glu_error_strings;
     bool in_main_loop = false;

@@ -430,6 +430,63 @@ Value call_function(Machine& m, const Function& f, const Value* args, std::size_
     return m.ret;
 }
 
+Value VariadicCall::eval(Machine& m) const {
+    Value fixed[16];
+    const std::size_t n = args.size();
+    for (std::size_t i = 0; i < n; ++i) fixed[i] = args[i]->eval(m);
+    VarArgs va;
+    va.values.reserve(extra.size());
+    for (const Expr* e : extra) va.values.push_back(e->eval(m));
+    va.kinds = extra_kinds;
+    va.fp = m.sp;  // where call_function puts the frame
+    va.serial = ++m.varargs_serial;
+    if (m.varargs.size() >= 0xffff) throw_error(range, "too many nested variadic calls");
+    m.varargs.push_back(std::move(va));
+    struct Pop {
+        Machine& m;
+        ~Pop() { m.varargs.pop_back(); }
+    } pop{m};
+    return call_function(m, *function, fixed, n, range);
+}
+
+const VarArgs& va_list_args(Machine& m, VaListState s, SourceRange where) {
+    if (s.index >= m.varargs.size() || m.varargs[s.index].serial != s.serial)
+        throw_error(where, "the va_list belongs to a call that has returned",
+                    "a va_list is valid only while its variadic function runs");
+    return m.varargs[s.index];
+}
+
+Value VaStart::eval(Machine& m) const {
+    // The resolver allows va_start only in a variadic function, whose call is the innermost.
+    const std::uint32_t a = list->address(m);
+    if (m.varargs.empty() || m.varargs.back().fp != m.fp)
+        throw_error(range, "va_start outside the call of its variadic function");
+    const auto index = static_cast<std::uint16_t>(m.varargs.size() - 1);
+    m.mem[a] = {pack_va_list({m.varargs.back().serial, index, 0}), true};
+    return Value{};
+}
+
+Value VaArgRead::eval(Machine& m) const {
+    const std::uint32_t a = list->address(m);
+    if (!m.mem[a].init)
+        throw_error(range, "va_arg on a va_list that va_start has not started (or after va_end)");
+    VaListState s = unpack_va_list(m.mem[a].v);
+    const VarArgs& va = va_list_args(m, s, range);
+    if (s.next >= va.values.size())
+        throw_error(range, "va_arg reads past the last variable argument",
+                    "the call passed " + std::to_string(va.values.size()) + " variable argument" +
+                        (va.values.size() == 1 ? "" : "s"));
+    const ScalarKind got = va.kinds[s.next];
+    if (got != kind)
+        throw_error(range, std::string("va_arg(..., ") + type_spelling + ") reads an argument passed as '" +
+                               (got == ScalarKind::i8 ? "char *" : scalar_name(got)) + "'",
+                    "reading a variable argument as another type is undefined in C");
+    const Value v = va.values[s.next];
+    ++s.next;
+    m.mem[a].v = pack_va_list(s);
+    return v;
+}
+
 Value UserCall::eval(Machine& m) const {
     const Function& f = *function;
     m.check_native_stack(range);

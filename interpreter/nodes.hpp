@@ -424,6 +424,59 @@ struct UserCall final : Expr {
     Value eval(Machine& m) const override;
 };
 
+/// A call of a variadic user function: the arguments after the named ones are promoted
+/// (float to double, small integers to int) and kept with their kinds in Machine::varargs for
+/// the call's va_start and va_arg.
+struct VariadicCall final : Expr {
+    const Function* function = nullptr;
+    std::vector<const Expr*> args;     // the named parameters', converted to their types
+    std::vector<const Expr*> extra;    // promoted
+    std::vector<ScalarKind> extra_kinds;
+    Value eval(Machine& m) const override;
+};
+
+/// A va_list's value: which call's variable arguments (an index into Machine::varargs and that
+/// call's serial, so a list of an ended call is caught) and the next one va_arg reads.
+struct VaListState {
+    std::uint32_t serial;
+    std::uint16_t index;
+    std::uint16_t next;
+};
+inline Value pack_va_list(VaListState s) {
+    Value v{};
+    v.ul = (std::uint64_t{s.serial} << 32) | (std::uint64_t{s.index} << 16) | s.next;
+    return v;
+}
+inline VaListState unpack_va_list(Value v) {
+    return {static_cast<std::uint32_t>(v.ul >> 32), static_cast<std::uint16_t>(v.ul >> 16), static_cast<std::uint16_t>(v.ul)};
+}
+/// The variable arguments a va_list value reads; an error if its call has returned.
+const VarArgs& va_list_args(Machine& m, VaListState s, SourceRange where);
+
+/// va_start(ap, last): ap reads the current call's variable arguments from the first.
+struct VaStart final : Expr {
+    const LValue* list = nullptr;
+    Value eval(Machine& m) const override;
+};
+
+/// va_arg(ap, T): the next variable argument, which must have been passed as T (after the
+/// promotions); reading another type or past the last one is undefined in C, an error here.
+struct VaArgRead final : Expr {
+    const LValue* list = nullptr;
+    ScalarKind kind = ScalarKind::i32;  // i8: a char pointer
+    const char* type_spelling = "";
+    Value eval(Machine& m) const override;
+};
+
+/// va_end(ap): ap may not be read again until the next va_start.
+struct VaEnd final : Expr {
+    const LValue* list = nullptr;
+    Value eval(Machine& m) const override {
+        m.mem[list->address(m)].init = false;
+        return Value{};
+    }
+};
+
 /// Calls a user function with arguments already evaluated (glutMainLoop's callbacks).
 Value call_function(Machine& m, const Function& f, const Value* args, std::size_t count, SourceRange where);
 

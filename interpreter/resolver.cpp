@@ -244,11 +244,15 @@ class Resolver {
     RExpr conditional(const ast::Conditional& c);
     RExpr assign(const ast::Assign& a);
     RExpr call(const ast::Call& c);
+    RExpr variadic_call(const ast::Call& c, const Function& fn);
     RExpr builtin_call(const ast::Call& c, const BuiltinInfo& b);
     RExpr index(const ast::Index& ix);
     RExpr element(const RExpr& base, const RExpr& idx, SourceRange where);
     RExpr argv_element(const RExpr& idx, SourceRange where);
     RExpr size_of(const ast::SizeOf& s);
+    RExpr va_arg(const ast::VaArg& v);
+    RExpr stdarg_call(const ast::Call& c);
+    const LValue* va_list_operand(const ast::Expression& e, const char* what);
     const Region* record_operand(const RExpr& e, const Type& to, const char* context);
 
     const Expr* convert(const RExpr& e, ScalarKind to);
@@ -385,6 +389,11 @@ const Expr* Resolver::convert_for(const RExpr& e, const Type& to, const char* co
                                      type_name(e.type) + "'");
         return e.node;
     }
+    if (to.shape == Type::Shape::valist) {
+        if (e.type.shape != Type::Shape::valist)
+            throw_error(e.range, std::string(context) + " 'va_list' from incompatible type '" + type_name(e.type) + "'");
+        return e.node;
+    }
     if (to.shape == Type::Shape::argv) {
         if (e.type.shape != Type::Shape::argv)
             throw_error(e.range, std::string(context) + " 'char **' from incompatible type '" + type_name(e.type) + "'");
@@ -454,6 +463,10 @@ Resolver::BaseType Resolver::base_type(const ast::TypeSpec& spec, SourceRange wh
         return b;
     }
     if (spec.scalar == ast::Scalar::void_) return b;
+    if (spec.scalar == ast::Scalar::va_list_) {
+        b.type = Type::opaque(Type::Shape::valist);
+        return b;
+    }
     b.type = Type::scalar(kind_of_ast(spec.scalar), spec.is_const);
     return b;
 }
@@ -548,6 +561,8 @@ Type Resolver::derive(const BaseType& b, std::uint8_t pointer_depth,
     }
     const Type& t = b.type;
     if (t.is_void()) throw_error(where, "variable has incomplete type 'void'");
+    if (t.shape == Type::Shape::valist && (pointer_depth > 0 || !sizes.empty()))
+        throw_error(where, "pointers to va_list and arrays of va_list are not supported by glim");
     const bool handle = t.is_pointer() || t.shape == Type::Shape::quadric;
     if (pointer_depth > 1 || (pointer_depth == 1 && handle)) throw_error(where, "pointers to pointers are not supported");
     if (pointer_depth == 1) {
@@ -624,7 +639,13 @@ Function* Resolver::signature(const ast::FunctionDef& def) {
     if (def.return_pointer_depth > 0) {
         // `const char *name(int k)`: the pointer's const is its pointee's and stays.
         f->return_type = derive(rt, def.return_pointer_depth, {}, nullptr, def.name.range);
-        for (const ast::Param& p : def.params) f->params.push_back(param_type(p));
+        for (const ast::Param& p : def.params) {
+            if (p.ellipsis) {
+                f->variadic = true;
+                break;
+            }
+            f->params.push_back(param_type(p));
+        }
         f->is_main = f->name == "main";
         if (f->is_main) throw_error(def.name.range, "main must return int");
         if (def.body) f->end_range = {def.body->range.end - 1, def.body->range.end};
@@ -637,14 +658,23 @@ Function* Resolver::signature(const ast::FunctionDef& def) {
                     "fill a struct the caller passes by pointer");
     f->return_type = rt.type;
     f->return_type.is_const = false;  // a qualifier on a returned value has no effect (C99 6.7.3p4)
-    for (const ast::Param& p : def.params) f->params.push_back(param_type(p));
+    for (const ast::Param& p : def.params) {
+        if (p.ellipsis) {
+            if (def.params.size() == 1)
+                throw_error(p.range, "a variadic function needs a named parameter before '...'",
+                            "C99 6.7.5.3: va_start starts after the last named parameter");
+            f->variadic = true;
+            break;
+        }
+        f->params.push_back(param_type(p));
+    }
     f->is_main = f->name == "main";
     if (def.body) f->end_range = {def.body->range.end - 1, def.body->range.end};
     return f.release();
 }
 
 bool same_signature(const Function& a, const Function& b) {
-    if (a.params.size() != b.params.size()) return false;
+    if (a.params.size() != b.params.size() || a.variadic != b.variadic) return false;
     if (type_name(a.return_type) != type_name(b.return_type)) return false;
     for (std::size_t i = 0; i < a.params.size(); ++i) {
         Type x = a.params[i], y = b.params[i];
@@ -1399,6 +1429,7 @@ RExpr Resolver::expr(const ast::Expression& e) {
         RExpr operator()(const ast::Index& x) { return r.index(x); }
         RExpr operator()(const ast::SizeOf& x) { return r.size_of(x); }
         RExpr operator()(const ast::Member& x) { return r.member(x); }
+        RExpr operator()(const ast::VaArg& x) { return r.va_arg(x); }
     };
     RExpr r = ast::visit(Visitor{*this}, e);
     r.range = ast::range_of(e);
@@ -2213,11 +2244,13 @@ RExpr Resolver::size_of(const ast::SizeOf& s) {
 
 RExpr Resolver::call(const ast::Call& c) {
     const std::string& name = c.callee.name;
+    if (name == "va_start" || name == "va_end" || name == "va_copy") return stdarg_call(c);
     for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s)
         if (s->count(name)) throw_error(c.callee.range, "called object '" + name + "' is not a function");
     if (defines_.count(name)) throw_error(c.callee.range, "'" + name + "' is a #define constant, not a function");
     if (auto f = function_index_.find(name); f != function_index_.end()) {
         const Function& fn = *out_.functions[f->second];
+        if (fn.variadic) return variadic_call(c, fn);
         if (c.args.size() != fn.params.size())
             throw_error(c.range, "function '" + name + "' expects " + std::to_string(fn.params.size()) +
                                      (fn.params.size() == 1 ? " argument, got " : " arguments, got ") +
@@ -2243,6 +2276,126 @@ RExpr Resolver::call(const ast::Call& c) {
     }
     if (const BuiltinInfo* b = find_builtin(name)) return builtin_call(c, *b);
     undeclared(name, c.callee.range);
+}
+
+// A call of a variadic function: the named parameters as for any call, the rest with C's
+// default argument promotions (6.5.2.2p7). glim passes numbers and strings this way.
+RExpr Resolver::variadic_call(const ast::Call& c, const Function& fn) {
+    const std::string& name = c.callee.name;
+    if (c.args.size() < fn.params.size())
+        throw_error(c.range, "function '" + name + "' expects at least " + std::to_string(fn.params.size()) +
+                                 (fn.params.size() == 1 ? " argument, got " : " arguments, got ") + std::to_string(c.args.size()));
+    if (c.args.size() > 16 + fn.params.size() || fn.params.size() > 16)
+        throw_error(c.range, "glim passes at most 16 named and 16 variable arguments to a variadic function");
+    if (!fn.defined) throw_error(c.callee.range, "function '" + name + "' is declared but never defined");
+    auto* n = make<VariadicCall>(c.range);
+    n->function = &fn;
+    for (std::size_t i = 0; i < c.args.size(); ++i) {
+        RExpr a = expr(c.args[i]);
+        if (i < fn.params.size()) {
+            n->args.push_back(convert_for(a, fn.params[i], "passing argument to parameter of type", a.range));
+            continue;
+        }
+        if (is_string_type(a.type)) {
+            n->extra.push_back(as_region(a));
+            n->extra_kinds.push_back(ScalarKind::i8);  // no promoted number has kind char: it marks strings
+            continue;
+        }
+        if (!a.type.is_scalar())
+            throw_error(a.range, "passing '" + type_name(a.type) + "' as a variable argument is not supported by glim",
+                        "glim passes numbers and strings to '...'");
+        const ScalarKind k = a.type.elem == ScalarKind::f32 ? ScalarKind::f64 : promote(a.type.elem);
+        n->extra.push_back(convert(a, k));
+        n->extra_kinds.push_back(k);
+    }
+    RExpr r;
+    r.node = n;
+    r.type = fn.return_type;
+    r.range = c.range;
+    if (r.type.is_pointer()) {
+        auto* v = make<PointerValue>(c.range);
+        v->value = n;
+        r.node = v;
+        r.cat = Cat::region;
+    }
+    return r;
+}
+
+const LValue* Resolver::va_list_operand(const ast::Expression& e, const char* what) {
+    RExpr r = expr(e);
+    if (r.cat != Cat::lvalue || r.type.shape != Type::Shape::valist)
+        throw_error(r.range, std::string(what) + " expects a va_list variable, not '" + type_name(r.type) + "'");
+    return static_cast<const LValue*>(r.node);
+}
+
+// va_start, va_end and va_copy are <stdarg.h>'s macros; glim knows them by name.
+RExpr Resolver::stdarg_call(const ast::Call& c) {
+    const std::string& name = c.callee.name;
+    const std::size_t want = name == "va_end" ? 1 : 2;
+    if (c.args.size() != want)
+        throw_error(c.range, name + " expects " + std::to_string(want) + (want == 1 ? " argument" : " arguments") + ", got " +
+                                 std::to_string(c.args.size()));
+    RExpr r;
+    r.type = Type::void_type();
+    r.range = c.range;
+    if (name == "va_start") {
+        if (!function_ || !function_->variadic)
+            throw_error(c.callee.range, "va_start used in a function that is not variadic",
+                        "declare the function with '...' after its last parameter");
+        auto* n = make<VaStart>(c.range);
+        n->list = va_list_operand(c.args[0], "va_start");
+        const auto* id = ast::get_if<ast::Identifier>(c.args[1]);
+        const Symbol* sym = id ? lookup(id->name) : nullptr;
+        if (!sym || sym->global || sym->kind != SymbolKind::object || function_->params.empty() ||
+            sym->slot != function_->params.size() - 1)
+            throw_error(ast::range_of(c.args[1]), "the second argument of va_start must be the function's last named parameter");
+        r.node = n;
+        return r;
+    }
+    if (name == "va_end") {
+        auto* n = make<VaEnd>(c.range);
+        n->list = va_list_operand(c.args[0], "va_end");
+        r.node = n;
+        return r;
+    }
+    auto* n = make<Assign>(c.range);  // va_copy(dst, src): dst reads from where src is
+    n->target = va_list_operand(c.args[0], "va_copy");
+    n->value = va_list_operand(c.args[1], "va_copy");
+    r.node = n;
+    return r;
+}
+
+// va_arg(ap, T) for the promoted types a variable argument can have: int, unsigned, long,
+// unsigned long, double, and char pointers (strings).
+RExpr Resolver::va_arg(const ast::VaArg& v) {
+    auto* n = make<VaArgRead>(v.range);
+    n->list = va_list_operand(v.list, "va_arg");
+    const BaseType b = base_type(v.type.spec, v.range);
+    n->type_spelling = v.type.spec.spelling.c_str();
+    RExpr r;
+    r.range = v.range;
+    r.node = n;
+    if (v.type.pointer_depth == 1 && !v.type.function_pointer && b.type.is_scalar() &&
+        (b.type.elem == ScalarKind::i8 || b.type.elem == ScalarKind::u8)) {
+        n->kind = ScalarKind::i8;
+        auto* p = make<PointerValue>(v.range);
+        p->value = n;
+        r.node = p;
+        r.cat = Cat::region;
+        r.type = Type::pointer(b.type.elem, 0, b.type.is_const);
+        return r;
+    }
+    if (v.type.pointer_depth != 0 || v.type.function_pointer || !b.type.is_scalar())
+        throw_error(v.range, "va_arg of type '" + v.type.spec.spelling + std::string(v.type.pointer_depth, '*') +
+                                 "' is not supported by glim", "glim passes numbers and strings to '...'");
+    const ScalarKind k = b.type.elem;
+    if (k == ScalarKind::f32 || promote(k) != k)
+        throw_error(v.range, "va_arg(..., " + v.type.spec.spelling + ") is undefined in C: the argument was promoted to '" +
+                                 scalar_name(k == ScalarKind::f32 ? ScalarKind::f64 : promote(k)) + "'",
+                    std::string("read it as ") + (k == ScalarKind::f32 ? "double" : "int") + " and convert");
+    n->kind = k;
+    r.type = Type::scalar(k);
+    return r;
 }
 
 bool Resolver::is_null_constant(const RExpr& e) {
@@ -2355,6 +2508,10 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
                 kind = ScalarKind::u64;
                 break;
             }
+            case 'A':
+                if (a.type.shape != Type::Shape::valist) mismatch();
+                node = a.node;
+                break;
             case 'T':
                 if (!is_null_constant(a))
                     throw_error(a.range, std::string(b.name) + " accepts only NULL for parameter " + std::to_string(i + 1) +
@@ -2522,6 +2679,7 @@ void Resolver::resolve_function(const ast::FunctionDef& def) {
     scopes_.emplace_back();
     for (std::size_t i = 0; i < def.params.size(); ++i) {
         const ast::Param& p = def.params[i];
+        if (p.ellipsis) break;
         if (p.name.empty()) {
             ++frame;
             continue;

@@ -80,6 +80,7 @@ std::uint64_t byte_size(const Type& t) {
             for (int i = 0; i < t.rank; ++i) n *= t.dims[i];
             return n;
         }
+        case Type::Shape::valist: return 24;  // x86-64's __va_list_tag[1]
         default: return 8;  // pointers and handles
     }
 }
@@ -119,6 +120,7 @@ std::string type_name(const Type& t) {
         case Type::Shape::quadric: return "GLUquadric *";
         case Type::Shape::argv: return "char **";
         case Type::Shape::function: return "function";
+        case Type::Shape::valist: return "va_list";
     }
     return "?";
 }

@@ -100,6 +100,7 @@ struct Type {
         quadric,  // GLUquadric *: a handle
         argv,     // char **argv of main: only passed on to glutInit
         function, // a function name used as a value (glutDisplayFunc(display))
+        valist,   // <stdarg.h>'s va_list: where a variadic call's arguments are read
     };
     Shape shape = Shape::void_;
     ScalarKind elem = ScalarKind::i32;

@@ -488,6 +488,11 @@ private:
     void expression(const ast::CharLiteral& n) { line("CharLiteral", n.range); }
     void expression(const ast::StringLiteral& n) { line("StringLiteral", n.range); }
     void expression(const ast::Identifier& n) { line("Identifier", n.range); }
+    void expression(const ast::VaArg& n) {
+        line("VaArg", n.range);
+        Nest d(depth_);
+        expr(n.list);
+    }
     void expression(const ast::Member& n) {
         line("Member", n.range);
         Nest d(depth_);
