@@ -20,6 +20,7 @@ const char* scalar_name(Scalar scalar) {
         case Scalar::double_: return "double";
         case Scalar::quadric: return "GLUquadric";
         case Scalar::va_list_: return "va_list";
+        case Scalar::file_: return "FILE";
     }
     return "int";
 }

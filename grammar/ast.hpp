@@ -52,6 +52,7 @@ enum class Scalar : std::uint8_t {
     double_,     ///< double, GLdouble, GLclampd
     quadric,     ///< GLUquadric / GLUquadricObj (only meaningful behind a pointer)
     va_list_,    ///< <stdarg.h>'s va_list
+    file_,       ///< <stdio.h>'s FILE (a clear error in the resolver: glim has no files yet)
 };
 
 const char* scalar_name(Scalar scalar);

@@ -25,6 +25,7 @@ const char* scalar_short_name(Scalar s) {
         case Scalar::double_: return "double";
         case Scalar::quadric: return "quadric";
         case Scalar::va_list_: return "va_list";
+        case Scalar::file_: return "FILE";
     }
     return "?";
 }

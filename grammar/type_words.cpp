@@ -11,15 +11,16 @@ namespace {
 
 using ast::Scalar;
 
-// GL/GLU typedefs as the Mesa headers define them on LP64 Linux.
-constexpr std::array<std::pair<std::string_view, Scalar>, 20> gl_typedefs{{
+// GL/GLU typedefs as the Mesa headers define them on LP64 Linux, and the C library type names
+// glim knows (va_list; FILE, which the resolver rejects with a clear message).
+constexpr std::array<std::pair<std::string_view, Scalar>, 21> gl_typedefs{{
     {"GLfloat", Scalar::float_},   {"GLclampf", Scalar::float_},   {"GLdouble", Scalar::double_},
     {"GLclampd", Scalar::double_}, {"GLint", Scalar::int_},        {"GLsizei", Scalar::int_},
     {"GLuint", Scalar::uint_},     {"GLenum", Scalar::uint_},      {"GLbitfield", Scalar::uint_},
     {"GLboolean", Scalar::uchar},  {"GLubyte", Scalar::uchar},     {"GLbyte", Scalar::schar},
     {"GLshort", Scalar::short_},   {"GLushort", Scalar::ushort},   {"GLchar", Scalar::char_},
     {"GLvoid", Scalar::void_},     {"GLUquadric", Scalar::quadric}, {"GLUquadricObj", Scalar::quadric},
-    {"GLsizeiptr", Scalar::long_}, {"va_list", Scalar::va_list_},
+    {"GLsizeiptr", Scalar::long_}, {"va_list", Scalar::va_list_}, {"FILE", Scalar::file_},
 }};
 
 constexpr std::array<std::string_view, 9> c_type_words{"void",   "char",   "short", "int",   "long",

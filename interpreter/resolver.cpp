@@ -463,6 +463,9 @@ Resolver::BaseType Resolver::base_type(const ast::TypeSpec& spec, SourceRange wh
         return b;
     }
     if (spec.scalar == ast::Scalar::void_) return b;
+    if (spec.scalar == ast::Scalar::file_)
+        throw_error(spec.range, "'FILE' streams are not supported by glim yet",
+                    "glim reads no files; stdout and stderr may be passed directly to fprintf, fputs and fflush");
     if (spec.scalar == ast::Scalar::va_list_) {
         b.type = Type::opaque(Type::Shape::valist);
         return b;
