@@ -3,10 +3,15 @@
 # vertex attributes and the per-batch render state. Needs neither the grammar
 # nor the language, so the GL state tests and the glTF loader use it alone.
 add_library(glim_gl STATIC
+  client_arrays.cpp
   display_list.cpp
+  evaluator.cpp
   gl_context.cpp
+  gl_context_arrays.cpp
   gl_context_attrib.cpp
   gl_context_fragment.cpp
+  gl_context_clip.cpp
+  gl_context_eval.cpp
   gl_context_lists.cpp
   gl_context_normals.cpp
   gl_sink_adapter.cpp)

@@ -42,6 +42,12 @@ class Reader {
         for (int k = 0; k < n; ++k) out[k] = f();
         return n;
     }
+    std::vector<float> float_array() {
+        const std::uint32_t n = u();
+        std::vector<float> v(n);
+        for (float& x : v) x = f();
+        return v;
+    }
     std::span<const std::int32_t> ids() {
         const std::uint32_t n = u();
         // Signed and unsigned variants of one type may alias.
@@ -209,6 +215,60 @@ GlStatus run_command(GlContext& gl, ListOp op, Reader& r) {
             const GLenum a = r.u();
             return gl.accum(a, r.f());
         }
+        case ListOp::map1: {
+            const GLenum target = r.u();
+            const float u1 = r.f(), u2 = r.f();
+            const int stride = r.i(), order = r.i();
+            const std::vector<float> points = r.float_array();
+            return gl.map1(target, u1, u2, stride, order, points);
+        }
+        case ListOp::map2: {
+            const GLenum target = r.u();
+            const float u1 = r.f(), u2 = r.f();
+            const int ustride = r.i(), uorder = r.i();
+            const float v1 = r.f(), v2 = r.f();
+            const int vstride = r.i(), vorder = r.i();
+            const std::vector<float> points = r.float_array();
+            return gl.map2(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points);
+        }
+        case ListOp::map_grid1: {
+            const int un = r.i();
+            const float u1 = r.f();
+            return gl.map_grid1(un, u1, r.f());
+        }
+        case ListOp::map_grid2: {
+            const int un = r.i();
+            const float u1 = r.f(), u2 = r.f();
+            const int vn = r.i();
+            const float v1 = r.f();
+            return gl.map_grid2(un, u1, u2, vn, v1, r.f());
+        }
+        case ListOp::eval_coord1: return gl.eval_coord1(r.f());
+        case ListOp::eval_coord2: {
+            const float u = r.f();
+            return gl.eval_coord2(u, r.f());
+        }
+        case ListOp::eval_point1: return gl.eval_point1(r.i());
+        case ListOp::eval_point2: {
+            const std::int32_t i = r.i();
+            return gl.eval_point2(i, r.i());
+        }
+        case ListOp::eval_mesh1: {
+            const GLenum mode = r.u();
+            const std::int32_t i1 = r.i();
+            return gl.eval_mesh1(mode, i1, r.i());
+        }
+        case ListOp::eval_mesh2: {
+            const GLenum mode = r.u();
+            const std::int32_t i1 = r.i(), i2 = r.i(), j1 = r.i();
+            return gl.eval_mesh2(mode, i1, i2, j1, r.i());
+        }
+        case ListOp::clip_plane: {
+            const GLenum plane = r.u();
+            double eq[4];
+            for (double& x : eq) x = r.d();
+            return gl.clip_plane(plane, eq);
+        }
     }
     return gl_ok;
 }
@@ -281,6 +341,17 @@ std::string_view list_op_name(ListOp op) {
         case ListOp::polygon_offset: return "glPolygonOffset";
         case ListOp::accum: return "glAccum";
         case ListOp::clear_accum: return "glClearAccum";
+        case ListOp::map1: return "glMap1";
+        case ListOp::map2: return "glMap2";
+        case ListOp::map_grid1: return "glMapGrid1";
+        case ListOp::map_grid2: return "glMapGrid2";
+        case ListOp::eval_coord1: return "glEvalCoord1";
+        case ListOp::eval_coord2: return "glEvalCoord2";
+        case ListOp::eval_point1: return "glEvalPoint1";
+        case ListOp::eval_point2: return "glEvalPoint2";
+        case ListOp::eval_mesh1: return "glEvalMesh1";
+        case ListOp::eval_mesh2: return "glEvalMesh2";
+        case ListOp::clip_plane: return "glClipPlane";
     }
     return "a GL command";
 }
@@ -312,6 +383,11 @@ void DisplayLists::put(ListFloats v) {
     const int n = v.count < 0 ? 0 : v.count > 16 ? 16 : v.count;
     put(static_cast<std::int32_t>(n));
     for (int k = 0; k < n; ++k) put(v.values[k]);
+}
+
+void DisplayLists::put(std::span<const float> v) {
+    put(static_cast<std::uint32_t>(v.size()));
+    for (float x : v) put(x);
 }
 
 void DisplayLists::put(std::span<const std::int32_t> v) {

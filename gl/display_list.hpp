@@ -34,6 +34,8 @@ enum class ListOp : std::uint8_t {
     point_size, line_width, line_stipple, polygon_mode, edge_flag,
     scissor, color_mask, alpha_func, stencil_func, stencil_op, stencil_mask, clear_stencil,
     blend_func, blend_equation, blend_color, logic_op, fog, polygon_offset, accum, clear_accum,
+    map1, map2, map_grid1, map_grid2, eval_coord1, eval_coord2, eval_point1, eval_point2, eval_mesh1, eval_mesh2,
+    clip_plane,
 };
 
 /// The GL function a command came from, for messages ("glEnable").
@@ -95,6 +97,8 @@ class DisplayLists {
     void put(const glm::mat4& m);
     void put(ListFloats v);
     void put(std::span<const std::int32_t> v);
+    /// Any number of floats (glMap's control points), as a count and the values.
+    void put(std::span<const float> v);
     GlStatus end_command();
 
     // The list commands (names and modes validated as GL does).

@@ -115,6 +115,12 @@ GlStatus GlContext::enable(GLenum cap, bool on) {
         state_changed();
         return gl_ok;
     }
+    if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + render::max_clip_planes) {
+        const auto bit = static_cast<std::uint8_t>(1u << (cap - GL_CLIP_PLANE0));
+        state_.clip_plane_mask = on ? state_.clip_plane_mask | bit : state_.clip_plane_mask & ~bit;
+        state_changed();
+        return gl_ok;
+    }
     switch (cap) {
         case GL_LIGHTING: state_.lighting = on; break;
         case GL_DEPTH_TEST: state_.depth_test = on; break;
@@ -131,7 +137,7 @@ GlStatus GlContext::enable(GLenum cap, bool on) {
             // Enabled by default in GL; llvmpipe does not dither 8-bit colour, nor do we.
             return gl_ok;
         case GL_TEXTURE_2D: case GL_TEXTURE_1D: case GL_POLYGON_SMOOTH: case GL_LINE_SMOOTH:
-        case GL_POINT_SMOOTH: case GL_POLYGON_STIPPLE: case GL_CLIP_PLANE0:
+        case GL_POINT_SMOOTH: case GL_POLYGON_STIPPLE:
         case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
             if (!on) return gl_ok;  // disabling what glim never does is exact
             return fail(GlError::unsupported, "this capability is valid GL but glim does not implement it");
@@ -154,6 +160,19 @@ GlStatus GlContext::is_enabled(GLenum cap, bool& out) const {
         out = *flag;
         return gl_ok;
     }
+    if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + render::max_clip_planes) {
+        out = (state_.clip_plane_mask >> (cap - GL_CLIP_PLANE0)) & 1u;
+        return gl_ok;
+    }
+    switch (cap) {
+        case GL_VERTEX_ARRAY: out = arrays_.vertex.enabled; return gl_ok;
+        case GL_NORMAL_ARRAY: out = arrays_.normal.enabled; return gl_ok;
+        case GL_COLOR_ARRAY: out = arrays_.color.enabled; return gl_ok;
+        case GL_INDEX_ARRAY: out = arrays_.index.enabled; return gl_ok;
+        case GL_TEXTURE_COORD_ARRAY: out = arrays_.texcoord.enabled; return gl_ok;
+        case GL_EDGE_FLAG_ARRAY: out = arrays_.edge_flag.enabled; return gl_ok;
+        default: break;
+    }
     switch (cap) {
         case GL_LIGHTING: out = state_.lighting; return gl_ok;
         case GL_DEPTH_TEST: out = state_.depth_test; return gl_ok;
@@ -164,7 +183,7 @@ GlStatus GlContext::is_enabled(GLenum cap, bool& out) const {
         case GL_COLOR_MATERIAL: out = state_.color_material; return gl_ok;
         case GL_DITHER: out = true; return gl_ok;
         case GL_TEXTURE_2D: case GL_TEXTURE_1D: case GL_POLYGON_SMOOTH: case GL_LINE_SMOOTH:
-        case GL_POINT_SMOOTH: case GL_POLYGON_STIPPLE: case GL_CLIP_PLANE0:
+        case GL_POINT_SMOOTH: case GL_POLYGON_STIPPLE:
         case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
             out = false;
             return gl_ok;
@@ -597,6 +616,12 @@ GlStatus GlContext::begin(GLenum mode) {
                                         state_.polygon_mode_back == render::PolygonMode::line))
                 return fail(GlError::unsupported, "stippled polygon outlines (glPolygonMode GL_LINE with "
                                                   "GL_LINE_STIPPLE enabled) are not implemented yet");
+            // Mesa clips the polygon before drawing its outline, whose edges along a user
+            // plane are then drawn too; glim clips each edge as a line.
+            if (state_.clip_plane_mask != 0 && (state_.polygon_mode_front != render::PolygonMode::fill ||
+                                                state_.polygon_mode_back != render::PolygonMode::fill))
+                return fail(GlError::unsupported, "polygons drawn as outlines or points (glPolygonMode GL_LINE or "
+                                                  "GL_POINT) with a user clip plane enabled are not implemented yet");
             begin_triangle_batch();
             break;
         case GL_LINES: case GL_LINE_STRIP: case GL_LINE_LOOP:
@@ -725,8 +750,9 @@ GlStatus GlContext::end() {
 
 // llvmpipe splits quads along v0-v2 when it can rasterize the draw directly,
 // but when any vertex of the glBegin/glEnd lies outside the near or far plane
-// the whole draw goes through Mesa's clipping pipeline, which splits along
-// v1-v3: (v0 v1 v3) (v1 v2 v3). Match that (renderer engineer, for the
+// (or a user clip plane) the whole draw goes through Mesa's clipping pipeline,
+// which splits along v1-v3: (v0 v1 v3) (v1 v2 v3), as do all glDrawElements
+// quads (measured on llvmpipe). Match that (renderer engineer, for the
 // conformance scenes prim_smooth, lighting_mix and clip_near).
 void GlContext::resplit_clipped_quads() {
     const std::uint32_t quads = primitive_count_ / 4;
@@ -734,10 +760,15 @@ void GlContext::resplit_clipped_quads() {
     const glm::mat4& clip_from_eye = state_.clip_from_eye;
     // The quads' triangles are the last 6 * quads indices: (v0 v1 v2) (v0 v2 v3).
     std::uint32_t* tri = scene_.indices.data() + scene_.indices.size() - 6 * static_cast<std::size_t>(quads);
-    bool clipped = false;
+    // Indexed draws of quads go through the draw module's decomposition whether clipped or not.
+    bool clipped = indexed_draw_;
     for (std::size_t i = 0; i < 6 * static_cast<std::size_t>(quads) && !clipped; ++i) {
-        const glm::vec4 c = clip_from_eye * scene_.vertices.position_eye[tri[i]];
+        const glm::vec4& e = scene_.vertices.position_eye[tri[i]];
+        const glm::vec4 c = clip_from_eye * e;
         clipped = !(c.z >= -c.w && c.z <= c.w);
+        // A vertex outside a user clip plane sends the draw through the clipper too.
+        for (int p = 0; p < render::max_clip_planes && !clipped; ++p)
+            clipped = (state_.clip_plane_mask >> p & 1u) && !(glm::dot(state_.clip_plane_eye[p], e) >= 0.0f);
     }
     if (!clipped) return;
     std::uint8_t* edges = scene_.edge_flags.data() + scene_.edge_flags.size() - 2 * static_cast<std::size_t>(quads);
@@ -1190,6 +1221,26 @@ GlStatus GlContext::get_floats(GLenum pname, float* out, int& count) const {
             break;
         case GL_COLOR_MATERIAL_FACE: put({float(color_material_face_)}); break;
         case GL_COLOR_MATERIAL_PARAMETER: put({float(color_material_mode_)}); break;
+        case GL_MAX_CLIP_PLANES: put({float(render::max_clip_planes)}); break;
+        case GL_MAX_EVAL_ORDER: put({float(max_eval_order)}); break;
+        case GL_MAP1_GRID_DOMAIN: put({eval_.grids.u1, eval_.grids.u2}); break;
+        case GL_MAP1_GRID_SEGMENTS: put({float(eval_.grids.un)}); break;
+        case GL_MAP2_GRID_DOMAIN: put({eval_.grids.u21, eval_.grids.u22, eval_.grids.v21, eval_.grids.v22}); break;
+        case GL_MAP2_GRID_SEGMENTS: put({float(eval_.grids.un2), float(eval_.grids.vn2)}); break;
+        case GL_VERTEX_ARRAY_SIZE: put({float(arrays_.vertex.size)}); break;
+        case GL_VERTEX_ARRAY_TYPE: put({float(arrays_.vertex.type)}); break;
+        case GL_VERTEX_ARRAY_STRIDE: put({float(arrays_.vertex.stride)}); break;
+        case GL_NORMAL_ARRAY_TYPE: put({float(arrays_.normal.type)}); break;
+        case GL_NORMAL_ARRAY_STRIDE: put({float(arrays_.normal.stride)}); break;
+        case GL_COLOR_ARRAY_SIZE: put({float(arrays_.color.size)}); break;
+        case GL_COLOR_ARRAY_TYPE: put({float(arrays_.color.type)}); break;
+        case GL_COLOR_ARRAY_STRIDE: put({float(arrays_.color.stride)}); break;
+        case GL_INDEX_ARRAY_TYPE: put({float(arrays_.index.type)}); break;
+        case GL_INDEX_ARRAY_STRIDE: put({float(arrays_.index.stride)}); break;
+        case GL_TEXTURE_COORD_ARRAY_SIZE: put({float(arrays_.texcoord.size)}); break;
+        case GL_TEXTURE_COORD_ARRAY_TYPE: put({float(arrays_.texcoord.type)}); break;
+        case GL_TEXTURE_COORD_ARRAY_STRIDE: put({float(arrays_.texcoord.stride)}); break;
+        case GL_EDGE_FLAG_ARRAY_STRIDE: put({float(arrays_.edge_flag.stride)}); break;
         default: {
             if (lists_.get(pname, out, count)) break;
             if (get_attrib_stack(pname, out, count)) break;

@@ -14,7 +14,9 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "gl/client_arrays.hpp"
 #include "gl/display_list.hpp"
+#include "gl/evaluator.hpp"
 #include "gl/vertex_cache.hpp"
 #include "geometry/vertex_normals.hpp"
 #include "renderer/scene.hpp"
@@ -178,8 +180,50 @@ class GlContext {
     GlStatus begin_vertex_array_draw();
     GlStatus end_vertex_array_draw();
 
+    // Vertex arrays (gl_context_arrays.cpp, client_arrays.hpp): GL 1.1 section 2.8. The
+    // pointer and client-state commands execute at once, never compiled (GL 1.x section
+    // 5.4); a draw reads the arrays when it is called, through `memory`, and sends each
+    // element through glEdgeFlag, glColor, glNormal and glVertex between glBegin and glEnd,
+    // so lighting, lists (which compile the values read) and export treat it as those calls.
+    void set_client_memory(ClientMemory* memory) { client_memory_ = memory; }
+    GlStatus enable_client_state(GLenum array, bool on);
+    /// glVertexPointer, glNormalPointer (size 3), glColorPointer, glTexCoordPointer,
+    /// glEdgeFlagPointer (size 1, GL_UNSIGNED_BYTE), glIndexPointer (size 1), by `array`.
+    GlStatus array_pointer(GLenum array, int size, GLenum type, int stride, const ArrayRef& data);
+    GlStatus interleaved_arrays(GLenum format, int stride, const ArrayRef& data);
+    GlStatus array_element(std::int32_t i);
+    GlStatus draw_arrays(GLenum mode, std::int32_t first, std::int32_t count);
+    /// glDrawElements with its indices already read as `type` says; `indices` is empty
+    /// when the type or count is invalid, whose error is raised here.
+    GlStatus draw_elements(GLenum mode, std::int32_t count, GLenum type, std::span<const std::uint32_t> indices);
+    static bool is_index_type(GLenum type);
+    const ClientArrays& client_arrays() const { return arrays_; }
+
+    // Evaluators (gl_context_eval.cpp, evaluator.hpp): GL 1.x section 5.1, as Mesa
+    // evaluates them. Every command here is compiled into lists; glMap copies its points.
+    /// glMap1 with its points already packed (order * components floats), or empty when
+    /// the arguments are invalid (then the error is raised here).
+    GlStatus map1(GLenum target, float u1, float u2, int stride, int order, std::span<const float> points);
+    GlStatus map2(GLenum target, float u1, float u2, int ustride, int uorder, float v1, float v2, int vstride,
+                  int vorder, std::span<const float> points);
+    GlStatus map_grid1(int un, float u1, float u2);
+    GlStatus map_grid2(int un, float u1, float u2, int vn, float v1, float v2);
+    GlStatus eval_coord1(float u);
+    GlStatus eval_coord2(float u, float v);
+    GlStatus eval_point1(std::int32_t i);
+    GlStatus eval_point2(std::int32_t i, std::int32_t j);
+    GlStatus eval_mesh1(GLenum mode, std::int32_t i1, std::int32_t i2);
+    GlStatus eval_mesh2(GLenum mode, std::int32_t i1, std::int32_t i2, std::int32_t j1, std::int32_t j2);
+    /// glGetMap: GL_COEFF (the packed control points), GL_ORDER or GL_DOMAIN of `target`.
+    GlStatus get_map(GLenum target, GLenum query, std::vector<float>& out) const;
+    const Evaluators& evaluators() const { return eval_; }
+
+    // User clip planes (gl_context_clip.cpp): GL 1.x section 2.11.
+    GlStatus clip_plane(GLenum plane, const double* equation);
+    GlStatus get_clip_plane(GLenum plane, double* out) const;
+
     // glPushAttrib/glPopAttrib (gl_context_attrib.cpp): the server attribute groups glim
-    // has state for; the client stack only counts, as glim has no client state yet.
+    // has state for; the client stack saves the vertex arrays (the pixel store has none).
     static constexpr int attrib_stack_depth = 16;  // GL_MAX_ATTRIB_STACK_DEPTH, Mesa's
     GlStatus push_attrib(std::uint32_t mask);
     GlStatus pop_attrib();
@@ -309,6 +353,7 @@ class GlContext {
         bool edge_flag = true;
         bool normalize = false, rescale_normal = false, viewport_explicit = false;
         std::uint32_t evaluator_enables = 0;
+        EvalGrids grids;
         GLenum color_material_face = 0, color_material_mode = 0, matrix_mode = 0;
         float clear_color[4] = {};
         float clear_depth = 1;
@@ -317,13 +362,29 @@ class GlContext {
         std::uint32_t list_base = 0;
     };
     std::vector<AttribFrame> attrib_stack_;
-    int client_attrib_depth_ = 0;
+    struct ClientAttribFrame {
+        std::uint32_t mask = 0;
+        ClientArrays arrays;
+    };
+    std::vector<ClientAttribFrame> client_attrib_stack_;
     void restore_attrib(const AttribFrame& f);
     bool get_attrib_stack(GLenum pname, float* out, int& count) const;
     /// The flag of `f` that glEnable(cap) sets, or null when cap is not one of them.
     static bool* fragment_capability(render::FragmentState& f, GLenum cap);
     bool get_fragment(GLenum pname, float* out, int& count) const;
     glm::vec3 vertex_array_normal_{0, 0, 1};  // the current normal a GLUT solid puts back
+
+    ClientArrays arrays_;
+    ClientMemory* client_memory_ = nullptr;
+    bool indexed_draw_ = false;  // a glDrawElements is assembling its primitive (quads split as Mesa's indexed draws)
+    GlStatus check_arrays(std::uint32_t max_element);
+    GlStatus emit_element(std::uint32_t i);
+    GlStatus draw_indexed(GLenum mode, std::uint32_t count, const std::uint32_t* indices, std::uint32_t first);
+
+    Evaluators eval_;
+    GlStatus evaluate1(float u);
+    GlStatus evaluate2(float u, float v);
+    bool evaluator_enabled(GLenum cap) const;
 };
 
 }  // namespace glim::gl

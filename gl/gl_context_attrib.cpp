@@ -1,8 +1,9 @@
 // glPushAttrib/glPopAttrib (GL 1.x section 6.1.14, table 6.x "attribute" column): a push
 // saves the context's state, a pop restores the groups the push named, in the order Mesa's
 // _mesa_PopAttrib restores them. Groups glim has no state for (pixel modes, textures,
-// hints) save nothing, which is exact: nothing in them can change. glPushClientAttrib has no client state to save yet
-// (no vertex arrays or pixel store), so its stack only counts.
+// hints) save nothing, which is exact: nothing in them can change. glPushClientAttrib
+// saves the vertex arrays (GL_CLIENT_VERTEX_ARRAY_BIT); glim has no pixel-store state
+// for GL_CLIENT_PIXEL_STORE_BIT.
 #include "gl/gl_constants.hpp"
 #include "gl/gl_context.hpp"
 
@@ -31,6 +32,7 @@ GlStatus GlContext::push_attrib(std::uint32_t mask) {
     f.rescale_normal = rescale_normal_;
     f.viewport_explicit = viewport_explicit_;
     f.evaluator_enables = evaluator_enables_;
+    f.grids = eval_.grids;
     f.color_material_face = color_material_face_;
     f.color_material_mode = color_material_mode_;
     f.matrix_mode = matrix_mode_;
@@ -123,13 +125,17 @@ void GlContext::restore_attrib(const AttribFrame& f) {
         normalize_ = f.normalize;
         rescale_normal_ = f.rescale_normal;
         evaluator_enables_ = f.evaluator_enables;
+        state_.clip_plane_mask = s.clip_plane_mask;
         n_eye_valid_ = false;
         render::FragmentState enables = saved;
         for (GLenum cap : {GL_SCISSOR_TEST, GL_ALPHA_TEST, GL_STENCIL_TEST, GL_BLEND, GL_FOG, GL_COLOR_LOGIC_OP,
                            GL_POLYGON_OFFSET_FILL})
             *fragment_capability(fs, cap) = *fragment_capability(enables, cap);
     }
-    if (m & GL_EVAL_BIT) evaluator_enables_ = f.evaluator_enables;
+    if (m & GL_EVAL_BIT) {
+        evaluator_enables_ = f.evaluator_enables;
+        eval_.grids = f.grids;
+    }
     if (m & GL_LIGHTING_BIT) {
         state_.lighting = s.lighting;
         for (int i = 0; i < render::max_lights; ++i) state_.lights[i] = s.lights[i];  // eye space, as stored
@@ -169,6 +175,8 @@ void GlContext::restore_attrib(const AttribFrame& f) {
     }
     if (m & GL_TRANSFORM_BIT) {
         matrix_mode_ = f.matrix_mode;
+        state_.clip_plane_mask = s.clip_plane_mask;
+        for (int i = 0; i < render::max_clip_planes; ++i) state_.clip_plane_eye[i] = s.clip_plane_eye[i];
         normalize_ = f.normalize;
         rescale_normal_ = f.rescale_normal;
         n_eye_valid_ = false;
@@ -182,19 +190,21 @@ void GlContext::restore_attrib(const AttribFrame& f) {
     state_changed();
 }
 
-GlStatus GlContext::push_client_attrib(std::uint32_t) {
+GlStatus GlContext::push_client_attrib(std::uint32_t mask) {
     if (inside_begin_end()) return fail(GlError::invalid_operation, in_begin_end);
-    if (client_attrib_depth_ >= attrib_stack_depth)
+    if (static_cast<int>(client_attrib_stack_.size()) >= attrib_stack_depth)
         return fail(GlError::stack_overflow, "the client attribute stack is full (16 glPushClientAttrib without glPopClientAttrib)");
-    ++client_attrib_depth_;
+    client_attrib_stack_.push_back({mask, arrays_});
     return gl_ok;
 }
 
 GlStatus GlContext::pop_client_attrib() {
     if (inside_begin_end()) return fail(GlError::invalid_operation, in_begin_end);
-    if (client_attrib_depth_ == 0)
+    if (client_attrib_stack_.empty())
         return fail(GlError::stack_underflow, "glPopClientAttrib without a matching glPushClientAttrib");
-    --client_attrib_depth_;
+    const ClientAttribFrame f = client_attrib_stack_.back();
+    client_attrib_stack_.pop_back();
+    if (f.mask & GL_CLIENT_VERTEX_ARRAY_BIT) arrays_ = f.arrays;
     return gl_ok;
 }
 
@@ -203,7 +213,7 @@ bool GlContext::get_attrib_stack(GLenum pname, float* out, int& count) const {
     switch (pname) {
         case GL_ATTRIB_STACK_DEPTH: out[0] = static_cast<float>(attrib_stack_.size()); return true;
         case GL_MAX_ATTRIB_STACK_DEPTH: out[0] = static_cast<float>(attrib_stack_depth); return true;
-        case GL_CLIENT_ATTRIB_STACK_DEPTH: out[0] = static_cast<float>(client_attrib_depth_); return true;
+        case GL_CLIENT_ATTRIB_STACK_DEPTH: out[0] = static_cast<float>(client_attrib_stack_.size()); return true;
         case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: out[0] = static_cast<float>(attrib_stack_depth); return true;
         default: count = 0; return false;
     }

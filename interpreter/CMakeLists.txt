@@ -13,6 +13,10 @@ add_library(glim_interp STATIC
   builtins_gl_lists.cpp
   builtins_gl_attrib.cpp
   builtins_gl_fragment.cpp
+  builtins_gl_arrays.cpp
+  builtins_gl_clip.cpp
+  builtins_gl_eval.cpp
+  client_memory.cpp
   builtins_glu_glut.cpp
   builtins_glim.cpp
   run.cpp

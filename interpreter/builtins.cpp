@@ -1,6 +1,7 @@
 #include "interpreter/builtins.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <string>
 #include <unordered_map>
@@ -16,7 +17,7 @@ struct Tables {
     std::vector<std::string_view> constant_names;
 
     Tables() {
-        for (auto list : {math_builtins(), printf_builtins(), gl_builtins(), gl_list_builtins(), gl_attrib_builtins(), gl_fragment_builtins(), glu_glut_builtins(), glim_builtins()})
+        for (auto list : {math_builtins(), printf_builtins(), gl_builtins(), gl_list_builtins(), gl_attrib_builtins(), gl_fragment_builtins(), gl_array_builtins(), gl_eval_builtins(), gl_clip_builtins(), glu_glut_builtins(), glim_builtins()})
             for (const BuiltinInfo& b : list) {
                 builtins.emplace(b.name, &b);
                 builtin_list.push_back(&b);
@@ -188,6 +189,17 @@ void read_ints(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, std::
 }
 void read_ubytes(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, std::uint8_t* out) {
     read_cells(m, call, arg, p, n, out, [](Value v) { return static_cast<std::uint8_t>(v.i); });
+}
+
+std::uint64_t cell_object_bits(const Cell& cell, ScalarKind k) {
+    switch (rep_of(k)) {
+        case Rep::i32: return static_cast<std::uint32_t>(cell.v.i);  // promoted small integers keep their low bytes
+        case Rep::u32: return cell.v.u;
+        case Rep::i64: case Rep::u64: return cell.v.ul;
+        case Rep::f32: return std::bit_cast<std::uint32_t>(cell.v.f);
+        case Rep::f64: return std::bit_cast<std::uint64_t>(cell.v.d);
+    }
+    return 0;
 }
 
 void check_room(const BuiltinCall& call, int arg, Ptr p, int n) {

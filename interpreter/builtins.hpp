@@ -48,6 +48,9 @@ std::span<const BuiltinInfo> gl_builtins();
 std::span<const BuiltinInfo> gl_list_builtins();  // builtins_gl_lists.cpp (display lists)
 std::span<const BuiltinInfo> gl_attrib_builtins();  // builtins_gl_attrib.cpp (glPushAttrib)
 std::span<const BuiltinInfo> gl_fragment_builtins();  // builtins_gl_fragment.cpp (blending, fog, stencil, ...)
+std::span<const BuiltinInfo> gl_array_builtins();  // builtins_gl_arrays.cpp (vertex arrays)
+std::span<const BuiltinInfo> gl_eval_builtins();  // builtins_gl_eval.cpp (evaluators)
+std::span<const BuiltinInfo> gl_clip_builtins();  // builtins_gl_clip.cpp (glClipPlane)
 std::span<const BuiltinInfo> glu_glut_builtins();
 std::span<const BuiltinInfo> glim_builtins();  // builtins_glim.cpp (glTF engineer)
 
@@ -70,6 +73,9 @@ void read_floats(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, flo
 void read_doubles(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, double* out);
 void read_ints(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, std::int32_t* out);
 void read_ubytes(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, std::uint8_t* out);
+/// A cell's object representation as a scalar of kind k (little-endian, as on the
+/// machines glim runs on): what C's bytes of the object hold.
+std::uint64_t cell_object_bits(const Cell& cell, ScalarKind k);
 /// Checks an output array argument has room for n elements.
 void check_room(const BuiltinCall& call, int arg, Ptr p, int n);
 /// GL accepts NaN and infinity, but glim rejects them at the call (they would poison

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "interpreter/client_memory.hpp"
 #include "interpreter/run.hpp"
 
 namespace glim::interp {
@@ -18,7 +19,12 @@ Machine::Machine(gl::GlContext& gl_context, const RunOptions& run_options, Diagn
       gl(gl_context),
       options(run_options),
       sink(diagnostics),
-      file(source) {}
+      file(source) {
+    client_memory = std::make_unique<MachineMemory>(*this);
+    gl.set_client_memory(client_memory.get());
+}
+
+Machine::~Machine() { gl.set_client_memory(nullptr); }
 
 void Machine::reserve_cells(std::uint64_t top, SourceRange where) {
     if (top <= memory.size()) return;

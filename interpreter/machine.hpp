@@ -177,9 +177,14 @@ struct GlibcRandom {
     }
 };
 
+class MachineMemory;
+
 class Machine {
   public:
     Machine(gl::GlContext& gl, const RunOptions& options, DiagnosticSink& sink, const SourceFile& file);
+    ~Machine();
+    Machine(const Machine&) = delete;
+    Machine& operator=(const Machine&) = delete;
 
     std::vector<Cell> memory;
     Cell* mem = nullptr;  // memory.data(), refreshed whenever memory grows
@@ -188,6 +193,11 @@ class Machine {
     /// The first cell of every active frame, oldest first (the top-level script's, then each
     /// call's): a pointer to a local may not be stored where it would outlive that frame.
     std::vector<std::uint32_t> frames;
+    /// Each active frame's call number (frames[i] began call frame_serials[i]), so that
+    /// a pointer kept by GL (a vertex array) can tell its frame from a later one at the
+    /// same place.
+    std::vector<std::uint32_t> frame_serials;
+    std::uint32_t frame_serial = 0;
     /// Checks that storing `v` at cell `target` cannot leave a dangling pointer: a pointer to a
     /// local must not be stored into a global or into a frame older than the local's.
     void check_pointer_store(std::uint32_t target, Ptr v, SourceRange where) {
@@ -203,6 +213,9 @@ class Machine {
     Value ret{};
 
     gl::GlContext& gl;
+    /// The vertex arrays' view of `memory` (client_memory.hpp), given to `gl` for the
+    /// machine's lifetime.
+    std::unique_ptr<MachineMemory> client_memory;
     const RunOptions& options;
     DiagnosticSink& sink;
     const SourceFile& file;

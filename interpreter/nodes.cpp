@@ -416,7 +416,9 @@ Value call_function(Machine& m, const Function& f, const Value* args, std::size_
     m.fp = base;
     ++m.depth;
     m.frames.push_back(base);
+    m.frame_serials.push_back(++m.frame_serial);
     Flow flow = f.body->exec(m);
+    m.frame_serials.pop_back();
     m.frames.pop_back();
     --m.depth;
     m.fp = saved_fp;
@@ -451,7 +453,9 @@ Value UserCall::eval(Machine& m) const {
     m.fp = base;
     ++m.depth;
     m.frames.push_back(base);
+    m.frame_serials.push_back(++m.frame_serial);
     Flow flow = f.body->exec(m);
+    m.frame_serials.pop_back();
     m.frames.pop_back();
     --m.depth;
     m.fp = saved_fp;

@@ -2131,6 +2131,10 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
             case 'V': {
                 // const GLvoid *: any array of scalars, read by the builtin by its element kind.
                 if (!a.type.is_indexable()) mismatch();
+                if (a.type.record)
+                    throw_error(a.range, std::string(b.name) + " reads argument " + std::to_string(i + 1) +
+                                             " by its bytes, and glim passes only arrays of scalars there",
+                                "put the values in an array of GLfloat (or another scalar type)");
                 node = as_region(a);
                 break;
             }

@@ -16,6 +16,7 @@ void run_entry(Machine& m, const ResolvedProgram& rp) {
     m.globals_end = rp.global_cells;
     m.frames.reserve(64);
     m.frames.assign(1, rp.global_cells);  // the top-level script's frame
+    m.frame_serials.assign(1, 0);
     const bool has_entry = rp.main || rp.display || rp.init;
     // Globals and statics are initialised in source order; top-level statements
     // (quick scripts) run interleaved with them when there is no entry point.

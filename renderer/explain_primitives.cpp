@@ -55,7 +55,7 @@ void explain_line_fragment(const Scene& scene, const PrimitivePlan& plan, const 
     const int m = s.x_major ? e.x : e.y;
     for (int k = 0; k < 2; ++k)
         e.clipped = e.clipped ||
-                    !inside_view_volume(plan.state->clip_from_eye * scene.vertices.position_eye[e.vertices[k].index]);
+                    !inside_clip_volume(plan, plan.state->clip_from_eye * scene.vertices.position_eye[e.vertices[k].index]);
     if (!e.clipped) e.barycentric = line_weights(scene, plan, e, s.x_major, m);
     e.depth = s.depth_at(m);
     e.fog_coordinate = s.fog_at(m);

@@ -98,7 +98,7 @@ constexpr __mmask16 all = 0xffff;
         // outcode(): bit i where !(dot(plane i, clip) >= 0), the dot as GLM's
         // (p.x c.x + p.y c.y) + (p.z c.z + p.w c.w).
         __m512i code = _mm512_setzero_si512();
-        for (int i = 0; i < ClipPlanes::count; ++i) {
+        for (int i = 0; i < plan.planes.count; ++i) {
             const glm::vec4& pl = plan.planes.plane[i];
             const float plane[4] = {pl.x, pl.y, pl.z, pl.w};
             const __m512 dot = sum_of_products(plane, clip);

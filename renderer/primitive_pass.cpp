@@ -1,5 +1,6 @@
 #include "renderer/primitive_pass.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -63,11 +64,33 @@ bool inside_view_volume(const glm::vec4& c) {
 
 namespace {
 
-/// Cuts the segment at the view volume; the new ends take the attributes
-/// interpolated in clip space. False when nothing is left.
-bool clip_segment(LitClipVertex& a, LitClipVertex& b) {
+/// Whether a clip position lies inside the plan's user clip planes.
+bool inside_user_planes(const PrimitivePlan& plan, const glm::vec4& c) {
+    for (int i = 0; i < plan.user_plane_count; ++i)
+        if (!(glm::dot(plan.user_planes[i], c) >= 0.0f)) return false;
+    return true;
+}
+
+}  // namespace
+
+bool inside_clip_volume(const PrimitivePlan& plan, const glm::vec4& clip) {
+    return inside_view_volume(clip) && inside_user_planes(plan, clip);
+}
+
+namespace {
+
+/// Cuts the segment at the view volume and the user clip planes; the new ends
+/// take the attributes interpolated in clip space. False when nothing is left.
+bool clip_segment(const PrimitivePlan& plan, LitClipVertex& a, LitClipVertex& b) {
     float t0, t1;
     if (!segment_inside(view_volume, a.clip, b.clip, t0, t1)) return false;
+    if (plan.user_plane_count > 0) {
+        float u0, u1;
+        if (!segment_inside(plan.user_planes, plan.user_plane_count, a.clip, b.clip, u0, u1)) return false;
+        t0 = std::max(t0, u0);
+        t1 = std::min(t1, u1);
+        if (t0 > t1) return false;
+    }
     const LitClipVertex a0 = a;
     const auto at = [&](float t) {
         return LitClipVertex{a0.clip + t * (b.clip - a0.clip), a0.color + t * (b.color - a0.color),
@@ -97,14 +120,15 @@ bool to_primitive_vertex(const LitClipVertex& c, const ViewportTransform& xf, Pr
 /// A segment clipped and in window coordinates; false when nothing is left to draw.
 bool segment_to_window(const PrimitivePlan& plan, LitClipVertex a, LitClipVertex b, PrimitiveVertex& wa,
                        PrimitiveVertex& wb) {
-    return clip_segment(a, b) && to_primitive_vertex(a, plan.viewport, wa) && to_primitive_vertex(b, plan.viewport, wb);
+    return clip_segment(plan, a, b) && to_primitive_vertex(a, plan.viewport, wa) && to_primitive_vertex(b, plan.viewport, wb);
 }
 
 /// A point in window coordinates with its colour, or false when its centre
 /// leaves the view volume. Lit per pixel, each fragment has the vertex's
 /// position and normal, so the point is lit once there.
 bool point_to_window(const PrimitivePlan& plan, const LitClipVertex& c, int face, PrimitiveVertex& v) {
-    if (!inside_view_volume(c.clip) || !to_primitive_vertex(c, plan.viewport, v)) return false;
+    if (!inside_view_volume(c.clip) || !inside_user_planes(plan, c.clip) || !to_primitive_vertex(c, plan.viewport, v))
+        return false;
     if (plan.per_pixel) v.color = light_face<lf_all>(plan.lighting_context, face, v.eye, safe_normalize(v.normal), v.color);
     return true;
 }
@@ -165,6 +189,7 @@ bool plan_primitives(const Scene& scene, std::uint32_t state, const RenderOption
     plan.flat = shading == ShadeModel::flat;
     plan.per_pixel = plan.lighting && shading == ShadeModel::phong;
     plan.fb_height = scene.height;
+    plan.user_plane_count = user_clip_planes(st, plan.user_planes);
     return true;
 }
 

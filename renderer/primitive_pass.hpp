@@ -27,6 +27,9 @@ struct PrimitivePlan {
     bool flat = false;
     bool per_pixel = false;  // lit under GL_PHONG_WIN: lighting per fragment, as for polygons
     int fb_height = 0;
+    /// The enabled user clip planes in clip space (clip.hpp user_clip_planes).
+    glm::vec4 user_planes[max_clip_planes];
+    int user_plane_count = 0;
     /// When set, the vertices' colours lit for the front and back face
     /// (light_vertices), instead of lighting each use of a vertex again.
     const glm::vec4* lit[2] = {nullptr, nullptr};
@@ -40,6 +43,9 @@ void light_vertices(const Scene& scene, const PrimitivePlan& plan, std::uint32_t
 
 /// Whether a clip position lies inside the view volume, where a point is kept.
 bool inside_view_volume(const glm::vec4& clip);
+struct PrimitivePlan;
+/// Whether a clip position lies inside the view volume and the plan's user clip planes.
+bool inside_clip_volume(const PrimitivePlan& plan, const glm::vec4& clip);
 
 /// False when the batch can draw nothing (bad state index, empty viewport).
 bool plan_primitives(const Scene& scene, std::uint32_t state, const RenderOptions& options, PrimitivePlan& plan);

@@ -97,6 +97,7 @@ bool plan_batch(const Scene& scene, const DrawBatch& batch, const RenderOptions&
     cp.plane[4] = glm::vec4(0, 1, 0, -gy0);
     cp.plane[5] = glm::vec4(0, -1, 0, gy1);
     cp.plane[6] = glm::vec4(0, 0, 0, 1);     // w >= 0; w == 0 is rejected at the divide
+    cp.count = ClipPlanes::view_count + user_clip_planes(st, cp.plane + ClipPlanes::view_count);
 
     plan.depth_test = st.depth_test && scene.buffers.depth_bits > 0;
     plan.ops = fragment_ops_of(st, scene.buffers);

@@ -14,6 +14,7 @@
 namespace glim::render {
 
 inline constexpr int max_lights = 8;
+inline constexpr int max_clip_planes = 6;  // GL_MAX_CLIP_PLANES
 
 enum class ShadeModel : std::uint8_t { flat, smooth, phong };
 enum class DepthFunc : std::uint8_t { never, less, equal, lequal, greater, notequal, gequal, always };
@@ -145,6 +146,11 @@ struct RenderState {
     std::uint16_t line_stipple_pattern = 0xFFFF;
 
     FragmentState fragment;
+
+    // User clip planes (GL 1.x section 2.11) in eye space, as glClipPlane stored them;
+    // bit i of clip_plane_mask enables plane i. A point is inside where dot(plane, eye) >= 0.
+    std::uint8_t clip_plane_mask = 0;
+    glm::vec4 clip_plane_eye[max_clip_planes] = {};
 };
 
 /// Vertex data as structure of arrays, in eye space. Normals are final eye

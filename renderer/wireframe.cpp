@@ -15,7 +15,7 @@ namespace {
 /// Clips segment a-b against the plan's clip planes; false when nothing is left.
 bool clip_segment(const ClipPlanes& planes, glm::vec4& a, glm::vec4& b) {
     float t0, t1;
-    if (!segment_inside(planes.plane, a, b, t0, t1)) return false;
+    if (!segment_inside(planes.plane, planes.count, a, b, t0, t1)) return false;
     const glm::vec4 a0 = a;
     a = a0 + t0 * (b - a0);
     b = a0 + t1 * (b - a0);

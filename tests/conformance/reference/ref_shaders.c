@@ -132,6 +132,7 @@ static const char per_fragment_vs[] =
     "varying vec4 v_color;\n"
     "void main() {\n"
     "  gl_Position = ftransform();\n" /* same positions as fixed function */
+    "  gl_ClipVertex = gl_ModelViewMatrix * gl_Vertex;\n" /* user clip planes, in eye space */
     "  vec4 p = gl_ModelViewMatrix * gl_Vertex;\n"
     "  v_position_eye = p.xyz / p.w;\n"
     "  v_normal_eye = eye_normal();\n"
@@ -161,6 +162,7 @@ static const char per_vertex_vs[] =
     "void main() {\n"
     "  gl_Position = ftransform();\n"
     "  gl_FogFragCoord = abs((gl_ModelViewMatrix * gl_Vertex).z);\n"
+    "  gl_ClipVertex = gl_ModelViewMatrix * gl_Vertex;\n"
     "  if (!u_lighting) {\n"
     "    gl_FrontColor = gl_BackColor = clamp(gl_Color, 0.0, 1.0);\n"
     "    gl_FrontSecondaryColor = gl_BackSecondaryColor = vec4(0.0);\n"
