@@ -54,8 +54,8 @@ bool MachineMemory::covers(const gl::ArrayRef& ref, std::uint64_t end, const gl:
     if (ref.owner > 0 && (ref.owner > m_.frame_serials.size() || m_.frame_serials[ref.owner - 1] != ref.owner_base))
         fail(use, ref, "but the array it points to was a local of a function that has returned");
     if (end > ref.bytes())
-        fail(use, ref, "which ends at byte " + std::to_string(end) + ", but the array it points to has only " +
-                           std::to_string(ref.bytes()) + " bytes");
+        fail(use, ref, "so it needs " + std::to_string(end) + " bytes of the array it points to, which has only " +
+                           std::to_string(ref.bytes()));
     if (std::uint64_t{ref.addr} + ref.cells > m_.memory.size()) fail(use, ref, "outside the program's memory");
     return true;
 }
@@ -70,7 +70,7 @@ bool MachineMemory::read(const gl::ArrayRef& ref, std::uint64_t offset, std::uin
     std::uint32_t byte = static_cast<std::uint32_t>(offset % cb);
     for (std::uint32_t k = 0; k < n; ++cell, byte = 0) {
         const Cell& c = m_.mem[ref.addr + cell];
-        if (!c.init) fail(use, ref, "which reads cell " + std::to_string(cell) + " of its array, never written");
+        if (!c.init) fail(use, ref, "but element " + std::to_string(cell) + " of the array it points to was never written");
         const std::uint64_t bits = cell_object_bits(c, kind);
         for (; byte < cb && k < n; ++byte, ++k) out[k] = static_cast<std::uint8_t>(bits >> (8 * byte));
     }
