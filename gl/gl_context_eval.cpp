@@ -230,7 +230,8 @@ GlStatus GlContext::eval_mesh1(GLenum mode, std::int32_t i1, std::int32_t i2) {
     float u = eval_.grids.u1 + static_cast<float>(i1) * du;
     if (GlStatus s = begin(primitive); !s) return s;
     GlStatus first = gl_ok;
-    for (std::int32_t i = i1; i <= i2 && first; ++i, u += du) first = evaluate1(u);
+    // 64-bit counters: i2 may be INT_MAX. A failed evaluation (the vertex limit) stops the mesh.
+    for (std::int64_t i = i1; i <= i2 && first; ++i, u += du) first = evaluate1(u);
     if (GlStatus s = end(); first) first = s;
     return first;
 }
@@ -263,25 +264,25 @@ GlStatus GlContext::eval_mesh2(GLenum mode, std::int32_t i1, std::int32_t i2, st
         case GL_POINT:
             strip(GL_POINTS, [&] {
                 float v = v1;
-                for (std::int32_t j = j1; j <= j2; ++j, v += dv) {
+                for (std::int64_t j = j1; j <= j2 && first; ++j, v += dv) {
                     float u = u1;
-                    for (std::int32_t i = i1; i <= i2; ++i, u += du) eval(u, v);
+                    for (std::int64_t i = i1; i <= i2 && first; ++i, u += du) eval(u, v);
                 }
             });
             break;
         case GL_LINE: {
             // Every row, then every column, each a line strip.
             float v = v1;
-            for (std::int32_t j = j1; j <= j2; ++j, v += dv)
+            for (std::int64_t j = j1; j <= j2 && first; ++j, v += dv)
                 strip(GL_LINE_STRIP, [&] {
                     float u = u1;
-                    for (std::int32_t i = i1; i <= i2; ++i, u += du) eval(u, v);
+                    for (std::int64_t i = i1; i <= i2 && first; ++i, u += du) eval(u, v);
                 });
             float u = u1;
-            for (std::int32_t i = i1; i <= i2; ++i, u += du)
+            for (std::int64_t i = i1; i <= i2 && first; ++i, u += du)
                 strip(GL_LINE_STRIP, [&] {
                     float vv = v1;
-                    for (std::int32_t j = j1; j <= j2; ++j, vv += dv) eval(u, vv);
+                    for (std::int64_t j = j1; j <= j2 && first; ++j, vv += dv) eval(u, vv);
                 });
             break;
         }
@@ -289,10 +290,10 @@ GlStatus GlContext::eval_mesh2(GLenum mode, std::int32_t i1, std::int32_t i2, st
             // One triangle strip per row, through (u, v) and (u, v + dv) (the
             // specification's quad strip has the other diagonal).
             float v = v1;
-            for (std::int32_t j = j1; j < j2; ++j, v += dv)
+            for (std::int64_t j = j1; j < j2 && first; ++j, v += dv)
                 strip(GL_TRIANGLE_STRIP, [&] {
                     float u = u1;
-                    for (std::int32_t i = i1; i <= i2; ++i, u += du) {
+                    for (std::int64_t i = i1; i <= i2 && first; ++i, u += du) {
                         eval(u, v);
                         eval(u, v + dv);
                     }

@@ -63,6 +63,7 @@ Value array_element(Machine& m, Args a, Call c) {
 
 Value draw_arrays(Machine& m, Args a, Call c) {
     at(m, c);
+    if (a[2].i > 0) m.charge(static_cast<std::uint64_t>(a[2].i), c.range);  // a step per 16 elements
     memory_for(m, c);
     check(m, c, m.gl.draw_arrays(a[0].u, a[1].i, a[2].i));
     return {};

@@ -108,9 +108,21 @@ Value eval_coord_dv(Machine& m, Args a, Call c) {
 }
 Value eval_point1(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.eval_point1(a[0].i)); return {}; }
 Value eval_point2(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.eval_point2(a[0].i, a[1].i)); return {}; }
-Value eval_mesh1(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.eval_mesh1(a[0].u, a[1].i, a[2].i)); return {}; }
+/// The points a mesh evaluates along one direction (0 when i2 < i1).
+std::uint64_t mesh_points(std::int32_t i1, std::int32_t i2) {
+    return i2 < i1 ? 0 : static_cast<std::uint64_t>(std::int64_t{i2} - i1 + 1);
+}
+// A mesh costs a step per 16 points against the budget, as large array work does.
+Value eval_mesh1(Machine& m, Args a, Call c) {
+    at(m, c);
+    m.charge(mesh_points(a[1].i, a[2].i), c.range);
+    check(m, c, m.gl.eval_mesh1(a[0].u, a[1].i, a[2].i));
+    return {};
+}
 Value eval_mesh2(Machine& m, Args a, Call c) {
     at(m, c);
+    const std::uint64_t u = mesh_points(a[1].i, a[2].i), v = mesh_points(a[3].i, a[4].i);
+    m.charge(v != 0 && u > ~std::uint64_t{0} / v ? ~std::uint64_t{0} : u * v, c.range);
     check(m, c, m.gl.eval_mesh2(a[0].u, a[1].i, a[2].i, a[3].i, a[4].i));
     return {};
 }
