@@ -616,12 +616,6 @@ GlStatus GlContext::begin(GLenum mode) {
                                         state_.polygon_mode_back == render::PolygonMode::line))
                 return fail(GlError::unsupported, "stippled polygon outlines (glPolygonMode GL_LINE with "
                                                   "GL_LINE_STIPPLE enabled) are not implemented yet");
-            // Mesa clips the polygon before drawing its outline, whose edges along a user
-            // plane are then drawn too; glim clips each edge as a line.
-            if (state_.clip_plane_mask != 0 && (state_.polygon_mode_front != render::PolygonMode::fill ||
-                                                state_.polygon_mode_back != render::PolygonMode::fill))
-                return fail(GlError::unsupported, "polygons drawn as outlines or points (glPolygonMode GL_LINE or "
-                                                  "GL_POINT) with a user clip plane enabled are not implemented yet");
             begin_triangle_batch();
             break;
         case GL_LINES: case GL_LINE_STRIP: case GL_LINE_LOOP:

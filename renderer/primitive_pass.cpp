@@ -81,10 +81,10 @@ namespace {
 
 /// Cuts the segment at the view volume and the user clip planes; the new ends
 /// take the attributes interpolated in clip space. False when nothing is left.
-bool clip_segment(const PrimitivePlan& plan, LitClipVertex& a, LitClipVertex& b) {
+bool clip_segment(const PrimitivePlan& plan, LitClipVertex& a, LitClipVertex& b, bool user_planes) {
     float t0, t1;
     if (!segment_inside(view_volume, a.clip, b.clip, t0, t1)) return false;
-    if (plan.user_plane_count > 0) {
+    if (user_planes && plan.user_plane_count > 0) {
         float u0, u1;
         if (!segment_inside(plan.user_planes, plan.user_plane_count, a.clip, b.clip, u0, u1)) return false;
         t0 = std::max(t0, u0);
@@ -119,15 +119,17 @@ bool to_primitive_vertex(const LitClipVertex& c, const ViewportTransform& xf, Pr
 
 /// A segment clipped and in window coordinates; false when nothing is left to draw.
 bool segment_to_window(const PrimitivePlan& plan, LitClipVertex a, LitClipVertex b, PrimitiveVertex& wa,
-                       PrimitiveVertex& wb) {
-    return clip_segment(plan, a, b) && to_primitive_vertex(a, plan.viewport, wa) && to_primitive_vertex(b, plan.viewport, wb);
+                       PrimitiveVertex& wb, bool user_planes = true) {
+    return clip_segment(plan, a, b, user_planes) && to_primitive_vertex(a, plan.viewport, wa) && to_primitive_vertex(b, plan.viewport, wb);
 }
 
 /// A point in window coordinates with its colour, or false when its centre
 /// leaves the view volume. Lit per pixel, each fragment has the vertex's
 /// position and normal, so the point is lit once there.
-bool point_to_window(const PrimitivePlan& plan, const LitClipVertex& c, int face, PrimitiveVertex& v) {
-    if (!inside_view_volume(c.clip) || !inside_user_planes(plan, c.clip) || !to_primitive_vertex(c, plan.viewport, v))
+bool point_to_window(const PrimitivePlan& plan, const LitClipVertex& c, int face, PrimitiveVertex& v,
+                     bool user_planes = true) {
+    if (!inside_view_volume(c.clip) || (user_planes && !inside_user_planes(plan, c.clip)) ||
+        !to_primitive_vertex(c, plan.viewport, v))
         return false;
     if (plan.per_pixel) v.color = light_face<lf_all>(plan.lighting_context, face, v.eye, safe_normalize(v.normal), v.color);
     return true;
@@ -263,12 +265,13 @@ glm::vec4 line_fragment_color(const LineSetup& s, const PrimitivePlan& plan, int
 namespace {
 
 void unfilled_edges(const PrimitivePlan& plan, const LitClipVertex* v, std::uint8_t edges, int face,
-                    std::vector<LineSetup>& lines, std::uint32_t source, std::vector<std::uint32_t>* sources) {
+                    std::vector<LineSetup>& lines, std::uint32_t source, std::vector<std::uint32_t>* sources,
+                    bool user_planes = true) {
     const int width = line_pixel_width(plan.state->line_width);
     for (int e : {2, 0, 1}) {
         if (!(edges >> e & 1)) continue;
         PrimitiveVertex wa, wb;
-        if (!segment_to_window(plan, v[e], v[(e + 1) % 3], wa, wb)) continue;
+        if (!segment_to_window(plan, v[e], v[(e + 1) % 3], wa, wb, user_planes)) continue;
         LineSetup s;
         // Flat: the colours are already the provoking vertex's.
         if (!setup_line(wa, wb, width, false, plan.per_pixel, plan.fb_height, plan.scissor, s)) continue;
@@ -279,16 +282,78 @@ void unfilled_edges(const PrimitivePlan& plan, const LitClipVertex* v, std::uint
 }
 
 void unfilled_points(const PrimitivePlan& plan, const LitClipVertex* v, std::uint8_t edges, int face,
-                     std::vector<PointSetup>& points, std::uint32_t source, std::vector<std::uint32_t>* sources) {
+                     std::vector<PointSetup>& points, std::uint32_t source, std::vector<std::uint32_t>* sources,
+                     bool user_planes = true) {
     const int size = point_pixel_size(plan.state->point_size);
     for (int k = 0; k < 3; ++k) {
         if (!(edges >> k & 1) && !(edges >> ((k + 2) % 3) & 1)) continue;  // a vertex of no polygon edge
         PrimitiveVertex w;
         PointSetup p;
-        if (!point_to_window(plan, v[k], face, w) || !setup_point(w, size, plan.scissor, p)) continue;
+        if (!point_to_window(plan, v[k], face, w, user_planes) || !setup_point(w, size, plan.scissor, p)) continue;
         p.face = face;
         points.push_back(p);
         if (sources) sources->push_back(source + static_cast<std::uint32_t>(k));
+    }
+}
+
+/// A polygon's vertex on its way through the user clip planes, with the flag of
+/// the edge that starts at it.
+struct FlaggedVertex {
+    LitClipVertex v;
+    bool edge;
+};
+
+LitClipVertex lerp(const LitClipVertex& a, const LitClipVertex& b, float t) {
+    return {a.clip + t * (b.clip - a.clip), a.color + t * (b.color - a.color), a.eye + t * (b.eye - a.eye),
+            a.normal + t * (b.normal - a.normal)};
+}
+
+/// Clips the triangle at the user clip planes as Mesa's draw module does before it
+/// outlines polygons: an edge made along a user plane is an edge of the polygon
+/// (edge flag set), the parts of the triangle's edges keep their flags; then calls
+/// emit(triangle, edge bits) for each triangle of the fan of what is left.
+template <class Emit>
+void clip_unfilled(const PrimitivePlan& plan, const LitClipVertex* tri, std::uint8_t edges, Emit&& emit) {
+    constexpr int max_n = 3 + max_clip_planes;
+    FlaggedVertex buf[2][max_n + 1];
+    int n = 3;
+    for (int k = 0; k < 3; ++k) buf[0][k] = {tri[k], (edges >> k & 1) != 0};
+    int in = 0;
+    for (int p = 0; p < plan.user_plane_count && n >= 3; ++p) {
+        const glm::vec4& plane = plan.user_planes[p];
+        FlaggedVertex* src = buf[in];
+        FlaggedVertex* dst = buf[in ^ 1];
+        int m = 0;
+        const FlaggedVertex* prev = &src[n - 1];
+        float d_prev = glm::dot(plane, prev->v.clip);
+        for (int i = 0; i < n && m < max_n; ++i) {
+            const FlaggedVertex& cur = src[i];
+            const float d = glm::dot(plane, cur.v.clip);
+            const bool prev_in = d_prev >= 0.0f, cur_in = d >= 0.0f;
+            if (prev_in) dst[m++] = *prev;
+            if (prev_in != cur_in && m < max_n) {
+                // From the inside vertex towards the outside one, as the triangle clipper.
+                const float t = prev_in ? d_prev / (d_prev - d) : d / (d - d_prev);
+                const LitClipVertex x = prev_in ? lerp(prev->v, cur.v, t) : lerp(cur.v, prev->v, t);
+                // Going out, the new edge runs along the plane: drawn. Coming in, it is
+                // the rest of the edge it cuts.
+                dst[m++] = {x, prev_in ? true : prev->edge};
+            }
+            prev = &cur;
+            d_prev = d;
+        }
+        n = m;
+        in ^= 1;
+    }
+    // The fan from the polygon's first vertex, each triangle ordered with that vertex
+    // last (the provoking position), as the draw module emits it.
+    const FlaggedVertex* poly = buf[in];
+    for (int i = 2; i < n; ++i) {
+        const LitClipVertex t[3] = {poly[i - 1].v, poly[i].v, poly[0].v};
+        const std::uint8_t bits = static_cast<std::uint8_t>((poly[i - 1].edge ? 1 : 0) |
+                                                            (i == n - 1 && poly[i].edge ? 2 : 0) |
+                                                            (i == 2 && poly[0].edge ? 4 : 0));
+        emit(t, bits);
     }
 }
 
@@ -320,6 +385,18 @@ void setup_unfilled_batch(const Scene& scene, const BatchPlan& tri_plan, const P
             for (LitClipVertex& x : v) x.color = c;
         }
         const std::uint8_t edges = has_flags ? scene.edge_flags[first / 3] : 7;
+        bool cut = false;
+        for (int k = 0; k < 3 && !cut; ++k) cut = !inside_user_planes(plan, v[k].clip);
+        if (cut) {
+            // What the planes leave is drawn as it is: its edges are not cut again.
+            clip_unfilled(plan, v, edges, [&](const LitClipVertex* part, std::uint8_t bits) {
+                if (mode == PolygonMode::line)
+                    unfilled_edges(plan, part, bits, face, lines, 4 * t, sources ? &sources->lines : nullptr, false);
+                else
+                    unfilled_points(plan, part, bits, face, points, 4 * t, sources ? &sources->points : nullptr, false);
+            });
+            continue;
+        }
         if (mode == PolygonMode::line) unfilled_edges(plan, v, edges, face, lines, 4 * t, sources ? &sources->lines : nullptr);
         else unfilled_points(plan, v, edges, face, points, 4 * t, sources ? &sources->points : nullptr);
     }
