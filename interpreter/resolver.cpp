@@ -2461,6 +2461,11 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
                 // const GLvoid *: any array of scalars, read by the builtin by its element kind.
                 if (!a.type.is_indexable()) mismatch();
                 if (a.type.record) {
+                    // Only memset and memcpy read a struct's bytes; GL reads arrays of scalars.
+                    if (!std::string_view(b.name).starts_with("mem"))
+                        throw_error(a.range, std::string(b.name) + " reads argument " + std::to_string(i + 1) +
+                                                 " by its bytes, and glim passes only arrays of scalars there",
+                                    "put the values in an array of GLfloat (or another scalar type)");
                     n->records.resize(c.args.size(), nullptr);
                     n->records[i] = a.type.record;
                 }

@@ -21,6 +21,7 @@ void run_entry(Machine& m, const ResolvedProgram& rp) {
         for (std::size_t i = 0; i <= t.size(); ++i)
             m.mem[s.addr + i] = {make_int(i < t.size() ? static_cast<signed char>(t[i]) : 0), true, s.readonly};
     }
+    m.frame_serials.assign(1, 0);
     const bool has_entry = rp.main || rp.display || rp.init;
     // Globals and statics are initialised in source order; top-level statements
     // (quick scripts) run interleaved with them when there is no entry point.
