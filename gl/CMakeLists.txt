@@ -9,6 +9,10 @@ add_library(glim_gl STATIC
   gl_context_fragment.cpp
   gl_context_lists.cpp
   gl_context_normals.cpp
+  gl_context_texture.cpp
+  glu_mipmap.cpp
+  image_file.cpp
+  pixel_unpack.cpp
   gl_sink_adapter.cpp)
 target_include_directories(glim_gl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(glim_gl PUBLIC glim_geometry glim_deps)

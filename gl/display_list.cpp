@@ -209,6 +209,43 @@ GlStatus run_command(GlContext& gl, ListOp op, Reader& r) {
             const GLenum a = r.u();
             return gl.accum(a, r.f());
         }
+        case ListOp::bind_texture: {
+            const GLenum target = r.u();
+            return gl.bind_texture(target, r.u());
+        }
+        case ListOp::tex_image: {
+            const GLenum target = r.u();
+            const int level = r.i();
+            const std::int32_t internal = r.i();
+            const int w = r.i(), h = r.i(), border = r.i();
+            const GLenum format = r.u(), type = r.u();
+            const auto px = r.ids();
+            return gl.tex_image(target, level, internal, w, h, border, format, type,
+                                {reinterpret_cast<const std::uint32_t*>(px.data()), px.size()});
+        }
+        case ListOp::tex_sub_image: {
+            const GLenum target = r.u();
+            const int level = r.i();
+            const int x = r.i(), y = r.i(), w = r.i(), h = r.i();
+            const GLenum format = r.u(), type = r.u();
+            const auto px = r.ids();
+            return gl.tex_sub_image(target, level, x, y, w, h, format, type,
+                                    {reinterpret_cast<const std::uint32_t*>(px.data()), px.size()});
+        }
+        case ListOp::tex_parameter:
+        case ListOp::tex_env:
+        case ListOp::tex_gen: {
+            const GLenum a = r.u(), b = r.u();
+            float v[16];
+            const int n = r.floats(v);
+            if (op == ListOp::tex_parameter) return gl.tex_parameter(a, b, v, n);
+            if (op == ListOp::tex_env) return gl.tex_env(a, b, v, n);
+            return gl.tex_gen(a, b, v, n);
+        }
+        case ListOp::tex_coord: {
+            const float s = r.f(), t = r.f(), rr = r.f();
+            return gl.tex_coord(s, t, rr, r.f());
+        }
     }
     return gl_ok;
 }
@@ -217,6 +254,13 @@ GlStatus run_command(GlContext& gl, ListOp op, Reader& r) {
 
 std::string_view list_op_name(ListOp op) {
     switch (op) {
+        case ListOp::bind_texture: return "glBindTexture";
+        case ListOp::tex_image: return "glTexImage";
+        case ListOp::tex_sub_image: return "glTexSubImage";
+        case ListOp::tex_parameter: return "glTexParameter";
+        case ListOp::tex_env: return "glTexEnv";
+        case ListOp::tex_gen: return "glTexGen";
+        case ListOp::tex_coord: return "glTexCoord";
         case ListOp::enable: return "glEnable";
         case ListOp::disable: return "glDisable";
         case ListOp::shade_model: return "glShadeModel";

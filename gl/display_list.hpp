@@ -34,6 +34,7 @@ enum class ListOp : std::uint8_t {
     point_size, line_width, line_stipple, polygon_mode, edge_flag,
     scissor, color_mask, alpha_func, stencil_func, stencil_op, stencil_mask, clear_stencil,
     blend_func, blend_equation, blend_color, logic_op, fog, polygon_offset, accum, clear_accum,
+    bind_texture, tex_image, tex_sub_image, tex_parameter, tex_env, tex_gen, tex_coord,
 };
 
 /// The GL function a command came from, for messages ("glEnable").

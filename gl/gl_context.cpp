@@ -130,9 +130,14 @@ GlStatus GlContext::enable(GLenum cap, bool on) {
         case GL_DITHER:
             // Enabled by default in GL; llvmpipe does not dither 8-bit colour, nor do we.
             return gl_ok;
-        case GL_TEXTURE_2D: case GL_TEXTURE_1D: case GL_POLYGON_SMOOTH: case GL_LINE_SMOOTH:
+        case GL_TEXTURE_1D: textures_.enabled_1d = on; return gl_ok;  // takes effect at the next glBegin
+        case GL_TEXTURE_2D: textures_.enabled_2d = on; return gl_ok;
+        case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T: case GL_TEXTURE_GEN_R: case GL_TEXTURE_GEN_Q:
+            textures_.gen[cap - GL_TEXTURE_GEN_S].enabled = on;
+            return gl_ok;
+        case GL_POLYGON_SMOOTH: case GL_LINE_SMOOTH:
         case GL_POINT_SMOOTH: case GL_POLYGON_STIPPLE: case GL_CLIP_PLANE0:
-        case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
+        case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
             if (!on) return gl_ok;  // disabling what glim never does is exact
             return fail(GlError::unsupported, "this capability is valid GL but glim does not implement it");
         default: return fail(GlError::invalid_enum, "not a capability glEnable/glDisable accepts");
@@ -163,9 +168,14 @@ GlStatus GlContext::is_enabled(GLenum cap, bool& out) const {
         case GL_RESCALE_NORMAL: out = rescale_normal_; return gl_ok;
         case GL_COLOR_MATERIAL: out = state_.color_material; return gl_ok;
         case GL_DITHER: out = true; return gl_ok;
-        case GL_TEXTURE_2D: case GL_TEXTURE_1D: case GL_POLYGON_SMOOTH: case GL_LINE_SMOOTH:
+        case GL_TEXTURE_1D: out = textures_.enabled_1d; return gl_ok;
+        case GL_TEXTURE_2D: out = textures_.enabled_2d; return gl_ok;
+        case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T: case GL_TEXTURE_GEN_R: case GL_TEXTURE_GEN_Q:
+            out = textures_.gen[cap - GL_TEXTURE_GEN_S].enabled;
+            return gl_ok;
+        case GL_POLYGON_SMOOTH: case GL_LINE_SMOOTH:
         case GL_POINT_SMOOTH: case GL_POLYGON_STIPPLE: case GL_CLIP_PLANE0:
-        case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
+        case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
             out = false;
             return gl_ok;
         default: return fail(GlError::invalid_enum, "not a capability glIsEnabled accepts");
@@ -491,7 +501,13 @@ GlStatus GlContext::vertex(float x, float y, float z, float w) {
         n_eye_valid_ = true;
     }
     const glm::vec4 position = eye_from_object() * glm::vec4(x, y, z, w);
-    std::uint32_t cur = normal_group_open_ ? VertexCache::none : vertex_cache_.find(va, position, n_eye_, current_color_);
+    // Texture coordinates are stored once a draw has textured (VertexArrays::texcoord).
+    const bool texcoords = !va.texcoord.empty();
+    glm::vec4 texcoord{0, 0, 0, 1};
+    if (texcoords && state_.texture_unit.texture >= 0) texcoord = vertex_texcoord(glm::vec4(x, y, z, w), position);
+    std::uint32_t cur = normal_group_open_ ? VertexCache::none
+                                           : vertex_cache_.find(va, position, n_eye_, current_color_,
+                                                                texcoords ? &texcoord : nullptr);
     if (cur == VertexCache::none) {
         // Normal groups rewrite their vertices' normals afterwards, so they never share.
         cur = static_cast<std::uint32_t>(va.size());
@@ -499,6 +515,7 @@ GlStatus GlContext::vertex(float x, float y, float z, float w) {
         va.position_eye.push_back(position);
         va.normal_eye.push_back(n_eye_);
         va.color.push_back(current_color_);
+        if (texcoords) va.texcoord.push_back(texcoord);
         if (!normal_group_open_) vertex_cache_.remember(cur);
     }
 
@@ -597,12 +614,20 @@ GlStatus GlContext::begin(GLenum mode) {
                                         state_.polygon_mode_back == render::PolygonMode::line))
                 return fail(GlError::unsupported, "stippled polygon outlines (glPolygonMode GL_LINE with "
                                                   "GL_LINE_STIPPLE enabled) are not implemented yet");
+            update_texture_unit();
+            if (state_.texture_unit.texture >= 0 && (state_.polygon_mode_front != render::PolygonMode::fill ||
+                                                     state_.polygon_mode_back != render::PolygonMode::fill))
+                return fail(GlError::unsupported, "textured polygon outlines and points (glPolygonMode GL_LINE or "
+                                                  "GL_POINT with texturing on) are not implemented yet");
             begin_triangle_batch();
             break;
-        case GL_LINES: case GL_LINE_STRIP: case GL_LINE_LOOP:
-            begin_primitive_batch(render::Command::Kind::lines);
+        case GL_LINES: case GL_LINE_STRIP: case GL_LINE_LOOP: case GL_POINTS:
+            update_texture_unit();
+            if (state_.texture_unit.texture >= 0)
+                return fail(GlError::unsupported, "textured points and lines are not implemented yet: "
+                                                  "disable GL_TEXTURE_1D/GL_TEXTURE_2D around them");
+            begin_primitive_batch(mode == GL_POINTS ? render::Command::Kind::points : render::Command::Kind::lines);
             break;
-        case GL_POINTS: begin_primitive_batch(render::Command::Kind::points); break;
         default: return fail(GlError::invalid_enum, "not a glBegin primitive mode");
     }
     reserve_vertex_storage();
@@ -692,6 +717,7 @@ void GlContext::reserve_vertex_storage() {
     va.position_eye.reserve(n);
     va.normal_eye.reserve(n);
     va.color.reserve(n);
+    if (!va.texcoord.empty()) va.texcoord.reserve(n);
     scene_.indices.reserve(3 * n);
     scene_.provoking.reserve(n);
     scene_.edge_flags.reserve(n);
@@ -765,7 +791,7 @@ std::vector<glm::mat4>& GlContext::current_stack() {
 
 int GlContext::current_stack_limit() const {
     if (matrix_mode_ == GL_PROJECTION) return projection_stack_depth;
-    if (matrix_mode_ == GL_TEXTURE) return 2;
+    if (matrix_mode_ == GL_TEXTURE) return texture_stack_depth;
     return modelview_stack_depth;
 }
 
@@ -800,7 +826,7 @@ GlStatus GlContext::push_matrix() {
     if (auto s = outside_begin_end("glPushMatrix"); !s) return s;
     auto& stack = current_stack();
     if (static_cast<int>(stack.size()) >= current_stack_limit())
-        return fail(GlError::stack_overflow, "the matrix stack is full (modelview 32, projection 4, texture 2)");
+        return fail(GlError::stack_overflow, "the matrix stack is full (modelview 32, projection 4, texture 10)");
     stack.push_back(stack.back());
     return gl_ok;
 }
@@ -1192,6 +1218,7 @@ GlStatus GlContext::get_floats(GLenum pname, float* out, int& count) const {
         case GL_COLOR_MATERIAL_PARAMETER: put({float(color_material_mode_)}); break;
         default: {
             if (lists_.get(pname, out, count)) break;
+            if (get_texture_state(pname, out, count)) break;
             if (get_attrib_stack(pname, out, count)) break;
             if (get_fragment(pname, out, count)) break;
             // Every capability is also a glGet name.

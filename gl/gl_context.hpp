@@ -15,6 +15,7 @@
 #include <glm/vec4.hpp>
 
 #include "gl/display_list.hpp"
+#include "gl/texture_object.hpp"
 #include "gl/vertex_cache.hpp"
 #include "geometry/vertex_normals.hpp"
 #include "renderer/scene.hpp"
@@ -58,6 +59,7 @@ struct GlLimits {
     std::size_t max_vertices = 20'000'000;  // glVertex calls (and GLU/GLUT vertices) per scene
     int max_image_dimension = 16384;
     std::size_t max_list_words = 32'000'000;  // display-list storage, in 32-bit words (display_list.hpp)
+    std::size_t max_texels = std::size_t(1) << 26;  // texture images of every object together (256 MB)
 };
 
 /// GL's comparison functions (glDepthFunc, glAlphaFunc, glStencilFunc); false for other enums.
@@ -186,6 +188,35 @@ class GlContext {
     GlStatus push_client_attrib(std::uint32_t mask);
     GlStatus pop_client_attrib();
 
+    // Texturing (gl_context_texture.cpp): GL 1.x sections 3.6 (pixel store), 3.8 and 2.10.4.
+    static constexpr int max_texture_size = 16384;  // GL_MAX_TEXTURE_SIZE, llvmpipe's
+    static constexpr int texture_stack_depth = 10;  // GL_MAX_TEXTURE_STACK_DEPTH, Mesa's
+    GlStatus gen_textures(int n, std::span<std::uint32_t> names);
+    GlStatus delete_textures(std::span<const std::uint32_t> names);
+    GlStatus bind_texture(GLenum target, std::uint32_t name);
+    GlStatus is_texture(std::uint32_t name, bool& out) const;
+    GlStatus pixel_store(GLenum pname, float value);
+    const PixelStore& unpack_store() const { return textures_.unpack; }
+    /// glTexImage1D (height 1) and glTexImage2D with the client's pixels already read by the
+    /// unpack modes (unpack_pixels); `pixels` is empty for a NULL image, or when the format,
+    /// type or size is invalid, which this call reports. Compiled into lists with the pixels.
+    GlStatus tex_image(GLenum target, int level, std::int32_t internal_format, int width, int height, int border,
+                       GLenum format, GLenum type, std::span<const std::uint32_t> pixels);
+    GlStatus tex_sub_image(GLenum target, int level, int xoffset, int yoffset, int width, int height, GLenum format,
+                           GLenum type, std::span<const std::uint32_t> pixels);
+    GlStatus tex_parameter(GLenum target, GLenum pname, const float* v, int count);
+    GlStatus tex_env(GLenum target, GLenum pname, const float* v, int count);
+    GlStatus tex_gen(GLenum coord, GLenum pname, const float* v, int count);
+    GlStatus tex_coord(float s, float t, float r, float q);
+    GlStatus get_tex_parameter(GLenum target, GLenum pname, float* out, int& count) const;
+    GlStatus get_tex_level_parameter(GLenum target, int level, GLenum pname, float* out, int& count) const;
+    GlStatus get_tex_env(GLenum target, GLenum pname, float* out, int& count) const;
+    GlStatus get_tex_gen(GLenum coord, GLenum pname, float* out, int& count) const;
+    /// How many values glTexParameter*v / glTexEnv*v / glTexGen*v read for `pname` (0: unknown).
+    static int tex_parameter_value_count(GLenum pname);
+    static int tex_env_value_count(GLenum pname);
+    static int tex_gen_value_count(GLenum pname);
+
     /// The source position recorded in batches drawn from now on.
     void set_source_position(std::uint32_t line, std::uint32_t column) { line_ = line; column_ = column; }
 
@@ -247,6 +278,12 @@ class GlContext {
     void apply_color_material();
     const glm::mat3& normal_from_object();
     void reserve_vertex_storage();
+    // Texturing (gl_context_texture.cpp).
+    TextureObject* bound_texture(GLenum target);
+    const TextureObject* bound_texture(GLenum target) const;
+    void update_texture_unit();
+    glm::vec4 vertex_texcoord(const glm::vec4& object, const glm::vec4& eye) const;
+    bool get_texture_state(GLenum pname, float* out, int& count) const;
 
     render::Scene& scene_;
     GlLimits limits_;
@@ -298,6 +335,7 @@ class GlContext {
     bool gltf_materials_ = false;
 
     DisplayLists lists_;
+    TextureState textures_;
 
     /// A glPushAttrib: the state of every group glim has, restored by the groups of `mask`.
     /// State added to the context belongs to its group here (gl_context_attrib.cpp).

@@ -33,14 +33,16 @@ class VertexCache {
 
     /// The index of a vertex of `va` with exactly these attributes, or `none`.
     /// On a miss the caller appends the vertex and calls remember().
+    /// `texcoord` is null while the scene stores no texture coordinates.
     std::uint32_t find(const render::VertexArrays& va, const glm::vec4& position, const glm::vec3& normal,
-                       const glm::vec4& color) {
+                       const glm::vec4& color, const glm::vec4* texcoord = nullptr) {
         set_ = (hash(position, normal, color) & (table_size - 1)) & ~1u;
         for (std::uint32_t way = 0; way < 2; ++way) {
             const Slot& s = slots_[set_ + way];
             if (s.epoch != epoch_ || s.index >= va.size()) continue;
             if (same_bits(va.position_eye[s.index], position) && same_bits(va.normal_eye[s.index], normal) &&
-                same_bits(va.color[s.index], color))
+                same_bits(va.color[s.index], color) &&
+                (texcoord == nullptr || same_bits(va.texcoord[s.index], *texcoord)))
                 return s.index;
         }
         return none;

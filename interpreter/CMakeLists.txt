@@ -11,6 +11,7 @@ add_library(glim_interp STATIC
   builtins_printf.cpp
   builtins_gl.cpp
   builtins_gl_lists.cpp
+  builtins_gl_texture.cpp
   builtins_gl_attrib.cpp
   builtins_gl_fragment.cpp
   builtins_glu_glut.cpp

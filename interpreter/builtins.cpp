@@ -1,6 +1,7 @@
 #include "interpreter/builtins.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <string>
 #include <unordered_map>
@@ -16,7 +17,7 @@ struct Tables {
     std::vector<std::string_view> constant_names;
 
     Tables() {
-        for (auto list : {math_builtins(), printf_builtins(), gl_builtins(), gl_list_builtins(), gl_attrib_builtins(), gl_fragment_builtins(), glu_glut_builtins(), glim_builtins()})
+        for (auto list : {math_builtins(), printf_builtins(), gl_builtins(), gl_list_builtins(), gl_attrib_builtins(), gl_fragment_builtins(), gl_texture_builtins(), glu_glut_builtins(), glim_builtins()})
             for (const BuiltinInfo& b : list) {
                 builtins.emplace(b.name, &b);
                 builtin_list.push_back(&b);
@@ -188,6 +189,97 @@ void read_ints(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, std::
 }
 void read_ubytes(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, std::uint8_t* out) {
     read_cells(m, call, arg, p, n, out, [](Value v) { return static_cast<std::uint8_t>(v.i); });
+}
+
+namespace {
+
+int kind_bytes(ScalarKind k) {
+    switch (k) {
+        case ScalarKind::i8: case ScalarKind::u8: return 1;
+        case ScalarKind::i16: case ScalarKind::u16: return 2;
+        case ScalarKind::i32: case ScalarKind::u32: case ScalarKind::f32: return 4;
+        default: return 8;
+    }
+}
+
+/// A cell's object representation (little-endian, as on the machines glim runs on).
+std::uint64_t cell_bits(const Cell& cell, ScalarKind k) {
+    switch (rep_of(k)) {
+        case Rep::i32: return static_cast<std::uint32_t>(cell.v.i);  // promoted small integers keep their low bytes
+        case Rep::u32: return cell.v.u;
+        case Rep::i64: case Rep::u64: return cell.v.ul;
+        case Rep::f32: return std::bit_cast<std::uint32_t>(cell.v.f);
+        case Rep::f64: return std::bit_cast<std::uint64_t>(cell.v.d);
+    }
+    return 0;
+}
+
+/// The value of kind `k` whose object representation is `bits` (its low kind_bytes bytes).
+Value value_of_bits(std::uint64_t bits, ScalarKind k) {
+    Value v{};
+    switch (k) {
+        case ScalarKind::i8: v.i = static_cast<std::int8_t>(bits); break;
+        case ScalarKind::u8: v.i = static_cast<std::uint8_t>(bits); break;
+        case ScalarKind::i16: v.i = static_cast<std::int16_t>(bits); break;
+        case ScalarKind::u16: v.i = static_cast<std::uint16_t>(bits); break;
+        default:
+            switch (rep_of(k)) {
+                case Rep::i32: v.i = static_cast<std::int32_t>(bits); break;
+                case Rep::u32: v.u = static_cast<std::uint32_t>(bits); break;
+                case Rep::i64: case Rep::u64: v.ul = bits; break;
+                case Rep::f32: v.f = std::bit_cast<float>(static_cast<std::uint32_t>(bits)); break;
+                case Rep::f64: v.d = std::bit_cast<double>(bits); break;
+            }
+    }
+    return v;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> read_bytes(Machine& m, const BuiltinCall& call, int arg, Ptr p, std::uint64_t bytes,
+                                     const std::string& what) {
+    const ScalarKind kind = call.arg_kinds[static_cast<std::size_t>(arg)];
+    const int size = kind_bytes(kind);
+    const std::uint64_t cells = (bytes + size - 1) / size;
+    if (cells > p.len)
+        throw_error(call.args[arg]->range, std::string(call.name) + " reads " + std::to_string(bytes) + " bytes" +
+                                               (what.empty() ? "" : " (" + what + ")") + " from argument " +
+                                               std::to_string(arg + 1) + ", but it has only " +
+                                               std::to_string(static_cast<std::uint64_t>(p.len) * size) + " bytes");
+    m.charge(cells, call.range);
+    std::vector<std::uint8_t> raw(static_cast<std::size_t>(cells) * size);
+    for (std::uint64_t i = 0; i < cells; ++i) {
+        const Cell& cell = m.mem[p.addr + i];
+        if (!cell.init)
+            throw_error(call.args[arg]->range, std::string(call.name) + " reads element " + std::to_string(i) +
+                                                   " of argument " + std::to_string(arg + 1) + ", which is uninitialized");
+        const std::uint64_t bits = cell_bits(cell, kind);
+        for (int k = 0; k < size; ++k) raw[i * size + k] = static_cast<std::uint8_t>(bits >> (8 * k));
+    }
+    raw.resize(static_cast<std::size_t>(bytes));
+    return raw;
+}
+
+void write_bytes(Machine& m, const BuiltinCall& call, int arg, Ptr p, std::span<const std::uint8_t> bytes) {
+    const ScalarKind kind = call.arg_kinds[static_cast<std::size_t>(arg)];
+    const int size = kind_bytes(kind);
+    const std::uint64_t cells = (bytes.size() + size - 1) / size;
+    if (cells > p.len)
+        throw_error(call.args[arg]->range, std::string(call.name) + " writes " + std::to_string(bytes.size()) +
+                                               " bytes to argument " + std::to_string(arg + 1) + ", but it has only " +
+                                               std::to_string(static_cast<std::uint64_t>(p.len) * size) + " bytes");
+    m.charge(cells, call.range);
+    for (std::uint64_t i = 0; i < cells; ++i) {
+        Cell& cell = m.mem[p.addr + i];
+        // A last, partly written element keeps its other bytes.
+        std::uint64_t bits = cell.init ? cell_bits(cell, kind) : 0;
+        for (int k = 0; k < size && i * size + k < bytes.size(); ++k) {
+            bits &= ~(std::uint64_t{0xFF} << (8 * k));
+            bits |= std::uint64_t{bytes[i * size + k]} << (8 * k);
+        }
+        cell.v = value_of_bits(bits, kind);
+        cell.init = true;
+    }
 }
 
 void check_room(const BuiltinCall& call, int arg, Ptr p, int n) {

@@ -4,7 +4,9 @@
 
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "interpreter/nodes.hpp"
 
@@ -48,6 +50,7 @@ std::span<const BuiltinInfo> gl_builtins();
 std::span<const BuiltinInfo> gl_list_builtins();  // builtins_gl_lists.cpp (display lists)
 std::span<const BuiltinInfo> gl_attrib_builtins();  // builtins_gl_attrib.cpp (glPushAttrib)
 std::span<const BuiltinInfo> gl_fragment_builtins();  // builtins_gl_fragment.cpp (blending, fog, stencil, ...)
+std::span<const BuiltinInfo> gl_texture_builtins();  // builtins_gl_texture.cpp (texturing, GLU mipmaps)
 std::span<const BuiltinInfo> glu_glut_builtins();
 std::span<const BuiltinInfo> glim_builtins();  // builtins_glim.cpp (glTF engineer)
 
@@ -70,6 +73,14 @@ void read_floats(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, flo
 void read_doubles(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, double* out);
 void read_ints(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, std::int32_t* out);
 void read_ubytes(Machine& m, const BuiltinCall& call, int arg, Ptr p, int n, std::uint8_t* out);
+/// The first `bytes` bytes of the object representation of array argument `arg` (a
+/// `const GLvoid *`, 'V', whatever its element type: C passes the array's bytes), as GL reads
+/// pixel and name data; an error at the argument if it is shorter or not written.
+/// `what` names what the bytes hold in that message ("3 names"), if not empty.
+std::vector<std::uint8_t> read_bytes(Machine& m, const BuiltinCall& call, int arg, Ptr p, std::uint64_t bytes,
+                                     const std::string& what = {});
+/// Stores `bytes` into array argument `arg` as its object representation (GL writing pixels).
+void write_bytes(Machine& m, const BuiltinCall& call, int arg, Ptr p, std::span<const std::uint8_t> bytes);
 /// Checks an output array argument has room for n elements.
 void check_room(const BuiltinCall& call, int arg, Ptr p, int n);
 /// GL accepts NaN and infinity, but glim rejects them at the call (they would poison

@@ -80,27 +80,6 @@ int name_bytes(GLenum type) {
     }
 }
 
-int kind_bytes(ScalarKind k) {
-    switch (k) {
-        case ScalarKind::i8: case ScalarKind::u8: return 1;
-        case ScalarKind::i16: case ScalarKind::u16: return 2;
-        case ScalarKind::i32: case ScalarKind::u32: case ScalarKind::f32: return 4;
-        default: return 8;
-    }
-}
-
-/// A cell's object representation (little-endian, as on the machines glim runs on).
-std::uint64_t cell_bits(const Cell& cell, ScalarKind k) {
-    switch (rep_of(k)) {
-        case Rep::i32: return static_cast<std::uint32_t>(cell.v.i);  // promoted small integers keep their low bytes
-        case Rep::u32: return cell.v.u;
-        case Rep::i64: case Rep::u64: return cell.v.ul;
-        case Rep::f32: return std::bit_cast<std::uint32_t>(cell.v.f);
-        case Rep::f64: return std::bit_cast<std::uint64_t>(cell.v.d);
-    }
-    return 0;
-}
-
 /// The list name GL reads from bytes b[0..] as `type` (GL 1.x table 5.1): integers in
 /// the machine's byte order, GL_n_BYTES most significant byte first, floats truncated.
 /// False for a float glim refuses (NaN, infinity).
@@ -133,24 +112,8 @@ bool name_of(GLenum type, const std::uint8_t* b, std::int32_t& id) {
 /// Reads glCallLists' n names of `type` from argument 2, whatever its element type: C passes
 /// the array's bytes, so they are read as its object representation, as GL reads them.
 bool read_names(Machine& m, Call c, Ptr p, int n, GLenum type, std::vector<std::int32_t>& ids) {
-    const ScalarKind kind = c.arg_kinds[2];
-    const std::uint64_t bytes = static_cast<std::uint64_t>(n) * name_bytes(type);
-    const int size = kind_bytes(kind);
-    const std::uint64_t cells = (bytes + size - 1) / size;
-    if (cells > p.len)
-        throw_error(c.args[2]->range, std::string(c.name) + " reads " + std::to_string(bytes) + " bytes (" +
-                                          std::to_string(n) + " names) from argument 3, but it has only " +
-                                          std::to_string(static_cast<std::uint64_t>(p.len) * size) + " bytes");
-    m.charge(cells, c.range);
-    std::vector<std::uint8_t> raw(static_cast<std::size_t>(cells) * size);
-    for (std::uint64_t i = 0; i < cells; ++i) {
-        const Cell& cell = m.mem[p.addr + i];
-        if (!cell.init)
-            throw_error(c.args[2]->range, std::string(c.name) + " reads element " + std::to_string(i) +
-                                              " of argument 3, which is uninitialized");
-        const std::uint64_t bits = cell_bits(cell, kind);
-        for (int k = 0; k < size; ++k) raw[i * size + k] = static_cast<std::uint8_t>(bits >> (8 * k));
-    }
+    const std::vector<std::uint8_t> raw = read_bytes(m, c, 2, p, static_cast<std::uint64_t>(n) * name_bytes(type),
+                                                   std::to_string(n) + " names");
     ids.resize(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i)
         if (!name_of(type, &raw[static_cast<std::size_t>(i) * name_bytes(type)], ids[i])) {

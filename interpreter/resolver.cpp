@@ -2129,7 +2129,13 @@ RExpr Resolver::builtin_call(const ast::Call& c, const BuiltinInfo& b) {
                 break;
             }
             case 'V': {
-                // const GLvoid *: any array of scalars, read by the builtin by its element kind.
+                // const GLvoid *: any array of scalars, read by the builtin by its element kind;
+                // NULL passes the null pointer (len 0: glTexImage's "no image").
+                if (!a.type.is_indexable() && is_null_constant(a)) {
+                    node = make<NullPointer>(a.range);
+                    kind = ScalarKind::u8;
+                    break;
+                }
                 if (!a.type.is_indexable()) mismatch();
                 node = as_region(a);
                 break;

@@ -112,6 +112,39 @@ struct FragmentState {
     }
     /// Whether the colour written depends on the colour already there.
     bool reads_color() const { return blend || logic_op || color_mask != 0xF; }
+// Texturing (GL 1.x section 3.8): what a texture object holds as the renderer samples it.
+enum class TexWrap : std::uint8_t { repeat, clamp, clamp_to_edge };
+enum class TexFilter : std::uint8_t {
+    nearest, linear, nearest_mipmap_nearest, linear_mipmap_nearest, nearest_mipmap_linear, linear_mipmap_linear
+};
+enum class TexEnvMode : std::uint8_t { modulate, decal, replace, blend, add };
+/// The base internal format, which the environment functions depend on (GL 1.x table 3.22).
+enum class TexFormat : std::uint8_t { alpha, luminance, luminance_alpha, intensity, rgb, rgba };
+
+/// One mipmap level: texels as RGBA8, row by row from t = 0, r in the low byte. Each format's
+/// components are expanded as GL 1.x table 3.21 converts them to RGBA (L to (L, L, L, 1),
+/// A to (0, 0, 0, A), I to (I, I, I, I)), and the environment reads the format to tell them apart.
+struct TextureLevel {
+    int width = 0, height = 0;  // a 1D texture's levels have height 1
+    std::vector<std::uint32_t> texels;
+};
+
+/// A complete texture as drawn: its levels from the base level on, and its parameters.
+struct Texture {
+    int dimensions = 2;  // 1 or 2
+    TexFormat format = TexFormat::rgba;
+    std::vector<TextureLevel> levels;
+    TexWrap wrap_s = TexWrap::repeat, wrap_t = TexWrap::repeat;
+    TexFilter min_filter = TexFilter::nearest_mipmap_linear;
+    TexFilter mag_filter = TexFilter::linear;
+    glm::vec4 border_color{0, 0, 0, 0};
+};
+
+/// The texture unit's state a batch draws with.
+struct TextureUnit {
+    std::int32_t texture = -1;  // index into Scene::textures; -1: texturing is off
+    TexEnvMode env_mode = TexEnvMode::modulate;
+    glm::vec4 env_color{0, 0, 0, 0};
 };
 
 /// State snapshot shared by every batch drawn while it did not change.
@@ -145,6 +178,7 @@ struct RenderState {
     std::uint16_t line_stipple_pattern = 0xFFFF;
 
     FragmentState fragment;
+    TextureUnit texture_unit;
 };
 
 /// Vertex data as structure of arrays, in eye space. Normals are final eye
@@ -154,6 +188,9 @@ struct VertexArrays {
     HugeVector<glm::vec4> position_eye;
     HugeVector<glm::vec3> normal_eye;
     HugeVector<glm::vec4> color;
+    /// (s, t, r, q) after texture generation and the texture matrix. Empty until the scene
+    /// first draws with texturing on; from then on one per vertex (zeros before that draw).
+    HugeVector<glm::vec4> texcoord;
 
     std::size_t size() const { return position_eye.size(); }
 };
@@ -252,6 +289,9 @@ struct Scene {
 
     std::vector<AccumCommand> accum_ops;
     SurfaceBuffers buffers;
+    /// The textures batches draw with (RenderState::texture_unit), one per version of a
+    /// texture object's images and parameters that was drawn.
+    std::vector<Texture> textures;
 
     std::size_t triangle_count() const { return indices.size() / 3; }
 };

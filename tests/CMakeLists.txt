@@ -30,6 +30,9 @@ glim_add_test(display_list_test SOURCES display_list_test.cpp LIBS glim_gl)
 # libGLU and freeglut, whose GL calls the test executables interpose.
 glim_add_test(glu_test SOURCES glu_test.cpp LIBS glim_geometry ${GLU_LINK_LIBRARIES})
 target_include_directories(glu_test SYSTEM PRIVATE ${GLU_INCLUDE_DIRS})
+# gluBuild*Mipmaps and gluScaleImage against libGLU's own texels (texturing engineer).
+glim_add_test(glu_mipmap_test SOURCES glu_mipmap_test.cpp LIBS glim_gl ${GLU_LINK_LIBRARIES})
+target_include_directories(glu_mipmap_test SYSTEM PRIVATE ${GLU_INCLUDE_DIRS})
 # freeglut: libglut.so (no display needed, see glut_test.cpp).
 glim_add_test(glut_test SOURCES glut_test.cpp LIBS glim_geometry glut)
 
