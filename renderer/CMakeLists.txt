@@ -15,6 +15,7 @@ add_library(glim_render STATIC
   primitive_pass.cpp
   deferred/small_setup.cpp
   stages.cpp
+  texture_sample.cpp
   thread_pool.cpp
   # Teaching tools (glim explain, --terms, --wireframe, --normals, --compare, glim diff):
   # built on the pipeline's public headers, with the same floating-point flags.

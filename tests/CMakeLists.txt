@@ -59,6 +59,9 @@ glim_add_test(renderer_lighting_test SOURCES renderer_lighting_test.cpp LIBS gli
 glim_add_test(renderer_simd_test SOURCES renderer_simd_test.cpp LIBS glim_interp glim_render)
 glim_add_test(renderer_mesa_test SOURCES renderer_mesa_test.cpp LIBS glim_render ${OSMESA_LINK_LIBRARIES})
 target_include_directories(renderer_mesa_test SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
+# Texture sampling and environments against llvmpipe (texturing engineer).
+glim_add_test(renderer_texture_test SOURCES renderer_texture_test.cpp LIBS glim_render ${OSMESA_LINK_LIBRARIES})
+target_include_directories(renderer_texture_test SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
 
 # interpreter: inline-expectation scripts (tests/scripts) and golden diagnostics (tests/diagnostics)
 glim_add_test(interpreter_test SOURCES interpreter_test.cpp LIBS glim_interp)
