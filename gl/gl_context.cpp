@@ -502,7 +502,7 @@ GlStatus GlContext::vertex(float x, float y, float z, float w) {
     }
     const glm::vec4 position = eye_from_object() * glm::vec4(x, y, z, w);
     // Texture coordinates are stored once a draw has textured (VertexArrays::texcoord).
-    const bool texcoords = !va.texcoord.empty();
+    const bool texcoords = textures_.store_texcoords;
     glm::vec4 texcoord{0, 0, 0, 1};
     if (texcoords && state_.texture_unit.texture >= 0) texcoord = vertex_texcoord(glm::vec4(x, y, z, w), position);
     std::uint32_t cur = normal_group_open_ ? VertexCache::none
@@ -615,10 +615,15 @@ GlStatus GlContext::begin(GLenum mode) {
                 return fail(GlError::unsupported, "stippled polygon outlines (glPolygonMode GL_LINE with "
                                                   "GL_LINE_STIPPLE enabled) are not implemented yet");
             update_texture_unit();
-            if (state_.texture_unit.texture >= 0 && (state_.polygon_mode_front != render::PolygonMode::fill ||
-                                                     state_.polygon_mode_back != render::PolygonMode::fill))
-                return fail(GlError::unsupported, "textured polygon outlines and points (glPolygonMode GL_LINE or "
-                                                  "GL_POINT with texturing on) are not implemented yet");
+            if (state_.texture_unit.texture >= 0) {
+                if (state_.polygon_mode_front != render::PolygonMode::fill ||
+                    state_.polygon_mode_back != render::PolygonMode::fill)
+                    return fail(GlError::unsupported, "textured polygon outlines and points (glPolygonMode GL_LINE or "
+                                                      "GL_POINT with texturing on) are not implemented yet");
+                if (state_.lighting && state_.light_model.separate_specular)
+                    return fail(GlError::unsupported, "GL_SEPARATE_SPECULAR_COLOR with texturing is not implemented "
+                                                      "yet (the specular colour would be added after the texture)");
+            }
             begin_triangle_batch();
             break;
         case GL_LINES: case GL_LINE_STRIP: case GL_LINE_LOOP: case GL_POINTS:
@@ -717,7 +722,7 @@ void GlContext::reserve_vertex_storage() {
     va.position_eye.reserve(n);
     va.normal_eye.reserve(n);
     va.color.reserve(n);
-    if (!va.texcoord.empty()) va.texcoord.reserve(n);
+    if (textures_.store_texcoords) va.texcoord.reserve(n);
     scene_.indices.reserve(3 * n);
     scene_.provoking.reserve(n);
     scene_.edge_flags.reserve(n);

@@ -74,7 +74,7 @@ GlStatus GlContext::end_normal_group() {
             va.position_eye.push_back(va.position_eye[v0 + v]);
             va.color.push_back(va.color[v0 + v]);
             va.normal_eye.push_back(corner[c]);
-            if (!va.texcoord.empty()) va.texcoord.push_back(va.texcoord[v0 + v]);
+            if (textures_.store_texcoords) va.texcoord.push_back(va.texcoord[v0 + v]);
             scene_.indices[normal_group_first_index_ + c] = static_cast<std::uint32_t>(va.size() - 1);
         }
     }

@@ -521,8 +521,12 @@ void GlContext::update_texture_unit() {
         state_.texture_unit.texture = index;
         state_changed();
     }
-    render::VertexArrays& va = scene_.vertices;
-    if (index >= 0 && va.texcoord.size() < va.size()) va.texcoord.resize(va.size(), glm::vec4(0, 0, 0, 1));
+    if (index >= 0 && !textures_.store_texcoords) {
+        render::VertexArrays& va = scene_.vertices;
+        textures_.store_texcoords = true;
+        va.texcoord.reserve(va.position_eye.capacity());
+        va.texcoord.resize(va.size(), glm::vec4(0, 0, 0, 1));
+    }
 }
 
 // ---------------------------------------------------------------- queries

@@ -15,6 +15,7 @@ class GlContextSink final : public geometry::GlSink {
     void begin(GLenum mode) override { keep(gl_.begin(mode)); }
     void end() override { keep(gl_.end()); }
     void normal(float x, float y, float z) override { keep(gl_.normal(x, y, z)); }
+    void tex_coord(float s, float t) override { keep(gl_.tex_coord(s, t, 0.0f, 1.0f)); }
     void vertex(float x, float y, float z) override { keep(gl_.vertex(x, y, z, 1.0f)); }
     void mult_matrix(const double m[16]) override;
     void mult_matrix_f(const float m[16]) override;

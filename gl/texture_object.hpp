@@ -60,6 +60,7 @@ struct TextureState {
     glm::vec4 env_color{0, 0, 0, 0};
     glm::vec4 current_texcoord{0, 0, 0, 1};
     std::size_t stored_texels = 0;  // over every object, against GlLimits::max_texels
+    bool store_texcoords = false;   // the scene has drawn textured: every vertex gets texture coordinates
 
     TextureState() {
         gen[0].object_plane = gen[0].eye_plane = {1, 0, 0, 0};

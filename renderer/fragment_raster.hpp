@@ -69,7 +69,13 @@ void raster_triangle_fragments(const TriSetup<Shader::varyings>& t, const Shader
             float v[N];
             for (int k = 0; k < N; ++k) v[k] = (rs.var[k] + t.var[k].dx * xr) * w;
             const PixelRef px{rs.color + x, rs.depth + x, stencil ? stencil + x : nullptr};
-            if (!process_fragment(target.ops, DepthTest, px, z, shader.base.fragment_color(v), v[N - 1])) continue;
+            glm::vec4 color;
+            // A textured shader's level of detail needs the triangle and the position.
+            if constexpr (requires { decltype(shader.base)::needs_position; })
+                color = shader.base.fragment_color_at(t, x, row, v);
+            else
+                color = shader.base.fragment_color(v);
+            if (!process_fragment(target.ops, DepthTest, px, z, color, v[N - 1])) continue;
             ++shaded;
             if (rs.ids) rs.ids[x] = no_deferred;
         }

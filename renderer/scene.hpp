@@ -112,6 +112,8 @@ struct FragmentState {
     }
     /// Whether the colour written depends on the colour already there.
     bool reads_color() const { return blend || logic_op || color_mask != 0xF; }
+};
+
 // Texturing (GL 1.x section 3.8): what a texture object holds as the renderer samples it.
 enum class TexWrap : std::uint8_t { repeat, clamp, clamp_to_edge };
 enum class TexFilter : std::uint8_t {

@@ -13,6 +13,7 @@
 #include "renderer/primitive_assembly.hpp"
 #include "renderer/raster_small.hpp"
 #include "renderer/shaders.hpp"
+#include "renderer/textured_shader.hpp"
 
 namespace glim::render {
 
@@ -398,7 +399,23 @@ void select_stages(BatchPlan& plan) {
     constexpr auto features = std::make_integer_sequence<unsigned, lf_all + 1>{};
     const bool phong = plan.shading == ShadeModel::phong && plan.lighting;
     plan.lighting_stage = nullptr;
-    plan.deferred = phong && !plan.ops.general;
+    // Textured batches take the fragment path too (textured_shader.hpp), each base
+    // shader wrapped by the texture lookup.
+    const bool textured = plan.state->texture_unit.texture >= 0;
+    plan.deferred = phong && !plan.ops.general && !textured;
+    if (textured) {
+        plan.vertex_stage = plan.lighting ? &position_stage<false> : &position_stage<true>;
+        if (phong) {
+            plan.draw = plan.lighting_context.color_material
+                            ? pick_fragment_draw<TexturedShader<PhongShader<lf_all, true>>>(plan.depth_test)
+                            : pick_fragment_draw<TexturedShader<PhongShader<lf_all, false>>>(plan.depth_test);
+            return;
+        }
+        if (plan.lighting) plan.lighting_stage = lighting_table(features, plan.kernels)[f];
+        plan.draw = plan.shading == ShadeModel::flat ? pick_fragment_draw<TexturedShader<FlatShader>>(plan.depth_test)
+                                                     : pick_fragment_draw<TexturedShader<GouraudShader>>(plan.depth_test);
+        return;
+    }
     if (plan.ops.general) {
         plan.vertex_stage = plan.lighting ? &position_stage<false> : &position_stage<true>;
         if (phong) {

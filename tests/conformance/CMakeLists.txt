@@ -29,7 +29,8 @@ add_library(glim_ref_harness OBJECT
   reference/ref_driver.c
   reference/ref_hooks.c
   reference/ref_shaders.c
-  reference/ref_normals.c)
+  reference/ref_normals.c
+  reference/ref_image.c)
 set_target_properties(glim_ref_harness PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_include_directories(glim_ref_harness PRIVATE ${PROJECT_SOURCE_DIR})
 target_include_directories(glim_ref_harness SYSTEM PRIVATE ${STB_INCLUDE_DIR} ${OSMESA_INCLUDE_DIRS})

@@ -34,6 +34,9 @@ void glim_ref_sync_program(void)
         glim_ref_use_program(want);
         bound_program = want;
     }
+    /* The GLSL programs light without texturing. */
+    if (bound_program != GLIM_REF_FIXED_FUNCTION && (glIsEnabled(GL_TEXTURE_2D) || glIsEnabled(GL_TEXTURE_1D)))
+        glim_ref_unsupported("texturing with the GLSL reference programs (Phong, GLIM_REFLECTION, self-checks)");
     if (bound_program != GLIM_REF_FIXED_FUNCTION) glim_ref_update_uniforms(reflection_specular);
 }
 

@@ -94,6 +94,9 @@ void glimVertexNormals(GLenum weighting);
 void glimCreaseAngle(GLfloat degrees);
 void glimDrawGLTF(const char *path);
 void glimGLTFMaterials(GLboolean on);
+/* ref_image.c; the scene's own path locates a relative file, as glim resolves it. */
+void glim_ref_tex_image_file(GLenum target, const char *path, const char *scene_file);
+#define glimTexImageFile(target, path) glim_ref_tex_image_file((target), (path), __FILE__)
 
 
 /* Every glVertex form funnels into one recorder (doubles and integers
