@@ -353,6 +353,12 @@ class GlContext {
         std::int32_t clear_stencil = 0;
         glm::vec4 clear_accum{0};
         std::uint32_t list_base = 0;
+        // Texturing: the enables, the current texture coordinates, and GL_TEXTURE_BIT's
+        // bindings, environment and generation (not the bound objects' own parameters).
+        bool texture_1d = false, texture_2d = false;
+        std::uint32_t bound_1d = 0, bound_2d = 0;
+        TexGenCoord tex_gen[4];
+        glm::vec4 texcoord{0, 0, 0, 1};
     };
     std::vector<AttribFrame> attrib_stack_;
     int client_attrib_depth_ = 0;

@@ -1,8 +1,9 @@
 // glPushAttrib/glPopAttrib (GL 1.x section 6.1.14, table 6.x "attribute" column): a push
 // saves the context's state, a pop restores the groups the push named, in the order Mesa's
-// _mesa_PopAttrib restores them. Groups glim has no state for (pixel modes, textures,
-// hints) save nothing, which is exact: nothing in them can change. glPushClientAttrib has no client state to save yet
-// (no vertex arrays or pixel store), so its stack only counts.
+// _mesa_PopAttrib restores them. Groups glim has no state for (pixel modes, hints) save
+// nothing, which is exact: nothing in them can change. GL_TEXTURE_BIT restores the bindings,
+// the environment and texture generation, not the bound objects' parameters. glPushClientAttrib
+// has no client state to save yet (no vertex arrays; the pixel store stays), so its stack only counts.
 #include "gl/gl_constants.hpp"
 #include "gl/gl_context.hpp"
 
@@ -39,6 +40,12 @@ GlStatus GlContext::push_attrib(std::uint32_t mask) {
     f.clear_stencil = clear_stencil_;
     f.clear_accum = clear_accum_;
     f.list_base = lists_.base();
+    f.texture_1d = textures_.enabled_1d;
+    f.texture_2d = textures_.enabled_2d;
+    f.bound_1d = textures_.bound_1d;
+    f.bound_2d = textures_.bound_2d;
+    for (int i = 0; i < 4; ++i) f.tex_gen[i] = textures_.gen[i];
+    f.texcoord = textures_.current_texcoord;
     attrib_stack_.push_back(f);
     return gl_ok;
 }
@@ -105,7 +112,17 @@ void GlContext::restore_attrib(const AttribFrame& f) {
         current_color_ = f.color;
         current_normal_ = f.normal;
         current_edge_flag_ = f.edge_flag;
+        textures_.current_texcoord = f.texcoord;
         n_eye_valid_ = false;
+    }
+    if (m & GL_TEXTURE_BIT) {
+        // A binding whose texture was deleted since falls back to the default texture.
+        const auto exists = [&](std::uint32_t name) { return name == 0 || textures_.objects.count(name) != 0; };
+        textures_.bound_1d = exists(f.bound_1d) ? f.bound_1d : 0;
+        textures_.bound_2d = exists(f.bound_2d) ? f.bound_2d : 0;
+        for (int i = 0; i < 4; ++i) textures_.gen[i] = f.tex_gen[i];
+        state_.texture_unit.env_mode = s.texture_unit.env_mode;
+        state_.texture_unit.env_color = s.texture_unit.env_color;
     }
     if (m & GL_DEPTH_BUFFER_BIT) {
         state_.depth_test = s.depth_test;
@@ -124,6 +141,9 @@ void GlContext::restore_attrib(const AttribFrame& f) {
         rescale_normal_ = f.rescale_normal;
         evaluator_enables_ = f.evaluator_enables;
         n_eye_valid_ = false;
+        textures_.enabled_1d = f.texture_1d;
+        textures_.enabled_2d = f.texture_2d;
+        for (int i = 0; i < 4; ++i) textures_.gen[i].enabled = f.tex_gen[i].enabled;
         render::FragmentState enables = saved;
         for (GLenum cap : {GL_SCISSOR_TEST, GL_ALPHA_TEST, GL_STENCIL_TEST, GL_BLEND, GL_FOG, GL_COLOR_LOGIC_OP,
                            GL_POLYGON_OFFSET_FILL})

@@ -200,7 +200,7 @@ TEST_CASE("texture environments equal llvmpipe's for every base format", "[rende
             unit.env_mode = mode;
             unit.env_color = {0.2f, 0.9f, 0.4f, 0.6f};
             static constexpr GLenum internal[] = {GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGB, GL_RGBA};
-            const Differences d = [&] {
+            const Differences result = [&] {
                 // Uploaded in its own internal format: the reference must see the base format.
                 const Framebuffer fb = mesa.render_gl(view, view, [&] {
                     glMatrixMode(GL_PROJECTION);
@@ -244,8 +244,8 @@ TEST_CASE("texture environments equal llvmpipe's for every base format", "[rende
                     }
                 return d;
             }();
-            INFO("mode " << int(mode) << " format " << int(format) << ": max difference " << d.max);
-            CHECK(d.max <= 1);
+            INFO("mode " << int(mode) << " format " << int(format) << ": max difference " << result.max);
+            CHECK(result.max <= 1);
         }
 }
 

@@ -12,10 +12,9 @@
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_ONLY_PNG
 #define STBI_ONLY_JPEG
-#pragma GCC diagnostic push
+/* stb's static declarations of what this file does not use are reported at its end. */
 #pragma GCC diagnostic ignored "-Wunused-function"
 #include <stb/stb_image.h>
-#pragma GCC diagnostic pop
 
 #include "ref_harness.h"
 
