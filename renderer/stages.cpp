@@ -133,12 +133,17 @@ void setup_and_raster(const SetupVertex<Shader::varyings>& a, const SetupVertex<
         const FragmentState& f = plan.state->fragment;
         if (f.offset_fill)
             t.z.base += polygon_offset(f.offset_factor, f.offset_units, t.z.dx, t.z.dy, ctx.scene->buffers.depth_bits);
-        if (!lanes_serve(ctx.target.ops.program))
+        if constexpr (requires { decltype(shader.base)::needs_position; }) {
+            // Textured: each fragment's level of detail needs its position and the triangle.
             raster_triangle_fragments<Shader, DepthTest>(t, shader, ctx.target, ctx.band, ctx.counters);
-        else if (t.small && t.col_hi - t.col_lo < 2 * W)
-            raster_small_triangle<Shader, DepthTest, W>(t, shader, ctx.target, ctx.band, ctx.counters);
-        else
-            raster_span_triangle<Shader, DepthTest, W>(t, shader, ctx.target, ctx.band, ctx.counters);
+        } else {
+            if (!lanes_serve(ctx.target.ops.program))
+                raster_triangle_fragments<Shader, DepthTest>(t, shader, ctx.target, ctx.band, ctx.counters);
+            else if (t.small && t.col_hi - t.col_lo < 2 * W)
+                raster_small_triangle<Shader, DepthTest, W>(t, shader, ctx.target, ctx.band, ctx.counters);
+            else
+                raster_span_triangle<Shader, DepthTest, W>(t, shader, ctx.target, ctx.band, ctx.counters);
+        }
     } else {
         if constexpr (Shader::deferred) {
             if (t.small && plan.deferred_small) {
@@ -305,6 +310,13 @@ DrawFn pick_fragment_draw(bool depth_test, bool avx2) {
                       : &draw_batch_baseline<FragmentShader<Base<4>>, false>;
 }
 
+/// Textured batches' draw functions (textured_shader.hpp): one fragment at a time.
+template <class Base>
+DrawFn pick_textured_draw(bool depth_test) {
+    using S = FragmentShader<TexturedShader<Base>>;
+    return depth_test ? &draw_batch_baseline<S, true> : &draw_batch_baseline<S, false>;
+}
+
 // Tables over the specialised feature bits (lf_all).
 template <unsigned... Fs>
 constexpr std::array<VertexStageFn, sizeof...(Fs)> lighting_table(std::integer_sequence<unsigned, Fs...>,
@@ -407,13 +419,13 @@ void select_stages(BatchPlan& plan) {
         plan.vertex_stage = plan.lighting ? &position_stage<false> : &position_stage<true>;
         if (phong) {
             plan.draw = plan.lighting_context.color_material
-                            ? pick_fragment_draw<TexturedShader<PhongShader<lf_all, true>>>(plan.depth_test)
-                            : pick_fragment_draw<TexturedShader<PhongShader<lf_all, false>>>(plan.depth_test);
+                            ? pick_textured_draw<PhongShader<lf_all, true>>(plan.depth_test)
+                            : pick_textured_draw<PhongShader<lf_all, false>>(plan.depth_test);
             return;
         }
         if (plan.lighting) plan.lighting_stage = lighting_table(features, plan.kernels)[f];
-        plan.draw = plan.shading == ShadeModel::flat ? pick_fragment_draw<TexturedShader<FlatShader>>(plan.depth_test)
-                                                     : pick_fragment_draw<TexturedShader<GouraudShader>>(plan.depth_test);
+        plan.draw = plan.shading == ShadeModel::flat ? pick_textured_draw<FlatShader>(plan.depth_test)
+                                                     : pick_textured_draw<GouraudShader>(plan.depth_test);
         return;
     }
     if (plan.ops.general) {
