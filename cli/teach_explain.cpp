@@ -166,6 +166,9 @@ void append_later_writes(std::string& out, const render::PixelExplanation& e) {
 /// The fragment's colour through fog, blending, logic op and colour mask, to the pixel.
 void append_fragment(std::string& out, const render::PixelExplanation& e) {
     const render::FragmentOpsExplanation& x = e.ops;
+    if (e.textured)
+        out += "the fragment is textured: glim explain does not show the texture lookup yet, so the colour below "
+               "leaves the texture out\n";
     if (!x.fog && !x.reads_destination) {
         out += format("fragment colour %s -> 8 bits (x 255, rounded to nearest even) %s\n", v4(e.final_color).c_str(),
                       rgba(e.rgba8).c_str());

@@ -36,6 +36,7 @@ enum class ListOp : std::uint8_t {
     blend_func, blend_equation, blend_color, logic_op, fog, polygon_offset, accum, clear_accum,
     map1, map2, map_grid1, map_grid2, eval_coord1, eval_coord2, eval_point1, eval_point2, eval_mesh1, eval_mesh2,
     clip_plane,
+    bind_texture, tex_image, tex_sub_image, tex_parameter, tex_env, tex_gen, tex_coord,
 };
 
 /// The GL function a command came from, for messages ("glEnable").

@@ -187,6 +187,11 @@ GlStatus GlContext::emit_element(std::uint32_t i) {
         if (!fetch(arrays_.edge_flag, GL_EDGE_FLAG_ARRAY, false, {})) return fail(GlError::invalid_operation, unread);
         if (GlStatus s = edge_flag(bytes[0] != 0); !s) return s;
     }
+    if (arrays_.texcoord.enabled) {
+        if (!fetch(arrays_.texcoord, GL_TEXTURE_COORD_ARRAY, false, {0, 0, 0, 1}))
+            return fail(GlError::invalid_operation, unread);
+        if (GlStatus s = tex_coord(v[0], v[1], v[2], v[3]); !s) return s;
+    }
     if (arrays_.color.enabled) {
         if (!fetch(arrays_.color, GL_COLOR_ARRAY, true, {0, 0, 0, 1})) return fail(GlError::invalid_operation, unread);
         if (GlStatus s = color(v[0], v[1], v[2], v[3]); !s) return s;
@@ -209,12 +214,13 @@ GlStatus GlContext::array_element(std::int32_t i) {
 }
 
 // The whole draw is one glBegin/glEnd. Mesa draws arrays without touching the
-// current colour, normal and edge flag, so they are put back afterwards; a list
+// current colour, normal, texture coordinates and edge flag, so they are put back afterwards; a list
 // compiles the values read, and restores the last ones when it runs, as Mesa's
 // list playback copies the last vertex's attributes to the current ones.
 GlStatus GlContext::draw_indexed(GLenum mode, std::uint32_t count, const std::uint32_t* indices, std::uint32_t first) {
     const glm::vec4 color_before = current_color_;
     const glm::vec3 normal_before = current_normal_;
+    const glm::vec4 texcoord_before = textures_.current_texcoord;
     const bool edge_before = current_edge_flag_;
     GlStatus s = begin(mode);
     if (!s) return s;
@@ -227,6 +233,7 @@ GlStatus GlContext::draw_indexed(GLenum mode, std::uint32_t count, const std::ui
     if (!lists_.recording() || lists_.execute_while_compiling()) {
         current_color_ = color_before;
         current_normal_ = normal_before;
+        textures_.current_texcoord = texcoord_before;
         current_edge_flag_ = edge_before;
         n_eye_valid_ = false;
         if (state_.color_material) apply_color_material();

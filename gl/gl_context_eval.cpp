@@ -19,7 +19,7 @@ GlStatus fail(GlError e, std::string_view reason) { return GlStatus{e, reason}; 
 constexpr std::string_view in_begin_end = "not allowed between glBegin and glEnd";
 constexpr std::string_view non_finite = "glim rejects NaN and infinite values in GL calls";
 
-constexpr int map_color = 0, map_normal = 2, map_vertex3 = 7, map_vertex4 = 8;
+constexpr int map_color = 0, map_normal = 2, map_texcoord1 = 3, map_vertex3 = 7, map_vertex4 = 8;
 
 bool finite(std::initializer_list<float> v) {
     return std::all_of(v.begin(), v.end(), [](float x) { return std::isfinite(x); });
@@ -136,6 +136,13 @@ GlStatus GlContext::evaluate1(float u) {
         eval(map_color, 4);
         if (GlStatus s = color(out[0], out[1], out[2], out[3]); !s) return s;
     }
+    // The texture-coordinate map of most components wins; the others keep (s, 0, 0, 1)'s defaults.
+    for (int n = 4; n >= 1; --n) {
+        if (!evaluator_enabled(GL_MAP1_TEXTURE_COORD_1 + static_cast<GLenum>(n - 1))) continue;
+        eval(map_texcoord1 + n - 1, n);
+        if (GlStatus s = tex_coord(out[0], out[1], out[2], out[3]); !s) return s;
+        break;
+    }
     // Without a vertex map an evaluation only sets the other attributes.
     if (evaluator_enabled(GL_MAP1_VERTEX_4)) eval(map_vertex4, 4);
     else if (evaluator_enabled(GL_MAP1_VERTEX_3)) eval(map_vertex3, 3);
@@ -159,6 +166,13 @@ GlStatus GlContext::evaluate2(float u, float v) {
     if (evaluator_enabled(GL_MAP2_COLOR_4)) {
         eval(map_color, 4);
         if (GlStatus s = color(out[0], out[1], out[2], out[3]); !s) return s;
+    }
+    // The texture-coordinate map of most components wins; the others keep (s, 0, 0, 1)'s defaults.
+    for (int n = 4; n >= 1; --n) {
+        if (!evaluator_enabled(GL_MAP2_TEXTURE_COORD_1 + static_cast<GLenum>(n - 1))) continue;
+        eval(map_texcoord1 + n - 1, n);
+        if (GlStatus s = tex_coord(out[0], out[1], out[2], out[3]); !s) return s;
+        break;
     }
     int index, dim;
     if (evaluator_enabled(GL_MAP2_VERTEX_4)) index = map_vertex4, dim = 4;

@@ -4,7 +4,9 @@
 
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "interpreter/nodes.hpp"
 
@@ -54,6 +56,7 @@ std::span<const BuiltinInfo> gl_fragment_builtins();  // builtins_gl_fragment.cp
 std::span<const BuiltinInfo> gl_array_builtins();  // builtins_gl_arrays.cpp (vertex arrays)
 std::span<const BuiltinInfo> gl_eval_builtins();  // builtins_gl_eval.cpp (evaluators)
 std::span<const BuiltinInfo> gl_clip_builtins();  // builtins_gl_clip.cpp (glClipPlane)
+std::span<const BuiltinInfo> gl_texture_builtins();  // builtins_gl_texture.cpp (texturing, GLU mipmaps)
 std::span<const BuiltinInfo> glu_glut_builtins();
 std::span<const BuiltinInfo> glim_builtins();  // builtins_glim.cpp (glTF engineer)
 std::span<const BuiltinInfo> string_builtins();  // builtins_string.cpp (string.h, ctype.h, sprintf)
@@ -89,6 +92,14 @@ std::string format_va_list(Machine& m, const Value* args, const BuiltinCall& cal
 /// A cell's object representation as a scalar of kind k (little-endian, as on the
 /// machines glim runs on): what C's bytes of the object hold.
 std::uint64_t cell_object_bits(const Cell& cell, ScalarKind k);
+/// The first `bytes` bytes of the object representation of array argument `arg` (a
+/// `const GLvoid *`, 'V', whatever its element type: C passes the array's bytes), as GL reads
+/// pixel and name data; an error at the argument if it is shorter or not written.
+/// `what` names what the bytes hold in that message ("3 names"), if not empty.
+std::vector<std::uint8_t> read_bytes(Machine& m, const BuiltinCall& call, int arg, Ptr p, std::uint64_t bytes,
+                                     const std::string& what = {});
+/// Stores `bytes` into array argument `arg` as its object representation (GL writing pixels).
+void write_bytes(Machine& m, const BuiltinCall& call, int arg, Ptr p, std::span<const std::uint8_t> bytes);
 /// Checks an output array argument has room for n elements.
 void check_room(const BuiltinCall& call, int arg, Ptr p, int n);
 /// GL accepts NaN and infinity, but glim rejects them at the call (they would poison

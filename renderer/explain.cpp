@@ -227,6 +227,7 @@ PixelSources find_pixel_sources(const Scene& scene, const RenderOptions& options
         // three id bytes are equal at every vertex, so interpolation keeps them.
         st.shade_model = spelling.alpha_test && !spelling.flat(st) ? ShadeModel::smooth : ShadeModel::flat;
         st.lighting = false;
+        st.texture_unit.texture = -1;  // the id scene has no texture images or coordinates
         // The operations that change a fragment's colour would garble its id;
         // those that decide whether it is written (scissor, alpha and stencil tests, depth) stay.
         FragmentState& f = st.fragment;
@@ -731,7 +732,10 @@ PixelExplanation explain_pixel(const Scene& scene, const RenderOptions& options,
         const std::uint32_t state = e.source.kind == SourceKind::triangle ? scene.batches[e.source.batch].state
                                     : e.source.kind == SourceKind::line   ? scene.line_batches[e.source.batch].state
                                                                           : scene.point_batches[e.source.batch].state;
-        if (state < scene.states.size()) explain_fragment_ops(scene, options, scene.states[state], e);
+        if (state < scene.states.size()) {
+            e.textured = scene.states[state].texture_unit.texture >= 0;
+            explain_fragment_ops(scene, options, scene.states[state], e);
+        }
     } else {
         // The clears are replayed on the pixel, from GL's initial colour.
         e.cleared = false;

@@ -170,6 +170,7 @@ struct PixelExplanation {
     glm::vec4 interpolated{0};      // Gouraud: the interpolated colour
     glm::vec4 final_color{0};       // the fragment's shaded colour, in [0,1]
     float fog_coordinate = 0;       // the fragment's fog coordinate, as the rasterizer interpolated it
+    bool textured = false;          // drawn with a texture, which the explanation does not show yet
     FragmentOpsExplanation ops;     // fog, blending, logic op and colour mask, where they apply
     /// The accumulation buffer's history at the pixel when a glAccum(GL_RETURN)
     /// wrote it after the fragment (or the clear) explained above; empty otherwise.

@@ -77,12 +77,12 @@ void check_terms(const render::Scene& scene, render::ShadeModel mode, Figures& f
 namespace {
 
 /// Whether the image is a sum of its lighting terms: fog, blending, logic op,
-/// colour masks and the accumulation buffer are not additive.
+/// colour masks, the accumulation buffer and texturing are not additive.
 bool terms_add_up(const render::Scene& scene) {
     if (!scene.accum_ops.empty()) return false;
     for (const render::RenderState& st : scene.states) {
         const render::FragmentState& f = st.fragment;
-        if (f.fog || f.blend || f.logic_op || f.color_mask != 0xF) return false;
+        if (f.fog || f.blend || f.logic_op || f.color_mask != 0xF || st.texture_unit.texture >= 0) return false;
     }
     return true;
 }
