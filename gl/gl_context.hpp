@@ -212,6 +212,8 @@ class GlContext {
     /// glimGLTFMaterials: whether glimDrawGLTF applies the file's materials.
     void set_gltf_materials(bool on) { gltf_materials_ = on; }
     bool gltf_materials() const { return gltf_materials_; }
+    void set_gltf_lights(bool on) { gltf_lights_ = on; }
+    bool gltf_lights() const { return gltf_lights_; }
 
     const glm::mat4& eye_from_object() const { return modelview_.back(); }
     const glm::mat4& clip_from_eye() const { return projection_.back(); }
@@ -296,6 +298,7 @@ class GlContext {
     bool normal_group_open_ = false;
     std::uint32_t normal_group_first_vertex_ = 0, normal_group_first_index_ = 0;
     bool gltf_materials_ = false;
+    bool gltf_lights_ = false;  // glimGLTFLights: glimDrawGLTF sets the file's lights
 
     DisplayLists lists_;
 

@@ -11,6 +11,7 @@ add_library(glim_gltf STATIC
   gltf_load.cpp
   gltf_materials.cpp
   gltf_draw.cpp
+  gltf_framing.cpp
   gltf_export.cpp
 )
 target_include_directories(glim_gltf PUBLIC ${PROJECT_SOURCE_DIR})

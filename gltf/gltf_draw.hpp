@@ -2,8 +2,11 @@
 // the current modelview times its node transform, one GL_TRIANGLES primitive per
 // glTF primitive, with the file's normals or, for primitives without normals,
 // vertex normals computed in mesh space with area weights and the context's crease
-// angle (glimCreaseAngle). The matrix mode, modelview, current normal and
-// material are as before afterwards.
+// angle (glimCreaseAngle). COLOR_0 is the vertices' GL colour; with the file's
+// materials it multiplies the base colour and tracks the ambient and diffuse
+// (glColorMaterial), and a KHR_materials_unlit primitive is drawn with lighting
+// off in its base colour. The matrix mode, modelview, current normal, colour,
+// material, lighting and colour-material state are as before afterwards.
 #pragma once
 
 #include "gltf/gltf_model.hpp"

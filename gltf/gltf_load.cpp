@@ -337,16 +337,12 @@ struct Omission {
 };
 
 struct Omissions {
-    Omission lines, colors, skins;
+    Omission lines, skins;
 
     void report(Model& out) const {
         if (!lines.places.empty())
             out.warnings.push_back(lines.subject("primitives", "draws", "draw") +
                                    " points or lines, which glim's glTF reader does not draw yet; skipped");
-        if (!colors.places.empty())
-            out.warnings.push_back(colors.subject("primitives", "has", "have") +
-                                   " vertex colours (COLOR_0), which glim does not draw; the material or current "
-                                   "colour applies");
         if (!skins.places.empty())
             out.warnings.push_back(skins.subject("nodes", "is", "are") +
                                    " skinned; glim draws the mesh in its bind pose under the node's transform, "
@@ -398,6 +394,29 @@ struct MeshReader {
         return read_vec3(v, what);
     }
 
+    /// COLOR_0: VEC3 or VEC4 of FLOAT, or of normalized UNSIGNED_BYTE or
+    /// UNSIGNED_SHORT (glTF 2.0's attribute table); VEC3 has alpha 1.
+    std::vector<glm::vec4> colors(int accessor, const std::string& what, const std::string& path) {
+        int type = TINYGLTF_TYPE_VEC4;
+        if (accessor >= 0 && static_cast<std::size_t>(accessor) < m.accessors.size()) {
+            const tinygltf::Accessor& a = m.accessors[accessor];
+            if (a.type == TINYGLTF_TYPE_VEC3) type = TINYGLTF_TYPE_VEC3;
+            if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !a.normalized)
+                invalid(json_index("accessors", static_cast<std::size_t>(accessor)) + " (" + path +
+                        ") has integer components that are not normalized; COLOR_0 must be FLOAT or normalized "
+                        "UNSIGNED_BYTE or UNSIGNED_SHORT");
+        }
+        const ElementView v = checked_view(m, accessor, what.c_str(), type,
+                                           {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                                            TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                                           limits.max_vertices);
+        if (type == TINYGLTF_TYPE_VEC4) return read_vectors<4>(v, what);
+        std::vector<glm::vec4> out;
+        out.reserve(v.count);
+        for (const glm::vec3& c : read_vectors<3>(v, what)) out.emplace_back(c, 1.0f);
+        return out;
+    }
+
     Primitive primitive(const tinygltf::Primitive& p, const std::string& where, const std::string& path,
                         const std::vector<double>& weights) {
         Primitive out;
@@ -411,7 +430,12 @@ struct MeshReader {
                 invalid(where + " has " + std::to_string(out.normals.size()) + " normals for " +
                         std::to_string(out.positions.size()) + " positions");
         }
-        if (p.attributes.count("COLOR_0")) omissions.colors.add(path);
+        if (auto col = p.attributes.find("COLOR_0"); col != p.attributes.end()) {
+            out.colors = colors(col->second, where + " COLOR_0", path + ".attributes.COLOR_0");
+            if (out.colors.size() != out.positions.size())
+                invalid(where + " has " + std::to_string(out.colors.size()) + " colours for " +
+                        std::to_string(out.positions.size()) + " positions");
+        }
         morph(p, where, path, weights, out);
 
         std::vector<std::uint32_t> order;
@@ -564,16 +588,37 @@ std::optional<render::Material> exact_gl_material(const tinygltf::Value& extras,
     return mat;
 }
 
-/// KHR_materials_unlit in GL's terms: only emission, so that lit or not the
-/// surface shows its base colour; GL takes a lit vertex's alpha from the diffuse.
-render::Material unlit_material(const glm::vec4& base_color) {
-    render::Material mat;
-    mat.ambient = glm::vec4(0, 0, 0, 1);
-    mat.diffuse = glm::vec4(0, 0, 0, base_color.a);
-    mat.specular = glm::vec4(0, 0, 0, 1);
-    mat.emission = glm::vec4(glm::vec3(base_color), 1);
-    mat.shininess = 0;
-    return mat;
+/// extras.glim_gl_light as `glim export` writes it; anything malformed is an error.
+std::optional<render::Light> exact_gl_light(const tinygltf::Value& extras, const std::string& where) {
+    if (!extras.IsObject() || !extras.Has("glim_gl_light")) return std::nullopt;
+    const tinygltf::Value& g = extras.Get("glim_gl_light");
+    if (!g.IsObject()) invalid(where + ".extras.glim_gl_light is not an object");
+    render::Light l;
+    auto color = [&](const char* key, glm::vec4& dst) {
+        if (!g.Has(key)) return;
+        auto v = number_array(g.Get(key), 4);
+        if (!v) invalid(where + ".extras.glim_gl_light." + key + " is not 4 finite numbers");
+        dst = *v;
+    };
+    auto scalar = [&](const char* key, float& dst, double lo, double hi) {
+        if (!g.Has(key)) return;
+        const tinygltf::Value& v = g.Get(key);
+        if (!v.IsNumber() || !(v.GetNumberAsDouble() >= lo && v.GetNumberAsDouble() <= hi))
+            invalid(where + ".extras.glim_gl_light." + key + " is not a number in [" + std::to_string(lo) + ", " +
+                    std::to_string(hi) + "]");
+        dst = static_cast<float>(v.GetNumberAsDouble());
+    };
+    color("ambient", l.ambient);
+    color("diffuse", l.diffuse);
+    color("specular", l.specular);
+    scalar("spot_exponent", l.spot_exponent, 0, 128);
+    scalar("spot_cutoff", l.spot_cutoff, 0, 180);
+    if (l.spot_cutoff > 90 && l.spot_cutoff != 180)
+        invalid(where + ".extras.glim_gl_light.spot_cutoff must be in [0, 90] or 180");
+    scalar("constant_attenuation", l.constant_attenuation, 0, 1e30);
+    scalar("linear_attenuation", l.linear_attenuation, 0, 1e30);
+    scalar("quadratic_attenuation", l.quadratic_attenuation, 0, 1e30);
+    return l;
 }
 
 void convert_materials(const tinygltf::Model& m, Model& out) {
@@ -599,7 +644,7 @@ void convert_materials(const tinygltf::Model& m, Model& out) {
         mat.metallic = static_cast<float>(std::clamp(pbr.metallicFactor, 0.0, 1.0));
         mat.roughness = static_cast<float>(std::clamp(pbr.roughnessFactor, 0.0, 1.0));
         mat.gl = exact_gl_material(src.extras, where);
-        if (!mat.gl && src.extensions.count("KHR_materials_unlit")) mat.gl = unlit_material(mat.base_color);
+        mat.unlit = src.extensions.count("KHR_materials_unlit") > 0;
         out.materials.push_back(mat);
     }
 }
@@ -699,6 +744,89 @@ std::vector<glm::mat4> gpu_instances(const tinygltf::Model& m, const tinygltf::V
     return out;
 }
 
+// ------------------------------------------------------------------ cameras and lights
+
+void convert_cameras(const tinygltf::Model& m, Model& out) {
+    for (std::size_t i = 0; i < m.cameras.size(); ++i) {
+        const tinygltf::Camera& c = m.cameras[i];
+        const std::string path = json_index("cameras", i);
+        Camera cam;
+        auto positive = [&](double v, const std::string& key) {
+            if (!(std::isfinite(v) && v > 0 && v < 1e30)) invalid(path + "." + key + " must be a positive number");
+            return static_cast<float>(v);
+        };
+        if (c.type == "perspective") {
+            const tinygltf::PerspectiveCamera& p = c.perspective;
+            cam.yfov = positive(p.yfov, "perspective.yfov");
+            if (!(cam.yfov < 3.14159f)) invalid(path + ".perspective.yfov must be less than pi");
+            cam.znear = positive(p.znear, "perspective.znear");
+            if (p.aspectRatio != 0) cam.aspect = positive(p.aspectRatio, "perspective.aspectRatio");
+            if (p.zfar != 0) {
+                cam.zfar = positive(p.zfar, "perspective.zfar");
+                if (!(cam.zfar > cam.znear)) invalid(path + ".perspective.zfar must be greater than znear");
+            }
+        } else if (c.type == "orthographic") {
+            const tinygltf::OrthographicCamera& o = c.orthographic;
+            cam.perspective = false;
+            auto nonzero = [&](double v, const std::string& key) {
+                if (!(std::isfinite(v) && v != 0 && std::fabs(v) < 1e30)) invalid(path + "." + key + " must be a non-zero number");
+                return static_cast<float>(v);
+            };
+            cam.xmag = nonzero(o.xmag, "orthographic.xmag");
+            cam.ymag = nonzero(o.ymag, "orthographic.ymag");
+            if (!(std::isfinite(o.znear) && o.znear >= 0)) invalid(path + ".orthographic.znear must be 0 or more");
+            cam.znear = static_cast<float>(o.znear);
+            cam.zfar = positive(o.zfar, "orthographic.zfar");
+            if (!(cam.zfar > cam.znear)) invalid(path + ".orthographic.zfar must be greater than znear");
+        } else {
+            invalid(path + ".type is \"" + c.type + "\"; glTF cameras are \"perspective\" or \"orthographic\"");
+        }
+        out.cameras.push_back(cam);
+    }
+}
+
+/// The KHR_lights_punctual light node `n` places, if any.
+std::optional<PunctualLight> node_light(const tinygltf::Model& m, const tinygltf::Node& n, int index) {
+    auto ext = n.extensions.find("KHR_lights_punctual");
+    if (ext == n.extensions.end()) return std::nullopt;
+    const std::string path = json_index("nodes", static_cast<std::size_t>(index)) + ".extensions.KHR_lights_punctual";
+    if (!ext->second.IsObject() || !ext->second.Has("light") || !ext->second.Get("light").IsInt())
+        invalid(path + ".light is missing or not an integer");
+    const int li = ext->second.Get("light").GetNumberAsInt();
+    if (li < 0 || static_cast<std::size_t>(li) >= m.lights.size())
+        invalid(path + ".light is " + std::to_string(li) + ", but the file has " + std::to_string(m.lights.size()) +
+                " lights");
+    const tinygltf::Light& src = m.lights[static_cast<std::size_t>(li)];
+    const std::string lpath = "extensions.KHR_lights_punctual.lights[" + std::to_string(li) + "]";
+    PunctualLight l;
+    l.path = json_index("nodes", static_cast<std::size_t>(index));
+    if (src.type == "directional") l.kind = PunctualLight::Kind::directional;
+    else if (src.type == "point") l.kind = PunctualLight::Kind::point;
+    else if (src.type == "spot") l.kind = PunctualLight::Kind::spot;
+    else invalid(lpath + ".type is \"" + src.type + "\"; it must be directional, point or spot");
+    if (!src.color.empty()) {
+        if (src.color.size() != 3) invalid(lpath + ".color is not 3 numbers");
+        for (int c = 0; c < 3; ++c) {
+            if (!(std::isfinite(src.color[c]) && src.color[c] >= 0)) invalid(lpath + ".color is not 3 numbers of 0 or more");
+            l.color[c] = static_cast<float>(src.color[c]);
+        }
+    }
+    auto finite_nonneg = [&](double v, const char* key) {
+        if (!(std::isfinite(v) && v >= 0 && v < 1e30)) invalid(lpath + "." + key + " must be a number of 0 or more");
+        return static_cast<float>(v);
+    };
+    l.intensity = finite_nonneg(src.intensity, "intensity");
+    l.range = finite_nonneg(src.range, "range");
+    if (l.kind == PunctualLight::Kind::spot) {
+        l.inner_cone = finite_nonneg(src.spot.innerConeAngle, "spot.innerConeAngle");
+        l.outer_cone = finite_nonneg(src.spot.outerConeAngle, "spot.outerConeAngle");
+        if (!(l.outer_cone > 0 && l.outer_cone <= 1.5707964f && l.inner_cone < l.outer_cone))
+            invalid(lpath + ".spot needs 0 <= innerConeAngle < outerConeAngle <= pi/2");
+    }
+    l.gl = exact_gl_light(src.extras, lpath);
+    return l;
+}
+
 struct Walker {
     const tinygltf::Model& m;
     Model& out;
@@ -736,6 +864,17 @@ struct Walker {
             invalid("the node hierarchy is deeper than glim's limit of " + std::to_string(limits.max_node_depth));
         const tinygltf::Node& n = m.nodes[index];
         const glm::mat4 scene_from_node = scene_from_parent * local_transform(n, where);
+        if (n.camera >= 0) {
+            if (static_cast<std::size_t>(n.camera) >= out.cameras.size())
+                invalid(where + " refers to camera " + std::to_string(n.camera) + ", but the file has " +
+                        std::to_string(out.cameras.size()));
+            Camera& cam = out.cameras[static_cast<std::size_t>(n.camera)];
+            if (!cam.scene_from_camera) cam.scene_from_camera = scene_from_node;
+        }
+        if (std::optional<PunctualLight> light = node_light(m, n, index)) {
+            light->scene_from_light = scene_from_node;
+            out.lights.push_back(*light);
+        }
         if (n.mesh >= 0) {
             if (static_cast<std::size_t>(n.mesh) >= m.meshes.size())
                 invalid(where + " refers to mesh " + std::to_string(n.mesh) + ", but the file has " +
@@ -786,7 +925,7 @@ void convert_scene(const tinygltf::Model& m, Model& out, const LoadLimits& limit
 /// The extensions glim implements. Any other is refused when the file requires
 /// it and named in a warning when the file only uses it.
 constexpr std::string_view supported_extensions[] = {"KHR_mesh_quantization", "KHR_materials_unlit",
-                                                      "EXT_mesh_gpu_instancing"};
+                                                      "EXT_mesh_gpu_instancing", "KHR_lights_punctual"};
 
 constexpr std::string_view unsupported_version = "glTF 1.0 is not supported; convert to 2.0";
 
@@ -1088,6 +1227,7 @@ std::optional<Model> load_gltf_bytes(const std::string& name, const std::string&
     out.warnings = pre.warnings;
     const bool converted = reporting_invalid(name, error, [&] {
         convert_materials(model, out);
+        convert_cameras(model, out);
         Omissions omissions;
         MeshReader reader{model, limits, pre.quantization, limits.max_vertices, omissions};
         convert_meshes(reader, out);

@@ -21,6 +21,7 @@ namespace glim::gltf {
 struct Primitive {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;        // empty when the file has none
+    std::vector<glm::vec4> colors;         // COLOR_0 as RGBA (alpha 1 for VEC3); empty when none
     std::vector<std::uint32_t> triangles;  // 3 indices into positions per triangle
     int material = -1;                     // into Model::materials, -1: none
 };
@@ -37,9 +38,10 @@ struct PbrMaterial {
     float metallic = 1, roughness = 1;  // glTF's defaults
     glm::vec3 emissive{0, 0, 0};
     /// The exact GL material, when the file was written by `glim export`
-    /// (its "extras": {"glim_gl_material": ...}) or the material is
-    /// KHR_materials_unlit (emission only); it wins over the factors.
+    /// (its "extras": {"glim_gl_material": ...}); it wins over the factors.
     std::optional<render::Material> gl;
+    /// KHR_materials_unlit: drawn with GL lighting off, in the base colour.
+    bool unlit = false;
 };
 
 /// A mesh placed by the node hierarchy of the scene: parent transforms applied.
@@ -48,10 +50,35 @@ struct Instance {
     std::uint32_t mesh = 0;
 };
 
+/// A camera of the file's `cameras`, with the first node of the scene that places it.
+struct Camera {
+    bool perspective = true;
+    float yfov = 0, aspect = 0;  // aspect 0: the viewport's (glTF's rule when the file gives none)
+    float xmag = 0, ymag = 0;
+    float znear = 0, zfar = 0;   // perspective zfar 0: infinite
+    std::optional<glm::mat4> scene_from_camera;  // none when no node of the scene places it
+};
+
+/// A KHR_lights_punctual light placed by a node of the scene.
+struct PunctualLight {
+    enum class Kind { directional, point, spot } kind = Kind::point;
+    glm::vec3 color{1, 1, 1};
+    float intensity = 1;
+    float range = 0;  // 0: none
+    float inner_cone = 0, outer_cone = 0.7853982f;  // radians
+    glm::mat4 scene_from_light{1.0f};  // the light shines down its node's -Z
+    std::string path;                  // "nodes[3]", for messages
+    /// The exact GL light, when the file was written by `glim export`
+    /// (extras.glim_gl_light): its colours, attenuation and spot shape win.
+    std::optional<render::Light> gl;
+};
+
 struct Model {
     std::vector<Mesh> meshes;
     std::vector<PbrMaterial> materials;
     std::vector<Instance> instances;
+    std::vector<Camera> cameras;        // as the file's `cameras`
+    std::vector<PunctualLight> lights;  // in the order the scene's nodes place them
     std::vector<std::string> warnings;  // what was valid glTF but is not drawn
 };
 

@@ -162,7 +162,10 @@ std::optional<ast::Program> parse_program(const SourceFile& script, DiagnosticSi
         std::optional<grammar::Preprocessed> pp = grammar::preprocess(script, script.folder(), sink);
         if (!pp) return std::nullopt;
         sink.set_source_map(pp->map);
-        auto unit = std::make_shared<const SourceFile>(script.name(), std::move(pp->text), pp->map);
+        // The unit keeps the script's folder: files the script names (glimDrawGLTF) are found from it.
+        auto made = std::make_shared<SourceFile>(script.name(), std::move(pp->text), pp->map);
+        made->set_folder(script.folder());
+        std::shared_ptr<const SourceFile> unit = std::move(made);
         const SourceFile& file = *unit;
         TokenTable tokens;
         if (!grammar::lex(file, sink, tokens, max_nesting_depth)) return std::nullopt;

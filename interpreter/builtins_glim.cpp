@@ -1,9 +1,11 @@
 // glim's own builtins (GL extension style): computed vertex normals for
-// glBegin/glEnd geometry, and glTF models drawn into the scene.
+// glBegin/glEnd geometry, and glTF models drawn into the scene, with the
+// file's bounds, cameras and lights to frame them.
 #include <filesystem>
 #include <string>
 
 #include "gltf/gltf_draw.hpp"
+#include "gltf/gltf_framing.hpp"
 #include "gltf/gltf_load.hpp"
 #include "interpreter/builtins.hpp"
 #include "gl/gl_constants.hpp"
@@ -43,28 +45,90 @@ Value gltf_materials(Machine& m, Args a, Call c) {
     return {};
 }
 
-/// A relative path names a file beside the script (as #include "..." does in
-/// C), or in the working directory when the script comes from standard input.
+/// A relative path names a file in the script's folder (as #include "..."
+/// does in C: SourceFile::folder), or in the working directory when the script
+/// comes from standard input.
 std::string resolve_path(const Machine& m, const std::string& path) {
     const std::filesystem::path p(path);
-    if (p.is_absolute() || m.file.name() == "<stdin>") return path;
-    const std::filesystem::path dir = std::filesystem::path(m.file.name()).parent_path();
-    return dir.empty() ? path : (dir / p).string();
+    const std::string dir = m.file.folder();
+    if (p.is_absolute() || dir == ".") return path;
+    return (std::filesystem::path(dir) / p).string();
 }
 
-Value draw_gltf(Machine& m, Args, Call c) {
-    // The model draws around state it reads first (material, normal, matrix mode); in a
-    // list that would be the state at compile time, not at each call.
-    if (m.gl.display_lists().compiling())
-        throw_error(c.range, "glimDrawGLTF inside glNewList/glEndList is not supported",
-                    "draw the model outside the display list");
+/// The model at the call's path argument, with its warnings reported at the call.
+gltf::Model load_model(Machine& m, Call c, const char* who) {
     const std::string path = resolve_path(m, *c.texts[0]);
     std::string error;
     std::optional<gltf::Model> model = gltf::load_gltf(path, error);
-    if (!model) throw_error(c.range, "glimDrawGLTF: " + error);
-    for (const std::string& w : model->warnings) m.sink.warning(c.range, "glimDrawGLTF: " + path + ": " + w);
+    if (!model) throw_error(c.range, std::string(who) + ": " + error);
+    for (const std::string& w : model->warnings) m.sink.warning(c.range, std::string(who) + ": " + path + ": " + w);
+    return std::move(*model);
+}
+
+/// These read state (the material, normal and matrix mode, the viewport) at
+/// the call; in a list that would be the state at compile time, not at each call.
+void refuse_in_list(Machine& m, Call c, const char* what) {
+    if (m.gl.display_lists().compiling())
+        throw_error(c.range, std::string(c.name) + " inside glNewList/glEndList is not supported",
+                    std::string("call it outside the display list") + what);
+}
+
+Value draw_gltf(Machine& m, Args, Call c) {
+    refuse_in_list(m, c, "");
+    const gltf::Model model = load_model(m, c, "glimDrawGLTF");
     m.set_call_position(c.loc);
-    m.check_gl(gltf::draw_model(m.gl, *model, m.gl.gltf_materials()), c.name, c.range);
+    if (m.gl.gltf_lights()) {
+        std::size_t applied = 0;
+        m.check_gl(gltf::apply_lights(m.gl, model, applied), c.name, c.range);
+        if (applied < model.lights.size())
+            m.sink.warning(c.range, "glimDrawGLTF: " + resolve_path(m, *c.texts[0]) + ": the file places " +
+                                        std::to_string(model.lights.size()) + " lights; GL has 8, so " +
+                                        std::to_string(model.lights.size() - applied) + " (from " +
+                                        model.lights[applied].path + " on) are not lit");
+    }
+    m.check_gl(gltf::draw_model(m.gl, model, m.gl.gltf_materials()), c.name, c.range);
+    return {};
+}
+
+Value gltf_lights(Machine& m, Args a, Call) {
+    m.gl.set_gltf_lights(a[0].i != 0);
+    return {};
+}
+
+// glimGLTFBounds(path, min, max): the box around what glimDrawGLTF(path) draws.
+Value gltf_bounds(Machine& m, Args a, Call c) {
+    const gltf::Model model = load_model(m, c, "glimGLTFBounds");
+    check_room(c, 1, a[1].p, 3);
+    check_room(c, 2, a[2].p, 3);
+    const std::optional<gltf::Bounds> box = gltf::model_bounds(model);
+    if (!box)
+        throw_error(c.range, "glimGLTFBounds: " + resolve_path(m, *c.texts[0]) + ": the default scene draws no triangles, so it has no bounds");
+    for (int i = 0; i < 3; ++i) {
+        Value lo{}, hi{};
+        lo.f = box->min[i];
+        hi.f = box->max[i];
+        m.mem[a[1].p.addr + static_cast<std::uint32_t>(i)] = {lo, true};
+        m.mem[a[2].p.addr + static_cast<std::uint32_t>(i)] = {hi, true};
+    }
+    return {};
+}
+
+// glimGLTFCamera(path, index): the file's camera as the projection and the view.
+Value gltf_camera(Machine& m, Args a, Call c) {
+    refuse_in_list(m, c, ": the viewport's aspect is read at the call");
+    const gltf::Model model = load_model(m, c, "glimGLTFCamera");
+    float viewport[16] = {};
+    int n = 0;
+    (void)m.gl.get_floats(gl::GL_VIEWPORT, viewport, n);
+    const float aspect = viewport[3] > 0 ? viewport[2] / viewport[3] : 0.0f;
+    std::string error;
+    const std::optional<gltf::CameraMatrices> cam = gltf::camera_matrices(model, a[1].i, aspect, error);
+    if (!cam) throw_error(c.args[1]->range, "glimGLTFCamera: " + resolve_path(m, *c.texts[0]) + ": " + error);
+    m.set_call_position(c.loc);
+    m.check_gl(m.gl.matrix_mode(gl::GL_PROJECTION), c.name, c.range);
+    m.check_gl(m.gl.load_matrix(cam->clip_from_eye), c.name, c.range);
+    m.check_gl(m.gl.matrix_mode(gl::GL_MODELVIEW), c.name, c.range);
+    m.check_gl(m.gl.load_matrix(cam->eye_from_scene), c.name, c.range);
     return {};
 }
 
@@ -73,6 +137,9 @@ const BuiltinInfo table[] = {
     {"glimCreaseAngle", 'v', "f", &crease_angle},
     {"glimGLTFMaterials", 'v', "b", &gltf_materials},
     {"glimDrawGLTF", 'v', "s", &draw_gltf},
+    {"glimGLTFLights", 'v', "b", &gltf_lights},
+    {"glimGLTFBounds", 'v', "sGG", &gltf_bounds},
+    {"glimGLTFCamera", 'v', "si", &gltf_camera},
 };
 
 }  // namespace

@@ -610,13 +610,17 @@ TEST_CASE("morph targets: the mesh's default weights, and a node's own, applied 
     CHECK_ERROR("morph_node_weights.gltf", bad, "nodes[1].weights has 1 values, but meshes[0] has 2 morph targets");
 }
 
-TEST_CASE("dropped content: vertex colours and skins each named in one warning per file") {
+TEST_CASE("dropped content: skins named in one warning per file; vertex colours read") {
     Model m = load_ok(cases + "dropped_content.gltf");
-    REQUIRE(m.warnings.size() == 2);
-    CHECK(m.warnings[0] == "meshes[0].primitives[0] and 1 more primitives have vertex colours (COLOR_0), which glim "
-                           "does not draw; the material or current colour applies");
-    CHECK(m.warnings[1] == "nodes[0] is skinned; glim draws the mesh in its bind pose under the node's transform, "
+    REQUIRE(m.warnings.size() == 1);
+    CHECK(m.warnings[0] == "nodes[0] is skinned; glim draws the mesh in its bind pose under the node's transform, "
                            "without the joints");
+    REQUIRE(m.meshes[0].primitives.size() == 2);
+    for (const Primitive& p : m.meshes[0].primitives) {
+        REQUIRE(p.colors.size() == 3);
+        CHECK(p.colors[0] == glm::vec4(1, 0, 0, 1));
+        CHECK(p.colors[2] == glm::vec4(0, 0, 1, 1));
+    }
     CHECK(m.instances.size() == 1);
     // Points and lines in several primitives: one warning too.
     std::string error;
@@ -641,15 +645,12 @@ TEST_CASE("EXT_mesh_gpu_instancing: one instance per element, in the node's spac
     for (const Instance& i : m.instances) CHECK(i.mesh == 0);
 }
 
-TEST_CASE("KHR_materials_unlit: the base colour as GL emission, nothing for the lights to add") {
+TEST_CASE("KHR_materials_unlit: the material says unlit, its factors as the file has them") {
     Model m = load_ok(cases + "unlit.gltf");
     CHECK(m.warnings.empty());
     REQUIRE(m.materials.size() == 1);
-    const render::Material gl = gl_material_from_gltf(m.materials[0]);
-    CHECK(gl.emission == glm::vec4(0.2f, 0.4f, 0.6f, 1));
-    CHECK(gl.diffuse == glm::vec4(0, 0, 0, 0.5f));
-    CHECK(gl.ambient == glm::vec4(0, 0, 0, 1));
-    CHECK(gl.specular == glm::vec4(0, 0, 0, 1));
+    CHECK(m.materials[0].unlit);
+    CHECK(m.materials[0].base_color == glm::vec4(0.2f, 0.4f, 0.6f, 0.5f));
 }
 
 TEST_CASE("glTF 1.0: .gltf with asset.version 1.0 or no asset, and a version 1 .glb") {
@@ -753,4 +754,84 @@ TEST_CASE("images: only the file's buffers are read from disk, never its image f
     (void)read_file(image);
     CHECK(read(fd, events, sizeof events) > 0);
     close(fd);
+}
+
+// ------------------------------------------------------------------ Khronos sample models (tests/gltf/khronos/)
+
+namespace {
+
+const std::string khronos = std::string(GLIM_SOURCE_DIR) + "/tests/gltf/khronos/";
+
+}  // namespace
+
+TEST_CASE("Khronos SimpleMorph: the mesh's default weights [0.5, 0.5] move the apex to (0.5, 1.5, 0)") {
+    Model m = load_ok(khronos + "SimpleMorph.gltf");
+    CHECK(m.warnings.empty());
+    REQUIRE(m.instances.size() == 1);
+    const Primitive& p = m.meshes[0].primitives[0];
+    REQUIRE(p.positions.size() == 3);
+    // Base (0.5, 0.5, 0) + 0.5 (-1, 1, 0) + 0.5 (1, 1, 0), as the buffer holds them.
+    CHECK(p.positions[0] == glm::vec3(0, 0, 0));
+    CHECK(p.positions[1] == glm::vec3(1, 0, 0));
+    CHECK(p.positions[2] == glm::vec3(0.5f, 1.5f, 0));
+}
+
+TEST_CASE("Khronos BoxVertexColors: COLOR_0 drawn as GL colours, tracking ambient and diffuse when lit") {
+    using namespace glim::gl;
+    Model m = load_ok(khronos + "BoxVertexColors.gltf");
+    CHECK(m.warnings.empty());
+    const Primitive& p = m.meshes[0].primitives[0];
+    REQUIRE(p.colors.size() == 24);
+    REQUIRE(p.triangles.size() == 36);
+
+    for (bool materials : {false, true}) {
+        render::Scene scene;
+        GlContext gl(scene);
+        REQUIRE(gl.enable(GL_LIGHTING, true));
+        REQUIRE(gl.color(0.25f, 0.5f, 0.75f, 1));
+        REQUIRE(draw_model(gl, m, materials));
+        REQUIRE(gl.finish_scene());
+        REQUIRE(scene.triangle_count() == 12);
+        for (std::size_t c = 0; c < 36; ++c)
+            CHECK(scene.vertices.color[scene.indices[c]] == p.colors[p.triangles[c]]);
+        const render::RenderState& st = scene.states[scene.batches[0].state];
+        CHECK(st.lighting);
+        // With the file's materials, COLOR_0 times the (default, white) base colour tracks ambient and diffuse.
+        CHECK(st.color_material == materials);
+        if (materials) CHECK(st.color_material_mode == render::ColorMaterialMode::ambient_and_diffuse);
+        // The colour state is back as it was.
+        float v[16];
+        int n = 0;
+        REQUIRE(gl.get_floats(GL_CURRENT_COLOR, v, n));
+        CHECK(glm::vec4(v[0], v[1], v[2], v[3]) == glm::vec4(0.25f, 0.5f, 0.75f, 1));
+        bool on = false;
+        REQUIRE(gl.is_enabled(GL_COLOR_MATERIAL, on));
+        CHECK(!on);
+        REQUIRE(gl.is_enabled(GL_LIGHTING, on));
+        CHECK(on);
+    }
+}
+
+TEST_CASE("KHR_materials_unlit with the file's materials: lighting off, the base colour as the GL colour") {
+    using namespace glim::gl;
+    Model m = load_ok(cases + "unlit.gltf");
+    render::Scene scene;
+    GlContext gl(scene);
+    REQUIRE(gl.enable(GL_LIGHTING, true));
+    REQUIRE(draw_model(gl, m, true));
+    REQUIRE(gl.finish_scene());
+    REQUIRE(scene.triangle_count() >= 1);
+    const render::RenderState& st = scene.states[scene.batches[0].state];
+    CHECK(!st.lighting);
+    CHECK(scene.vertices.color[scene.indices[0]] == glm::vec4(0.2f, 0.4f, 0.6f, 0.5f));
+    bool on = false;
+    REQUIRE(gl.is_enabled(GL_LIGHTING, on));
+    CHECK(on);
+    // Without them the script's GL state decides: lit, in the current material.
+    render::Scene scene2;
+    GlContext gl2(scene2);
+    REQUIRE(gl2.enable(GL_LIGHTING, true));
+    REQUIRE(draw_model(gl2, m, false));
+    REQUIRE(gl2.finish_scene());
+    CHECK(scene2.states[scene2.batches[0].state].lighting);
 }

@@ -307,6 +307,60 @@ TEST_CASE("glimDrawGLTF reports a bad file at the call, naming the file and the 
     CHECK(d2.find("refers to accessor 3, but the file has 0") != std::string::npos);
 }
 
+TEST_CASE("glimGLTFCamera, glimGLTFBounds and glimGLTFLights report bad requests at the call") {
+    const std::string script = models + "probe.glim";
+    const std::string d = run_errors(script, "glimGLTFCamera(\"khronos/Cameras.gltf\", 2);\n");
+    INFO(d);
+    CHECK(d.find("probe.glim:1:40: error: glimGLTFCamera: " + models +
+                 "khronos/Cameras.gltf: camera 2 does not exist: the file has 2 cameras") != std::string::npos);
+    // A camera no node places has no view.
+    const std::string unplaced = (scratch_dir() / "unplaced_camera.gltf").string();
+    std::string cams = test::read_text(models + "khronos/Cameras.gltf");
+    cams.replace(cams.find("\"camera\" : 1"), 12, "\"camera\" : 0");
+    std::ofstream(unplaced) << cams;
+    const std::string d1 = run_errors(script, "glimGLTFCamera(\"" + unplaced + "\", 1);\n");
+    INFO(d1);
+    CHECK(d1.find("cameras[1] is placed by no node of the scene, so it has no view") != std::string::npos);
+    // Nothing drawn: no bounds, an error rather than a box of zeros.
+    const std::string d2 = run_errors(script, "GLfloat lo[3], hi[3];\nglimGLTFBounds(\"empty_scene.gltf\", lo, hi);\n");
+    INFO(d2);
+    CHECK(d2.find("probe.glim:2:1: warning: glimGLTFBounds: " + models +
+                  "empty_scene.gltf: the default scene, scenes[0], has no nodes; nothing is drawn") != std::string::npos);
+    CHECK(d2.find("probe.glim:2:1: error: glimGLTFBounds: " + models +
+                  "empty_scene.gltf: the default scene draws no triangles, so it has no bounds") != std::string::npos);
+    // Too small an output array: an error at the argument.
+    const std::string d3 = run_errors(script, "GLfloat lo[2], hi[3];\nglimGLTFBounds(\"lights.gltf\", lo, hi);\n");
+    INFO(d3);
+    CHECK(d3.find("glimGLTFBounds writes 3 elements to argument 2, but it has only 2") != std::string::npos);
+    // Inside a display list, where the viewport would be read at compile time.
+    const std::string d4 = run_errors(script, "glNewList(1, GL_COMPILE);\nglimGLTFCamera(\"lights.gltf\", 0);\n");
+    INFO(d4);
+    CHECK(d4.find("glimGLTFCamera inside glNewList/glEndList is not supported") != std::string::npos);
+}
+
+TEST_CASE("glimGLTFLights: more lights than GL's 8 light the first 8 and warn once") {
+    // lights.gltf and nine more nodes placing its point light: 12 lights.
+    const std::string text = test::read_text(models + "lights.gltf");
+    const std::string path = (scratch_dir() / "nine_lights.gltf").string();
+    tinygltf::TinyGLTF io;
+    tinygltf::Model m;
+    std::string err, warn;
+    REQUIRE(io.LoadASCIIFromString(&m, &err, &warn, text.data(), static_cast<unsigned>(text.size()), models));
+    for (int i = 0; i < 9; ++i) {
+        tinygltf::Node n;
+        tinygltf::Value::Object light;
+        light["light"] = tinygltf::Value(1);
+        n.extensions["KHR_lights_punctual"] = tinygltf::Value(light);
+        m.nodes.push_back(n);
+        m.scenes[0].nodes.push_back(static_cast<int>(m.nodes.size() - 1));
+    }
+    REQUIRE(io.WriteGltfSceneToFile(&m, path, true, true, true, false));
+    const std::string d = run_errors(models + "probe.glim", "glimGLTFLights(GL_TRUE);\nglimDrawGLTF(\"" + path + "\");\n");
+    INFO(d);
+    // Nodes 1 to 8 hold the first 8 lights.
+    CHECK(d.find("the file places 12 lights; GL has 8, so 4 (from nodes[9] on) are not lit") != std::string::npos);
+}
+
 TEST_CASE("glimVertexNormals and glimCreaseAngle validate like GL calls") {
     const std::string script = models + "probe.glim";
     CHECK(run_errors(script, "glimVertexNormals(GL_LIGHTING);\n").find("GL_INVALID_ENUM") != std::string::npos);

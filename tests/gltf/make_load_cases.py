@@ -173,3 +173,22 @@ write("buffer_dev_zero.gltf", triangle(buffers=[{"byteLength": 80, "uri": "../" 
 empty = triangle()
 empty["scenes"] = [{"nodes": []}]
 write("empty_scene.gltf", empty)
+
+# KHR_lights_punctual: a directional light turned to shine down -Y, a point
+# light at (0, 2, 0) and a spot light at (1, 0, 3) shining down -Z, each placed
+# by a node; the triangle is drawn by node 0.
+lights = triangle(extensionsUsed=["KHR_lights_punctual"])
+lights["extensions"] = {"KHR_lights_punctual": {"lights": [
+    {"type": "directional", "color": [1, 0.5, 0.25], "intensity": 2},
+    {"type": "point", "color": [0, 1, 0], "intensity": 3, "range": 10},
+    {"type": "spot", "intensity": 1, "spot": {"innerConeAngle": 0.2, "outerConeAngle": 0.6}},
+]}}
+lights["nodes"] = [
+    {"mesh": 0},
+    {"rotation": [-0.7071067811865476, 0, 0, 0.7071067811865476],
+     "extensions": {"KHR_lights_punctual": {"light": 0}}},
+    {"translation": [0, 2, 0], "extensions": {"KHR_lights_punctual": {"light": 1}}},
+    {"translation": [1, 0, 3], "extensions": {"KHR_lights_punctual": {"light": 2}}},
+]
+lights["scenes"] = [{"nodes": [0, 1, 2, 3]}]
+write("lights.gltf", lights)
