@@ -68,54 +68,140 @@ render::Material effective_material(const render::RenderState& st, const glm::ve
     return m;
 }
 
+/// The draw commands of one viewport, and the state it was last drawn with.
+struct ViewportGroup {
+    render::Viewport viewport;
+    std::vector<const render::Command*> commands;
+    const render::RenderState* last = nullptr;
+};
+
+bool same_viewport(const render::Viewport& a, const render::Viewport& b) {
+    return a.x == b.x && a.y == b.y && a.width == b.width && a.height == b.height;
+}
+
+/// Winds each triangle counter-clockwise as seen from where the sum of its
+/// vertex normals points; a triangle whose normals do not say (zero area, or
+/// normals across its plane) keeps GL's front (`cw`: GL_CW was the front).
+void wind_by_normals(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
+                     std::vector<std::uint32_t>& indices, bool cw) {
+    for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+        const std::uint32_t a = indices[t], b = indices[t + 1], c = indices[t + 2];
+        const glm::vec3 face = glm::cross(positions[b] - positions[a], positions[c] - positions[a]);
+        const float along = glm::dot(face, normals[a] + normals[b] + normals[c]);
+        const bool flip = std::isfinite(along) && along != 0.0f ? along < 0.0f : cw;
+        if (flip) std::swap(indices[t + 1], indices[t + 2]);
+    }
+}
+
 class Builder {
   public:
-    Builder(const render::Scene& scene, std::vector<std::string>& notes) : scene_(scene), notes_(notes) {
+    Builder(const render::Scene& scene, const ExportOptions& options, std::vector<std::string>& notes)
+        : scene_(scene), options_(options), notes_(notes) {
         model_.asset.version = "2.0";
         model_.asset.generator = "glim export";
         model_.buffers.emplace_back();
     }
 
     tinygltf::Model build() {
-        const render::RenderState* last = nullptr;
-        for (const render::Command& c : scene_.commands) {
-            const render::PrimitiveBatch* p = nullptr;
-            if (c.kind == render::Command::Kind::lines && c.index < scene_.line_batches.size()) {
-                p = &scene_.line_batches[c.index];
-                if (p->count == 0 || scene_.line_indices.size() < 2 * (std::size_t{p->first} + p->count)) continue;
-                add_primitives(scene_.line_indices.data() + 2 * std::size_t{p->first}, 2 * std::size_t{p->count},
-                               p->state, p->source_line, TINYGLTF_MODE_LINE);
-            } else if (c.kind == render::Command::Kind::points && c.index < scene_.point_batches.size()) {
-                p = &scene_.point_batches[c.index];
-                if (p->count == 0 || scene_.point_indices.size() < std::size_t{p->first} + p->count) continue;
-                add_primitives(scene_.point_indices.data() + p->first, p->count, p->state, p->source_line,
-                               TINYGLTF_MODE_POINTS);
-            }
-            if (p) {
-                note("points and lines are exported as glTF POINTS and LINES: viewers draw them one pixel wide, "
-                     "without glLineWidth, glPointSize or stipple");
-                last = &scene_.states[p->state];
-                continue;
-            }
-            if (c.kind != render::Command::Kind::draw) continue;
-            const render::DrawBatch& b = scene_.batches[c.index];
-            if (b.index_count == 0) continue;
-            add_primitives(scene_.indices.data() + b.first_index, b.index_count, b.state, b.source_line,
-                           TINYGLTF_MODE_TRIANGLES);
-            last = &scene_.states[b.state];
+        std::vector<ViewportGroup> groups = viewport_groups();
+        if (groups.size() > 1)
+            note("the script drew in " + std::to_string(groups.size()) +
+                 " viewports: each is its own glTF scene with its own camera and lights; the default scene is the first");
+        for (std::size_t g = 0; g < groups.size(); ++g) add_scene(groups[g], g, groups.size());
+        if (model_.scenes.empty()) {
+            // A valid file that draws nothing: tinygltf writes a scene without members as null.
+            tinygltf::Scene empty;
+            empty.name = "nothing drawn";
+            model_.scenes.push_back(std::move(empty));
         }
-        if (!last && !scene_.states.empty()) last = &scene_.states.back();
-        if (last) {
-            add_camera(*last);
-            add_lights(*last);
-            add_scene_extras(*last);
-        }
-        tinygltf::Scene s;
-        for (std::size_t i = 0; i < model_.nodes.size(); ++i) s.nodes.push_back(static_cast<int>(i));
-        s.extras = Value(scene_extras_);
-        model_.scenes.push_back(std::move(s));
         model_.defaultScene = 0;
         return std::move(model_);
+    }
+
+  private:
+    const render::RenderState* command_state(const render::Command& c) const {
+        switch (c.kind) {
+            case render::Command::Kind::draw:
+                return c.index < scene_.batches.size() ? &scene_.states[scene_.batches[c.index].state] : nullptr;
+            case render::Command::Kind::lines:
+                return c.index < scene_.line_batches.size() ? &scene_.states[scene_.line_batches[c.index].state]
+                                                            : nullptr;
+            case render::Command::Kind::points:
+                return c.index < scene_.point_batches.size() ? &scene_.states[scene_.point_batches[c.index].state]
+                                                             : nullptr;
+            case render::Command::Kind::clear: return nullptr;
+        }
+        return nullptr;
+    }
+
+    /// The drawing commands grouped by viewport, in the order each viewport was first drawn in.
+    std::vector<ViewportGroup> viewport_groups() const {
+        std::vector<ViewportGroup> groups;
+        for (const render::Command& c : scene_.commands) {
+            const render::RenderState* st = command_state(c);
+            if (!st) continue;
+            auto it = std::find_if(groups.begin(), groups.end(),
+                                   [&](const ViewportGroup& g) { return same_viewport(g.viewport, st->viewport); });
+            if (it == groups.end()) {
+                groups.push_back({st->viewport, {}, nullptr});
+                it = groups.end() - 1;
+            }
+            it->commands.push_back(&c);
+            it->last = st;
+        }
+        if (groups.empty() && !scene_.states.empty()) groups.push_back({scene_.states.back().viewport, {}, &scene_.states.back()});
+        return groups;
+    }
+
+    void add_scene(const ViewportGroup& group, std::size_t index, std::size_t count) {
+        tinygltf::Scene s;
+        const std::size_t first_node = model_.nodes.size();
+        box_.reset();
+        for (const render::Command* c : group.commands) add_command(*c);
+        if (group.last) {
+            add_camera(*group.last, group.viewport);
+            add_lights(*group.last);
+        }
+        for (std::size_t i = first_node; i < model_.nodes.size(); ++i) s.nodes.push_back(static_cast<int>(i));
+        if (count > 1) {
+            const render::Viewport& v = group.viewport;
+            s.name = "viewport " + std::to_string(index) + " (" + std::to_string(v.x) + ", " + std::to_string(v.y) +
+                     ", " + std::to_string(v.width) + "x" + std::to_string(v.height) + ")";
+        }
+        if (group.last) s.extras = Value(scene_extras(*group.last, group.viewport));
+        model_.scenes.push_back(std::move(s));
+    }
+
+    void add_command(const render::Command& c) {
+        if (c.kind == render::Command::Kind::lines) {
+            const render::PrimitiveBatch& p = scene_.line_batches[c.index];
+            if (p.count == 0 || scene_.line_indices.size() < 2 * (std::size_t{p.first} + p.count)) return;
+            line_note();
+            add_primitives(scene_.line_indices.data() + 2 * std::size_t{p.first}, 2 * std::size_t{p.count}, p.state,
+                           p.source_line, p.source_column, TINYGLTF_MODE_LINE);
+        } else if (c.kind == render::Command::Kind::points) {
+            const render::PrimitiveBatch& p = scene_.point_batches[c.index];
+            if (p.count == 0 || scene_.point_indices.size() < std::size_t{p.first} + p.count) return;
+            line_note();
+            add_primitives(scene_.point_indices.data() + p.first, p.count, p.state, p.source_line, p.source_column,
+                           TINYGLTF_MODE_POINTS);
+        } else if (c.kind == render::Command::Kind::draw) {
+            const render::DrawBatch& b = scene_.batches[c.index];
+            if (b.index_count == 0) return;
+            add_primitives(scene_.indices.data() + b.first_index, b.index_count, b.state, b.source_line,
+                           b.source_column, TINYGLTF_MODE_TRIANGLES);
+        }
+    }
+
+    void line_note() {
+        note("points and lines are exported as glTF POINTS and LINES: viewers draw them one pixel wide, "
+             "without glLineWidth, glPointSize or stipple");
+    }
+
+    std::string node_name(std::uint32_t line, std::uint32_t column) const {
+        std::string call = options_.call_name ? options_.call_name(line, column) : std::string();
+        if (call.empty()) call = "draw";
+        return call + " (line " + std::to_string(line) + ")";
     }
 
   private:
@@ -149,7 +235,9 @@ class Builder {
 
     int material_index(const render::Material& m, bool two_side) {
         for (std::size_t i = 0; i < materials_.size(); ++i)
-            if (same(materials_[i], m) && model_.materials[i].doubleSided == two_side) return static_cast<int>(i);
+            if (same(materials_[i], m) && model_.materials[i].doubleSided == two_side &&
+                model_.materials[i].extensions.empty())
+                return static_cast<int>(i);
         const PbrMaterial p = gltf_material_from_gl(m);
         tinygltf::Material t;
         t.name = "material" + std::to_string(materials_.size());
@@ -172,13 +260,49 @@ class Builder {
         return static_cast<int>(materials_.size() - 1);
     }
 
+    /// Geometry GL drew without lighting: KHR_materials_unlit, white, so that
+    /// viewers show the vertex colours (COLOR_0) as GL did.
+    int unlit_material_index(bool two_side) {
+        int& slot = unlit_[two_side ? 1 : 0];
+        if (slot >= 0) return slot;
+        tinygltf::Material t;
+        t.name = two_side ? "unlit (double-sided)" : "unlit";
+        t.pbrMetallicRoughness.baseColorFactor = {1, 1, 1, 1};
+        t.pbrMetallicRoughness.metallicFactor = 0;
+        t.pbrMetallicRoughness.roughnessFactor = 1;
+        t.doubleSided = two_side;
+        t.extensions["KHR_materials_unlit"] = Value(Value::Object{});
+        model_.materials.push_back(std::move(t));
+        materials_.emplace_back();  // keeps materials_ parallel to model_.materials
+        if (std::find(model_.extensionsUsed.begin(), model_.extensionsUsed.end(), "KHR_materials_unlit") ==
+            model_.extensionsUsed.end())
+            model_.extensionsUsed.push_back("KHR_materials_unlit");
+        slot = static_cast<int>(model_.materials.size() - 1);
+        return slot;
+    }
+
     /// One mesh of `count` scene indices drawn as `mode` (triangles, lines or points).
     void add_primitives(const std::uint32_t* scene_indices, std::size_t count, std::uint32_t state,
-                        std::uint32_t source_line, int mode) {
+                        std::uint32_t source_line, std::uint32_t source_column, int mode) {
         const render::RenderState& st = scene_.states[state];
+        const bool triangles = mode == TINYGLTF_MODE_TRIANGLES;
+        if (triangles && st.cull && st.cull_mode == render::CullMode::front_and_back) {
+            note("a batch drawn with glCullFace(GL_FRONT_AND_BACK) shows nothing and is not exported");
+            return;
+        }
+        // glTF's front faces wind counter-clockwise. Where GL's facing decided
+        // what was seen or how it was lit (culling, two-sided lighting), GL's
+        // front becomes glTF's; elsewhere GL lit both sides by the normals
+        // alone, so each triangle winds to face where its normals point.
+        const bool shown_back = triangles && st.cull && st.cull_mode == render::CullMode::front;
+        const bool facing_matters = st.cull || (st.lighting && st.light_model.two_side);
+        const bool reverse = triangles && facing_matters && ((st.front_face == render::FrontFace::cw) != shown_back);
+        const bool by_normals = triangles && !facing_matters;
+        const bool double_sided = !st.cull;
         const render::VertexArrays& va = scene_.vertices;
         std::unordered_map<std::uint32_t, std::uint32_t> local;
         std::vector<glm::vec3> positions, normals;
+        std::vector<glm::vec4> colors;  // unlit batches: GL's vertex colours, clamped as GL clamps them
         std::vector<std::uint32_t> indices;
         indices.reserve(count);
         for (std::size_t i = 0; i < count; ++i) {
@@ -193,10 +317,13 @@ class Builder {
                 if (std::fabs(len - 1.0f) > 1e-3f)
                     note("normals that are not unit length are normalized (glTF requires unit normals)");
                 normals.push_back(len > 0 && std::isfinite(len) ? n / len : glm::vec3(0, 0, 1));
+                if (!st.lighting) colors.push_back(glm::clamp(va.color[v], glm::vec4(0.0f), glm::vec4(1.0f)));
             }
             indices.push_back(it->second);
         }
-        if (!st.lighting) note("a batch drawn without lighting is exported with its material (glTF viewers light it)");
+        if (reverse)
+            for (std::size_t t = 0; t + 2 < indices.size(); t += 3) std::swap(indices[t + 1], indices[t + 2]);
+        if (by_normals) wind_by_normals(positions, normals, indices, st.front_face == render::FrontFace::cw);
         if (st.light_model.two_side && !same(st.front, st.back))
             note("the back material of two-sided lighting is not exported");
 
@@ -205,6 +332,9 @@ class Builder {
             lo = glm::min(lo, p);
             hi = glm::max(hi, p);
         }
+        if (!box_) box_ = std::make_pair(lo, hi);
+        box_->first = glm::min(box_->first, lo);
+        box_->second = glm::max(box_->second, hi);
         const int pos = add_accessor(add_view(positions.data(), positions.size() * sizeof(glm::vec3), TINYGLTF_TARGET_ARRAY_BUFFER),
                                      TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, positions.size());
         model_.accessors[pos].minValues = {lo.x, lo.y, lo.z};
@@ -218,12 +348,17 @@ class Builder {
         tinygltf::Primitive prim;
         prim.attributes["POSITION"] = pos;
         prim.attributes["NORMAL"] = nor;
+        if (!colors.empty())
+            prim.attributes["COLOR_0"] =
+                add_accessor(add_view(colors.data(), colors.size() * sizeof(glm::vec4), TINYGLTF_TARGET_ARRAY_BUFFER),
+                             TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, colors.size());
         prim.indices = idx;
         prim.mode = mode;
         const glm::vec4 first_color = va.color[scene_indices[0]];
-        prim.material = material_index(effective_material(st, first_color), st.light_model.two_side);
+        prim.material = st.lighting ? material_index(effective_material(st, first_color), double_sided)
+                                    : unlit_material_index(double_sided);
         tinygltf::Mesh mesh;
-        mesh.name = "batch" + std::to_string(model_.meshes.size()) + " (line " + std::to_string(source_line) + ")";
+        mesh.name = node_name(source_line, source_column);
         mesh.primitives.push_back(std::move(prim));
         model_.meshes.push_back(std::move(mesh));
         tinygltf::Node node;
@@ -232,7 +367,7 @@ class Builder {
         model_.nodes.push_back(std::move(node));
     }
 
-    void add_camera(const render::RenderState& st) {
+    void add_camera(const render::RenderState& st, const render::Viewport& viewport) {
         const glm::mat4& p = st.clip_from_eye;
         tinygltf::Camera cam;
         tinygltf::Node node;
@@ -253,7 +388,14 @@ class Builder {
             cam.type = "orthographic";
             cam.orthographic.xmag = 1.0 / std::fabs(p[0][0]);
             cam.orthographic.ymag = 1.0 / std::fabs(p[1][1]);
-            const double n = (p[3][2] + 1.0) / p[2][2], f = (p[3][2] - 1.0) / p[2][2];
+            double n = (p[3][2] + 1.0) / p[2][2], f = (p[3][2] - 1.0) / p[2][2];
+            if (f < n) {
+                // Far before near (the identity projection is glOrtho(-1, 1, -1, 1, 1, -1)):
+                // the same box, but glTF needs zfar > znear, so depth runs the other way.
+                std::swap(n, f);
+                note("the projection puts the far plane before the near one (as the identity does): the camera "
+                     "keeps the view volume, but glTF viewers order depth the other way");
+            }
             // glTF needs 0 <= znear < zfar; GL allows a negative near plane. Moving
             // the camera back by -n keeps the same volume; so does shifting it to
             // the centre of an off-centre box.
@@ -266,12 +408,32 @@ class Builder {
             return;
         }
         Value::Object size;
-        size["width"] = Value(scene_.width);
-        size["height"] = Value(scene_.height);
+        size["width"] = Value(viewport.width > 0 ? viewport.width : scene_.width);
+        size["height"] = Value(viewport.height > 0 ? viewport.height : scene_.height);
         cam.extras = Value(std::move(size));
         model_.cameras.push_back(cam);
         node.camera = static_cast<int>(model_.cameras.size() - 1);
         model_.nodes.push_back(std::move(node));
+    }
+
+    /// glTF's intensity for a GL light whose strongest diffuse channel is `peak`
+    /// (see light_units in gltf_export.hpp): lux for a directional light, and
+    /// for a positional one the candela whose inverse-square fall-off matches
+    /// GL's attenuation at the distance to the middle of what the viewport drew.
+    double light_intensity(const render::Light& l, float peak) const {
+        const double lux = pi * peak;
+        if (l.position_eye.w == 0.0f) return lux;
+        const glm::vec3 at = glm::vec3(l.position_eye) / l.position_eye.w;
+        double d = 1.0;
+        if (box_) {
+            const glm::vec3 centre = 0.5f * (box_->first + box_->second);
+            d = std::max(static_cast<double>(glm::length(at - centre)),
+                         0.5 * static_cast<double>(glm::length(box_->second - box_->first)));
+            if (!(d > 0) || !std::isfinite(d)) d = 1.0;
+        }
+        const double attenuation = l.constant_attenuation + d * (l.linear_attenuation + d * l.quadratic_attenuation);
+        if (!(attenuation > 0)) return lux * d * d;  // GL divides by zero here; glTF needs a number
+        return lux * d * d / attenuation;
     }
 
     void add_lights(const render::RenderState& st) {
@@ -308,9 +470,9 @@ class Builder {
                     note("GL attenuation has no glTF equivalent: kept in extras.glim_gl_light");
             }
             const glm::vec3 diffuse(l.diffuse);
-            const float intensity = std::max({diffuse.r, diffuse.g, diffuse.b, 0.0f});
-            out.intensity = intensity;
-            out.color = intensity > 0 ? doubles(diffuse / intensity) : std::vector<double>{1, 1, 1};
+            const float peak = std::max({diffuse.r, diffuse.g, diffuse.b, 0.0f});
+            out.intensity = light_intensity(l, peak);
+            out.color = peak > 0 ? doubles(diffuse / peak) : std::vector<double>{1, 1, 1};
             Value::Object gl;
             gl["ambient"] = numbers(l.ambient);
             gl["diffuse"] = numbers(l.diffuse);
@@ -333,30 +495,39 @@ class Builder {
         }
     }
 
-    void add_scene_extras(const render::RenderState& st) {
+    Value::Object scene_extras(const render::RenderState& st, const render::Viewport& viewport) const {
         Value::Object g;
         g["light_model_ambient"] = numbers(st.light_model.ambient);
         g["local_viewer"] = Value(st.light_model.local_viewer);
         g["two_side"] = Value(st.light_model.two_side);
+        Value::Array vp;
+        for (int v : {viewport.x, viewport.y, viewport.width, viewport.height}) vp.push_back(Value(v));
+        g["viewport"] = Value(std::move(vp));
         for (const render::Command& c : scene_.commands)
             if (c.kind == render::Command::Kind::clear && scene_.clears[c.index].color)
                 g["clear_color"] = numbers(scene_.clears[c.index].clear_color);
-        scene_extras_["glim"] = Value(std::move(g));
+        Value::Object extras;
+        extras["glim"] = Value(std::move(g));
+        return extras;
     }
 
     const render::Scene& scene_;
+    const ExportOptions& options_;
     std::vector<std::string>& notes_;
     tinygltf::Model model_;
     std::vector<render::Material> materials_;
-    Value::Object scene_extras_;
+    int unlit_[2] = {-1, -1};  // the unlit material, one- and double-sided
+    std::optional<std::pair<glm::vec3, glm::vec3>> box_;  // what the current scene drew, in eye space
+    static constexpr double pi = 3.14159265358979323846;
 };
 
 }  // namespace
 
-std::optional<ExportResult> export_gltf(const render::Scene& scene, bool binary, std::string& error) {
+std::optional<ExportResult> export_gltf(const render::Scene& scene, bool binary, std::string& error,
+                                        const ExportOptions& options) {
     ExportResult result;
     try {
-        tinygltf::Model model = Builder(scene, result.notes).build();
+        tinygltf::Model model = Builder(scene, options, result.notes).build();
         if (model.buffers[0].data.empty()) model.buffers.clear();
         if (model.meshes.empty()) result.notes.push_back("the script drew no triangles: the export has no meshes");
         std::ostringstream out;

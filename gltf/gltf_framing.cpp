@@ -103,7 +103,9 @@ std::optional<CameraMatrices> camera_matrices(const Model& model, int index, flo
 render::Light gl_light_from_gltf(const PunctualLight& l) {
     render::Light g;
     g.enabled = true;
-    const glm::vec4 color(l.color * l.intensity, 1.0f);
+    // glTF viewers light a diffuse surface with albedo * E / pi (E in lux, or
+    // candela / d^2); GL with diffuse * diffuse_light: so GL's light is E / pi.
+    const glm::vec4 color(l.color * (l.intensity / 3.14159265358979f), 1.0f);
     g.ambient = glm::vec4(0, 0, 0, 1);
     g.diffuse = g.specular = color;
     if (l.kind == PunctualLight::Kind::directional) {

@@ -3,13 +3,15 @@
 // matrices, and its KHR_lights_punctual lights as GL lights.
 //
 // Lights, glTF -> GL (a light without glim's extras):
-//   diffuse = specular = color * intensity, alpha 1; ambient black.
-//   directional: position (0, 0, 1, 0) in its node's space (it shines down -Z);
-//     intensity is in lux, and 1 lux is GL's 1: a white light of 1 lux lights a
-//     white diffuse surface facing it to white, as GL's diffuse 1 does.
+//   diffuse = specular = color * intensity / pi, alpha 1; ambient black. glTF
+//     viewers (three.js, the Khronos sample viewer) light a diffuse surface with
+//     albedo * E / pi, GL with diffuse * diffuse_light, so E lux is GL's E / pi:
+//     a model looks as bright in glim as in those viewers (pi lux of white
+//     light takes a white surface facing it to white).
+//   directional: position (0, 0, 1, 0) in its node's space (it shines down -Z).
 //   point and spot: position (0, 0, 0, 1) in the node's space, attenuation
-//     1 / d^2 (constant 0, linear 0, quadratic 1): glTF's inverse-square law,
-//     intensity in candela, so 1 cd at 1 unit is GL's 1. glTF's range (a
+//     1 / d^2 (constant 0, linear 0, quadratic 1): glTF's inverse-square law
+//     for intensities in candela. glTF's range (a
 //     window down to zero at that distance) has no GL form and is not applied.
 //   spot: direction (0, 0, -1) in the node's space, cutoff = outerConeAngle
 //     in degrees, and the exponent e for which GL's cos^e falls to half at the

@@ -4,6 +4,8 @@
 // export contains (camera, lights, materials) and the glim* builtins' errors.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,12 +19,17 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "gl/gl_constants.hpp"
+#include "gl/gl_context.hpp"
+#include "gltf/gltf_draw.hpp"
 #include "gltf/gltf_export.hpp"
+#include "gltf/gltf_load.hpp"
 #include "geometry/vertex_normals.hpp"
 #include "renderer/framebuffer.hpp"
 #include "renderer/render.hpp"
 #include "tests/conformance/compare/image_compare.hpp"
 #include "tests/script_runner.hpp"
+#include "tests/skip.hpp"
 
 using namespace glim;
 
@@ -206,7 +213,9 @@ TEST_CASE("export: camera, KHR_lights_punctual lights and materials") {
     REQUIRE(bulb.translation.size() == 3);
     CHECK(near(glm::vec3(bulb.translation[0], bulb.translation[1], bulb.translation[2]),
                glm::vec3(st.lights[1].position_eye)));
-    CHECK(m.lights[1].intensity == Approx(0.9));
+    // Directional: pi lux per unit of GL diffuse (GL's default white light 0 gives pi).
+    CHECK(m.lights[0].intensity == Approx(M_PI));
+    CHECK(m.lights[1].intensity > 0.9 * M_PI);  // candela: the fall-off from the light to the solids
     CHECK(m.lights[1].color[1] == Approx(0.6 / 0.9));
     CHECK(m.lights[2].type == "spot");
     CHECK(m.lights[2].spot.outerConeAngle == Approx(30.0 * M_PI / 180.0));
@@ -444,4 +453,275 @@ TEST_CASE("vertex normals agree with examples/lecture/vertex_normals.glim's own 
     CHECK(apex_x[0] == Approx(0.3685).margin(1e-4));
     CHECK(apex_x[1] == Approx(0.0).margin(1e-5));
     CHECK(apex_x[2] == Approx(-0.1998).margin(1e-4));
+}
+
+// ------------------------------------------------------------------ export as other tools read it
+
+namespace {
+
+const std::filesystem::path glim_binary = std::filesystem::path(GLIM_BINARY_DIR) / "glim";
+
+/// `glim export SCRIPT -o OUT`; true when it exits 0.
+bool cli_export(const std::string& script, const std::string& out) {
+    std::filesystem::remove(out);
+    const std::string cmd = "'" + glim_binary.string() + "' export '" + script + "' -o '" + out + "' 2>/dev/null";
+    return std::system(cmd.c_str()) == 0 && std::filesystem::exists(out);
+}
+
+tinygltf::Model read_export(const std::string& path) {
+    gltf::ExportResult r;
+    const std::string bytes = test::read_text(path);
+    r.bytes.assign(bytes.begin(), bytes.end());
+    return parse_export(r);
+}
+
+/// The 1-based line of the first occurrence of `what` in `text`.
+std::uint32_t line_of(const std::string& text, const std::string& what) {
+    const std::size_t at = text.find(what);
+    REQUIRE(at != std::string::npos);
+    return static_cast<std::uint32_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n') + 1);
+}
+
+/// For each triangle of a TRIANGLES primitive: +1 when its counter-clockwise
+/// normal points along the sum of its vertex normals, -1 against, 0 undecided.
+std::vector<int> facing_of(const tinygltf::Model& m, const tinygltf::Primitive& p) {
+    auto floats = [&](int accessor, int n) {
+        const tinygltf::Accessor& a = m.accessors.at(static_cast<std::size_t>(accessor));
+        const tinygltf::BufferView& v = m.bufferViews.at(static_cast<std::size_t>(a.bufferView));
+        const unsigned char* d = m.buffers.at(static_cast<std::size_t>(v.buffer)).data.data() + v.byteOffset + a.byteOffset;
+        std::vector<float> out(a.count * static_cast<std::size_t>(n));
+        std::memcpy(out.data(), d, out.size() * 4);
+        return out;
+    };
+    const std::vector<float> pos = floats(p.attributes.at("POSITION"), 3), nor = floats(p.attributes.at("NORMAL"), 3);
+    const tinygltf::Accessor& ia = m.accessors.at(static_cast<std::size_t>(p.indices));
+    REQUIRE(ia.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
+    const tinygltf::BufferView& iv = m.bufferViews.at(static_cast<std::size_t>(ia.bufferView));
+    std::vector<std::uint32_t> idx(ia.count);
+    std::memcpy(idx.data(), m.buffers[static_cast<std::size_t>(iv.buffer)].data.data() + iv.byteOffset + ia.byteOffset,
+                idx.size() * 4);
+    auto at = [](const std::vector<float>& v, std::uint32_t i) { return glm::vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]); };
+    std::vector<int> out;
+    for (std::size_t t = 0; t + 2 < idx.size(); t += 3) {
+        const glm::vec3 a = at(pos, idx[t]), b = at(pos, idx[t + 1]), c = at(pos, idx[t + 2]);
+        const float d = glm::dot(glm::cross(b - a, c - a), at(nor, idx[t]) + at(nor, idx[t + 1]) + at(nor, idx[t + 2]));
+        out.push_back(d > 0 ? 1 : d < 0 ? -1 : 0);
+    }
+    return out;
+}
+
+std::vector<std::string> exportable_scripts() {
+    std::vector<std::string> v;
+    for (const char* dir : {"tests/scenes", "examples/lecture", "examples/gltf", "tests/gltf"})
+        for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(GLIM_SOURCE_DIR) / dir))
+            if (e.path().extension() == ".glim" && e.path().stem().string().find("_replay") == std::string::npos)
+                v.push_back(e.path().string());
+    std::sort(v.begin(), v.end());
+    return v;
+}
+
+/// Exports every example and test scene, plus a script that draws nothing; returns the files.
+std::vector<std::string> export_everything() {
+    std::vector<std::string> files;
+    const std::filesystem::path dir = scratch_dir() / "all";
+    std::filesystem::create_directories(dir);
+    for (const std::string& script : exportable_scripts()) {
+        const std::string out = (dir / (std::filesystem::path(script).stem().string() + ".gltf")).string();
+        INFO(script);
+        CHECK(cli_export(script, out));
+        files.push_back(out);
+    }
+    const std::string empty_script = (dir / "draws_nothing.glim").string();
+    std::ofstream(empty_script) << "int main(void) { return 0; }\n";
+    const std::string empty_out = (dir / "draws_nothing.gltf").string();
+    CHECK(cli_export(empty_script, empty_out));
+    files.push_back(empty_out);
+    return files;
+}
+
+bool have_command(const std::string& name) {
+    return std::system(("command -v " + name + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+}  // namespace
+
+TEST_CASE("export: nodes and meshes are named after the call and line that drew them") {
+    const std::string script = std::string(GLIM_SOURCE_DIR) + "/tests/scenes/glut_solids.glim";
+    const std::string out = (scratch_dir() / "named.gltf").string();
+    REQUIRE(cli_export(script, out));
+    const tinygltf::Model m = read_export(out);
+    const std::string text = test::read_text(script);
+    const std::string teapot = "glutSolidTeapot (line " + std::to_string(line_of(text, "glutSolidTeapot(")) + ")";
+    const std::string cube = "glutSolidCube (line " + std::to_string(line_of(text, "glutSolidCube(")) + ")";
+    bool found_teapot = false, found_cube = false;
+    for (const tinygltf::Node& n : m.nodes) {
+        found_teapot = found_teapot || n.name == teapot;
+        found_cube = found_cube || n.name == cube;
+        if (n.mesh >= 0) CHECK(m.meshes[static_cast<std::size_t>(n.mesh)].name == n.name);
+    }
+    CHECK(found_teapot);
+    CHECK(found_cube);
+}
+
+TEST_CASE("export: triangles wind as glTF expects, doubleSided where GL culled nothing") {
+    // The GLUT teapot's patches wind clockwise; GL lit both sides by the normals.
+    const std::string teapot = std::string(GLIM_SOURCE_DIR) + "/tests/scenes/phong_glut_teapot.glim";
+    const render::Scene scene = run(teapot, test::read_text(teapot));
+    std::size_t against_in_gl = 0, triangles = 0;
+    for (std::size_t t = 0; t < scene.triangle_count(); ++t) {
+        auto p = [&](int k) { return glm::vec3(scene.vertices.position_eye[scene.indices[3 * t + k]]); };
+        glm::vec3 n(0.0f);
+        for (int k = 0; k < 3; ++k) n += scene.vertices.normal_eye[scene.indices[3 * t + k]];
+        const float d = glm::dot(glm::cross(p(1) - p(0), p(2) - p(0)), n);
+        triangles += d != 0;
+        against_in_gl += d < 0;
+    }
+    CHECK(against_in_gl > triangles * 9 / 10);  // what the issue saw: wound against their normals
+    std::string error;
+    auto ex = gltf::export_gltf(scene, false, error);
+    REQUIRE(ex);
+    const tinygltf::Model m = parse_export(*ex);
+    std::size_t with = 0, against = 0;
+    for (const tinygltf::Mesh& mesh : m.meshes)
+        for (const tinygltf::Primitive& p : mesh.primitives) {
+            CHECK(m.materials[static_cast<std::size_t>(p.material)].doubleSided);
+            for (int f : facing_of(m, p)) (f > 0 ? with : against) += f != 0;
+        }
+    CHECK(against == 0);
+    CHECK(with > 3000);
+
+    // Culled, with glFrontFace(GL_CW): GL's front (the cylinder's inside) is glTF's, single-sided;
+    // not culled under two-sided lighting: GL's facing too, double-sided.
+    const std::string cyl = std::string(GLIM_SOURCE_DIR) + "/tests/scenes/cull_front_face_lit.glim";
+    const render::Scene cs = run(cyl, test::read_text(cyl));
+    auto cex = gltf::export_gltf(cs, false, error);
+    REQUIRE(cex);
+    const tinygltf::Model cm = parse_export(*cex);
+    REQUIRE(cm.meshes.size() == 2);
+    for (std::size_t k = 0; k < 2; ++k) {
+        const tinygltf::Primitive& p = cm.meshes[k].primitives.at(0);
+        CHECK(cm.materials[static_cast<std::size_t>(p.material)].doubleSided == (k == 1));
+        for (int f : facing_of(cm, p)) CHECK(f == -1);  // outward normals, inside is the front
+    }
+}
+
+TEST_CASE("export: unlit geometry as KHR_materials_unlit with COLOR_0, drawn back unlit in its colours") {
+    const std::string script = std::string(GLIM_SOURCE_DIR) + "/tests/scenes/prim_smooth.glim";
+    const render::Scene scene = run(script, test::read_text(script));
+    std::string error;
+    auto ex = gltf::export_gltf(scene, false, error);
+    REQUIRE(ex);
+    const tinygltf::Model m = parse_export(*ex);
+    CHECK(std::find(m.extensionsUsed.begin(), m.extensionsUsed.end(), "KHR_materials_unlit") != m.extensionsUsed.end());
+    for (const tinygltf::Mesh& mesh : m.meshes)
+        for (const tinygltf::Primitive& p : mesh.primitives) {
+            CHECK(p.attributes.count("COLOR_0") == 1);
+            CHECK(m.materials[static_cast<std::size_t>(p.material)].extensions.count("KHR_materials_unlit") == 1);
+        }
+    // Read back and drawn with the file's materials: lighting off, each vertex in its GL colour.
+    const std::string bytes(ex->bytes.begin(), ex->bytes.end());
+    std::optional<gltf::Model> model = gltf::load_gltf_bytes("prim_smooth.gltf", bytes, ".", error);
+    INFO(error);
+    REQUIRE(model);
+    CHECK(model->warnings.empty());
+    render::Scene replay;
+    gl::GlContext gl(replay);
+    REQUIRE(gl.enable(gl::GL_LIGHTING, true));
+    REQUIRE(gltf::draw_model(gl, *model, true));
+    REQUIRE(gl.finish_scene());
+    REQUIRE(replay.triangle_count() == scene.triangle_count());
+    // Triangle by triangle (the export may start a triangle at another corner to wind it).
+    auto corners = [](const render::Scene& sc, std::size_t t) {
+        std::vector<std::array<float, 7>> v;
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t i = sc.indices[3 * t + static_cast<std::size_t>(k)];
+            const glm::vec4 c = glm::clamp(sc.vertices.color[i], glm::vec4(0.0f), glm::vec4(1.0f));
+            const glm::vec4& p = sc.vertices.position_eye[i];
+            v.push_back({p.x, p.y, p.z, c.r, c.g, c.b, c.a});
+        }
+        std::sort(v.begin(), v.end());
+        return v;
+    };
+    for (std::size_t t = 0; t < scene.triangle_count(); ++t) CHECK(corners(replay, t) == corners(scene, t));
+    for (const render::DrawBatch& b : replay.batches) CHECK(!replay.states[b.state].lighting);
+}
+
+TEST_CASE("export: each viewport its own scene, with its own camera and lights") {
+    const std::string script = std::string(GLIM_SOURCE_DIR) + "/examples/lecture/phong_terms.glim";
+    const render::Scene scene = run(script, test::read_text(script));
+    std::vector<render::Viewport> viewports;
+    for (const render::DrawBatch& b : scene.batches) {
+        const render::Viewport& v = scene.states[b.state].viewport;
+        if (std::none_of(viewports.begin(), viewports.end(), [&](const render::Viewport& w) {
+                return w.x == v.x && w.y == v.y && w.width == v.width && w.height == v.height;
+            }))
+            viewports.push_back(v);
+    }
+    REQUIRE(viewports.size() == 4);
+    std::string error;
+    auto ex = gltf::export_gltf(scene, false, error);
+    REQUIRE(ex);
+    const tinygltf::Model m = parse_export(*ex);
+    REQUIRE(m.scenes.size() == 4);
+    CHECK(m.defaultScene == 0);
+    std::vector<int> owner(m.nodes.size(), -1);
+    for (std::size_t s = 0; s < m.scenes.size(); ++s) {
+        const render::Viewport& v = viewports[s];
+        CHECK(m.scenes[s].name == "viewport " + std::to_string(s) + " (" + std::to_string(v.x) + ", " +
+                                      std::to_string(v.y) + ", " + std::to_string(v.width) + "x" +
+                                      std::to_string(v.height) + ")");
+        int cameras = 0, lights = 0, meshes = 0;
+        for (int n : m.scenes[s].nodes) {
+            CHECK(owner[static_cast<std::size_t>(n)] == -1);  // no node in two scenes
+            owner[static_cast<std::size_t>(n)] = static_cast<int>(s);
+            const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(n)];
+            cameras += node.camera >= 0;
+            lights += node.extensions.count("KHR_lights_punctual") > 0;
+            meshes += node.mesh >= 0;
+        }
+        CHECK(cameras == 1);
+        CHECK(lights >= 1);
+        CHECK(meshes >= 1);
+        const tinygltf::Value& vp = m.scenes[s].extras.Get("glim").Get("viewport");
+        REQUIRE(vp.ArrayLen() == 4);
+        CHECK(vp.Get(2).GetNumberAsInt() == v.width);
+    }
+    bool noted = false;
+    for (const std::string& n : ex->notes) noted = noted || n.find("4 viewports") != std::string::npos;
+    CHECK(noted);
+}
+
+TEST_CASE("export: every example and test scene passes the Khronos glTF validator with no error or warning") {
+    if (!have_command("node")) GLIM_SKIP("node is not installed (Debian: nodejs), so the Khronos validator cannot run");
+    const std::string modules = std::string(GLIM_BINARY_DIR) + "/node_modules";
+    const std::string probe = "NODE_PATH='" + modules + "' node -e \"require('gltf-validator')\" >/dev/null 2>&1";
+    if (std::system(probe.c_str()) != 0)
+        GLIM_SKIP("the npm package gltf-validator is not installed: npm install --prefix build gltf-validator");
+    const std::vector<std::string> files = export_everything();
+    REQUIRE(files.size() > 80);
+    std::string cmd = "NODE_PATH='" + modules + "' node '" + std::string(GLIM_SOURCE_DIR) + "/tools/gltf_validate.cjs'";
+    for (const std::string& f : files) cmd += " '" + f + "'";
+    const std::string report = (scratch_dir() / "validator.txt").string();
+    const int status = std::system((cmd + " > '" + report + "' 2>&1").c_str());
+    const std::string text = test::read_text(report);
+    INFO(text);
+    CHECK(status == 0);
+    CHECK(text.find(std::to_string(files.size()) + " passed, 0 failed") != std::string::npos);
+    std::printf("Khronos validator: %zu exports, %s", files.size(), text.substr(text.rfind('\n', text.size() - 2) + 1).c_str());
+}
+
+TEST_CASE("export: assimp reads every example and test scene") {
+    if (!have_command("assimp")) GLIM_SKIP("assimp is not installed (Debian: assimp-utils)");
+    const std::vector<std::string> files = export_everything();
+    std::size_t read = 0;
+    for (const std::string& f : files) {
+        // assimp's default validation refuses any file without meshes, whoever wrote it: read that one raw.
+        const bool empty = f.find("draws_nothing") != std::string::npos;
+        const std::string cmd = "assimp info '" + f + "'" + (empty ? " -r" : "") + " >/dev/null 2>&1";
+        INFO(f);
+        const bool ok = std::system(cmd.c_str()) == 0;
+        CHECK(ok);
+        read += ok;
+    }
+    std::printf("assimp: read %zu of %zu exports\n", read, files.size());
 }
