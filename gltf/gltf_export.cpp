@@ -82,6 +82,8 @@ bool same_viewport(const render::Viewport& a, const render::Viewport& b) {
 /// Winds each triangle counter-clockwise as seen from where the sum of its
 /// vertex normals points; a triangle whose normals do not say (zero area, or
 /// normals across its plane) keeps GL's front (`cw`: GL_CW was the front).
+/// Turning a triangle swaps its first two corners, so that the third, whose
+/// colour flat shading takes, stays third.
 void wind_by_normals(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
                      std::vector<std::uint32_t>& indices, bool cw) {
     for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
@@ -89,7 +91,7 @@ void wind_by_normals(const std::vector<glm::vec3>& positions, const std::vector<
         const glm::vec3 face = glm::cross(positions[b] - positions[a], positions[c] - positions[a]);
         const float along = glm::dot(face, normals[a] + normals[b] + normals[c]);
         const bool flip = std::isfinite(along) && along != 0.0f ? along < 0.0f : cw;
-        if (flip) std::swap(indices[t + 1], indices[t + 2]);
+        if (flip) std::swap(indices[t], indices[t + 1]);
     }
 }
 
@@ -322,7 +324,7 @@ class Builder {
             indices.push_back(it->second);
         }
         if (reverse)
-            for (std::size_t t = 0; t + 2 < indices.size(); t += 3) std::swap(indices[t + 1], indices[t + 2]);
+            for (std::size_t t = 0; t + 2 < indices.size(); t += 3) std::swap(indices[t], indices[t + 1]);
         if (by_normals) wind_by_normals(positions, normals, indices, st.front_face == render::FrontFace::cw);
         if (st.light_model.two_side && !same(st.front, st.back))
             note("the back material of two-sided lighting is not exported");

@@ -392,10 +392,24 @@ TEST_CASE("material rule: glTF -> GL, hand-computed") {
     gold.roughness = 0.3f;
     gold.emissive = {0.1f, 0.2f, 0.3f};
     gl = gl_material_from_gltf(gold);
+    CHECK(gl.diffuse == glm::vec4(0, 0, 0, 1));  // a metal: no diffuse
     CHECK(gl.specular.r == Approx(0.7f));  // base * (1 - 0.3)
     CHECK(gl.specular.g == Approx(0.539f));
-    CHECK(gl.shininess == 128.0f);  // 2 / 0.3^4 - 2 = 244.9, clamped
+    // 2 / 0.3^4 - 2 = 244.9 is past the knee (roughness (2 / 102)^(1/4) = 0.37421):
+    // 128 - 28 * 0.3 / 0.37421 = 105.553.
+    CHECK(gl.shininess == Approx(105.553f).epsilon(1e-4));
     CHECK(gl.emission == glm::vec4(0.1f, 0.2f, 0.3f, 1));
+
+    PbrMaterial half;  // metallic 0.5: half the base colour as diffuse
+    half.base_color = {0.6f, 0.4f, 0.2f, 0.5f};
+    half.metallic = 0.5f;
+    half.roughness = 0.5f;
+    gl = gl_material_from_gltf(half);
+    CHECK(gl.diffuse.r == Approx(0.3f));
+    CHECK(gl.diffuse.a == 0.5f);
+    CHECK(gl.ambient == gl.diffuse);
+    CHECK(gl.specular.r == Approx((0.02f + 0.3f) * 0.5f));
+    CHECK(gl.shininess == Approx(30.0f));  // 2 / 0.0625 - 2
 
     PbrMaterial rough;  // glTF's defaults: white, metallic 1, roughness 1
     gl = gl_material_from_gltf(rough);
@@ -404,21 +418,30 @@ TEST_CASE("material rule: glTF -> GL, hand-computed") {
 }
 
 TEST_CASE("material rule: GL -> glTF inverts glTF -> GL") {
-    for (float metallic : {0.0f, 0.3f, 1.0f})
-        for (float roughness : {0.4f, 0.6f, 0.9f}) {
+    for (float metallic : {0.0f, 0.3f, 0.4f, 1.0f})
+        for (float roughness : {0.0f, 0.2f, 0.35f, 0.4f, 0.6f, 0.9f}) {
             PbrMaterial p;
-            p.base_color = {0.2f, 0.5f, 0.7f, 1};
+            p.base_color = {0.2f, 0.5f, 0.7f, 0.75f};
             p.metallic = metallic;
             p.roughness = roughness;
             p.emissive = {0.3f, 0, 0};
+            INFO("metallic " << metallic << ", roughness " << roughness);
             const PbrMaterial back = gltf_material_from_gl(gl_material_from_gltf(p));
-            CHECK(back.base_color == p.base_color);
-            CHECK(back.roughness == Approx(roughness).epsilon(1e-5));
+            for (int c = 0; c < 4; ++c) CHECK(back.base_color[c] == Approx(p.base_color[c]).margin(1e-5));
+            CHECK(back.roughness == Approx(roughness).margin(1e-5));
             CHECK(back.metallic == Approx(metallic).margin(1e-5));
             CHECK(back.emissive == p.emissive);
             REQUIRE(back.gl);
             CHECK(back.gl->shininess == gl_material_from_gltf(p).shininess);
         }
+    // Every shininess GL allows has its own roughness, and back.
+    for (float s = 0; s <= 128; s += 0.5f) {
+        render::Material m;
+        m.shininess = s;
+        PbrMaterial q = gltf_material_from_gl(m);
+        q.gl.reset();
+        CHECK(gl_material_from_gltf(q).shininess == Approx(s).margin(1e-3));
+    }
     // The exact GL material rides along and wins over the factors.
     render::Material m;
     m.ambient = {0.1f, 0.2f, 0.3f, 1};
@@ -465,9 +488,10 @@ TEST_CASE("draw_model: instances under the modelview, computed normals, state re
     REQUIRE(draw_model(gl, hier, true));
     REQUIRE(gl.get_material(gl::GL_FRONT, gl::GL_SHININESS, v, n));
     CHECK(v[0] == 7.0f);
-    bool found_gold = false;
+    bool found_gold = false;  // metallic: no diffuse, the base colour * (1 - 0.3) as specular
     for (const render::RenderState& st : scene.states)
-        found_gold = found_gold || st.front.diffuse == glm::vec4(1.0f, 0.77f, 0.34f, 1);
+        found_gold = found_gold || (st.front.diffuse == glm::vec4(0, 0, 0, 1) && st.front.specular.r == Approx(0.7f) &&
+                                    st.front.specular.g == Approx(0.539f));
     CHECK(found_gold);
     // Inside glBegin: GL_INVALID_OPERATION and nothing drawn.
     REQUIRE(gl.begin(gl::GL_TRIANGLES));
