@@ -9,6 +9,7 @@
 #include <tiny_gltf.h>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
 
 #include "gltf/gltf_materials.hpp"
 
@@ -299,7 +300,8 @@ class Builder {
         const bool shown_back = triangles && st.cull && st.cull_mode == render::CullMode::front;
         const bool facing_matters = st.cull || (st.lighting && st.light_model.two_side);
         const bool reverse = triangles && facing_matters && ((st.front_face == render::FrontFace::cw) != shown_back);
-        const bool by_normals = triangles && !facing_matters;
+        // Unlit and double-sided, the winding shows nowhere: kept as drawn.
+        const bool by_normals = triangles && !facing_matters && st.lighting;
         const bool double_sided = !st.cull;
         const render::VertexArrays& va = scene_.vertices;
         std::unordered_map<std::uint32_t, std::uint32_t> local;
@@ -318,7 +320,9 @@ class Builder {
                 const float len = glm::length(n);
                 if (std::fabs(len - 1.0f) > 1e-3f)
                     note("normals that are not unit length are normalized (glTF requires unit normals)");
-                normals.push_back(len > 0 && std::isfinite(len) ? n / len : glm::vec3(0, 0, 1));
+                // Unit already (to float rounding): kept as GL lit with it, bit for bit.
+                const bool unit = std::fabs(len - 1.0f) <= 4e-7f;
+                normals.push_back(unit ? n : len > 0 && std::isfinite(len) ? n / len : glm::vec3(0, 0, 1));
                 if (!st.lighting) colors.push_back(glm::clamp(va.color[v], glm::vec4(0.0f), glm::vec4(1.0f)));
             }
             indices.push_back(it->second);
@@ -412,6 +416,10 @@ class Builder {
         Value::Object size;
         size["width"] = Value(viewport.width > 0 ? viewport.width : scene_.width);
         size["height"] = Value(viewport.height > 0 ? viewport.height : scene_.height);
+        // The exact projection, which the camera's parameters only approximate (glimGLTFCamera uses it).
+        Value::Array clip;
+        for (int k = 0; k < 16; ++k) clip.push_back(number(glm::value_ptr(p)[k]));
+        size["glim_clip_from_scene"] = Value(std::move(clip));
         cam.extras = Value(std::move(size));
         model_.cameras.push_back(cam);
         node.camera = static_cast<int>(model_.cameras.size() - 1);

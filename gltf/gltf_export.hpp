@@ -33,9 +33,11 @@
 //     equivalent (glTF's is inverse-square with a range): it, the ambient and
 //     specular colours and the spot exponent are kept in the light's
 //     extras.glim_gl_light.
-//   camera: from the last drawn state's projection: perspective (yfov, aspect,
+//   camera: from the viewport's last drawn state's projection: perspective (yfov, aspect,
 //     znear, zfar; an off-centre glFrustum loses its offset) or orthographic
 //     (xmag, ymag, znear, zfar, its off-centre shift as the camera node's translation).
+//     Its extras keep the viewport's size and the exact projection
+//     (glim_clip_from_scene), which glimGLTFCamera prefers.
 //   the scene's extras.glim keep the global ambient and the clear colour.
 #pragma once
 

@@ -90,6 +90,11 @@ std::optional<CameraMatrices> camera_matrices(const Model& model, int index, flo
         return std::nullopt;
     }
     CameraMatrices out;
+    if (c.clip_from_scene) {  // glim's own export: the script's projection, exactly
+        out.clip_from_eye = *c.clip_from_scene;
+        out.eye_from_scene = glm::mat4(1.0f);
+        return out;
+    }
     out.clip_from_eye = projection_of(c, aspect);
     const float det = glm::determinant(*c.scene_from_camera);
     out.eye_from_scene = glm::inverse(*c.scene_from_camera);
@@ -172,9 +177,17 @@ GlStatus apply_lights(GlContext& gl, const Model& model, std::size_t& applied) {
     if (GlStatus s = gl.matrix_mode(GL_MODELVIEW); !s) return s;
     GlStatus status = gl_ok;
     for (std::size_t i = 0; status && i < model.lights.size() && i < static_cast<std::size_t>(render::max_lights); ++i) {
+        const PunctualLight& light = model.lights[i];
+        render::Light g = gl_light_from_gltf(light);
         if (status = gl.push_matrix(); !status) break;
-        status = gl.mult_matrix(model.lights[i].scene_from_light);
-        if (status) status = set_light(gl, GL_LIGHT0 + static_cast<GLenum>(i), gl_light_from_gltf(model.lights[i]));
+        // glim's own export gives the place in the file's scene space exactly; others have only the node.
+        if (light.gl) {
+            g.position_eye = light.gl->position_eye;
+            g.spot_direction_eye = light.gl->spot_direction_eye;
+        } else {
+            status = gl.mult_matrix(light.scene_from_light);
+        }
+        if (status) status = set_light(gl, GL_LIGHT0 + static_cast<GLenum>(i), g);
         const GlStatus popped = gl.pop_matrix();
         if (status) status = popped;
         if (status) ++applied;

@@ -17,8 +17,10 @@
 //     in degrees, and the exponent e for which GL's cos^e falls to half at the
 //     angle where glTF's recommended falloff (the square of the ramp from
 //     cos(outer) to cos(inner)) does; clamped to [0, 128].
-// A light that `glim export` wrote keeps its exact GL colours, attenuation and
-// spot shape from extras.glim_gl_light; only its place comes from the node.
+// A light that `glim export` wrote keeps its exact GL colours, attenuation,
+// spot shape, position and spot direction from extras.glim_gl_light (glim
+// exports are in eye space, so these are in the file's scene space), and a
+// camera it wrote its exact projection from extras.glim_clip_from_scene.
 #pragma once
 
 #include <optional>

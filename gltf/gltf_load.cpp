@@ -611,6 +611,12 @@ std::optional<render::Light> exact_gl_light(const tinygltf::Value& extras, const
     color("ambient", l.ambient);
     color("diffuse", l.diffuse);
     color("specular", l.specular);
+    color("position_eye", l.position_eye);
+    if (g.Has("spot_direction_eye")) {
+        auto v = number_array(g.Get("spot_direction_eye"), 3);
+        if (!v) invalid(where + ".extras.glim_gl_light.spot_direction_eye is not 3 finite numbers");
+        l.spot_direction_eye = glm::vec3(*v);
+    }
     scalar("spot_exponent", l.spot_exponent, 0, 128);
     scalar("spot_cutoff", l.spot_cutoff, 0, 180);
     if (l.spot_cutoff > 90 && l.spot_cutoff != 180)
@@ -780,6 +786,18 @@ void convert_cameras(const tinygltf::Model& m, Model& out) {
             if (!(cam.zfar > cam.znear)) invalid(path + ".orthographic.zfar must be greater than znear");
         } else {
             invalid(path + ".type is \"" + c.type + "\"; glTF cameras are \"perspective\" or \"orthographic\"");
+        }
+        if (c.extras.IsObject() && c.extras.Has("glim_clip_from_scene")) {
+            const tinygltf::Value& v = c.extras.Get("glim_clip_from_scene");
+            if (!v.IsArray() || v.ArrayLen() != 16) invalid(path + ".extras.glim_clip_from_scene is not 16 numbers");
+            glm::mat4 p;
+            for (int k = 0; k < 16; ++k) {
+                const tinygltf::Value& e = v.Get(k);
+                if (!e.IsNumber() || !std::isfinite(e.GetNumberAsDouble()))
+                    invalid(path + ".extras.glim_clip_from_scene is not 16 finite numbers");
+                glm::value_ptr(p)[k] = static_cast<float>(e.GetNumberAsDouble());
+            }
+            cam.clip_from_scene = p;
         }
         out.cameras.push_back(cam);
     }

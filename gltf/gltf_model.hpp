@@ -57,6 +57,10 @@ struct Camera {
     float xmag = 0, ymag = 0;
     float znear = 0, zfar = 0;   // perspective zfar 0: infinite
     std::optional<glm::mat4> scene_from_camera;  // none when no node of the scene places it
+    /// The script's exact projection from the file's scene space, when `glim
+    /// export` wrote the file (extras.glim_clip_from_scene); it wins over the
+    /// camera's parameters and its node.
+    std::optional<glm::mat4> clip_from_scene;
 };
 
 /// A KHR_lights_punctual light placed by a node of the scene.
@@ -69,7 +73,9 @@ struct PunctualLight {
     glm::mat4 scene_from_light{1.0f};  // the light shines down its node's -Z
     std::string path;                  // "nodes[3]", for messages
     /// The exact GL light, when the file was written by `glim export`
-    /// (extras.glim_gl_light): its colours, attenuation and spot shape win.
+    /// (extras.glim_gl_light): its colours, attenuation and spot shape win,
+    /// and its position and spot direction, which are in the file's scene
+    /// space, win over the node's transform.
     std::optional<render::Light> gl;
 };
 

@@ -23,6 +23,7 @@
 #include "gl/gl_context.hpp"
 #include "gltf/gltf_draw.hpp"
 #include "gltf/gltf_export.hpp"
+#include "gltf/gltf_framing.hpp"
 #include "gltf/gltf_load.hpp"
 #include "geometry/vertex_normals.hpp"
 #include "renderer/framebuffer.hpp"
@@ -724,4 +725,142 @@ TEST_CASE("export: assimp reads every example and test scene") {
         read += ok;
     }
     std::printf("assimp: read %zu of %zu exports\n", read, files.size());
+}
+
+// ------------------------------------------------------------------ export -> import -> render, every scene
+
+namespace {
+
+bool same(const render::Material& a, const render::Material& b) {
+    return a.ambient == b.ambient && a.diffuse == b.diffuse && a.specular == b.specular && a.emission == b.emission &&
+           a.shininess == b.shininess;
+}
+
+bool same_light(const render::Light& a, const render::Light& b) {
+    return a.enabled == b.enabled && a.ambient == b.ambient && a.diffuse == b.diffuse && a.specular == b.specular &&
+           a.position_eye == b.position_eye && a.spot_direction_eye == b.spot_direction_eye &&
+           a.spot_exponent == b.spot_exponent && a.spot_cutoff == b.spot_cutoff &&
+           a.constant_attenuation == b.constant_attenuation && a.linear_attenuation == b.linear_attenuation &&
+           a.quadratic_attenuation == b.quadratic_attenuation;
+}
+
+/// Why glTF (one set of lights and one camera per scene, front materials,
+/// unit normals, no per-triangle provoking vertex) cannot hold what `scene`
+/// drew, or why one replay cannot set its other GL state once; "" if neither.
+std::string not_representable(const render::Scene& scene) {
+    if (scene.batches.empty() || !scene.line_batches.empty() || !scene.point_batches.empty())
+        return "not triangles alone";
+    if (scene.clears.size() != 1) return "clears more than once";
+    const render::RenderState& a = scene.states[scene.batches[0].state];
+    if (a.shade_model == render::ShadeModel::flat)
+        for (std::size_t t = 0; t < scene.provoking.size(); ++t)
+            if (scene.provoking[t] != scene.indices[3 * t + 2]) return "flat quads or polygons (provoking vertices)";
+    for (const render::DrawBatch& b : scene.batches) {
+        const render::RenderState& s = scene.states[b.state];
+        if (s.depth_test != a.depth_test || s.depth_func != a.depth_func || s.depth_write != a.depth_write ||
+            s.shade_model != a.shade_model || s.cull != a.cull || s.light_model.ambient != a.light_model.ambient ||
+            s.light_model.two_side != a.light_model.two_side || s.light_model.local_viewer != a.light_model.local_viewer ||
+            s.light_model.separate_specular != a.light_model.separate_specular ||
+            s.light_model.specular_model != a.light_model.specular_model || s.polygon_mode_front != render::PolygonMode::fill ||
+            s.polygon_mode_back != render::PolygonMode::fill || s.viewport.x != a.viewport.x ||
+            s.viewport.y != a.viewport.y || s.viewport.width != a.viewport.width || s.viewport.height != a.viewport.height ||
+            s.depth_near != a.depth_near || s.depth_far != a.depth_far || s.lighting != a.lighting)
+            return "GL state that glTF does not hold changes between batches";
+        if (s.color_material) return "glColorMaterial (one colour per batch)";
+        if (s.light_model.two_side && !same(s.front, s.back)) return "a back material";
+        for (int l = 0; l < render::max_lights; ++l)
+            if (!same_light(s.lights[l], a.lights[l])) return "lights that change between batches";
+    }
+    for (std::size_t i = 0; i < scene.indices.size(); ++i)
+        if (std::fabs(glm::length(scene.vertices.normal_eye[scene.indices[i]]) - 1.0f) > 1e-3f)
+            return "normals that are not unit length";
+    return "";
+}
+
+/// The replay of an export: the state glTF cannot hold set from the original's
+/// first batch; the camera, lights, geometry and materials from the file
+/// (glimGLTFCamera, glimGLTFLights and glimDrawGLTF with the file's materials).
+render::Scene replay_export(const render::Scene& original, const gltf::Model& model) {
+    using namespace glim::gl;
+    const render::RenderState& st = original.states[original.batches[0].state];
+    render::Scene out;
+    GlContext gl(out);
+    REQUIRE(gl.set_window_size(original.width, original.height));
+    REQUIRE(gl.viewport(st.viewport.x, st.viewport.y, st.viewport.width, st.viewport.height));
+    for (const render::Command& c : original.commands)
+        if (c.kind == render::Command::Kind::clear) {
+            const render::ClearOp& op = original.clears[c.index];
+            REQUIRE(gl.clear_color(op.clear_color.r, op.clear_color.g, op.clear_color.b, op.clear_color.a));
+            REQUIRE(gl.clear_depth(op.clear_depth));
+            REQUIRE(gl.clear((op.color ? GL_COLOR_BUFFER_BIT : 0u) | (op.depth ? GL_DEPTH_BUFFER_BIT : 0u)));
+            break;
+        }
+    static constexpr GLenum depth_funcs[] = {GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
+    REQUIRE(gl.enable(GL_DEPTH_TEST, st.depth_test));
+    REQUIRE(gl.depth_func(depth_funcs[static_cast<int>(st.depth_func)]));
+    REQUIRE(gl.depth_mask(st.depth_write));
+    REQUIRE(gl.depth_range(st.depth_near, st.depth_far));
+    REQUIRE(gl.shade_model(st.shade_model == render::ShadeModel::flat     ? GL_FLAT
+                           : st.shade_model == render::ShadeModel::smooth ? GL_SMOOTH
+                                                                          : GL_PHONG_WIN));
+    if (st.cull) {  // the export wrote what GL showed as glTF's counter-clockwise front
+        REQUIRE(gl.enable(GL_CULL_FACE, true));
+        REQUIRE(gl.cull_face(GL_BACK));
+    }
+    REQUIRE(gl.light_model(GL_LIGHT_MODEL_AMBIENT, &st.light_model.ambient.x, 4));
+    const float two_side = st.light_model.two_side, local = st.light_model.local_viewer;
+    REQUIRE(gl.light_model(GL_LIGHT_MODEL_TWO_SIDE, &two_side, 1));
+    REQUIRE(gl.light_model(GL_LIGHT_MODEL_LOCAL_VIEWER, &local, 1));
+    REQUIRE(gl.enable(GL_LIGHTING, st.lighting));
+    std::string error;
+    const std::optional<gltf::CameraMatrices> cam =
+        gltf::camera_matrices(model, 0, float(st.viewport.width) / float(st.viewport.height), error);
+    INFO(error);
+    REQUIRE(cam);
+    REQUIRE(gl.matrix_mode(GL_PROJECTION));
+    REQUIRE(gl.load_matrix(cam->clip_from_eye));
+    REQUIRE(gl.matrix_mode(GL_MODELVIEW));
+    REQUIRE(gl.load_matrix(cam->eye_from_scene));
+    std::size_t applied = 0;
+    REQUIRE(gltf::apply_lights(gl, model, applied));
+    if (!st.lighting) REQUIRE(gl.enable(GL_LIGHTING, false));
+    REQUIRE(gltf::draw_model(gl, model, true));
+    REQUIRE(gl.finish_scene());
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("round trip: every example and test scene glTF can hold, export -> glimDrawGLTF -> render") {
+    std::size_t tried = 0, identical = 0, within = 0, skipped = 0;
+    std::string differing, reasons;
+    for (const std::string& script : exportable_scripts()) {
+        const render::Scene original = run(script, test::read_text(script));
+        const std::string name = std::filesystem::path(script).stem().string();
+        if (const std::string why = not_representable(original); !why.empty()) {
+            ++skipped;
+            reasons += "  " + name + ": " + why + "\n";
+            continue;
+        }
+        std::string error;
+        auto ex = gltf::export_gltf(original, false, error);
+        REQUIRE(ex);
+        const std::string bytes(ex->bytes.begin(), ex->bytes.end());
+        std::optional<gltf::Model> model = gltf::load_gltf_bytes(script + ".gltf", bytes, ".", error);
+        INFO(script << ": " << error);
+        REQUIRE(model);
+        const render::Scene replay = replay_export(original, *model);
+        const conformance::Image a = image_of(original), b = image_of(replay);
+        ++tried;
+        const conformance::Metrics m = conformance::compare(a, b, background_of(original));
+        if (a.rgba == b.rgba) ++identical;
+        else differing += " " + name + " (max " + std::to_string(m.max_channel_diff) + ")";
+        INFO(name);
+        CHECK(conformance::passes(m));
+        within += conformance::passes(m);
+    }
+    std::printf("round trip of %zu scenes: %zu pixel-identical, %zu within the conformance tolerances; differing:%s\n"
+                "not tried (%zu), because glTF cannot hold what they draw:\n%s",
+                tried, identical, within, differing.c_str(), skipped, reasons.c_str());
+    CHECK(tried >= 20);
 }
