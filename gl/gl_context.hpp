@@ -214,6 +214,8 @@ class GlContext {
     bool gltf_materials() const { return gltf_materials_; }
     void set_gltf_lights(bool on) { gltf_lights_ = on; }
     bool gltf_lights() const { return gltf_lights_; }
+    void set_gltf_scene(int scene) { gltf_scene_ = scene; }
+    int gltf_scene() const { return gltf_scene_; }
 
     const glm::mat4& eye_from_object() const { return modelview_.back(); }
     const glm::mat4& clip_from_eye() const { return projection_.back(); }
@@ -299,6 +301,7 @@ class GlContext {
     std::uint32_t normal_group_first_vertex_ = 0, normal_group_first_index_ = 0;
     bool gltf_materials_ = false;
     bool gltf_lights_ = false;  // glimGLTFLights: glimDrawGLTF sets the file's lights
+    int gltf_scene_ = -1;       // glimGLTFScene: the scene glTF builtins read; -1: the file's default
 
     DisplayLists lists_;
 

@@ -913,16 +913,19 @@ struct Walker {
     }
 };
 
-void convert_scene(const tinygltf::Model& m, Model& out, const LoadLimits& limits, MeshReader& reader) {
+void convert_scene(const tinygltf::Model& m, Model& out, const LoadLimits& limits, MeshReader& reader, int chosen) {
     std::vector<int> roots;
     std::string scene_name = "the file";
+    if (chosen >= 0 && static_cast<std::size_t>(chosen) >= m.scenes.size())
+        invalid("there is no scene " + std::to_string(chosen) + ": the file has " + std::to_string(m.scenes.size()));
     if (!m.scenes.empty()) {
-        const int s = m.defaultScene < 0 ? 0 : m.defaultScene;
+        const int s = chosen >= 0 ? chosen : m.defaultScene < 0 ? 0 : m.defaultScene;
         if (static_cast<std::size_t>(s) >= m.scenes.size())
             invalid("the default scene is scene " + std::to_string(s) + ", but the file has " +
                     std::to_string(m.scenes.size()));
         roots = m.scenes[s].nodes;
-        scene_name = "the default scene, " + json_index("scenes", static_cast<std::size_t>(s)) + ",";
+        scene_name = std::string(chosen >= 0 ? "" : "the default scene, ") +
+                     json_index("scenes", static_cast<std::size_t>(s)) + (chosen >= 0 ? "" : ",");
     } else {
         // No scene: draw every node that is no other node's child.
         std::vector<std::uint8_t> is_child(m.nodes.size(), 0);
@@ -1211,7 +1214,7 @@ bool reporting_invalid(const std::string& name, std::string& error, F&& f) {
 }  // namespace
 
 std::optional<Model> load_gltf_bytes(const std::string& name, const std::string& bytes, const std::string& base_dir,
-                                     std::string& error, const LoadLimits& limits) {
+                                     std::string& error, const LoadLimits& limits, int scene) {
     if (bytes.size() > std::numeric_limits<unsigned int>::max()) {
         error = name + ": the file is too large";
         return std::nullopt;
@@ -1249,21 +1252,21 @@ std::optional<Model> load_gltf_bytes(const std::string& name, const std::string&
         Omissions omissions;
         MeshReader reader{model, limits, pre.quantization, limits.max_vertices, omissions};
         convert_meshes(reader, out);
-        convert_scene(model, out, limits, reader);
+        convert_scene(model, out, limits, reader, scene);
         omissions.report(out);
     });
     if (!converted) return std::nullopt;
     return out;
 }
 
-std::optional<Model> load_gltf(const std::string& path, std::string& error, const LoadLimits& limits) {
+std::optional<Model> load_gltf(const std::string& path, std::string& error, const LoadLimits& limits, int scene) {
     std::string bytes, why;
     if (!read_file(path, limits.max_file_bytes, bytes, why)) {
         error = path + ": " + why;
         return std::nullopt;
     }
     std::filesystem::path dir = std::filesystem::path(path).parent_path();
-    return load_gltf_bytes(path, bytes, dir.empty() ? std::string(".") : dir.string(), error, limits);
+    return load_gltf_bytes(path, bytes, dir.empty() ? std::string(".") : dir.string(), error, limits, scene);
 }
 
 }  // namespace glim::gltf

@@ -20,13 +20,15 @@ struct LoadLimits {
 };
 
 /// The default scene of the file at `path` (scene 0 if the file names none; every
-/// root node if it has no scenes). On failure returns nothing and sets `error` to
-/// "<path>: <reason>".
-std::optional<Model> load_gltf(const std::string& path, std::string& error, const LoadLimits& limits = {});
+/// root node if it has no scenes), or scene `scene` when it is 0 or more (an
+/// error if the file has no such scene). On failure returns nothing and sets
+/// `error` to "<path>: <reason>".
+std::optional<Model> load_gltf(const std::string& path, std::string& error, const LoadLimits& limits = {},
+                               int scene = -1);
 
 /// The same from bytes already in memory; `name` is used in messages and
 /// `base_dir` resolves external buffer URIs.
 std::optional<Model> load_gltf_bytes(const std::string& name, const std::string& bytes, const std::string& base_dir,
-                                     std::string& error, const LoadLimits& limits = {});
+                                     std::string& error, const LoadLimits& limits = {}, int scene = -1);
 
 }  // namespace glim::gltf

@@ -59,7 +59,7 @@ std::string resolve_path(const Machine& m, const std::string& path) {
 gltf::Model load_model(Machine& m, Call c, const char* who) {
     const std::string path = resolve_path(m, *c.texts[0]);
     std::string error;
-    std::optional<gltf::Model> model = gltf::load_gltf(path, error);
+    std::optional<gltf::Model> model = gltf::load_gltf(path, error, {}, m.gl.gltf_scene());
     if (!model) throw_error(c.range, std::string(who) + ": " + error);
     for (const std::string& w : model->warnings) m.sink.warning(c.range, std::string(who) + ": " + path + ": " + w);
     return std::move(*model);
@@ -90,6 +90,14 @@ Value draw_gltf(Machine& m, Args, Call c) {
     return {};
 }
 
+// glimGLTFScene(n): the glTF builtins read scene n of their files from now on; -1: each file's default.
+Value gltf_scene(Machine& m, Args a, Call c) {
+    if (a[0].i < -1)
+        throw_error(c.args[0]->range, "glimGLTFScene takes a scene index of 0 or more, or -1 for each file's default");
+    m.gl.set_gltf_scene(a[0].i);
+    return {};
+}
+
 Value gltf_lights(Machine& m, Args a, Call) {
     m.gl.set_gltf_lights(a[0].i != 0);
     return {};
@@ -102,7 +110,10 @@ Value gltf_bounds(Machine& m, Args a, Call c) {
     check_room(c, 2, a[2].p, 3);
     const std::optional<gltf::Bounds> box = gltf::model_bounds(model);
     if (!box)
-        throw_error(c.range, "glimGLTFBounds: " + resolve_path(m, *c.texts[0]) + ": the default scene draws no triangles, so it has no bounds");
+        throw_error(c.range, "glimGLTFBounds: " + resolve_path(m, *c.texts[0]) + ": " +
+                                 (m.gl.gltf_scene() >= 0 ? "scenes[" + std::to_string(m.gl.gltf_scene()) + "]"
+                                                         : std::string("the default scene")) +
+                                 " draws no triangles, so it has no bounds");
     for (int i = 0; i < 3; ++i) {
         Value lo{}, hi{};
         lo.f = box->min[i];
@@ -138,6 +149,7 @@ const BuiltinInfo table[] = {
     {"glimGLTFMaterials", 'v', "b", &gltf_materials},
     {"glimDrawGLTF", 'v', "s", &draw_gltf},
     {"glimGLTFLights", 'v', "b", &gltf_lights},
+    {"glimGLTFScene", 'v', "i", &gltf_scene},
     {"glimGLTFBounds", 'v', "sGG", &gltf_bounds},
     {"glimGLTFCamera", 'v', "si", &gltf_camera},
 };

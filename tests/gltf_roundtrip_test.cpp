@@ -346,6 +346,13 @@ TEST_CASE("glimGLTFCamera, glimGLTFBounds and glimGLTFLights report bad requests
     const std::string d4 = run_errors(script, "glNewList(1, GL_COMPILE);\nglimGLTFCamera(\"lights.gltf\", 0);\n");
     INFO(d4);
     CHECK(d4.find("glimGLTFCamera inside glNewList/glEndList is not supported") != std::string::npos);
+    // glimGLTFScene picks a scene the file must have.
+    const std::string d5 = run_errors(script, "glimGLTFScene(1);\nglimDrawGLTF(\"lights.gltf\");\n");
+    INFO(d5);
+    CHECK(d5.find("lights.gltf: there is no scene 1: the file has 1") != std::string::npos);
+    const std::string d6 = run_errors(script, "glimGLTFScene(-2);\n");
+    INFO(d6);
+    CHECK(d6.find("glimGLTFScene takes a scene index of 0 or more, or -1 for each file's default") != std::string::npos);
 }
 
 TEST_CASE("glimGLTFLights: more lights than GL's 8 light the first 8 and warn once") {
@@ -744,57 +751,75 @@ bool same_light(const render::Light& a, const render::Light& b) {
            a.quadratic_attenuation == b.quadratic_attenuation;
 }
 
+/// The triangle batches of each viewport, in the order the viewports were first
+/// drawn in: the export's scenes.
+std::vector<std::vector<std::size_t>> viewport_batches(const render::Scene& scene) {
+    std::vector<std::vector<std::size_t>> groups;
+    std::vector<render::Viewport> seen;
+    for (std::size_t i = 0; i < scene.batches.size(); ++i) {
+        const render::Viewport& v = scene.states[scene.batches[i].state].viewport;
+        std::size_t g = 0;
+        while (g < seen.size() && !(seen[g].x == v.x && seen[g].y == v.y && seen[g].width == v.width &&
+                                    seen[g].height == v.height))
+            ++g;
+        if (g == seen.size()) {
+            seen.push_back(v);
+            groups.emplace_back();
+        }
+        groups[g].push_back(i);
+    }
+    return groups;
+}
+
 /// Why glTF (one set of lights and one camera per scene, front materials,
-/// unit normals, no per-triangle provoking vertex) cannot hold what `scene`
-/// drew, or why one replay cannot set its other GL state once; "" if neither.
-std::string not_representable(const render::Scene& scene) {
-    if (scene.batches.empty() || !scene.line_batches.empty() || !scene.point_batches.empty())
-        return "not triangles alone";
-    if (scene.clears.size() != 1) return "clears more than once";
-    const render::RenderState& a = scene.states[scene.batches[0].state];
-    if (a.shade_model == render::ShadeModel::flat)
-        for (std::size_t t = 0; t < scene.provoking.size(); ++t)
-            if (scene.provoking[t] != scene.indices[3 * t + 2]) return "flat quads or polygons (provoking vertices)";
-    for (const render::DrawBatch& b : scene.batches) {
+/// unit normals, no per-triangle provoking vertex) cannot hold what the batches
+/// of one viewport drew, or why one replay cannot set their other GL state
+/// once; "" if neither.
+std::string not_representable(const render::Scene& scene, const std::vector<std::size_t>& batches) {
+    const render::RenderState& a = scene.states[scene.batches[batches[0]].state];
+    for (std::size_t i : batches) {
+        const render::DrawBatch& b = scene.batches[i];
         const render::RenderState& s = scene.states[b.state];
         if (s.depth_test != a.depth_test || s.depth_func != a.depth_func || s.depth_write != a.depth_write ||
             s.shade_model != a.shade_model || s.cull != a.cull || s.light_model.ambient != a.light_model.ambient ||
             s.light_model.two_side != a.light_model.two_side || s.light_model.local_viewer != a.light_model.local_viewer ||
             s.light_model.separate_specular != a.light_model.separate_specular ||
             s.light_model.specular_model != a.light_model.specular_model || s.polygon_mode_front != render::PolygonMode::fill ||
-            s.polygon_mode_back != render::PolygonMode::fill || s.viewport.x != a.viewport.x ||
-            s.viewport.y != a.viewport.y || s.viewport.width != a.viewport.width || s.viewport.height != a.viewport.height ||
-            s.depth_near != a.depth_near || s.depth_far != a.depth_far || s.lighting != a.lighting)
+            s.polygon_mode_back != render::PolygonMode::fill || s.depth_near != a.depth_near ||
+            s.depth_far != a.depth_far || s.lighting != a.lighting)
             return "GL state that glTF does not hold changes between batches";
         if (s.color_material) return "glColorMaterial (one colour per batch)";
         if (s.light_model.two_side && !same(s.front, s.back)) return "a back material";
         for (int l = 0; l < render::max_lights; ++l)
             if (!same_light(s.lights[l], a.lights[l])) return "lights that change between batches";
+        for (std::uint32_t k = b.first_index; k < b.first_index + b.index_count; ++k) {
+            if (std::fabs(glm::length(scene.vertices.normal_eye[scene.indices[k]]) - 1.0f) > 1e-3f)
+                return "normals that are not unit length";
+            const std::size_t t = k / 3;
+            if (s.shade_model == render::ShadeModel::flat && t < scene.provoking.size() &&
+                scene.provoking[t] != scene.indices[3 * t + 2])
+                return "flat quads or polygons (provoking vertices)";
+        }
     }
-    for (std::size_t i = 0; i < scene.indices.size(); ++i)
-        if (std::fabs(glm::length(scene.vertices.normal_eye[scene.indices[i]]) - 1.0f) > 1e-3f)
-            return "normals that are not unit length";
     return "";
 }
 
-/// The replay of an export: the state glTF cannot hold set from the original's
-/// first batch; the camera, lights, geometry and materials from the file
-/// (glimGLTFCamera, glimGLTFLights and glimDrawGLTF with the file's materials).
-render::Scene replay_export(const render::Scene& original, const gltf::Model& model) {
+std::string not_representable(const render::Scene& scene) {
+    if (scene.batches.empty() || !scene.line_batches.empty() || !scene.point_batches.empty())
+        return "not triangles alone";
+    if (scene.clears.size() != 1) return "clears more than once";
+    for (const std::vector<std::size_t>& g : viewport_batches(scene))
+        if (std::string why = not_representable(scene, g); !why.empty()) return why;
+    return "";
+}
+
+/// Replays scene `index` of an export into `gl`: the GL state glTF cannot hold
+/// set from the first batch of that viewport; the camera, lights, geometry and
+/// materials from the file, as glimGLTFCamera, glimGLTFLights and glimDrawGLTF
+/// with the file's materials do.
+void replay_viewport(gl::GlContext& gl, const render::RenderState& st, const gltf::Model& model, int camera) {
     using namespace glim::gl;
-    const render::RenderState& st = original.states[original.batches[0].state];
-    render::Scene out;
-    GlContext gl(out);
-    REQUIRE(gl.set_window_size(original.width, original.height));
     REQUIRE(gl.viewport(st.viewport.x, st.viewport.y, st.viewport.width, st.viewport.height));
-    for (const render::Command& c : original.commands)
-        if (c.kind == render::Command::Kind::clear) {
-            const render::ClearOp& op = original.clears[c.index];
-            REQUIRE(gl.clear_color(op.clear_color.r, op.clear_color.g, op.clear_color.b, op.clear_color.a));
-            REQUIRE(gl.clear_depth(op.clear_depth));
-            REQUIRE(gl.clear((op.color ? GL_COLOR_BUFFER_BIT : 0u) | (op.depth ? GL_DEPTH_BUFFER_BIT : 0u)));
-            break;
-        }
     static constexpr GLenum depth_funcs[] = {GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS};
     REQUIRE(gl.enable(GL_DEPTH_TEST, st.depth_test));
     REQUIRE(gl.depth_func(depth_funcs[static_cast<int>(st.depth_func)]));
@@ -803,18 +828,23 @@ render::Scene replay_export(const render::Scene& original, const gltf::Model& mo
     REQUIRE(gl.shade_model(st.shade_model == render::ShadeModel::flat     ? GL_FLAT
                            : st.shade_model == render::ShadeModel::smooth ? GL_SMOOTH
                                                                           : GL_PHONG_WIN));
-    if (st.cull) {  // the export wrote what GL showed as glTF's counter-clockwise front
-        REQUIRE(gl.enable(GL_CULL_FACE, true));
-        REQUIRE(gl.cull_face(GL_BACK));
-    }
+    // The export wrote what GL showed as glTF's counter-clockwise front.
+    REQUIRE(gl.enable(GL_CULL_FACE, st.cull));
+    REQUIRE(gl.cull_face(GL_BACK));
+    REQUIRE(gl.front_face(GL_CCW));
     REQUIRE(gl.light_model(GL_LIGHT_MODEL_AMBIENT, &st.light_model.ambient.x, 4));
     const float two_side = st.light_model.two_side, local = st.light_model.local_viewer;
     REQUIRE(gl.light_model(GL_LIGHT_MODEL_TWO_SIDE, &two_side, 1));
     REQUIRE(gl.light_model(GL_LIGHT_MODEL_LOCAL_VIEWER, &local, 1));
-    REQUIRE(gl.enable(GL_LIGHTING, st.lighting));
+    const float control = static_cast<float>(st.light_model.separate_specular ? GL_SEPARATE_SPECULAR_COLOR : GL_SINGLE_COLOR);
+    REQUIRE(gl.light_model(GL_LIGHT_MODEL_COLOR_CONTROL, &control, 1));
+    const float model_kind =
+        static_cast<float>(st.light_model.specular_model == render::SpecularModel::reflection ? GLIM_REFLECTION : GLIM_HALFWAY);
+    REQUIRE(gl.light_model(GLIM_SPECULAR_MODEL, &model_kind, 1));
+    for (int l = 0; l < render::max_lights; ++l) REQUIRE(gl.enable(GL_LIGHT0 + static_cast<GLenum>(l), false));
     std::string error;
     const std::optional<gltf::CameraMatrices> cam =
-        gltf::camera_matrices(model, 0, float(st.viewport.width) / float(st.viewport.height), error);
+        gltf::camera_matrices(model, camera, float(st.viewport.width) / float(st.viewport.height), error);
     INFO(error);
     REQUIRE(cam);
     REQUIRE(gl.matrix_mode(GL_PROJECTION));
@@ -823,8 +853,29 @@ render::Scene replay_export(const render::Scene& original, const gltf::Model& mo
     REQUIRE(gl.load_matrix(cam->eye_from_scene));
     std::size_t applied = 0;
     REQUIRE(gltf::apply_lights(gl, model, applied));
-    if (!st.lighting) REQUIRE(gl.enable(GL_LIGHTING, false));
+    REQUIRE(gl.enable(GL_LIGHTING, st.lighting));
     REQUIRE(gltf::draw_model(gl, model, true));
+}
+
+/// The whole replay: the original's one clear, then each viewport's scene of the export.
+render::Scene replay_export(const render::Scene& original, const std::string& bytes) {
+    using namespace glim::gl;
+    render::Scene out;
+    GlContext gl(out);
+    REQUIRE(gl.set_window_size(original.width, original.height));
+    const render::ClearOp& op = original.clears[0];
+    REQUIRE(gl.clear_color(op.clear_color.r, op.clear_color.g, op.clear_color.b, op.clear_color.a));
+    REQUIRE(gl.clear_depth(op.clear_depth));
+    REQUIRE(gl.clear((op.color ? GL_COLOR_BUFFER_BIT : 0u) | (op.depth ? GL_DEPTH_BUFFER_BIT : 0u)));
+    const std::vector<std::vector<std::size_t>> groups = viewport_batches(original);
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+        std::string error;
+        const std::optional<gltf::Model> model =
+            gltf::load_gltf_bytes("export.gltf", bytes, ".", error, {}, groups.size() > 1 ? static_cast<int>(g) : -1);
+        INFO(error);
+        REQUIRE(model);
+        replay_viewport(gl, original.states[original.batches[groups[g][0]].state], *model, static_cast<int>(g));
+    }
     REQUIRE(gl.finish_scene());
     return out;
 }
@@ -845,11 +896,8 @@ TEST_CASE("round trip: every example and test scene glTF can hold, export -> gli
         std::string error;
         auto ex = gltf::export_gltf(original, false, error);
         REQUIRE(ex);
-        const std::string bytes(ex->bytes.begin(), ex->bytes.end());
-        std::optional<gltf::Model> model = gltf::load_gltf_bytes(script + ".gltf", bytes, ".", error);
-        INFO(script << ": " << error);
-        REQUIRE(model);
-        const render::Scene replay = replay_export(original, *model);
+        INFO(script);
+        const render::Scene replay = replay_export(original, std::string(ex->bytes.begin(), ex->bytes.end()));
         const conformance::Image a = image_of(original), b = image_of(replay);
         ++tried;
         const conformance::Metrics m = conformance::compare(a, b, background_of(original));
