@@ -107,6 +107,8 @@ class Builder {
 
     tinygltf::Model build() {
         std::vector<ViewportGroup> groups = viewport_groups();
+        for (const render::Command& c : scene_.commands)
+            if (c.kind == render::Command::Kind::accum) note("the accumulation buffer is not exported");
         if (groups.size() > 1)
             note("the script drew in " + std::to_string(groups.size()) +
                  " viewports: each is its own glTF scene with its own camera and lights; the default scene is the first");
@@ -133,6 +135,7 @@ class Builder {
                 return c.index < scene_.point_batches.size() ? &scene_.states[scene_.point_batches[c.index].state]
                                                              : nullptr;
             case render::Command::Kind::clear: return nullptr;
+            case render::Command::Kind::accum: return nullptr;
         }
         return nullptr;
     }
@@ -176,6 +179,12 @@ class Builder {
     }
 
     void add_command(const render::Command& c) {
+        if (const render::RenderState* st = command_state(c)) {
+            const render::FragmentState& f = st->fragment;
+            if (f.any_per_fragment() || f.scissor_test || f.offset_fill)
+                note("per-fragment operations (blending, fog, alpha and stencil tests, logic op, colour mask, "
+                     "scissor, polygon offset) are not exported");
+        }
         if (c.kind == render::Command::Kind::lines) {
             const render::PrimitiveBatch& p = scene_.line_batches[c.index];
             if (p.count == 0 || scene_.line_indices.size() < 2 * (std::size_t{p.first} + p.count)) return;

@@ -789,6 +789,8 @@ std::string not_representable(const render::Scene& scene, const std::vector<std:
             s.depth_far != a.depth_far || s.lighting != a.lighting)
             return "GL state that glTF does not hold changes between batches";
         if (s.color_material) return "glColorMaterial (one colour per batch)";
+        if (s.fragment.any_per_fragment() || s.fragment.scissor_test || s.fragment.offset_fill)
+            return "per-fragment operations";
         if (s.light_model.two_side && !same(s.front, s.back)) return "a back material";
         for (int l = 0; l < render::max_lights; ++l)
             if (!same_light(s.lights[l], a.lights[l])) return "lights that change between batches";
@@ -808,6 +810,8 @@ std::string not_representable(const render::Scene& scene) {
     if (scene.batches.empty() || !scene.line_batches.empty() || !scene.point_batches.empty())
         return "not triangles alone";
     if (scene.clears.size() != 1) return "clears more than once";
+    for (const render::Command& c : scene.commands)
+        if (c.kind == render::Command::Kind::accum) return "the accumulation buffer";
     for (const std::vector<std::size_t>& g : viewport_batches(scene))
         if (std::string why = not_representable(scene, g); !why.empty()) return why;
     return "";
