@@ -67,14 +67,13 @@ gltf::Model load_model(Machine& m, Call c, const char* who) {
 
 /// These read state (the material, normal and matrix mode, the viewport) at
 /// the call; in a list that would be the state at compile time, not at each call.
-void refuse_in_list(Machine& m, Call c, const char* what) {
+void refuse_in_list(Machine& m, Call c, const char* hint) {
     if (m.gl.display_lists().compiling())
-        throw_error(c.range, std::string(c.name) + " inside glNewList/glEndList is not supported",
-                    std::string("call it outside the display list") + what);
+        throw_error(c.range, std::string(c.name) + " inside glNewList/glEndList is not supported", hint);
 }
 
 Value draw_gltf(Machine& m, Args, Call c) {
-    refuse_in_list(m, c, "");
+    refuse_in_list(m, c, "draw the model outside the display list");
     const gltf::Model model = load_model(m, c, "glimDrawGLTF");
     m.set_call_position(c.loc);
     if (m.gl.gltf_lights()) {
@@ -126,7 +125,7 @@ Value gltf_bounds(Machine& m, Args a, Call c) {
 
 // glimGLTFCamera(path, index): the file's camera as the projection and the view.
 Value gltf_camera(Machine& m, Args a, Call c) {
-    refuse_in_list(m, c, ": the viewport's aspect is read at the call");
+    refuse_in_list(m, c, "call it outside the display list: the viewport's aspect is read at the call");
     const gltf::Model model = load_model(m, c, "glimGLTFCamera");
     float viewport[16] = {};
     int n = 0;

@@ -528,10 +528,11 @@ std::vector<std::string> exportable_scripts() {
     return v;
 }
 
-/// Exports every example and test scene, plus a script that draws nothing; returns the files.
-std::vector<std::string> export_everything() {
+/// Exports every example and test scene, plus a script that draws nothing, into
+/// `folder` (one per test case: ctest runs them at once); returns the files.
+std::vector<std::string> export_everything(const std::string& folder) {
     std::vector<std::string> files;
-    const std::filesystem::path dir = scratch_dir() / "all";
+    const std::filesystem::path dir = scratch_dir() / folder;
     std::filesystem::create_directories(dir);
     for (const std::string& script : exportable_scripts()) {
         const std::string out = (dir / (std::filesystem::path(script).stem().string() + ".gltf")).string();
@@ -705,11 +706,11 @@ TEST_CASE("export: every example and test scene passes the Khronos glTF validato
     const std::string probe = "NODE_PATH='" + modules + "' node -e \"require('gltf-validator')\" >/dev/null 2>&1";
     if (std::system(probe.c_str()) != 0)
         GLIM_SKIP("the npm package gltf-validator is not installed: npm install --prefix build gltf-validator");
-    const std::vector<std::string> files = export_everything();
+    const std::vector<std::string> files = export_everything("for_validator");
     REQUIRE(files.size() > 80);
     std::string cmd = "NODE_PATH='" + modules + "' node '" + std::string(GLIM_SOURCE_DIR) + "/tools/gltf_validate.cjs'";
     for (const std::string& f : files) cmd += " '" + f + "'";
-    const std::string report = (scratch_dir() / "validator.txt").string();
+    const std::string report = (scratch_dir() / "for_validator" / "report.txt").string();
     const int status = std::system((cmd + " > '" + report + "' 2>&1").c_str());
     const std::string text = test::read_text(report);
     INFO(text);
@@ -720,7 +721,7 @@ TEST_CASE("export: every example and test scene passes the Khronos glTF validato
 
 TEST_CASE("export: assimp reads every example and test scene") {
     if (!have_command("assimp")) GLIM_SKIP("assimp is not installed (Debian: assimp-utils)");
-    const std::vector<std::string> files = export_everything();
+    const std::vector<std::string> files = export_everything("for_assimp");
     std::size_t read = 0;
     for (const std::string& f : files) {
         // assimp's default validation refuses any file without meshes, whoever wrote it: read that one raw.
