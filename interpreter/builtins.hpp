@@ -2,6 +2,7 @@
 // signatures, which the resolver checks calls against, and the thunks that run them.
 #pragma once
 
+#include <algorithm>
 #include <optional>
 #include <span>
 #include <string>
@@ -122,6 +123,35 @@ inline void check(Machine& m, Call c, const gl::GlStatus& s) {
 inline float int_to_float(std::int32_t i) {
     const float t = 2.0f * static_cast<float>(i) + 1.0f;
     return static_cast<float>(static_cast<double>(t) * (1.0 / 4294967294.0));
+}
+// glLight, glMaterial, glTexParameter, glTexEnv and glTexGen share one shape:
+// (which light, face or target; parameter; values). Only the setter and how many
+// values the parameter takes differ; the integer vector forms differ in which
+// parameters are colours and stay with their calls.
+using ParamSetter = gl::GlStatus (gl::GlContext::*)(GLenum, GLenum, const float*, int);
+template <ParamSetter set>
+Value param_f(Machine& m, Args a, Call c) {
+    at(m, c);
+    check(m, c, (m.gl.*set)(a[0].u, a[1].u, &a[2].f, 1));
+    return {};
+}
+template <ParamSetter set>
+Value param_i(Machine& m, Args a, Call c) {
+    at(m, c);
+    const float v = static_cast<float>(a[2].i);
+    check(m, c, (m.gl.*set)(a[0].u, a[1].u, &v, 1));
+    return {};
+}
+/// The vector form: reads as many floats as GL's table says (one for a name GL does not
+/// know, which the context then rejects with GL_INVALID_ENUM).
+template <ParamSetter set, int (*value_count)(GLenum)>
+Value param_fv(Machine& m, Args a, Call c) {
+    at(m, c);
+    const int n = std::max(1, value_count(a[1].u));
+    float v[4];
+    read_floats(m, c, 2, a[2].p, n, v);
+    check(m, c, (m.gl.*set)(a[0].u, a[1].u, v, n));
+    return {};
 }
 }  // namespace thunk
 

@@ -40,33 +40,8 @@ Value is_enabled(Machine& m, Args a, Call c) {
 }
 Value shade_model(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.shade_model(a[0].u)); return {}; }
 
-// glLight and glMaterial have one shape: (which light or face, parameter,
-// values); only the setter, the value count and which parameters are colours
-// (integers map to [-1, 1]) differ.
-using ParamSetter = gl::GlStatus (gl::GlContext::*)(GLenum, GLenum, const float*, int);
-
-template <ParamSetter set>
-Value param_f(Machine& m, Args a, Call c) {
-    at(m, c);
-    check(m, c, (m.gl.*set)(a[0].u, a[1].u, &a[2].f, 1));
-    return {};
-}
-template <ParamSetter set>
-Value param_i(Machine& m, Args a, Call c) {
-    at(m, c);
-    const float v = static_cast<float>(a[2].i);
-    check(m, c, (m.gl.*set)(a[0].u, a[1].u, &v, 1));
-    return {};
-}
-template <ParamSetter set, int (*value_count)(GLenum)>
-Value param_fv(Machine& m, Args a, Call c) {
-    at(m, c);
-    const int n = vector_count(value_count(a[1].u));
-    float v[4];
-    read_floats(m, c, 2, a[2].p, n, v);
-    check(m, c, (m.gl.*set)(a[0].u, a[1].u, v, n));
-    return {};
-}
+// The integer vector forms of glLight and glMaterial (thunk::param_f, param_i and
+// param_fv are the others): colour parameters map their integers onto [-1, 1].
 template <ParamSetter set, int (*value_count)(GLenum), bool (*is_color)(GLenum)>
 Value param_iv(Machine& m, Args a, Call c) {
     at(m, c);

@@ -115,40 +115,18 @@ Value is_texture(Machine& m, Args a, Call c) {
 Value pixel_storei(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.pixel_store(a[0].u, static_cast<float>(a[1].i))); return {}; }
 Value pixel_storef(Machine& m, Args a, Call c) { at(m, c); check(m, c, m.gl.pixel_store(a[0].u, a[1].f)); return {}; }
 
-// glTexParameter, glTexEnv and glTexGen share one shape: (target, parameter, values).
-using ParamSetter = gl::GlStatus (gl::GlContext::*)(GLenum, GLenum, const float*, int);
+// glTexParameter, glTexEnv and glTexGen share glLight's shape (thunk::param_f, param_i,
+// param_fv); their double and integer vector forms follow.
 using ValueCount = int (*)(GLenum);
 
 /// Colours passed as integers map [-2^31, 2^31 - 1] onto [-1, 1] (GL 1.x table 2.9).
 bool is_color_param(GLenum pname) { return pname == gl::GL_TEXTURE_BORDER_COLOR || pname == gl::GL_TEXTURE_ENV_COLOR; }
 
 template <ParamSetter set>
-Value param_f(Machine& m, Args a, Call c) {
-    at(m, c);
-    check(m, c, (m.gl.*set)(a[0].u, a[1].u, &a[2].f, 1));
-    return {};
-}
-template <ParamSetter set>
 Value param_d(Machine& m, Args a, Call c) {
     at(m, c);
     const float v = static_cast<float>(a[2].d);
     check(m, c, (m.gl.*set)(a[0].u, a[1].u, &v, 1));
-    return {};
-}
-template <ParamSetter set>
-Value param_i(Machine& m, Args a, Call c) {
-    at(m, c);
-    const float v = static_cast<float>(a[2].i);
-    check(m, c, (m.gl.*set)(a[0].u, a[1].u, &v, 1));
-    return {};
-}
-template <ParamSetter set, ValueCount count>
-Value param_fv(Machine& m, Args a, Call c) {
-    at(m, c);
-    const int n = std::max(1, count(a[1].u));
-    float v[4];
-    read_floats(m, c, 2, a[2].p, n, v);
-    check(m, c, (m.gl.*set)(a[0].u, a[1].u, v, n));
     return {};
 }
 template <ParamSetter set, ValueCount count>
